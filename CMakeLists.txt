@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(ReSy VERSION 0.1.0 LANGUAGES CXX)
+
+# N-way reflectional symmetry fields on non-orientable surfaces.
+option(RESY_BUILD_TESTS "Build the Catch2 tests" ON)
+option(RESY_BUILD_DEMOS "Build the resy command-line tool and the examples" ON)
+option(RESY_BUILD_BENCHMARKS "Build the benchmarks in bench/" OFF)
+option(RESY_STRICT "Treat warnings as errors" OFF)
+option(RESY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(RESY_CCACHE ccache)
+if(RESY_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RESY_CCACHE})
+endif()
+
+include(cmake/resy_warnings.cmake)
+
+# CGAL brings GMP/MPFR for the exact kernels; Eigen is used by the numerical core.
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+add_subdirectory(src)
+
+if(RESY_BUILD_DEMOS)
+  add_subdirectory(demo)
+endif()
+
+if(RESY_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+
+if(RESY_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,44 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_ERROR_CODE_H
+#define RESY_ERROR_CODE_H
+
+namespace ReSy {
+
+/*!
+ * \ingroup PkgReSyRef
+ * Input-dependent failures. Every ReSy function that can fail on user data returns one of these;
+ * contract violations are `CGAL_precondition`s instead. The command-line tool maps each value to
+ * its own exit code (`exit_code()`).
+ */
+enum class Error_code
+{
+  OK = 0,
+  ERROR_CANNOT_OPEN_FILE,        ///< missing or unreadable file
+  ERROR_UNKNOWN_FORMAT,          ///< the file extension names no supported format
+  ERROR_MALFORMED_FILE,          ///< a token or header that does not parse
+  ERROR_TRUNCATED_FILE,          ///< the file ends before the data its header announces
+  ERROR_NON_FINITE_COORDINATE,   ///< NaN or infinite vertex coordinate
+  ERROR_INDEX_OUT_OF_RANGE,      ///< a polygon refers to a vertex that does not exist
+  ERROR_DEGENERATE_POLYGON,      ///< a polygon with a repeated vertex or fewer than 3 vertices
+  ERROR_EMPTY_MESH,              ///< no polygon at all
+  ERROR_SIZE_LIMIT,              ///< a count beyond the reader's memory bound
+  ERROR_NON_MANIFOLD_EDGE,       ///< an edge with three or more faces: no double cover exists
+  ERROR_CANNOT_WRITE_FILE,       ///< the output file could not be written
+  ERROR_INVALID_ARGUMENT,        ///< an argument outside its documented range
+  ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, ///< a factorization or solve failed
+  ERROR_NOT_CONVERGED            ///< an iterative method did not reach its tolerance
+};
+
+/// returns a one-line English description of `code`
+const char* get_error_message(Error_code code);
+
+/// returns the short stable name of `code` (for example `"ERROR_EMPTY_MESH"`), used in JSON output
+const char* get_error_name(Error_code code);
+
+/// returns the process exit code the `resy` tool uses for `code` (0 for `OK`, distinct values otherwise)
+int exit_code(Error_code code);
+
+} // namespace ReSy
+
+#endif // RESY_ERROR_CODE_H

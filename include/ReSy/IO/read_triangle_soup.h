@@ -1,0 +1,83 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_IO_READ_TRIANGLE_SOUP_H
+#define RESY_IO_READ_TRIANGLE_SOUP_H
+
+#include <ReSy/Error_code.h>
+#include <ReSy/Triangle_soup.h>
+
+#include <cstddef>
+#include <string>
+
+namespace ReSy {
+
+/// the file formats ReSy reads and writes
+enum class Mesh_format
+{
+  UNKNOWN,
+  OFF,
+  OBJ,
+  PLY_ASCII,
+  PLY_BINARY_LITTLE_ENDIAN,
+  PLY_BINARY_BIG_ENDIAN,
+  STL_ASCII,
+  STL_BINARY
+};
+
+/// returns `OFF`, `OBJ`, `PLY_ASCII` (for any `.ply`), `STL_ASCII` (for any `.stl`) or `UNKNOWN`
+/// from the extension of `path` (case-insensitive); the PLY/STL flavour is decided from the content
+Mesh_format format_from_extension(const std::string& path);
+
+/// returns a short lower-case name of `format` such as `"ply-binary-le"`
+const char* format_name(Mesh_format format);
+
+/// Knobs of `read_triangle_soup()`. The bounds make a hostile header an error, not an allocation.
+struct Read_options
+{
+  std::size_t max_vertices = std::size_t(1) << 28; ///< larger claimed or actual counts give `ERROR_SIZE_LIMIT`
+  std::size_t max_faces = std::size_t(1) << 28;    ///< likewise for polygons (before triangulation)
+  /// when true, polygons with a repeated vertex or fewer than 3 vertices are dropped and counted in
+  /// `Read_report::dropped_degenerate_polygons` instead of giving `ERROR_DEGENERATE_POLYGON`
+  bool drop_degenerate_polygons = false;
+};
+
+/// What a reader saw, and on failure where and why.
+struct Read_report
+{
+  Mesh_format format = Mesh_format::UNKNOWN;
+  std::size_t polygons = 0;                    ///< polygons in the file (accepted ones)
+  std::size_t triangulated_polygons = 0;       ///< polygons with more than 3 vertices that were split
+  std::size_t dropped_degenerate_polygons = 0; ///< only with `Read_options::drop_degenerate_polygons`
+  std::size_t stl_merged_points = 0;           ///< STL stores no indices: exactly equal corners are one vertex
+  std::size_t line = 0;                        ///< 1-based line of the problem for text formats, 0 if none
+  std::string message;                         ///< on failure, one line naming the problem (without the path)
+};
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * reads the OFF, OBJ, PLY (ASCII and binary) or STL (ASCII and binary) file `path` into `soup`
+ * exactly as stored: the vertex order of every polygon is kept, no vertex is welded or duplicated.
+ * Polygons with more than 3 vertices are triangulated without changing their orientation (quads by
+ * the shorter diagonal, larger polygons by a fan). STL, which has no vertex indices, identifies
+ * corners with bit-identical coordinates.
+ *
+ * \returns `Error_code::OK`, or the reason the file was rejected (details in `report.message`).
+ * On failure `soup` is left empty.
+ */
+Error_code read_triangle_soup(const std::string& path,
+                              Triangle_soup& soup,
+                              Read_report& report,
+                              const Read_options& options = Read_options());
+
+/// the same from a memory buffer with a known format (`PLY_ASCII` and `STL_ASCII` also detect
+/// binary content); used by the fuzzing targets and tests
+Error_code read_triangle_soup_from_buffer(const char* data,
+                                          std::size_t size,
+                                          Mesh_format format,
+                                          Triangle_soup& soup,
+                                          Read_report& report,
+                                          const Read_options& options = Read_options());
+
+} // namespace ReSy
+
+#endif // RESY_IO_READ_TRIANGLE_SOUP_H
