@@ -2,7 +2,7 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-add_library(resy_test_support STATIC support/main.cpp support/test_data.cpp)
+add_library(resy_test_support STATIC support/main.cpp support/test_data.cpp support/hand_made.cpp)
 target_include_directories(resy_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(resy_test_support PUBLIC ReSy::resy Catch2::Catch2)
 target_compile_definitions(resy_test_support PRIVATE

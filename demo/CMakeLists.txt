@@ -1,0 +1,23 @@
+# The `resy` command-line tool (thin: parse, call the library, print) and the examples.
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+file(GLOB RESY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(RESY_CLI_SOURCES)
+  add_executable(resy_cli ${RESY_CLI_SOURCES})
+  set_target_properties(resy_cli PROPERTIES OUTPUT_NAME resy)
+  target_link_libraries(resy_cli PRIVATE ReSy::resy Boost::program_options nlohmann_json::nlohmann_json)
+  resy_set_warnings(resy_cli)
+endif()
+
+file(GLOB RESY_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.cpp)
+foreach(example ${RESY_EXAMPLES})
+  get_filename_component(name ${example} NAME_WE)
+  add_executable(example_${name} ${example})
+  target_link_libraries(example_${name} PRIVATE ReSy::resy)
+  resy_set_warnings(example_${name})
+  if(RESY_BUILD_TESTS)
+    add_test(NAME "example: ${name}" COMMAND example_${name})
+    set_tests_properties("example: ${name}" PROPERTIES LABELS example)
+  endif()
+endforeach()
