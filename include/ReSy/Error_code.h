@@ -24,6 +24,7 @@ enum class Error_code
   ERROR_EMPTY_MESH,              ///< no polygon at all
   ERROR_SIZE_LIMIT,              ///< a count beyond the reader's memory bound
   ERROR_NON_MANIFOLD_EDGE,       ///< an edge with three or more faces: no double cover exists
+  ERROR_NON_MANIFOLD_VERTEX,     ///< a vertex whose faces form several fans (where one tangent plane is needed)
   ERROR_CANNOT_WRITE_FILE,       ///< the output file could not be written
   ERROR_INVALID_ARGUMENT,        ///< an argument outside its documented range
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, ///< a factorization or solve failed

@@ -1,0 +1,53 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// resy info MESH [--json]: the topology report.
+#include "cli_support.h"
+
+#include <ReSy/surface/Soup_connectivity.h>
+
+#include <chrono>
+#include <iostream>
+
+namespace resy_cli {
+namespace {
+
+int run_info(const std::vector<std::string>& args)
+{
+  po::options_description options("resy info [MESH] [options]; without MESH the built-in Klein bottle");
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (OFF, OBJ, PLY, STL)")(
+    "json", "print one JSON object on stdout");
+  po::positional_options_description positional;
+  positional.add("mesh", 1);
+  po::variables_map vm;
+  int code = 0;
+  if(!parse(args, options, positional, vm, "info", code))
+    return code;
+  const std::string path = vm["mesh"].as<std::string>();
+
+  const auto start = std::chrono::steady_clock::now();
+  ReSy::Triangle_soup soup;
+  ReSy::Read_report read;
+  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
+    return ReSy::exit_code(error);
+  const ReSy::Topology_report report = ReSy::compute_topology_report(soup);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if(vm.count("json")) {
+    Json j;
+    j["mesh"] = path.empty() ? builtin_mesh_name : path;
+    j["format"] = path.empty() ? "generated" : ReSy::format_name(read.format);
+    j["triangulated_polygons"] = read.triangulated_polygons;
+    for(auto& [key, value] : to_json(report).items())
+      j[key] = value;
+    j["seconds"] = seconds;
+    print_json(j);
+  } else {
+    std::cout << "mesh:                 " << (path.empty() ? builtin_mesh_name : path) << "\n" << to_text(report);
+  }
+  return 0;
+}
+
+const Registration registration({"info", "topology report: chi, orientability, seams, non-manifold parts", run_info});
+
+} // namespace
+} // namespace resy_cli
