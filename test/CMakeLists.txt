@@ -4,9 +4,12 @@ include(Catch)
 
 add_library(resy_test_support STATIC support/main.cpp support/test_data.cpp support/hand_made.cpp)
 target_include_directories(resy_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(resy_test_support PUBLIC ReSy::resy Catch2::Catch2)
+target_link_libraries(resy_test_support PUBLIC resy_core Catch2::Catch2)
 target_compile_definitions(resy_test_support PRIVATE
   RESY_DEFAULT_EXTERNAL_DATA="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# Layers whose tests use other layers.
+set(RESY_TEST_LINK_field resy_field resy_shapes)
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})
@@ -14,10 +17,17 @@ foreach(layer ${RESY_TEST_LAYERS})
     file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
     if(layer_sources)
       add_executable(resy_tests_${layer} ${layer_sources})
+      # Each layer's tests link that layer (and what RESY_TEST_LINK_<layer> adds), so a layer
+      # builds and tests on its own while others are being changed.
       target_link_libraries(resy_tests_${layer} PRIVATE resy_test_support)
+      if(DEFINED RESY_TEST_LINK_${layer})
+        target_link_libraries(resy_tests_${layer} PRIVATE ${RESY_TEST_LINK_${layer}})
+      elseif(TARGET resy_${layer})
+        target_link_libraries(resy_tests_${layer} PRIVATE resy_${layer})
+      endif()
       resy_set_warnings(resy_tests_${layer})
       catch_discover_tests(resy_tests_${layer} TEST_PREFIX "${layer}: "
-        PROPERTIES ENVIRONMENT "RESY_BINARY=$<TARGET_FILE_DIR:resy>/../demo/resy")
+        PROPERTIES ENVIRONMENT "RESY_BINARY=${PROJECT_BINARY_DIR}/demo/resy")
     endif()
   endif()
 endforeach()
