@@ -50,8 +50,15 @@ Topology_report compute_topology_report(const Triangle_soup& soup)
 
 Topology_report compute_topology_report(const Triangle_soup& soup, const Soup_connectivity& connectivity)
 {
-  constexpr std::uint32_t invalid = Soup_connectivity::invalid;
   const Cover_connectivity cover(connectivity);
+  return compute_topology_report(soup, connectivity, cover);
+}
+
+Topology_report compute_topology_report(const Triangle_soup& soup,
+                                        const Soup_connectivity& connectivity,
+                                        const Cover_connectivity& cover)
+{
+  constexpr std::uint32_t invalid = Soup_connectivity::invalid;
   const std::size_t F = soup.triangles.size();
   const std::size_t V = soup.points.size();
   const std::size_t C = connectivity.number_of_components();

@@ -12,6 +12,7 @@
 namespace ReSy {
 
 class Soup_connectivity;
+class Cover_connectivity;
 
 /// Three-valued answer: a component with a non-manifold edge has no double cover, so its
 /// orientability is not defined until `resy repair` splits the edge.
@@ -70,6 +71,11 @@ Topology_report compute_topology_report(const Triangle_soup& soup);
 
 /// the same, reusing a connectivity already built for `soup`
 Topology_report compute_topology_report(const Triangle_soup& soup, const Soup_connectivity& connectivity);
+
+/// the same, reusing the connectivity and the double cover already built for `soup`
+Topology_report compute_topology_report(const Triangle_soup& soup,
+                                        const Soup_connectivity& connectivity,
+                                        const Cover_connectivity& cover);
 
 /// the textbook name of a connected compact surface, e.g. "Klein bottle" or "non-orientable
 /// genus 3 with 2 boundary loops"; "invalid" when the numbers describe no surface

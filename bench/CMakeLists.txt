@@ -1,0 +1,7 @@
+# Benchmarks: standalone programs that print figures (never part of ctest).
+file(GLOB RESY_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(bench ${RESY_BENCHMARKS})
+  get_filename_component(name ${bench} NAME_WE)
+  add_executable(${name} ${bench})
+  target_link_libraries(${name} PRIVATE ReSy::resy)
+endforeach()
