@@ -1,0 +1,126 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_SURFACE_BUILD_ORIENTATION_DOUBLE_COVER_H
+#define RESY_SURFACE_BUILD_ORIENTATION_DOUBLE_COVER_H
+
+#include <ReSy/Error_code.h>
+#include <ReSy/surface/Cover_connectivity.h>
+#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/Triangle_soup.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/property_map.h>
+
+#include <array>
+#include <vector>
+
+namespace ReSy {
+
+/*!
+ * \ingroup PkgReSyFunctions
+ *
+ * builds the orientation double cover of a triangle soup into a caller's mesh: every triangle of
+ * the soup becomes two faces of `cover` (its stored vertex order and the reverse), glued so that
+ * `cover` is consistently oriented, with vertices from the corner union-find (never by position).
+ * The soup may be non-orientable or stored with any vertex orders.
+ *
+ * \tparam PointRange a model of `RandomAccessRange` whose value type is a point with `x()`, `y()`, `z()`
+ * \tparam TriangleRange a model of `RandomAccessRange` whose value type is a range of three indices into `points`
+ * \tparam PolygonMesh a model of `MutableFaceGraph`, empty on entry
+ * \tparam BaseFaceMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%face_descriptor`
+ *         as key type and `std::size_t` (or any integer) as value type
+ * \tparam ReversedMap a model of `WritablePropertyMap` with `face_descriptor` as key type and `bool` as value type
+ * \tparam BaseVertexMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
+ *         as key type and an integer value type
+ * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ *
+ * \param points the soup's points
+ * \param triangles the soup's triangles, as stored
+ * \param cover receives the double cover
+ * \param base_face receives, for every face of `cover`, the index of its triangle in `triangles`
+ * \param reversed receives `true` for the copy whose vertex order is the reverse of the stored one
+ * \param base_vertex receives, for every vertex of `cover`, the index of its point in `points`
+ * \param np an optional sequence of named parameters among `vertex_point_map` (the point map of `cover`,
+ *        default `get(CGAL::vertex_point, cover)`)
+ *
+ * \returns `Error_code::OK`; `ERROR_INDEX_OUT_OF_RANGE` or `ERROR_DEGENERATE_POLYGON` for bad triangles;
+ * `ERROR_NON_MANIFOLD_EDGE` when an edge has three or more faces (no double cover exists); `cover` is then empty.
+ * \sa `Orientation_double_cover`, the same on `CGAL::Surface_mesh` with the seam and section API
+ */
+template <typename PointRange, typename TriangleRange, typename PolygonMesh, typename BaseFaceMap,
+          typename ReversedMap, typename BaseVertexMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Error_code build_orientation_double_cover(const PointRange& points,
+                                          const TriangleRange& triangles,
+                                          PolygonMesh& cover,
+                                          BaseFaceMap base_face,
+                                          ReversedMap reversed,
+                                          BaseVertexMap base_vertex,
+                                          const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
+  using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
+  using Point = typename boost::property_traits<VPM>::value_type;
+  const VPM vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                     get_property_map(CGAL::vertex_point, cover));
+
+  // Gather into the compiled core's arrays.
+  Triangle_soup soup;
+  soup.points.reserve(points.size());
+  for(const auto& p : points)
+    soup.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+  soup.triangles.reserve(triangles.size());
+  for(const auto& t : triangles) {
+    std::array<std::size_t, 3> idx{};
+    std::size_t n = 0;
+    for(auto i : t) {
+      if(n == 3)
+        return Error_code::ERROR_DEGENERATE_POLYGON;
+      idx[n++] = static_cast<std::size_t>(i);
+    }
+    if(n != 3)
+      return Error_code::ERROR_DEGENERATE_POLYGON;
+    for(std::size_t i : idx)
+      if(i >= points.size())
+        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+    if(idx[0] == idx[1] || idx[1] == idx[2] || idx[2] == idx[0])
+      return Error_code::ERROR_DEGENERATE_POLYGON;
+    soup.triangles.push_back({static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[1]), static_cast<std::uint32_t>(idx[2])});
+  }
+  const Soup_connectivity connectivity(soup);
+  for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e)
+    if(!connectivity.is_manifold_edge(e))
+      return Error_code::ERROR_NON_MANIFOLD_EDGE;
+  const Cover_connectivity c(connectivity);
+
+  // Scatter: one vertex per cover vertex, two faces per triangle, through CGAL's Euler operations
+  // (the cover is an oriented manifold, so every add_face succeeds).
+  std::vector<vertex_descriptor> vertices(c.number_of_vertices());
+  for(std::uint32_t v = 0; v < c.number_of_vertices(); ++v) {
+    vertices[v] = add_vertex(cover);
+    put(vpm, vertices[v], Point(points[c.base_vertex(v)].x(), points[c.base_vertex(v)].y(), points[c.base_vertex(v)].z()));
+    put(base_vertex, vertices[v], c.base_vertex(v));
+  }
+  for(std::uint32_t cf = 0; cf < c.number_of_faces(); ++cf) {
+    const std::uint32_t h = 3 * cf;
+    const std::array<vertex_descriptor, 3> cycle{vertices[c.source(h)], vertices[c.target(h)],
+                                                 vertices[c.target(Cover_connectivity::next(h))]};
+    const face_descriptor f = CGAL::Euler::add_face(cycle, cover);
+    if(f == boost::graph_traits<PolygonMesh>::null_face()) {
+      clear(cover);
+      return Error_code::ERROR_NON_MANIFOLD_EDGE;
+    }
+    put(base_face, f, cf / 2);
+    put(reversed, f, cf % 2 == 1);
+  }
+  return Error_code::OK;
+}
+
+} // namespace ReSy
+
+#endif // RESY_SURFACE_BUILD_ORIENTATION_DOUBLE_COVER_H
