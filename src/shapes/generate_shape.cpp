@@ -179,7 +179,8 @@ void make_boy_apery(int n, Builder& b, Shape_info& info)
 
 void make_boy_bryant_kusner(int n, Builder& b, Shape_info& info)
 {
-  const int nu = 2 * n, nv = std::max(2, n / 2);
+  // The map stretches the disk strongly near the poles of its denominator: sample r finely.
+  const int nu = 2 * n, nv = n;
   const auto p = b.add_patch(nu, nv, [&](int i, int j) {
     return boy_bryant_kusner_point(std::polar(static_cast<double>(j) / nv, 2. * pi * i / nu));
   });
@@ -252,7 +253,7 @@ void make_genus(int n, int genus, Builder& b, Shape_info& info)
   for(int j = hv; j > -hv; --j)
     loop.push_back({-hu, j});
   const int columns = static_cast<int>(loop.size());
-  const int rows = std::max(2, columns / 8);
+  const int rows = std::max(2, columns / 4);
 
   for(int k = 0; k + 1 < genus; ++k) {
     // Row 0 follows the right hole of torus k counter-clockwise, row `rows` the left hole of
@@ -265,25 +266,18 @@ void make_genus(int n, int genus, Builder& b, Shape_info& info)
       const auto& o = loop[static_cast<std::size_t>(s % columns)];
       return b.node(tori[k + 1], i_left - o[0], j_mid + o[1]);
     };
-    const double x_right = k * spacing, x_left = (k + 1) * spacing;
-    // A cubic Hermite curve from hole to hole, leaving each torus along its outward normal.
+    // A cubic Hermite curve from hole to hole, leaving and entering along the row's axis x, so
+    // the tube is a straight sleeve between the two holes.
     const auto tube = b.add_patch(columns, rows, [&](int s, int t) {
       const Point_3d a = b.position(start(s)), e = b.position(end(s));
-      auto outward = [](const Point_3d& q, double x0) {
-        const double rho = std::hypot(q[0] - x0, q[1]);
-        const Point_3d c = {x0 + torus_major * (q[0] - x0) / rho, torus_major * q[1] / rho, 0.};
-        return Point_3d{(q[0] - c[0]) / torus_minor, (q[1] - c[1]) / torus_minor, q[2] / torus_minor};
-      };
-      const Point_3d na = outward(a, x_right), ne = outward(e, x_left);
-      const double length = std::sqrt((e[0] - a[0]) * (e[0] - a[0]) + (e[1] - a[1]) * (e[1] - a[1])
-                                      + (e[2] - a[2]) * (e[2] - a[2]));
+      const double length = e[0] - a[0];
       const double h = static_cast<double>(t) / rows;
       const double h00 = (1. + 2. * h) * (1. - h) * (1. - h), h10 = h * (1. - h) * (1. - h);
       const double h01 = h * h * (3. - 2. * h), h11 = h * h * (h - 1.);
       Point_3d q;
-      for(int d = 0; d < 3; ++d)
-        q[static_cast<std::size_t>(d)] = h00 * a[static_cast<std::size_t>(d)] + h01 * e[static_cast<std::size_t>(d)]
-                + length * (h10 * na[static_cast<std::size_t>(d)] - h11 * ne[static_cast<std::size_t>(d)]);
+      for(std::size_t d = 0; d < 3; ++d)
+        q[d] = h00 * a[d] + h01 * e[d];
+      q[0] += length * (h10 + h11);
       return q;
     });
     wrap_u(b, tube);

@@ -45,14 +45,14 @@ std::vector<std::string> shape_names();
  * | `disk` | unit disk, polar | 2n x max(2, n/2) |
  * | `sphere` | unit sphere | 2n x n |
  * | `torus` | R = 1, r = 0.4 | 2n x n |
- * | `genus` | `options.genus` tori (R = 1, r = 0.4) in a row along x, joined by tubes | per torus 4⌈n/2⌉ x 2⌈n/2⌉ |
+ * | `genus` | `options.genus` tori (R = 1, r = 0.4) in a row along x, joined by straight tubes glued to rectangular holes | per torus 4⌈n/2⌉ x 2⌈n/2⌉ |
  * | `cylinder` | unit radius, z in [-1,1], two boundary loops | 2n x max(2, n/2) |
  * | `mobius` | Möbius band | 2n x max(2, n/4) |
  * | `klein-figure8` | figure-8 Klein bottle, R = 3 | 2n x n |
  * | `klein-bottle` | the classic bottle immersion | n x 2n |
  * | `cross-cap`, `roman` | even maps of the upper hemisphere, equator glued antipodally | 2n x max(2, n/2) |
  * | `boy` | Boy's surface, Apéry form | 2n x n |
- * | `boy-bryant-kusner` | Boy's surface, Bryant–Kusner form | 2n x max(2, n/2) |
+ * | `boy-bryant-kusner` | Boy's surface, Bryant–Kusner form on the unit disk, polar | 2n x n |
  * | `cross-handle` | `klein-figure8` minus a rectangular block of cells (a disk) | 2n x n |
  * | `torus-knot` | tube around the (p,q) torus knot (R = 2, r = 0.8) | n(abs(p)+abs(q)) x max(4, n/2) |
  * | `mobius-knot` | Möbius band along the (p,q) torus knot | n(abs(p)+abs(q)) x max(2, n/4) |
