@@ -509,3 +509,24 @@ TEST_CASE("generate_shape: the topology report agrees with the textbook", "[unit
       CHECK(r.classification == e.classification);
     }
 }
+
+TEST_CASE("generate_shape: seams lie only on the orientation-reversing identification", "[unit][shapes][nonorientable]")
+{
+  // The number of grid edges on the reversing gluing line, from the documented grid sizes.
+  const std::map<std::string, int (*)(int)> reversing_edges = {
+    {"mobius", [](int n) { return std::max(2, n / 4); }},
+    {"klein-figure8", [](int n) { return n; }},       // the v side of 2n x n
+    {"cross-handle", [](int n) { return n; }},
+    {"klein-bottle", [](int n) { return 2 * n; }},    // the v side of n x 2n
+    {"cross-cap", [](int n) { return n; }},           // half of the 2n-cell equator
+    {"roman", [](int n) { return n; }},
+    {"boy-bryant-kusner", [](int n) { return n; }},
+    {"boy", [](int n) { return 2 * n; }},             // the row v = π glued to v = 0
+    {"mobius-knot", [](int n) { return std::max(2, n / 4); }},
+  };
+  for(const auto& [name, count] : reversing_edges)
+    for(int n : resolutions) {
+      INFO(name << " resolution " << n);
+      CHECK(generated(name, n).facts.seams_as_stored == count(n));
+    }
+}

@@ -114,3 +114,12 @@ TEST_CASE("count_self_intersections: more intersecting pairs at higher resolutio
     CHECK(fine > 2 * coarse);
   }
 }
+
+TEST_CASE("count_self_intersections: a 50k-triangle Klein bottle", "[unit][surface][shapes]")
+{
+  const auto soup = shape("klein-bottle", 112);
+  REQUIRE(soup.triangles.size() == 50176);
+  const auto r = ReSy::count_self_intersections(soup);
+  CHECK(r.intersecting_pairs > 0);
+  CHECK(r.seconds < 30.); // about 0.12 s on the 2-core reference machine
+}
