@@ -74,7 +74,7 @@ void Parametric_grid_builder::collapse_row(std::size_t patch, int j)
 void Parametric_grid_builder::remove_cell(std::size_t patch, int i, int j)
 {
   Patch& p = m_patches[patch];
-  p.removed[static_cast<std::size_t>(i) * static_cast<std::size_t>(p.nv) + static_cast<std::size_t>(j)] = true;
+  p.removed[p.cell(i, j)] = true;
 }
 
 Error_code Parametric_grid_builder::build(Triangle_soup& soup, double& max_identification_error) const
@@ -91,7 +91,7 @@ Error_code Parametric_grid_builder::build(Triangle_soup& soup, double& max_ident
       const Patch& p = m_patches[pi];
       for(int i = 0; i < p.nu; ++i)
         for(int j = 0; j < p.nv; ++j) {
-          if(p.removed[static_cast<std::size_t>(i) * static_cast<std::size_t>(p.nv) + static_cast<std::size_t>(j)])
+          if(p.removed[p.cell(i, j)])
             continue;
           const Node a = root[node(pi, i, j)], b = root[node(pi, i + 1, j)];
           const Node c = root[node(pi, i + 1, j + 1)], d = root[node(pi, i, j + 1)];

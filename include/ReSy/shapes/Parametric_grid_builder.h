@@ -72,6 +72,11 @@ private:
     int nu = 0, nv = 0;
     Node first = 0;
     std::vector<bool> removed; // per cell, i-major
+
+    std::size_t cell(int i, int j) const
+    {
+      return static_cast<std::size_t>(i) * static_cast<std::size_t>(nv) + static_cast<std::size_t>(j);
+    }
   };
 
   Node find(Node n) const;
