@@ -15,14 +15,18 @@ namespace ReSy {
 struct Write_options
 {
   bool binary = false;   ///< PLY only: write binary little-endian instead of ASCII
-  int precision = 17;    ///< significant digits of coordinates in text formats (17 round-trips a double)
+  /// significant digits of coordinates in text formats (17 round-trips a double; larger values act
+  /// as 17); 0 or less writes the shortest text that reads back to the same double
+  int precision = 17;
 };
 
 /*!
  * \ingroup PkgReSyFunctions
  * writes `soup` to `path` as OFF, OBJ or PLY (chosen by the extension), keeping every triangle's
- * vertex order and every vertex index.
- * \returns `Error_code::OK`, `ERROR_UNKNOWN_FORMAT` or `ERROR_CANNOT_WRITE_FILE`
+ * vertex order and every vertex index. STL is not written: it cannot keep the indices.
+ * \returns `Error_code::OK`, `ERROR_UNKNOWN_FORMAT` (also for `.stl`), `ERROR_CANNOT_WRITE_FILE`
+ * (a partly written file is removed), or, before anything is written, `ERROR_NON_FINITE_COORDINATE`
+ * or `ERROR_INDEX_OUT_OF_RANGE` for a soup that the readers would reject
  */
 Error_code write_triangle_soup(const std::string& path,
                                const Triangle_soup& soup,

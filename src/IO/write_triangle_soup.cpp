@@ -1,0 +1,217 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include <ReSy/IO/write_triangle_soup.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace ReSy {
+
+namespace {
+
+// Formats into a buffer and hands it to fwrite in large blocks: one call per number would dominate.
+class Output_file
+{
+public:
+  explicit Output_file(const std::string& path) : m_file(std::fopen(path.c_str(), "wb")) { m_buffer.resize(1 << 20); }
+  ~Output_file()
+  {
+    if(m_file != nullptr)
+      std::fclose(m_file);
+  }
+  Output_file(const Output_file&) = delete;
+  Output_file& operator=(const Output_file&) = delete;
+
+  bool is_open() const { return m_file != nullptr; }
+
+  void write(const char* s, std::size_t n)
+  {
+    if(m_size + n > m_buffer.size()) {
+      flush();
+      if(n > m_buffer.size()) {
+        m_ok = m_ok && std::fwrite(s, 1, n, m_file) == n;
+        return;
+      }
+    }
+    std::memcpy(m_buffer.data() + m_size, s, n);
+    m_size += n;
+  }
+  void write(const char* s) { write(s, std::strlen(s)); }
+  void write(const std::string& s) { write(s.data(), s.size()); }
+  void write_char(char c)
+  {
+    if(m_size == m_buffer.size())
+      flush();
+    m_buffer[m_size++] = c;
+  }
+
+  /// `precision` <= 0: the shortest text that reads back to the same double
+  void write_double(double value, int precision)
+  {
+    room(64);
+    char* first = m_buffer.data() + m_size;
+    char* last = m_buffer.data() + m_buffer.size();
+    const auto result = precision <= 0 ? std::to_chars(first, last, value)
+                                       : std::to_chars(first, last, value, std::chars_format::general, precision);
+    m_size = static_cast<std::size_t>(result.ptr - m_buffer.data());
+  }
+
+  void write_unsigned(std::uint64_t value)
+  {
+    room(24);
+    const auto result = std::to_chars(m_buffer.data() + m_size, m_buffer.data() + m_buffer.size(), value);
+    m_size = static_cast<std::size_t>(result.ptr - m_buffer.data());
+  }
+
+  // little-endian whatever the host, byte by byte
+  void write_le(std::uint64_t bits, int bytes)
+  {
+    room(8);
+    for(int i = 0; i < bytes; ++i)
+      m_buffer[m_size++] = static_cast<char>((bits >> (8 * i)) & 0xff);
+  }
+
+  /// flushes and closes; false if anything failed
+  bool close()
+  {
+    flush();
+    const bool closed = std::fclose(m_file) == 0;
+    m_file = nullptr;
+    return m_ok && closed;
+  }
+
+private:
+  void room(std::size_t n)
+  {
+    if(m_size + n > m_buffer.size())
+      flush();
+  }
+  void flush()
+  {
+    if(m_size > 0)
+      m_ok = m_ok && std::fwrite(m_buffer.data(), 1, m_size, m_file) == m_size;
+    m_size = 0;
+  }
+
+  std::FILE* m_file;
+  std::vector<char> m_buffer;
+  std::size_t m_size = 0;
+  bool m_ok = true;
+};
+
+void write_point_text(Output_file& out, const Point_3d& p, int precision)
+{
+  out.write_double(p[0], precision);
+  out.write_char(' ');
+  out.write_double(p[1], precision);
+  out.write_char(' ');
+  out.write_double(p[2], precision);
+  out.write_char('\n');
+}
+
+void write_triangle_text(Output_file& out, const Triangle_indices& t, std::uint64_t offset)
+{
+  out.write_unsigned(t[0] + offset);
+  out.write_char(' ');
+  out.write_unsigned(t[1] + offset);
+  out.write_char(' ');
+  out.write_unsigned(t[2] + offset);
+  out.write_char('\n');
+}
+
+void write_off(Output_file& out, const Triangle_soup& soup, int precision)
+{
+  out.write("OFF\n");
+  out.write(std::to_string(soup.points.size()) + " " + std::to_string(soup.triangles.size()) + " 0\n");
+  for(const Point_3d& p : soup.points)
+    write_point_text(out, p, precision);
+  for(const Triangle_indices& t : soup.triangles) {
+    out.write("3 ");
+    write_triangle_text(out, t, 0);
+  }
+}
+
+void write_obj(Output_file& out, const Triangle_soup& soup, int precision)
+{
+  out.write("# written by ReSy\n");
+  for(const Point_3d& p : soup.points) {
+    out.write("v ");
+    write_point_text(out, p, precision);
+  }
+  for(const Triangle_indices& t : soup.triangles) {
+    out.write("f ");
+    write_triangle_text(out, t, 1);
+  }
+}
+
+void write_ply(Output_file& out, const Triangle_soup& soup, int precision, bool binary)
+{
+  out.write("ply\n");
+  out.write(binary ? "format binary_little_endian 1.0\n" : "format ascii 1.0\n");
+  out.write("comment written by ReSy\n");
+  out.write("element vertex " + std::to_string(soup.points.size()) + "\n");
+  out.write("property double x\nproperty double y\nproperty double z\n");
+  out.write("element face " + std::to_string(soup.triangles.size()) + "\n");
+  out.write("property list uchar uint vertex_indices\nend_header\n");
+  if(!binary) {
+    for(const Point_3d& p : soup.points)
+      write_point_text(out, p, precision);
+    for(const Triangle_indices& t : soup.triangles) {
+      out.write("3 ");
+      write_triangle_text(out, t, 0);
+    }
+    return;
+  }
+  for(const Point_3d& p : soup.points)
+    for(int k = 0; k < 3; ++k) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &p[k], sizeof bits);
+      out.write_le(bits, 8);
+    }
+  for(const Triangle_indices& t : soup.triangles) {
+    out.write_char(3);
+    for(int k = 0; k < 3; ++k)
+      out.write_le(t[k], 4);
+  }
+}
+
+} // namespace
+
+Error_code write_triangle_soup(const std::string& path, const Triangle_soup& soup, const Write_options& options)
+{
+  const Mesh_format format = format_from_extension(path);
+  if(format != Mesh_format::OFF && format != Mesh_format::OBJ && format != Mesh_format::PLY_ASCII)
+    return Error_code::ERROR_UNKNOWN_FORMAT;
+  // a file our readers would reject is not written at all
+  for(const Point_3d& p : soup.points)
+    if(!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
+      return Error_code::ERROR_NON_FINITE_COORDINATE;
+  const std::size_t n = soup.points.size();
+  for(const Triangle_indices& t : soup.triangles)
+    if(t[0] >= n || t[1] >= n || t[2] >= n)
+      return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+
+  Output_file out(path);
+  if(!out.is_open())
+    return Error_code::ERROR_CANNOT_WRITE_FILE;
+  const int precision = std::min(options.precision, 17);
+  if(format == Mesh_format::OFF)
+    write_off(out, soup, precision);
+  else if(format == Mesh_format::OBJ)
+    write_obj(out, soup, precision);
+  else
+    write_ply(out, soup, precision, options.binary);
+  if(!out.close()) {
+    std::remove(path.c_str()); // no half-written file stays behind
+    return Error_code::ERROR_CANNOT_WRITE_FILE;
+  }
+  return Error_code::OK;
+}
+
+} // namespace ReSy
