@@ -1,5 +1,6 @@
 # One Catch2 executable per layer (test/<layer>/*.cpp), so each layer builds and runs on its own.
 find_package(Catch2 2 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(Catch)
 
 add_library(resy_test_support STATIC support/main.cpp support/test_data.cpp support/hand_made.cpp)
@@ -10,6 +11,7 @@ target_compile_definitions(resy_test_support PRIVATE
 
 # Layers whose tests use other layers.
 set(RESY_TEST_LINK_field resy_field resy_shapes)
+set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})

@@ -162,6 +162,12 @@ std::string to_text(const ReSy::Topology_report& r)
   return s.str();
 }
 
+void merge_into(Json& target, const Json& source)
+{
+  for(const auto& [key, value] : source.items())
+    target[key] = value;
+}
+
 void print_json(const Json& json) { std::cout << json.dump(2) << std::endl; }
 
 } // namespace resy_cli

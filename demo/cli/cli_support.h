@@ -62,6 +62,9 @@ std::string diagnose(const ReSy::Topology_report& report);
 /// a short human-readable report for the terminal
 std::string to_text(const ReSy::Topology_report& report);
 
+/// copies every key of `source` into `target` (source must outlive the loop: never iterate a temporary's items())
+void merge_into(Json& target, const Json& source);
+
 /// prints `json` (one object) on stdout
 void print_json(const Json& json);
 

@@ -3,7 +3,7 @@
 // resy info MESH [--json]: the topology report.
 #include "cli_support.h"
 
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/self_intersections.h>
 
 #include <chrono>
 #include <iostream>
@@ -15,7 +15,8 @@ int run_info(const std::vector<std::string>& args)
 {
   po::options_description options("resy info [MESH] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (OFF, OBJ, PLY, STL)")(
-    "json", "print one JSON object on stdout");
+    "json", "print one JSON object on stdout")(
+    "self-intersections", "count intersecting triangle pairs (exact predicates) and report whether the surface is embedded");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -30,6 +31,16 @@ int run_info(const std::vector<std::string>& args)
   if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
     return ReSy::exit_code(error);
   const ReSy::Topology_report report = ReSy::compute_topology_report(soup);
+  // A closed non-orientable surface cannot be embedded in space, whatever the triangle test finds:
+  // on a coarse mesh the intersections may lie only between triangles that share a vertex.
+  bool closed_nonorientable = false;
+  for(const auto& c : report.component_reports)
+    closed_nonorientable = closed_nonorientable || (c.orientable == ReSy::Tristate::NO && c.boundary_loops == 0);
+  ReSy::Self_intersection_report intersections;
+  const bool check_intersections = vm.count("self-intersections") > 0;
+  if(check_intersections)
+    intersections = ReSy::count_self_intersections(soup);
+  const bool embedded = intersections.intersecting_pairs == 0 && !closed_nonorientable;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if(vm.count("json")) {
@@ -37,12 +48,21 @@ int run_info(const std::vector<std::string>& args)
     j["mesh"] = path.empty() ? builtin_mesh_name : path;
     j["format"] = path.empty() ? "generated" : ReSy::format_name(read.format);
     j["triangulated_polygons"] = read.triangulated_polygons;
-    for(auto& [key, value] : to_json(report).items())
-      j[key] = value;
+    merge_into(j, to_json(report));
+    if(check_intersections) {
+      j["self_intersecting_pairs"] = intersections.intersecting_pairs;
+      j["embedded"] = embedded;
+      j["self_intersection_seconds"] = intersections.seconds;
+    }
     j["seconds"] = seconds;
     print_json(j);
   } else {
     std::cout << "mesh:                 " << (path.empty() ? builtin_mesh_name : path) << "\n" << to_text(report);
+    if(check_intersections)
+      std::cout << "self-intersections:   " << intersections.intersecting_pairs << " pairs of triangles sharing no vertex; "
+                << (embedded ? "embedded" : "not embedded")
+                << (closed_nonorientable && intersections.intersecting_pairs == 0 ? " (a closed non-orientable surface never is)" : "")
+                << "\n";
   }
   return 0;
 }

@@ -1,0 +1,173 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// The resy tool as a user runs it: exit codes, messages and JSON.
+#include "test_data.h"
+
+#include <ReSy/Error_code.h>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct Run
+{
+  int exit_code = -1;
+  bool signaled = false;
+  std::string out, err;
+};
+
+std::string resy_binary()
+{
+  const char* path = std::getenv("RESY_BINARY");
+  return path ? path : "resy";
+}
+
+Run run(const std::string& arguments)
+{
+  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
+  const int status = std::system((resy_binary() + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
+  Run r;
+  r.signaled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  auto slurp = [](const std::string& p) {
+    std::ifstream in(p);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return r;
+}
+
+std::string write_file(const std::string& suffix, const std::string& content)
+{
+  const std::string path = ReSy_test::temporary_path(suffix);
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+} // namespace
+
+TEST_CASE("resy info: the built-in Klein bottle as JSON", "[tool][nonorientable]")
+{
+  const Run r = run("info --json");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["euler_characteristic"] == 0);
+  CHECK(j["orientable"] == false);
+  CHECK(j["boundary_loops"] == 0);
+  CHECK(j["classification"] == "Klein bottle");
+  for(const char* key : {"vertices", "faces", "edges", "components", "seam_edges", "nonmanifold_edges", "nonmanifold_vertices",
+                         "degenerate_faces", "component_reports", "diagnosis"})
+    CHECK(j.contains(key));
+}
+
+TEST_CASE("resy info --self-intersections: a closed non-orientable surface is never embedded", "[tool][nonorientable]")
+{
+  const Run r = run("info --json --self-intersections");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["embedded"] == false);
+  CHECK(j["self_intersecting_pairs"].get<int>() > 0);
+}
+
+TEST_CASE("resy info: bad input gets a clear message and its own exit code, never a signal", "[tool]")
+{
+  struct Case
+  {
+    const char* name;
+    std::string path;
+    ReSy::Error_code expected;
+  };
+  const std::vector<Case> cases = {
+    {"missing file", "/nonexistent/dir/mesh.off", ReSy::Error_code::ERROR_CANNOT_OPEN_FILE},
+    {"unknown extension", write_file(".xyz", "hello"), ReSy::Error_code::ERROR_UNKNOWN_FORMAT},
+    {"malformed", write_file(".off", "OFF\nthree 1 0\n"), ReSy::Error_code::ERROR_MALFORMED_FILE},
+    {"truncated", write_file(".off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), ReSy::Error_code::ERROR_TRUNCATED_FILE},
+    {"NaN coordinate", write_file(".off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
+    {"index out of range", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
+    {"repeated vertex", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"), ReSy::Error_code::ERROR_DEGENERATE_POLYGON},
+    {"empty mesh", write_file(".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), ReSy::Error_code::ERROR_EMPTY_MESH},
+    {"huge claimed count", write_file(".off", "OFF\n1000000000000 1 0\n"), ReSy::Error_code::ERROR_SIZE_LIMIT},
+  };
+  for(const auto& c : cases) {
+    INFO(c.name);
+    const Run r = run("info " + c.path);
+    CHECK_FALSE(r.signaled);
+    CHECK(r.exit_code == ReSy::exit_code(c.expected));
+    CHECK(r.err.find(ReSy::get_error_name(c.expected)) != std::string::npos);
+    CHECK(r.err.find(c.path) != std::string::npos);
+  }
+  CHECK(run("info --no-such-flag").exit_code == 2);
+  CHECK(run("no-such-command").exit_code == 2);
+}
+
+TEST_CASE("resy orient: a misoriented torus comes back with no seam, a Klein bottle with a short one", "[tool][nonorientable]")
+{
+  const std::string torus = ReSy_test::temporary_path(".off"), oriented = ReSy_test::temporary_path(".off");
+  REQUIRE(run("generate torus -o " + torus).exit_code == 0);
+  // Reverse every other face of the generated torus as stored.
+  {
+    std::ifstream in(torus);
+    std::string header;
+    std::size_t v = 0, f = 0, e = 0;
+    in >> header >> v >> f >> e;
+    std::vector<std::string> vertices(v);
+    std::getline(in, header);
+    for(auto& line : vertices)
+      std::getline(in, line);
+    std::ofstream out(torus + ".flipped.off");
+    out << "OFF\n" << v << " " << f << " 0\n";
+    for(const auto& line : vertices)
+      out << line << "\n";
+    for(std::size_t i = 0; i < f; ++i) {
+      std::size_t n = 0, a = 0, b = 0, c = 0;
+      in >> n >> a >> b >> c;
+      out << "3 " << a << " " << (i % 2 ? c : b) << " " << (i % 2 ? b : c) << "\n";
+    }
+  }
+  Run r = run("info --json " + torus + ".flipped.off");
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["seam_edges"].get<int>() > 0);
+  r = run("orient --json " + torus + ".flipped.off -o " + oriented);
+  REQUIRE(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["seam_edges_after"] == 0);
+  CHECK(j["orientable"] == true);
+  r = run("info --json " + oriented);
+  CHECK(nlohmann::json::parse(r.out)["seam_edges"] == 0);
+  CHECK(nlohmann::json::parse(r.out)["classification"] == "torus");
+
+  r = run("orient --json -o " + oriented); // the built-in Klein bottle
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["seam_edges_after"].get<int>() > 0);
+  CHECK(j["seam_edges_after"].get<int>() <= j["seam_edges_before"].get<int>());
+  CHECK(j["classification"] == "Klein bottle");
+  CHECK(run("orient").exit_code == 2); // -o is required
+}
+
+TEST_CASE("resy generate: every shape's measured topology matches the textbook value", "[tool]")
+{
+  for(const char* shape : {"sphere", "mobius", "klein-figure8", "klein-bottle", "boy", "cross-cap", "roman", "cross-handle", "genus"}) {
+    INFO(shape);
+    const std::string out = ReSy_test::temporary_path(".ply");
+    const Run r = run(std::string("generate ") + shape + " --resolution 12 --json -o " + out);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["euler_characteristic"] == j["expected_euler_characteristic"]);
+    CHECK(j["orientable"] == j["expected_orientable"]);
+    const Run again = run("info --json " + out);
+    REQUIRE(again.exit_code == 0);
+    CHECK(nlohmann::json::parse(again.out)["euler_characteristic"] == j["expected_euler_characteristic"]);
+  }
+  CHECK(run("generate no-such-shape -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run("generate sphere --resolution 2 -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+}
