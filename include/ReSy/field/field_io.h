@@ -1,0 +1,77 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_FIELD_FIELD_IO_H
+#define RESY_FIELD_FIELD_IO_H
+
+#include <ReSy/Error_code.h>
+#include <ReSy/field/Design_element.h>
+#include <ReSy/field/Reflection_field.h>
+#include <ReSy/field/singularities.h>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ReSy {
+
+/// Where reading a text file failed.
+struct Text_read_report
+{
+  std::size_t line = 0;   ///< 1-based line of the problem, 0 if none
+  std::string message;
+};
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * writes `field` in the ReSy field text format (doc/field_file_format.md): the symmetry, the
+ * frame convention, the mesh sizes, one line `re im dx dy dz` per vertex (the representative and
+ * the first direction in 3D), and optionally the singular triangles.
+ * \returns `OK` or `ERROR_CANNOT_WRITE_FILE`
+ */
+Error_code write_reflection_field(std::ostream& out, const Reflection_field& field,
+                                  const Singularity_report* singularities = nullptr);
+Error_code write_reflection_field(const std::string& path, const Reflection_field& field,
+                                  const Singularity_report* singularities = nullptr);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * reads a field written by `write_reflection_field()` for the mesh of `surface` (the vertex and
+ * face counts and the frame convention must match).
+ * \returns `OK`, `ERROR_CANNOT_OPEN_FILE`, `ERROR_MALFORMED_FILE`, `ERROR_TRUNCATED_FILE`,
+ * `ERROR_NON_FINITE_COORDINATE`, or `ERROR_INVALID_ARGUMENT` (the file belongs to another mesh)
+ */
+Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const Field_surface>& surface,
+                                 Reflection_field& field, Text_read_report& report);
+Error_code read_reflection_field(const std::string& path, const std::shared_ptr<const Field_surface>& surface,
+                                 Reflection_field& field, Text_read_report& report);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * reads design elements in the constraint text format (doc/field_file_format.md). Locations are
+ * checked against `surface`; `point x y z` locations become the nearest vertex. `symmetry` receives
+ * the value of an optional `symmetry N` line (0 when absent).
+ * \returns `OK`, `ERROR_CANNOT_OPEN_FILE`, `ERROR_MALFORMED_FILE` (unknown keyword, missing or
+ * malformed number), `ERROR_INDEX_OUT_OF_RANGE`, `ERROR_NON_FINITE_COORDINATE`, `ERROR_INVALID_ARGUMENT`
+ * (k = 0, zero direction, negative weight)
+ */
+Error_code read_design_elements(std::istream& in, const Field_surface& surface, std::vector<Design_element>& elements,
+                                int& symmetry, Text_read_report& report);
+Error_code read_design_elements(const std::string& path, const Field_surface& surface,
+                                std::vector<Design_element>& elements, int& symmetry, Text_read_report& report);
+
+/// writes `elements` in the constraint text format (for round trips and examples)
+Error_code write_design_elements(std::ostream& out, const std::vector<Design_element>& elements, int symmetry);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * writes N short line segments per vertex (the field's directions, `length_fraction` times the
+ * mean edge length long) as an OBJ (`v` and `l` records) or an ASCII PLY (vertices and edges),
+ * chosen by the extension of `path` (`.obj` or `.ply`).
+ * \returns `OK`, `ERROR_UNKNOWN_FORMAT` or `ERROR_CANNOT_WRITE_FILE`
+ */
+Error_code write_field_glyphs(const std::string& path, const Reflection_field& field, double length_fraction = 0.4);
+
+} // namespace ReSy
+
+#endif // RESY_FIELD_FIELD_IO_H

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_FIELD_SOLVE_REFLECTION_FIELD_H
+#define RESY_FIELD_SOLVE_REFLECTION_FIELD_H
+
+#include <ReSy/Error_code.h>
+#include <ReSy/field/Design_element.h>
+#include <ReSy/field/Field_surface.h>
+#include <ReSy/field/Reflection_field.h>
+#include <ReSy/field/connection_laplacian.h>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ReSy {
+
+/// What happens at boundary vertices.
+enum class Boundary_condition
+{
+  FREE = 0,   ///< natural boundary: nothing is added
+  ALIGNED = 1 ///< hard constraint: one direction along the boundary (the loop's travel direction)
+};
+
+/// The shift of the factorized matrix on components solved as eigenproblems, relative to the
+/// spectral scale `tr L / tr M`: `A = L + ε M` with `ε = field_shift_relative · tr L / tr M`. It only makes
+/// `A` definite when `L` is singular (a parallel field exists) and does not change the eigenvectors.
+constexpr double field_shift_relative = 1e-8;
+
+/// Knobs of the field solvers.
+struct Field_options
+{
+  int n = 4;                                   ///< symmetry order N ≥ 1 (at most `max_symmetry`)
+  Laplacian_weights weights = Laplacian_weights::COTAN;
+  Boundary_condition boundary = Boundary_condition::FREE;
+  double tolerance = 1e-8;                     ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
+  int max_iterations = 300;                    ///< cap of the (block) inverse iteration
+  int block_size = 4;                          ///< vectors iterated together (Rayleigh–Ritz): robust to (nearly) degenerate λ₁
+  std::uint32_t seed = 1;                      ///< seed of the start vectors
+
+  static constexpr int max_symmetry = 360;
+};
+
+/// What a solve did.
+struct Field_report
+{
+  double energy = 0.;              ///< Rayleigh quotient `xᵀLx / xᵀMx` of the result
+  double eigenvalue = std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
+  std::vector<double> component_eigenvalues; ///< per component; NaN for a component solved with constraints
+  int iterations = 0;              ///< block inverse iterations
+  double residual = 0.;            ///< largest relative residual of an eigen-solved component
+  bool converged = true;           ///< false if the iteration cap was reached first
+  double shift = 0.;               ///< ε
+  std::size_t free_vertices = 0;
+  std::size_t constrained_vertices = 0; ///< hard constraints (design elements and aligned boundary)
+  std::size_t soft_vertices = 0;
+  std::vector<std::vector<std::uint32_t>> element_vertices; ///< per design element: the vertices it constrains
+  double seconds_assembly = 0.;
+  double seconds_factorization = 0.;
+  double seconds_solve = 0.;
+};
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * computes the smoothest N-ReSy field: on every component without constraints the eigenvector
+ * of the smallest eigenvalue of `L x = λ M x` (real O(2) connection Laplacian, mass matrix),
+ * by block inverse iteration with Rayleigh–Ritz on one factorization of `L + εM`; it stops when
+ * the relative residual is below `options.tolerance` or after `options.max_iterations`. A nearly
+ * degenerate λ₁ is fine: any vector of the eigenspace is returned. With `ALIGNED` boundaries a
+ * component with boundary is instead the Dirichlet (harmonic) extension of the boundary values.
+ * The result is scaled so that `Σ m_v |u_v|² = Σ m_v` per component.
+ * \returns `OK` (also when not converged: see `report.converged`), `ERROR_INVALID_ARGUMENT` for bad
+ * options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the factorization fails.
+ */
+Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface,
+                                   const Field_options& options,
+                                   Reflection_field& field,
+                                   Field_report& report,
+                                   std::string* message = nullptr);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * computes a designed N-ReSy field (Palacios–Zhang, math.md §3.1): the elements become hard
+ * (Dirichlet) or soft constraints, and the free values minimize the same connection energy:
+ * `L_FF x_F = −L_FC x_C`, or `(L + μM) x = μ M x*` for soft elements. With `ALIGNED` boundaries the
+ * boundary constraints replace element constraints at boundary vertices. A component without any
+ * constraint gets the smoothest field.
+ * \returns `OK`, `ERROR_INVALID_ARGUMENT` (bad options, an element with an out-of-range location,
+ * a non-finite or zero direction, k = 0, a negative weight), `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`.
+ */
+Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& surface,
+                                  const std::vector<Design_element>& elements,
+                                  const Field_options& options,
+                                  Reflection_field& field,
+                                  Field_report& report,
+                                  std::string* message = nullptr);
+
+} // namespace ReSy
+
+#endif // RESY_FIELD_SOLVE_REFLECTION_FIELD_H

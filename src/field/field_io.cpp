@@ -1,0 +1,432 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include <ReSy/field/field_io.h>
+
+#include <ReSy/field/internal/vector_3d.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+
+namespace ReSy {
+
+namespace {
+
+/// Splits a stream into lines of whitespace-separated tokens, dropping `#` comments and blank lines.
+class Token_lines
+{
+public:
+  explicit Token_lines(std::istream& in) : m_in(in) {}
+  bool next(std::vector<std::string>& tokens)
+  {
+    std::string line;
+    while(std::getline(m_in, line)) {
+      ++m_line;
+      if(const auto hash = line.find('#'); hash != std::string::npos)
+        line.erase(hash);
+      std::istringstream words(line);
+      tokens.clear();
+      for(std::string w; words >> w;)
+        tokens.push_back(w);
+      if(!tokens.empty())
+        return true;
+    }
+    return false;
+  }
+  std::size_t line() const { return m_line; }
+
+private:
+  std::istream& m_in;
+  std::size_t m_line = 0;
+};
+
+bool parse_double(const std::string& s, double& x)
+{
+  if(s.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  x = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
+bool parse_long(const std::string& s, long& x)
+{
+  if(s.empty())
+    return false;
+  char* end = nullptr;
+  errno = 0;
+  x = std::strtol(s.c_str(), &end, 10);
+  return end == s.c_str() + s.size() && errno != ERANGE;
+}
+
+Error_code fail(Text_read_report& report, std::size_t line, Error_code code, const std::string& message)
+{
+  report.line = line;
+  report.message = message;
+  return code;
+}
+
+} // namespace
+
+// ---- field files -------------------------------------------------------------------------------
+
+Error_code write_reflection_field(std::ostream& out, const Reflection_field& field, const Singularity_report* singularities)
+{
+  if(field.is_empty())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  const Field_surface& surface = field.surface();
+  out << "RESY_FIELD 1\n";
+  out << "# N-ReSy field: one power representative u = z^N per vertex, in the vertex frame, then the\n";
+  out << "# first of the N directions as a 3D unit vector. See doc/field_file_format.md.\n";
+  out << "symmetry " << field.symmetry() << "\n";
+  out << "frame " << Reflection_field::frame_convention << "\n";
+  out << "vertices " << field.number_of_vertices() << "\n";
+  out << "faces " << surface.number_of_faces() << "\n";
+  out << "values\n";
+  for(std::uint32_t v = 0; v < field.number_of_vertices(); ++v) {
+    const std::complex<double> u = field.representative(v);
+    out << std::setprecision(17) << u.real() << ' ' << u.imag();
+    Vector_3d d{0., 0., 0.};
+    if(surface.is_used_vertex(v))
+      d = surface.vertex_direction(v, field.first_direction_angle(v));
+    out << std::setprecision(9) << ' ' << d[0] << ' ' << d[1] << ' ' << d[2] << '\n';
+  }
+  if(singularities) {
+    out << "singularities " << singularities->singularities.size() << "\n";
+    out << "# face index_numerator b0 b1 b2 x y z\n";
+    for(const Singularity& s : singularities->singularities)
+      out << s.face << ' ' << s.index_numerator << std::setprecision(9) << ' ' << s.barycentric[0] << ' '
+          << s.barycentric[1] << ' ' << s.barycentric[2] << ' ' << s.position[0] << ' ' << s.position[1] << ' '
+          << s.position[2] << '\n';
+  }
+  out << "end\n";
+  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+}
+
+Error_code write_reflection_field(const std::string& path, const Reflection_field& field, const Singularity_report* singularities)
+{
+  std::ofstream out(path);
+  if(!out)
+    return Error_code::ERROR_CANNOT_WRITE_FILE;
+  const Error_code code = write_reflection_field(out, field, singularities);
+  out.close();
+  return code != Error_code::OK ? code : (out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE);
+}
+
+Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const Field_surface>& surface,
+                                 Reflection_field& field, Text_read_report& report)
+{
+  report = Text_read_report();
+  if(!surface)
+    return fail(report, 0, Error_code::ERROR_INVALID_ARGUMENT, "no surface to read the field for");
+  Token_lines lines(in);
+  std::vector<std::string> t;
+  if(!lines.next(t) || t.size() != 2 || t[0] != "RESY_FIELD")
+    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected the header 'RESY_FIELD 1'");
+  if(t[1] != "1")
+    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "unsupported field format version " + t[1]);
+  long n = 0, vertices = -1, faces = -1;
+  std::string frame;
+  for(;;) {
+    if(!lines.next(t))
+      return fail(report, lines.line(), Error_code::ERROR_TRUNCATED_FILE, "the file ends before 'values'");
+    if(t.size() == 1 && t[0] == "values")
+      break;
+    if(t.size() != 2)
+      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 'key value' or 'values'");
+    if(t[0] == "frame") {
+      frame = t[1];
+      continue;
+    }
+    long value = 0;
+    if(!parse_long(t[1], value))
+      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "'" + t[1] + "' is not an integer");
+    if(t[0] == "symmetry")
+      n = value;
+    else if(t[0] == "vertices")
+      vertices = value;
+    else if(t[0] == "faces")
+      faces = value;
+    else
+      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "unknown key '" + t[0] + "'");
+  }
+  if(n < 1 || n > 360)
+    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "missing or invalid 'symmetry' (1..360)");
+  if(frame != Reflection_field::frame_convention)
+    return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
+                "frame convention '" + frame + "' is not '" + Reflection_field::frame_convention + "'");
+  if(vertices != static_cast<long>(surface->number_of_vertices()) || faces != static_cast<long>(surface->number_of_faces()))
+    return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
+                "the field is for a mesh with " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                  " faces, not " + std::to_string(surface->number_of_vertices()) + " and " +
+                  std::to_string(surface->number_of_faces()));
+  std::vector<std::complex<double>> values(static_cast<std::size_t>(vertices));
+  for(long v = 0; v < vertices; ++v) {
+    if(!lines.next(t))
+      return fail(report, lines.line(), Error_code::ERROR_TRUNCATED_FILE,
+                  "the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " values");
+    if(t.size() != 2 && t.size() != 5)
+      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 're im' or 're im dx dy dz'");
+    double x[5] = {0., 0., 0., 0., 0.};
+    for(std::size_t k = 0; k < t.size(); ++k) {
+      if(!parse_double(t[k], x[k]))
+        return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "'" + t[k] + "' is not a number");
+      if(!std::isfinite(x[k]))
+        return fail(report, lines.line(), Error_code::ERROR_NON_FINITE_COORDINATE, "non-finite value");
+    }
+    values[static_cast<std::size_t>(v)] = {x[0], x[1]};
+  }
+  // Optional trailer: the singularities (recomputed by readers, so only checked for shape) and 'end'.
+  while(lines.next(t)) {
+    if(t.size() == 1 && t[0] == "end")
+      break;
+    long count = 0;
+    if(t.size() != 2 || t[0] != "singularities" || !parse_long(t[1], count) || count < 0)
+      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 'singularities K' or 'end'");
+    for(long s = 0; s < count; ++s) {
+      if(!lines.next(t))
+        return fail(report, lines.line(), Error_code::ERROR_TRUNCATED_FILE, "the singularity list is cut short");
+      if(t.size() != 8)
+        return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 'face k b0 b1 b2 x y z'");
+    }
+  }
+  field = Reflection_field(surface, static_cast<int>(n), std::move(values));
+  return Error_code::OK;
+}
+
+Error_code read_reflection_field(const std::string& path, const std::shared_ptr<const Field_surface>& surface,
+                                 Reflection_field& field, Text_read_report& report)
+{
+  std::ifstream in(path);
+  if(!in) {
+    report = Text_read_report();
+    report.message = "cannot open the file";
+    return Error_code::ERROR_CANNOT_OPEN_FILE;
+  }
+  return read_reflection_field(in, surface, field, report);
+}
+
+// ---- constraint files ----------------------------------------------------------------------------
+
+Error_code read_design_elements(std::istream& in, const Field_surface& surface, std::vector<Design_element>& elements,
+                                int& symmetry, Text_read_report& report)
+{
+  report = Text_read_report();
+  elements.clear();
+  symmetry = 0;
+  Token_lines lines(in);
+  std::vector<std::string> t;
+  while(lines.next(t)) {
+    const std::size_t line = lines.line();
+    std::size_t at = 0;
+    auto number = [&](const char* what, double& x) -> Error_code {
+      if(at >= t.size())
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
+      if(!parse_double(t[at], x))
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                    std::string("expected a number for ") + what + ", got '" + t[at] + "'");
+      if(!std::isfinite(x))
+        return fail(report, line, Error_code::ERROR_NON_FINITE_COORDINATE, std::string(what) + " is not finite");
+      ++at;
+      return Error_code::OK;
+    };
+    auto integer = [&](const char* what, long& x) -> Error_code {
+      if(at >= t.size())
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
+      if(!parse_long(t[at], x))
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                    std::string("expected an integer for ") + what + ", got '" + t[at] + "'");
+      ++at;
+      return Error_code::OK;
+    };
+#define RESY_FIELD_IO_TRY(expression)                                                                              \
+  do {                                                                                                             \
+    if(const Error_code resy_code = (expression); resy_code != Error_code::OK)                                     \
+      return resy_code;                                                                                            \
+  } while(false)
+
+    const std::string keyword = t[at++];
+    if(keyword == "symmetry") {
+      long n = 0;
+      RESY_FIELD_IO_TRY(integer("the symmetry order", n));
+      if(n < 1 || n > 360)
+        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the symmetry order must be between 1 and 360");
+      if(at != t.size())
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "unexpected '" + t[at] + "'");
+      symmetry = static_cast<int>(n);
+      continue;
+    }
+    if(keyword != "regular" && keyword != "singular")
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                  "unknown keyword '" + keyword + "' (expected 'regular', 'singular' or 'symmetry')");
+    Design_element element;
+    element.kind = keyword == "regular" ? Design_element_kind::REGULAR : Design_element_kind::SINGULAR;
+    if(at >= t.size())
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "missing location (face, vertex or point)");
+    const std::string where = t[at++];
+    if(where == "face") {
+      long f = 0;
+      RESY_FIELD_IO_TRY(integer("the face", f));
+      if(f < 0 || f >= static_cast<long>(surface.number_of_faces()))
+        return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
+                    "face " + std::to_string(f) + " does not exist (the mesh has " +
+                      std::to_string(surface.number_of_faces()) + ")");
+      std::array<double, 3> b{};
+      for(double& x : b)
+        RESY_FIELD_IO_TRY(number("a barycentric coordinate", x));
+      if(b[0] < 0 || b[1] < 0 || b[2] < 0 || !(b[0] + b[1] + b[2] > 0))
+        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
+                    "barycentric coordinates must be non-negative with a positive sum");
+      element.location = Surface_location::in_face(static_cast<std::uint32_t>(f), b);
+    } else if(where == "vertex") {
+      long v = 0;
+      RESY_FIELD_IO_TRY(integer("the vertex", v));
+      if(v < 0 || v >= static_cast<long>(surface.number_of_vertices()) || !surface.is_used_vertex(static_cast<std::uint32_t>(v)))
+        return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
+                    "vertex " + std::to_string(v) + " is not a vertex of the mesh");
+      element.location = Surface_location::at_vertex(static_cast<std::uint32_t>(v));
+    } else if(where == "point") {
+      Point_3d p{};
+      for(double& x : p)
+        RESY_FIELD_IO_TRY(number("a point coordinate", x));
+      element.location = Surface_location::at_vertex(nearest_vertex(surface, p));
+    } else
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                  "unknown location '" + where + "' (expected face, vertex or point)");
+    bool has_direction = false, has_index = false;
+    while(at < t.size()) {
+      const std::string key = t[at++];
+      if(key == "direction") {
+        for(double& x : element.direction)
+          RESY_FIELD_IO_TRY(number("a direction component", x));
+        has_direction = true;
+      } else if(key == "index" && element.kind == Design_element_kind::SINGULAR) {
+        long k = 0;
+        RESY_FIELD_IO_TRY(integer("the index numerator k", k));
+        if(k == 0 || k < -1000 || k > 1000)
+          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the index numerator k must be nonzero (|k| <= 1000)");
+        element.index_numerator = static_cast<int>(k);
+        has_index = true;
+      } else if(key == "weight") {
+        RESY_FIELD_IO_TRY(number("the weight", element.weight));
+        if(element.weight < 0)
+          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the weight must be non-negative (0 = hard)");
+      } else if(key == "rings") {
+        long r = 0;
+        RESY_FIELD_IO_TRY(integer("the number of rings", r));
+        if(r < 0 || r > 16)
+          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "rings must be between 0 and 16");
+        element.rings = static_cast<int>(r);
+      } else
+        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "unknown option '" + key + "'");
+    }
+#undef RESY_FIELD_IO_TRY
+    if(element.kind == Design_element_kind::REGULAR && (!has_direction || !(internal::norm(element.direction) > 0.)))
+      return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "a regular element needs 'direction dx dy dz' (nonzero)");
+    if(element.kind == Design_element_kind::SINGULAR && !has_index)
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "a singular element needs 'index k'");
+    elements.push_back(element);
+  }
+  return Error_code::OK;
+}
+
+Error_code read_design_elements(const std::string& path, const Field_surface& surface, std::vector<Design_element>& elements,
+                                int& symmetry, Text_read_report& report)
+{
+  std::ifstream in(path);
+  if(!in) {
+    report = Text_read_report();
+    report.message = "cannot open the file";
+    return Error_code::ERROR_CANNOT_OPEN_FILE;
+  }
+  return read_design_elements(in, surface, elements, symmetry, report);
+}
+
+Error_code write_design_elements(std::ostream& out, const std::vector<Design_element>& elements, int symmetry)
+{
+  out << "# ReSy design elements (doc/field_file_format.md)\n";
+  if(symmetry > 0)
+    out << "symmetry " << symmetry << "\n";
+  out << std::setprecision(17);
+  for(const Design_element& e : elements) {
+    out << (e.kind == Design_element_kind::REGULAR ? "regular" : "singular");
+    if(e.location.kind == Surface_location::Kind::FACE)
+      out << " face " << e.location.index << ' ' << e.location.barycentric[0] << ' ' << e.location.barycentric[1] << ' '
+          << e.location.barycentric[2];
+    else
+      out << " vertex " << e.location.index;
+    if(e.kind == Design_element_kind::SINGULAR)
+      out << " index " << e.index_numerator;
+    if(e.kind == Design_element_kind::REGULAR || internal::norm(e.direction) > 0.)
+      out << " direction " << e.direction[0] << ' ' << e.direction[1] << ' ' << e.direction[2];
+    if(e.weight != 0.)
+      out << " weight " << e.weight;
+    if(e.rings >= 0)
+      out << " rings " << e.rings;
+    out << '\n';
+  }
+  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+}
+
+// ---- glyphs ---------------------------------------------------------------------------------------
+
+Error_code write_field_glyphs(const std::string& path, const Reflection_field& field, double length_fraction)
+{
+  if(field.is_empty())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  auto ends_with = [&](const char* suffix) {
+    const std::string s(suffix);
+    if(path.size() < s.size())
+      return false;
+    for(std::size_t k = 0; k < s.size(); ++k)
+      if(std::tolower(static_cast<unsigned char>(path[path.size() - s.size() + k])) != s[k])
+        return false;
+    return true;
+  };
+  const bool obj = ends_with(".obj"), ply = ends_with(".ply");
+  if(!obj && !ply)
+    return Error_code::ERROR_UNKNOWN_FORMAT;
+  const Field_surface& surface = field.surface();
+  const double length = length_fraction * surface.mean_edge_length();
+  std::vector<Point_3d> points;
+  for(std::uint32_t v = 0; v < field.number_of_vertices(); ++v) {
+    if(!surface.is_used_vertex(v) || field.representative(v) == std::complex<double>(0., 0.))
+      continue;
+    const Point_3d& p = surface.soup().points[v];
+    for(const Vector_3d& d : field.member_directions(v)) {
+      points.push_back(p);
+      points.push_back(internal::add(p, internal::scale(d, length)));
+    }
+  }
+  std::ofstream out(path);
+  if(!out)
+    return Error_code::ERROR_CANNOT_WRITE_FILE;
+  out << std::setprecision(9);
+  if(obj) {
+    out << "# ReSy field glyphs: N segments per vertex, symmetry " << field.symmetry() << "\n";
+    for(const Point_3d& p : points)
+      out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for(std::size_t k = 0; k < points.size(); k += 2)
+      out << "l " << k + 1 << ' ' << k + 2 << '\n';
+  } else {
+    out << "ply\nformat ascii 1.0\ncomment ReSy field glyphs, symmetry " << field.symmetry() << "\n";
+    out << "element vertex " << points.size() << "\nproperty double x\nproperty double y\nproperty double z\n";
+    out << "element edge " << points.size() / 2 << "\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+    for(const Point_3d& p : points)
+      out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+    for(std::size_t k = 0; k < points.size(); k += 2)
+      out << k << ' ' << k + 1 << '\n';
+  }
+  out.close();
+  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+}
+
+} // namespace ReSy
