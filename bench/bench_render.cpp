@@ -1,0 +1,87 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// Render benchmark: a figure-8 Klein bottle with about 1,000,000 triangles at 1024 x 1024, seams
+// drawn, timed stage by stage, with the peak resident memory.
+//   bench_render [resolution=500] [size=1024] [threads=0] [supersampling=2] [out.png]
+#include <ReSy/render/render_surface.h>
+#include <ReSy/shapes/generate_shape.h>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+double peak_megabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int resolution = argc > 1 ? std::atoi(argv[1]) : 500;
+  const int size = argc > 2 ? std::atoi(argv[2]) : 1024;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 0;
+  const int supersampling = argc > 4 ? std::atoi(argv[4]) : 2;
+  const std::string out = argc > 5 ? argv[5] : "";
+
+  auto t = std::chrono::steady_clock::now();
+  ReSy::Triangle_soup soup;
+  ReSy::Shape_info info;
+  ReSy::Shape_options shape;
+  shape.resolution = resolution;
+  if(ReSy::generate_shape("klein-figure8", soup, info, shape) != ReSy::Error_code::OK)
+    return 1;
+  std::printf("mesh: klein-figure8, %zu triangles, %zu points (generated in %.3f s, peak %.0f MB)\n",
+              soup.triangles.size(), soup.points.size(), seconds_since(t), peak_megabytes());
+
+  const auto total = std::chrono::steady_clock::now();
+  t = std::chrono::steady_clock::now();
+  const ReSy::Soup_connectivity connectivity(soup);
+  std::printf("connectivity      %7.3f s\n", seconds_since(t));
+  t = std::chrono::steady_clock::now();
+  const ReSy::Section section = ReSy::display_section(connectivity);
+  std::printf("display section   %7.3f s\n", seconds_since(t));
+
+  ReSy::Render_options options;
+  options.width = options.height = size;
+  options.draw_seams = true;
+  options.threads = threads;
+  options.supersampling = supersampling;
+  ReSy::Surface_renderer renderer(connectivity, section, options);
+  t = std::chrono::steady_clock::now();
+  if(renderer.rasterize() != ReSy::Error_code::OK)
+    return 1;
+  std::printf("rasterize         %7.3f s\n", seconds_since(t));
+  t = std::chrono::steady_clock::now();
+  ReSy::Image image;
+  ReSy::Render_report report;
+  if(renderer.finish(image, &report) != ReSy::Error_code::OK)
+    return 1;
+  std::printf("shade+lines+down  %7.3f s\n", seconds_since(t));
+  double png = 0.;
+  if(!out.empty()) {
+    t = std::chrono::steady_clock::now();
+    if(ReSy::write_png(out, image) != ReSy::Error_code::OK)
+      return 1;
+    png = seconds_since(t);
+    std::printf("write PNG         %7.3f s\n", png);
+  }
+  std::printf("total             %7.3f s  (%dx%d, supersampling %d, %zu visible triangles, %zu seam edges, surface on %.1f%%)\n",
+              seconds_since(total), report.width, report.height, report.supersampling, report.visible_triangles,
+              report.seam_edges, 100. * report.covered_fraction);
+  std::printf("peak memory       %7.0f MB\n", peak_megabytes());
+  return 0;
+}

@@ -1,0 +1,130 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// resy render [MESH] -o out.png: a two-sided shaded picture with seams and boundaries.
+#include "render_cli_support.h"
+
+#include <ReSy/render/render_surface.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+namespace resy_cli {
+namespace {
+
+bool ends_with(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+int run_render(const std::vector<std::string>& args)
+{
+  po::options_description options(
+    "resy render [MESH] -o OUT.png [options]\n"
+    "Two-sided shading of the chosen section: the side its vertex order points to is warm (orange),\n"
+    "the other side cool (blue); a one-sided surface shows both, and the colour flips across the seam");
+  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output picture (.png), required");
+  add_surface_options(options);
+  options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
+    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
+    "seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
+    "nonmanifold", "draw edges with three or more triangles (red)")("flat", "one normal per triangle")(
+    "orthographic", "parallel projection")("transparent", "transparent background instead of white")(
+    "line-width", po::value<double>()->default_value(3.), "seam/boundary width in pixels, in [0.5, 64]")(
+    "supersampling", po::value<int>()->default_value(2), "samples per pixel along each axis, in [1, 8]")(
+    "threads", po::value<int>()->default_value(0), "worker threads (0: all cores)")("json", "print one JSON object on stdout");
+  po::positional_options_description positional;
+  positional.add("mesh", 1);
+  po::variables_map vm;
+  int code = 0;
+  if(!parse(args, options, positional, vm, "render", code))
+    return code;
+
+  const std::string output = vm["output"].as<std::string>();
+  if(output.empty()) {
+    std::cerr << "resy render: give the output picture with -o OUT.png (see resy render --help)\n";
+    return usage_exit_code;
+  }
+  if(!ends_with(output, ".png") && !ends_with(output, ".PNG"))
+    return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the picture is written as PNG: name it *.png");
+  ReSy::Render_options render;
+  double w = 0., h = 0., az = 0., el = 0.;
+  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 ||
+     w > 16384 || h > 16384)
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size " + vm["size"].as<std::string>(),
+                "expected WIDTHxHEIGHT, integers in [1, 16384]");
+  if(!parse_pair(vm["view"].as<std::string>(), ',', az, el) || !std::isfinite(az) || !(el >= -90. && el <= 90.))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--view " + vm["view"].as<std::string>(),
+                "expected AZIMUTH,ELEVATION in degrees, elevation in [-90, 90]");
+  render.width = static_cast<int>(w);
+  render.height = static_cast<int>(h);
+  render.view.azimuth_degrees = az;
+  render.view.elevation_degrees = el;
+  render.view.orthographic = vm.count("orthographic") > 0;
+  render.draw_seams = vm.count("seams") > 0;
+  render.draw_boundary = vm.count("boundary") > 0;
+  render.draw_nonmanifold = vm.count("nonmanifold") > 0;
+  render.smooth_shading = vm.count("flat") == 0;
+  render.transparent_background = vm.count("transparent") > 0;
+  render.line_width = vm["line-width"].as<double>();
+  render.supersampling = vm["supersampling"].as<int>();
+  render.threads = vm["threads"].as<int>();
+  if(!(render.line_width >= 0.5 && render.line_width <= 64.))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--line-width", "must be in [0.5, 64]");
+  if(render.supersampling < 1 || render.supersampling > 8)
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--supersampling", "must be in [1, 8]");
+  if(render.threads < 0)
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--threads", "must be >= 0");
+
+  const auto start = std::chrono::steady_clock::now();
+  ReSy::Triangle_soup soup;
+  std::string name;
+  if(!load_surface(vm, soup, name, code))
+    return code;
+  const ReSy::Soup_connectivity connectivity(soup);
+  ReSy::Section section;
+  if(!choose_section(vm, connectivity, section, code))
+    return code;
+  ReSy::Surface_renderer renderer(connectivity, section, render);
+  if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
+    return fail(error, name);
+  ReSy::Image image;
+  ReSy::Render_report report;
+  if(const auto error = renderer.finish(image, &report); error != ReSy::Error_code::OK)
+    return fail(error, name);
+  if(const auto error = ReSy::write_png(output, image); error != ReSy::Error_code::OK)
+    return fail(error, output, "cannot write the picture (missing directory or no permission?)");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if(vm.count("json")) {
+    Json j;
+    j["mesh"] = name;
+    j["output"] = output;
+    j["width"] = report.width;
+    j["height"] = report.height;
+    j["supersampling"] = report.supersampling;
+    j["section"] = vm["section"].as<std::string>();
+    j["triangles"] = report.triangles;
+    j["visible_triangles"] = report.visible_triangles;
+    j["seam_edges"] = report.seam_edges;
+    j["boundary_edges"] = report.boundary_edges;
+    j["nonmanifold_edges"] = report.nonmanifold_edges;
+    j["covered_fraction"] = report.covered_fraction;
+    j["front_fraction"] = report.front_fraction;
+    j["render_seconds"] = report.seconds;
+    j["seconds"] = seconds;
+    print_json(j);
+  } else {
+    std::cout << "wrote " << output << " (" << report.width << "x" << report.height << ", " << report.visible_triangles << " of "
+              << report.triangles << " triangles visible, " << report.seam_edges << " seam edges"
+              << (render.draw_seams ? " drawn" : "") << ", " << report.boundary_edges << " boundary edges"
+              << (render.draw_boundary ? " drawn" : "") << ", surface on " << std::lround(100. * report.covered_fraction)
+              << "% of the picture, " << std::lround(100. * report.front_fraction) << "% of it front side)\n";
+  }
+  return 0;
+}
+
+const Registration registration({"render", "picture (PNG): two-sided shading, seams, boundaries", run_render});
+
+} // namespace
+} // namespace resy_cli

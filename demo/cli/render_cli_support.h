@@ -1,0 +1,31 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#ifndef RESY_DEMO_CLI_RENDER_CLI_SUPPORT_H
+#define RESY_DEMO_CLI_RENDER_CLI_SUPPORT_H
+
+#include "cli_support.h"
+
+#include <ReSy/surface/Section.h>
+#include <ReSy/surface/Soup_connectivity.h>
+
+#include <string>
+
+namespace resy_cli {
+
+/// the mesh options shared by `render`, `export` and `hatch`: a file, or `--shape NAME`
+void add_surface_options(po::options_description& options);
+
+/// loads the mesh named by the options (`--shape` wins over MESH); prints the error and returns false on failure
+bool load_surface(const po::variables_map& vm, ReSy::Triangle_soup& soup, std::string& name, int& exit_code);
+
+/// the section named by `--section` (`display`: short seam, closed orientable parts outside-out;
+/// `stored`: every triangle as stored); returns false after printing an error for an unknown name
+bool choose_section(const po::variables_map& vm, const ReSy::Soup_connectivity& connectivity, ReSy::Section& section,
+                    int& exit_code);
+
+/// parses "AxB" (for example `--size 800x600`) into two integers; false if malformed
+bool parse_pair(const std::string& text, char separator, double& a, double& b);
+
+} // namespace resy_cli
+
+#endif // RESY_DEMO_CLI_RENDER_CLI_SUPPORT_H

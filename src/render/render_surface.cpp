@@ -1,0 +1,480 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include <ReSy/render/render_surface.h>
+
+#include <ReSy/surface/Cover_connectivity.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace ReSy {
+
+namespace {
+
+using Vec = std::array<double, 3>;
+
+Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec cross(const Vec& a, const Vec& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Vec scaled(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+Vec normalized(const Vec& a)
+{
+  const double n = std::sqrt(dot(a, a));
+  return n > 0. ? scaled(a, 1. / n) : a;
+}
+
+double now_seconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool distinct(const Triangle_indices& t) { return t[0] != t[1] && t[1] != t[2] && t[0] != t[2]; }
+
+/// the vertices in increasing order and the parity of the permutation from `t` to it (+1 even)
+std::array<std::uint32_t, 3> sorted_vertices(const Triangle_indices& t, int& parity)
+{
+  std::array<std::uint32_t, 3> s = t;
+  parity = 1;
+  if(s[0] > s[1]) { std::swap(s[0], s[1]); parity = -parity; }
+  if(s[1] > s[2]) { std::swap(s[1], s[2]); parity = -parity; }
+  if(s[0] > s[1]) { std::swap(s[0], s[1]); parity = -parity; }
+  return s;
+}
+
+/// twice the area vector of the triangle, computed in increasing vertex order so that any stored
+/// order of the same triangle gives exactly the same numbers up to sign
+Vec canonical_normal(const Triangle_soup& soup, const std::array<std::uint32_t, 3>& s)
+{
+  const Vec& p0 = soup.points[s[0]];
+  return cross(sub(soup.points[s[1]], p0), sub(soup.points[s[2]], p0));
+}
+
+double bounding_radius(const Triangle_soup& soup)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec lo{inf, inf, inf}, hi{-inf, -inf, -inf};
+  for(const auto& t : soup.triangles)
+    for(const auto v : t)
+      for(int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], soup.points[v][c]);
+        hi[c] = std::max(hi[c], soup.points[v][c]);
+      }
+  const double r = lo[0] <= hi[0] ? 0.5 * std::sqrt(dot(sub(hi, lo), sub(hi, lo))) : 0.;
+  return r > 0. && std::isfinite(r) ? r : 1.;
+}
+
+std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::clamp(std::floor(v + 0.5), 0., 255.)); }
+
+/// draws into the sample buffer; shared by edges, polylines and markers
+class Overlay_painter
+{
+public:
+  Overlay_painter(const Surface_frame& frame, std::vector<std::uint8_t>& samples, double tolerance)
+    : m_frame(frame), m_samples(samples), m_tolerance(tolerance)
+  {
+  }
+
+  bool visible(std::size_t sample, double depth) const { return depth <= m_frame.depth(sample) + m_tolerance; }
+
+  void segment(const Camera::Projection& a, const Camera::Projection& b, double radius, const Color_rgba8& color)
+  {
+    if(!(std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(b.x) && std::isfinite(b.y)) ||
+       (!m_frame.camera.orthographic && (a.depth <= 0. || b.depth <= 0.)))
+      return;
+    const int W = m_frame.width(), H = m_frame.height();
+    const double xmin = std::min(a.x, b.x) - radius, xmax = std::max(a.x, b.x) + radius;
+    const double ymin = std::min(a.y, b.y) - radius, ymax = std::max(a.y, b.y) + radius;
+    if(xmax < 0. || ymax < 0. || xmin > W || ymin > H)
+      return;
+    const int i0 = std::max(0, static_cast<int>(std::floor(xmin - 0.5))), i1 = std::min(W - 1, static_cast<int>(std::ceil(xmax)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(ymin - 0.5))), j1 = std::min(H - 1, static_cast<int>(std::ceil(ymax)));
+    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+    const bool ortho = m_frame.camera.orthographic;
+    for(int j = j0; j <= j1; ++j)
+      for(int i = i0; i <= i1; ++i) {
+        const double px = i + 0.5, py = j + 0.5;
+        double t = len2 > 0. ? ((px - a.x) * dx + (py - a.y) * dy) / len2 : 0.;
+        t = std::clamp(t, 0., 1.);
+        const double ex = a.x + t * dx - px, ey = a.y + t * dy - py;
+        if(ex * ex + ey * ey > radius * radius)
+          continue;
+        // 1/depth is affine in screen space under perspective, depth itself under parallel projection.
+        const double depth = ortho ? a.depth + t * (b.depth - a.depth) : 1. / ((1. - t) / a.depth + t / b.depth);
+        const std::size_t s = m_frame.index(i, j);
+        if(visible(s, depth))
+          put(s, color);
+      }
+  }
+
+  void disk(const Camera::Projection& c, double radius, double outline, const Color_rgba8& color,
+            const Color_rgba8& outline_color)
+  {
+    const int W = m_frame.width(), H = m_frame.height();
+    if(!(std::isfinite(c.x) && std::isfinite(c.y)) || c.x < 0. || c.y < 0. || c.x >= W || c.y >= H)
+      return;
+    if(!m_frame.camera.orthographic && c.depth <= 0.)
+      return;
+    if(!visible(m_frame.index(static_cast<int>(c.x), static_cast<int>(c.y)), c.depth))
+      return;
+    const double r = radius + outline;
+    const int i0 = std::max(0, static_cast<int>(std::floor(c.x - r))), i1 = std::min(W - 1, static_cast<int>(std::ceil(c.x + r)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(c.y - r))), j1 = std::min(H - 1, static_cast<int>(std::ceil(c.y + r)));
+    for(int j = j0; j <= j1; ++j)
+      for(int i = i0; i <= i1; ++i) {
+        const double dx = i + 0.5 - c.x, dy = j + 0.5 - c.y, d2 = dx * dx + dy * dy;
+        if(d2 <= radius * radius)
+          put(m_frame.index(i, j), color);
+        else if(d2 <= r * r)
+          put(m_frame.index(i, j), outline_color);
+      }
+  }
+
+private:
+  void put(std::size_t s, const Color_rgba8& c)
+  {
+    for(int k = 0; k < 4; ++k)
+      m_samples[4 * s + k] = c[k];
+  }
+
+  const Surface_frame& m_frame;
+  std::vector<std::uint8_t>& m_samples;
+  double m_tolerance;
+};
+
+} // namespace
+
+Surface_renderer::Surface_renderer(const Soup_connectivity& connectivity, const Section& section,
+                                   const Render_options& options)
+  : m_connectivity(&connectivity), m_section(&section), m_options(options)
+{
+}
+
+Error_code Surface_renderer::rasterize()
+{
+  m_start_seconds = now_seconds();
+  m_rasterized = false;
+  const Render_options& o = m_options;
+  const Triangle_soup& soup = m_connectivity->soup();
+  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
+  if(!in(o.width, 1, 16384) || !in(o.height, 1, 16384) || !in(o.supersampling, 1, 8) || !in(o.line_width, 0.5, 64.) ||
+     !in(o.ambient, 0., 1.) || !in(o.specular, 0., 1.) || !in(o.line_depth_tolerance, 0., 1.) ||
+     !std::isfinite(o.view.azimuth_degrees) || !in(o.view.elevation_degrees, -90., 90.) || !in(o.view.margin, 0., 0.45) ||
+     o.threads < 0 || m_section->size() != soup.triangles.size())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  std::size_t triangles = 0;
+  for(const auto& t : soup.triangles) {
+    for(const auto v : t)
+      if(v >= soup.points.size())
+        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+    triangles += distinct(t);
+    for(const auto v : t)
+      for(const double c : soup.points[v])
+        if(!std::isfinite(c))
+          return Error_code::ERROR_NON_FINITE_COORDINATE;
+  }
+  if(triangles == 0)
+    return Error_code::ERROR_EMPTY_MESH;
+
+  m_supersampling = o.supersampling;
+  while(m_supersampling > 1 &&
+        static_cast<std::uint64_t>(o.width) * o.height * m_supersampling * m_supersampling > (1ull << 26))
+    --m_supersampling;
+  m_radius = bounding_radius(soup);
+  const Camera camera = fit_camera(soup, o.width, o.height, o.view).scaled(m_supersampling);
+  const Error_code code = rasterize_surface(soup, camera, m_frame, o.threads);
+  if(code != Error_code::OK)
+    return code;
+  m_rasterized = true;
+  return Error_code::OK;
+}
+
+Error_code Surface_renderer::finish(Image& image, Render_report* report)
+{
+  if(!m_rasterized)
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  const Render_options& o = m_options;
+  const Soup_connectivity& connectivity = *m_connectivity;
+  const Triangle_soup& soup = connectivity.soup();
+  const Section& section = *m_section;
+  const Surface_frame& frame = m_frame;
+  const Camera& camera = frame.camera;
+  const std::size_t F = soup.triangles.size();
+  const int workers = internal::render_thread_count(o.threads);
+
+  // Side of every triangle's chosen copy as seen from the eye, from the chosen vertex order.
+  std::vector<std::int8_t> front(F, 0);
+  std::vector<Vec> face_normal(F, Vec{0., 0., 0.}); // unit normal of the chosen copy
+  internal::parallel_chunks(F, workers, [&](std::size_t begin, std::size_t end) {
+    for(std::size_t f = begin; f < end; ++f) {
+      const Triangle_indices& t = soup.triangles[f];
+      if(!distinct(t))
+        continue;
+      int parity;
+      const auto s = sorted_vertices(t, parity);
+      const int chosen = section.is_reversed(static_cast<std::uint32_t>(f)) ? -parity : parity;
+      const Vec n = scaled(canonical_normal(soup, s), chosen);
+      const Vec to_eye = camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, soup.points[s[0]]);
+      front[f] = dot(n, to_eye) > 0. ? 1 : 0;
+      face_normal[f] = normalized(n);
+    }
+  });
+
+  // Oriented vertex normals: one per cover vertex, accumulated over the cover's consistently
+  // oriented one-ring. The two lifts of a base vertex get opposite normals, and a chosen copy
+  // reads the lift it contains, so nothing is ever averaged across the seam.
+  std::vector<Vec> cover_normal;
+  std::vector<std::array<std::uint32_t, 3>> corner_vertex; // per face, in increasing base-vertex order
+  if(o.smooth_shading) {
+    const Cover_connectivity cover(connectivity);
+    cover_normal.assign(cover.number_of_vertices(), Vec{0., 0., 0.});
+    corner_vertex.assign(F, {Cover_connectivity::invalid, Cover_connectivity::invalid, Cover_connectivity::invalid});
+    for(std::uint32_t f = 0; f < F; ++f) {
+      const Triangle_indices& t = soup.triangles[f];
+      if(!distinct(t))
+        continue;
+      int parity;
+      const auto s = sorted_vertices(t, parity);
+      const Vec n = scaled(canonical_normal(soup, s), parity); // normal of the stored order
+      for(std::uint32_t j = 0; j < 3; ++j) {
+        // Copy 0 (stored order) has vertex j at the head of side j-1; copy 1 at the head of side j.
+        const std::uint32_t v0 = cover.target(6 * f + (j + 2) % 3), v1 = cover.target(6 * f + 3 + j);
+        for(int c = 0; c < 3; ++c) {
+          cover_normal[v0][c] += n[c];
+          cover_normal[v1][c] -= n[c];
+        }
+      }
+      const bool reversed = section.is_reversed(f);
+      for(std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t j = t[0] == s[k] ? 0 : t[1] == s[k] ? 1 : 2;
+        corner_vertex[f][k] = reversed ? cover.target(6 * f + 3 + j) : cover.target(6 * f + (j + 2) % 3);
+      }
+    }
+    for(auto& n : cover_normal)
+      n = normalized(n);
+  }
+
+  // A light slightly above and left of the eye (so every visible part gets some), highlight
+  // with the eye direction.
+  const Vec back = scaled(camera.forward, -1.);
+  const Vec light = normalized({-0.3 * camera.right[0] + 0.4 * camera.up[0] + back[0],
+                                -0.3 * camera.right[1] + 0.4 * camera.up[1] + back[1],
+                                -0.3 * camera.right[2] + 0.4 * camera.up[2] + back[2]});
+  const Vec half = normalized({light[0] + back[0], light[1] + back[1], light[2] + back[2]});
+  const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
+                                                          : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
+  const bool modulated = m_intensity.size() == frame.keys.size();
+
+  const int W = frame.width(), H = frame.height();
+  std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(W) * H);
+  std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
+  const auto shade_rows = [&](std::size_t row_begin, std::size_t row_end, std::size_t& covered, std::size_t& fronts) {
+    for(std::size_t j = row_begin; j < row_end; ++j)
+      for(int i = 0; i < W; ++i) {
+        const std::size_t sample = frame.index(i, static_cast<int>(j));
+        std::uint8_t* out = samples.data() + 4 * sample;
+        const std::uint32_t f = frame.face(sample);
+        if(f == Surface_frame::no_face) {
+          for(int k = 0; k < 4; ++k)
+            out[k] = background[k];
+          continue;
+        }
+        ++covered;
+        fronts += front[f];
+        Vec n = face_normal[f];
+        if(o.smooth_shading) {
+          int parity;
+          const auto s = sorted_vertices(soup.triangles[f], parity);
+          const double px = i + 0.5, py = static_cast<double>(j) + 0.5;
+          const Camera::Projection& a = frame.projected[s[0]];
+          const Camera::Projection& b = frame.projected[s[1]];
+          const Camera::Projection& c = frame.projected[s[2]];
+          const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+          if(area != 0.) {
+            double l[3] = {((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area,
+                           ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area, 0.};
+            l[2] = 1. - l[0] - l[1];
+            if(!camera.orthographic) {
+              l[0] /= a.depth;
+              l[1] /= b.depth;
+              l[2] /= c.depth;
+            }
+            for(double& x : l)
+              x = std::max(x, 0.);
+            const double sum = l[0] + l[1] + l[2];
+            if(sum > 0.) {
+              Vec m{0., 0., 0.};
+              for(int k = 0; k < 3; ++k)
+                for(int d = 0; d < 3; ++d)
+                  m[d] += l[k] / sum * cover_normal[corner_vertex[f][k]][d];
+              if(dot(m, m) > 1e-12)
+                n = normalized(m);
+            }
+          }
+        }
+        if(!front[f])
+          n = scaled(n, -1.);
+        const double diffuse = std::max(0., dot(n, light));
+        const double h1 = std::max(0., dot(n, half)), h2 = h1 * h1, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
+        const double highlight = o.specular * h32 * h8; // exponent 40
+        double factor = o.ambient + (1. - o.ambient) * diffuse;
+        if(modulated)
+          factor *= std::clamp(static_cast<double>(m_intensity[sample]), 0., 2.);
+        const Color_rgba8& base = front[f] ? o.front_color : o.back_color;
+        for(int k = 0; k < 3; ++k)
+          out[k] = to_byte(base[k] * factor + 255. * highlight);
+        out[3] = 255;
+      }
+  };
+  {
+    std::vector<std::thread> threads;
+    const std::size_t rows = static_cast<std::size_t>(H);
+    for(int t = 0; t < workers; ++t) {
+      const std::size_t begin = rows * t / workers, end = rows * (t + 1) / workers;
+      auto job = [&, begin, end, t] { shade_rows(begin, end, covered_count[t], front_count[t]); };
+      if(t + 1 == workers) {
+        job();
+        continue;
+      }
+      try {
+        threads.emplace_back(job);
+      } catch(const std::system_error&) {
+        job();
+      }
+    }
+    for(auto& t : threads)
+      t.join();
+  }
+
+  // Edges of the mesh, then caller overlays, each in sample units.
+  Overlay_painter painter(frame, samples, o.line_depth_tolerance * m_radius);
+  std::size_t seams = 0, boundary = 0, nonmanifold = 0;
+  const double radius = 0.5 * o.line_width * m_supersampling;
+  const auto draw_edges = [&](int kind, const Color_rgba8& color, bool draw) {
+    std::size_t count = 0;
+    for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
+      const std::uint32_t degree = connectivity.edge_degree(e);
+      const bool selected = kind == 0 ? degree == 1 : kind == 1 ? degree >= 3 : section.is_seam_edge(connectivity, e);
+      if(!selected)
+        continue;
+      ++count;
+      if(draw) {
+        const auto [u, v] = connectivity.edge_vertices(e);
+        painter.segment(frame.projected[u], frame.projected[v], radius, color);
+      }
+    }
+    return count;
+  };
+  boundary = draw_edges(0, o.boundary_color, o.draw_boundary);
+  nonmanifold = draw_edges(1, o.nonmanifold_color, o.draw_nonmanifold);
+  seams = draw_edges(2, o.seam_color, o.draw_seams);
+  for(const Render_polyline& line : m_polylines) {
+    const std::size_t n = line.points.size();
+    const std::size_t segments = line.closed ? n : (n > 0 ? n - 1 : 0);
+    for(std::size_t k = 0; k < segments && n >= 2; ++k)
+      painter.segment(camera.project(line.points[k]), camera.project(line.points[(k + 1) % n]),
+                      0.5 * std::clamp(line.width, 0.1, 64.) * m_supersampling, line.color);
+  }
+  for(const Render_marker& marker : m_markers)
+    painter.disk(camera.project(marker.position), std::clamp(marker.radius, 0., 256.) * m_supersampling,
+                 std::clamp(marker.outline_width, 0., 64.) * m_supersampling, marker.color, marker.outline);
+
+  // Box filter down to the output size, averaging premultiplied colour.
+  const int s = m_supersampling;
+  Image result(o.width, o.height);
+  internal::parallel_chunks(static_cast<std::size_t>(o.height), workers, [&](std::size_t row_begin, std::size_t row_end) {
+    for(std::size_t y = row_begin; y < row_end; ++y)
+      for(int x = 0; x < o.width; ++x) {
+        double acc[4] = {0., 0., 0., 0.};
+        for(int dy = 0; dy < s; ++dy)
+          for(int dx = 0; dx < s; ++dx) {
+            const std::uint8_t* p = samples.data() + 4 * frame.index(x * s + dx, static_cast<int>(y) * s + dy);
+            const double alpha = p[3];
+            for(int k = 0; k < 3; ++k)
+              acc[k] += p[k] * alpha;
+            acc[3] += alpha;
+          }
+        Color_rgba8 c;
+        for(int k = 0; k < 3; ++k)
+          c[k] = acc[3] > 0. ? to_byte(acc[k] / acc[3]) : background[k];
+        c[3] = to_byte(acc[3] / (s * s));
+        result.set(x, static_cast<int>(y), c);
+      }
+  });
+  image = std::move(result);
+
+  if(report != nullptr) {
+    std::size_t covered = 0, fronts = 0;
+    for(int t = 0; t < workers; ++t) {
+      covered += covered_count[t];
+      fronts += front_count[t];
+    }
+    report->width = o.width;
+    report->height = o.height;
+    report->supersampling = m_supersampling;
+    report->triangles = 0;
+    for(const auto& t : soup.triangles)
+      report->triangles += distinct(t);
+    report->visible_triangles = frame.visible_faces;
+    report->seam_edges = seams;
+    report->boundary_edges = boundary;
+    report->nonmanifold_edges = nonmanifold;
+    report->covered_fraction = static_cast<double>(covered) / static_cast<double>(frame.keys.size());
+    report->front_fraction = covered > 0 ? static_cast<double>(fronts) / static_cast<double>(covered) : 0.;
+    report->seconds = now_seconds() - m_start_seconds;
+  }
+  return Error_code::OK;
+}
+
+Error_code render_surface(const Triangle_soup& soup, const Section& section, const Render_options& options, Image& image,
+                          Render_report* report)
+{
+  for(const auto& t : soup.triangles)
+    for(const auto v : t)
+      if(v >= soup.points.size())
+        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+  if(section.size() != soup.triangles.size())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  const Soup_connectivity connectivity(soup);
+  Surface_renderer renderer(connectivity, section, options);
+  const Error_code code = renderer.rasterize();
+  if(code != Error_code::OK)
+    return code;
+  return renderer.finish(image, report);
+}
+
+Section display_section(const Soup_connectivity& connectivity)
+{
+  Section section;
+  orient_with_few_seams(connectivity, section);
+  const Triangle_soup& soup = connectivity.soup();
+  const std::size_t F = soup.triangles.size(), C = connectivity.number_of_components();
+  // Enclosed volume of each closed, seam-free, manifold component in the chosen orientation.
+  std::vector<double> volume(C, 0.);
+  std::vector<std::uint8_t> closed(C, 1);
+  for(std::uint32_t f = 0; f < F; ++f) {
+    const std::uint32_t c = connectivity.face_component(f);
+    if(c == Soup_connectivity::invalid)
+      continue;
+    for(std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t e = connectivity.edge_of_side(3 * f + k);
+      if(connectivity.edge_degree(e) != 2 || section.is_seam_edge(connectivity, e))
+        closed[c] = 0;
+    }
+    Triangle_indices t = soup.triangles[f];
+    if(section.is_reversed(f))
+      std::swap(t[1], t[2]);
+    volume[c] += dot(soup.points[t[0]], cross(soup.points[t[1]], soup.points[t[2]]));
+  }
+  for(std::uint32_t f = 0; f < F; ++f) {
+    const std::uint32_t c = connectivity.face_component(f);
+    if(c != Soup_connectivity::invalid && closed[c] && volume[c] < 0.)
+      section.flip(f);
+  }
+  return section;
+}
+
+} // namespace ReSy
