@@ -60,15 +60,19 @@ private:
     return c;
   }
 
+  // coordinates from floats have 29 zero low bits: every input bit must reach the low (slot) bits
+  static std::uint64_t mix(std::uint64_t h)
+  {
+    h ^= h >> 33;
+    h *= 0xff51afd7ed558ccdull;
+    h ^= h >> 33;
+    h *= 0xc4ceb9fe1a85ec53ull;
+    h ^= h >> 33;
+    return h;
+  }
   static std::size_t hash(const std::uint64_t bits[3])
   {
-    std::uint64_t h = 0x9e3779b97f4a7c15ull;
-    for(int k = 0; k < 3; ++k) {
-      h ^= bits[k] + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-      h *= 0xff51afd7ed558ccdull;
-      h ^= h >> 33;
-    }
-    return static_cast<std::size_t>(h);
+    return static_cast<std::size_t>(mix(bits[0] ^ mix(bits[1] ^ mix(bits[2] + 0x9e3779b97f4a7c15ull))));
   }
 
   void rehash(std::size_t capacity)
@@ -124,7 +128,7 @@ std::size_t read_binary_stl(const unsigned char* data, std::size_t size, Soup_bu
                        "the header announces " + std::to_string(n) + " triangles but the file holds " +
                          std::to_string((size - stl_header_size) / stl_record_size));
   builder.reserve(0, n);
-  Corner_table table(3 * n);
+  Corner_table table(n); // closed meshes have about n / 2 vertices; the table grows if needed
   for(std::uint64_t t = 0; t < n; ++t) {
     const unsigned char* record = data + stl_header_size + t * stl_record_size + 12; // skip the normal
     std::uint32_t corners[3];
@@ -138,13 +142,14 @@ std::size_t read_binary_stl(const unsigned char* data, std::size_t size, Soup_bu
   return static_cast<std::size_t>(3 * n);
 }
 
-bool equals_ignoring_case(const char* first, const char* last, const char* word)
+// `word` is lower-case ASCII letters; setting bit 5 lower-cases a letter and maps no non-letter onto one
+template <std::size_t N>
+bool equals_ignoring_case(const char* first, const char* last, const char (&word)[N])
 {
-  const std::size_t n = std::strlen(word);
-  if(static_cast<std::size_t>(last - first) != n)
+  if(static_cast<std::size_t>(last - first) != N - 1)
     return false;
-  for(std::size_t i = 0; i < n; ++i)
-    if(std::tolower(static_cast<unsigned char>(first[i])) != word[i])
+  for(std::size_t i = 0; i + 1 < N; ++i)
+    if((first[i] | 0x20) != word[i])
       return false;
   return true;
 }
@@ -158,7 +163,7 @@ std::size_t read_ascii_stl(const char* data, std::size_t size, Soup_builder& bui
   Corner_table table(size / 200); // a facet takes about 250 bytes of text
   std::vector<std::uint32_t> polygon;
 
-  auto expect = [&](const char* word) {
+  auto expect = [&](const auto& word) {
     if(!cursor.token(first, last))
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, cursor.line(),
                          std::string("the file ends where '") + word + "' is expected");

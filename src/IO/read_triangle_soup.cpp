@@ -53,9 +53,13 @@ const char* format_name(Mesh_format format)
 
 namespace {
 
+// on failure only the format and the reason remain: counts of a half-read file would mislead
 Error_code fail(Error_code code, std::size_t line, std::string message, Triangle_soup& soup, Read_report& report)
 {
   soup = Triangle_soup();
+  const Mesh_format format = report.format;
+  report = Read_report();
+  report.format = format;
   report.line = line;
   report.message = std::move(message);
   return code;
