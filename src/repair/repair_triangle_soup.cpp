@@ -371,7 +371,8 @@ Error_code repair_triangle_soup(Triangle_soup& soup, Repair_report& report, cons
 
   soup = std::move(work);
   report.vertex_source = std::move(vertex_source);
-  report.after = compute_topology_report(soup);
+  // Nothing changed: the soup is the input, so is its report.
+  report.after = report.is_unchanged() ? report.before : compute_topology_report(soup);
   report.topology_change = describe_topology_change(report.before, report.after);
   report.topology_changed = !report.topology_change.empty();
   return Error_code::OK;
