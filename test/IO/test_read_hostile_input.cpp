@@ -42,6 +42,7 @@ void check_rejected(const Hostile_case& c, const ReSy::Read_options& options = R
   CHECK(r.soup.triangles.empty());
   CHECK(!r.report.message.empty());
   CHECK(r.report.message.find('\n') == std::string::npos);
+  CHECK(r.report.polygons == 0);
   if(c.line != 0)
     CHECK(r.report.line == c.line);
 }

@@ -61,8 +61,14 @@ struct Read_report
  * the shorter diagonal, larger polygons by a fan). STL, which has no vertex indices, identifies
  * corners with bit-identical coordinates.
  *
- * \returns `Error_code::OK`, or the reason the file was rejected (details in `report.message`).
- * On failure `soup` is left empty.
+ * Format details: OFF vertex and face records are one per line (extra columns such as colours are
+ * ignored); OBJ faces may refer to vertices defined later; PLY elements other than `vertex` and
+ * `face` are skipped, and binary input is checked against the sizes its header implies before
+ * anything is allocated; STL is binary when its size is 84 + 50 n bytes for the count n it stores.
+ *
+ * \returns `Error_code::OK`, or the reason the file was rejected (details in `report.message`,
+ * and `report.line` for text formats). On failure `soup` is left empty and the counts of `report`
+ * are zero.
  */
 Error_code read_triangle_soup(const std::string& path,
                               Triangle_soup& soup,
