@@ -28,6 +28,182 @@ Error_code fail(Error_code code, const std::string& what, std::string* message)
   return code;
 }
 
+
+struct Block_range
+{
+  Eigen::Index begin;
+  Eigen::Index size;
+};
+
+using Sparse_matrix = Eigen::SparseMatrix<double>;
+using Factorization = Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower>;
+
+/// M-orthonormalizes the columns of S in place (modified Gram–Schmidt, twice) and drops columns
+/// that become negligible; returns the number of columns kept (moved to the front).
+int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m)
+{
+  int kept = 0;
+  for(Eigen::Index j = 0; j < S.cols(); ++j) {
+    const double original = std::sqrt(S.col(j).cwiseAbs2().dot(m));
+    if(!(original > 0.) || !std::isfinite(original))
+      continue;
+    for(int pass = 0; pass < 2; ++pass)
+      for(int i = 0; i < kept; ++i)
+        S.col(j) -= S.col(i).dot(m.cwiseProduct(S.col(j))) * S.col(i);
+    const double length = std::sqrt(S.col(j).cwiseAbs2().dot(m));
+    if(!(length > 1e-8 * original))
+      continue;
+    S.col(kept) = S.col(j) / length;
+    ++kept;
+  }
+  return kept;
+}
+
+/*
+ * The smallest eigenpair of L x = λ M x on each block of rows, by the locally optimal block
+ * preconditioned inverse iteration (LOBPCG) with the factorization of A = L + εM as the
+ * preconditioner: each step solves A W = R for the residuals R = LX − MXΛ (one multi-column solve
+ * serves every block, A being block diagonal) and takes the Rayleigh–Ritz optimum over
+ * span[X, W, P], P the previous update. It converges like inverse iteration accelerated by the
+ * square root of the gap ratio, and a block of vectors resolves (nearly) degenerate λ₁.
+ * L·S is recomputed after every orthonormalization (tracking it through Gram–Schmidt loses
+ * accuracy when W is nearly in span X, the classic LOBPCG breakdown).
+ */
+Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ldlt, const Eigen::VectorXd& mass,
+                                 double shift, const std::vector<Block_range>& ranges, const Field_options& options,
+                                 Eigen::VectorXd& first, std::vector<double>& lambdas, std::vector<double>& residuals,
+                                 int& iterations, std::string* message)
+{
+  const Eigen::Index rows = mass.size();
+  const std::size_t B = ranges.size();
+  std::vector<int> p(B);
+  int pmax = 1;
+  for(std::size_t q = 0; q < B; ++q) {
+    p[q] = static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(options.block_size, ranges[q].size / 3)));
+    pmax = std::max(pmax, p[q]);
+  }
+  auto apply_l = [&](const Eigen::MatrixXd& Y) -> Eigen::MatrixXd {
+    Eigen::MatrixXd AY = A.selfadjointView<Eigen::Lower>() * Y;
+    return AY - shift * (mass.asDiagonal() * Y);
+  };
+  // Start: deterministic Gaussian vectors after one inverse iteration.
+  std::mt19937 rng(options.seed);
+  std::normal_distribution<double> normal(0., 1.);
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(rows, pmax);
+  for(std::size_t q = 0; q < B; ++q)
+    for(Eigen::Index r = 0; r < ranges[q].size; ++r)
+      for(int k = 0; k < p[q]; ++k)
+        X(ranges[q].begin + r, k) = normal(rng);
+  X = ldlt.solve(mass.asDiagonal() * X).eval();
+  if(!X.allFinite())
+    return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration produced non-finite values", message);
+  Eigen::MatrixXd LX = Eigen::MatrixXd::Zero(rows, pmax);
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(rows, pmax), LP = Eigen::MatrixXd::Zero(rows, pmax);
+  std::vector<int> p_columns(B, 0); // columns of P in use per block
+  std::vector<Eigen::VectorXd> theta(B);
+  lambdas.assign(B, 0.);
+  residuals.assign(B, std::numeric_limits<double>::infinity());
+  std::vector<std::uint8_t> active(B, 1);
+
+  // One Rayleigh–Ritz step for the active blocks over S_q = [X, W, P] (W, P optional).
+  auto rayleigh_ritz = [&](const Eigen::MatrixXd* W) -> Error_code {
+    std::vector<Eigen::MatrixXd> S(B);
+    std::vector<int> x_columns(B, 0);
+    Eigen::Index kmax = 1;
+    for(std::size_t q = 0; q < B; ++q) {
+      if(!active[q])
+        continue;
+      const Block_range& r = ranges[q];
+      const int pw = W ? p[q] : 0, pp = W ? p_columns[q] : 0;
+      S[q].resize(r.size, p[q] + pw + pp);
+      S[q].leftCols(p[q]) = X.block(r.begin, 0, r.size, p[q]);
+      if(W) {
+        S[q].middleCols(p[q], pw) = W->block(r.begin, 0, r.size, pw);
+        S[q].rightCols(pp) = P.block(r.begin, 0, r.size, pp);
+      }
+      const Eigen::VectorXd m = mass.segment(r.begin, r.size);
+      // X first, so that the columns after x_columns span what is new.
+      Eigen::MatrixXd Xpart = S[q].leftCols(p[q]);
+      x_columns[q] = m_orthonormalize(Xpart, m);
+      S[q].leftCols(p[q]) = Xpart;
+      const int k = m_orthonormalize(S[q], m);
+      S[q].conservativeResize(Eigen::NoChange, k);
+      kmax = std::max<Eigen::Index>(kmax, k);
+    }
+    Eigen::MatrixXd Sg = Eigen::MatrixXd::Zero(rows, kmax);
+    for(std::size_t q = 0; q < B; ++q)
+      if(active[q])
+        Sg.block(ranges[q].begin, 0, ranges[q].size, S[q].cols()) = S[q];
+    const Eigen::MatrixXd LSg = apply_l(Sg);
+    if(!LSg.allFinite())
+      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the eigensolver produced non-finite values", message);
+    for(std::size_t q = 0; q < B; ++q) {
+      if(!active[q])
+        continue;
+      const Block_range& r = ranges[q];
+      const auto k = S[q].cols();
+      const Eigen::MatrixXd LS = LSg.block(r.begin, 0, r.size, k);
+      Eigen::MatrixXd H = S[q].transpose() * LS;
+      H = (0.5 * (H + H.transpose())).eval();
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(H);
+      const int keep = static_cast<int>(std::min<Eigen::Index>(k, p[q]));
+      const Eigen::MatrixXd C = solver.eigenvectors().leftCols(keep);
+      theta[q] = solver.eigenvalues().head(keep);
+      const int xc = x_columns[q];
+      if(W && k > xc) {
+        const auto extra = k - xc;
+        P.block(r.begin, 0, r.size, keep) = S[q].middleCols(xc, extra) * C.bottomRows(extra);
+        LP.block(r.begin, 0, r.size, keep) = LS.middleCols(xc, extra) * C.bottomRows(extra);
+        p_columns[q] = keep;
+      } else
+        p_columns[q] = 0;
+      X.block(r.begin, 0, r.size, pmax).setZero();
+      LX.block(r.begin, 0, r.size, pmax).setZero();
+      X.block(r.begin, 0, r.size, keep) = S[q] * C;
+      LX.block(r.begin, 0, r.size, keep) = LS * C;
+      p[q] = keep;
+    }
+    return Error_code::OK;
+  };
+  if(const Error_code code = rayleigh_ritz(nullptr); code != Error_code::OK)
+    return code;
+
+  iterations = 0;
+  for(int iteration = 0;; ++iteration) {
+    // Residuals and convergence of the first Ritz pair of every block.
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(rows, pmax);
+    bool all_done = true;
+    for(std::size_t q = 0; q < B; ++q) {
+      if(!active[q])
+        continue;
+      const Block_range& r = ranges[q];
+      const Eigen::VectorXd m = mass.segment(r.begin, r.size);
+      R.block(r.begin, 0, r.size, p[q]) =
+        LX.block(r.begin, 0, r.size, p[q]) - m.asDiagonal() * X.block(r.begin, 0, r.size, p[q]) * theta[q].asDiagonal();
+      const double lambda = theta[q][0];
+      const Eigen::VectorXd r0 = R.block(r.begin, 0, r.size, 1);
+      lambdas[q] = lambda;
+      residuals[q] = std::sqrt(r0.cwiseAbs2().cwiseQuotient(m).sum()) / (std::abs(lambda) + shift);
+      if(residuals[q] < options.tolerance) {
+        active[q] = 0;
+        R.block(r.begin, 0, r.size, pmax).setZero();
+      } else
+        all_done = false;
+    }
+    if(all_done || iteration == options.max_iterations)
+      break;
+    iterations = iteration + 1;
+    const Eigen::MatrixXd W = ldlt.solve(R);
+    if(!W.allFinite())
+      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the preconditioned solve produced non-finite values", message);
+    if(const Error_code code = rayleigh_ritz(&W); code != Error_code::OK)
+      return code;
+  }
+  for(std::size_t q = 0; q < B; ++q)
+    first.segment(ranges[q].begin, ranges[q].size) = X.block(ranges[q].begin, 0, ranges[q].size, 1);
+  return Error_code::OK;
+}
+
 } // namespace
 
 Error_code check_field_options(const Field_options& options, std::string* message)
@@ -182,74 +358,25 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
     if(!constrained[c] && component_begin[c + 1] > component_begin[c])
       eigen_components.push_back(c);
   if(!eigen_components.empty()) {
-    // Block inverse iteration with Rayleigh–Ritz. A is block diagonal by component, so one solve
-    // with a multi-column right-hand side iterates every component at once.
-    const int p = options.block_size;
-    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(2 * static_cast<Eigen::Index>(nf), p);
-    std::mt19937 rng(options.seed);
-    std::normal_distribution<double> normal(0., 1.);
-    std::vector<int> columns(C, 0);
-    for(std::uint32_t c : eigen_components) {
-      const Eigen::Index r0 = 2 * component_begin[c], len = 2 * (component_begin[c + 1] - component_begin[c]);
-      columns[c] = static_cast<int>(std::min<Eigen::Index>(p, len));
-      for(Eigen::Index r = 0; r < len; ++r)
-        for(int k = 0; k < columns[c]; ++k)
-          X(r0 + r, k) = normal(rng);
-    }
-    std::vector<double> residuals(C, 0.);
-    for(int iteration = 1; iteration <= options.max_iterations; ++iteration) {
-      const Eigen::MatrixXd R = mass.asDiagonal() * X;
-      const Eigen::MatrixXd Y = ldlt.solve(R);
-      if(!Y.allFinite())
-        return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration produced non-finite values",
-                    message);
-      const Eigen::MatrixXd AY = A.selfadjointView<Eigen::Lower>() * Y;
-      bool all_converged = true;
-      for(std::uint32_t c : eigen_components) {
-        const Eigen::Index r0 = 2 * component_begin[c], len = 2 * (component_begin[c + 1] - component_begin[c]);
-        const int pc = columns[c];
-        const auto Yc = Y.block(r0, 0, len, pc);
-        const auto mc = mass.segment(r0, len);
-        const Eigen::MatrixXd MYc = mc.asDiagonal() * Yc;
-        const Eigen::MatrixXd LYc = AY.block(r0, 0, len, pc) - shift * MYc;
-        const Eigen::MatrixXd G = Yc.transpose() * MYc;
-        const Eigen::MatrixXd H = Yc.transpose() * LYc;
-        // M-orthonormalize through the eigenvectors of G (robust to nearly dependent columns).
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> gram(G);
-        const Eigen::VectorXd s = gram.eigenvalues();
-        const double smax = s.maxCoeff();
-        int keep = 0;
-        for(int k = 0; k < pc; ++k)
-          keep += s[k] > 1e-14 * smax;
-        if(keep == 0)
-          return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration lost its vectors", message);
-        Eigen::MatrixXd W = gram.eigenvectors().rightCols(keep);
-        for(int k = 0; k < keep; ++k)
-          W.col(k) /= std::sqrt(s[pc - keep + k]);
-        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz(W.transpose() * H * W);
-        const Eigen::MatrixXd Vc = W * ritz.eigenvectors();
-        const double lambda = ritz.eigenvalues()[0];
-        X.block(r0, 0, len, pc).setZero();
-        X.block(r0, 0, len, keep) = Yc * Vc;
-        const Eigen::VectorXd x1 = X.block(r0, 0, len, 1);
-        const Eigen::VectorXd r = LYc * Vc.col(0) - lambda * mc.cwiseProduct(x1);
-        const double eta = std::sqrt(r.cwiseAbs2().cwiseQuotient(mc).sum()) / (std::abs(lambda) + shift);
-        residuals[c] = eta;
-        report.component_eigenvalues[c] = lambda;
-        all_converged &= eta < options.tolerance;
-      }
-      report.iterations = iteration;
-      if(all_converged)
-        break;
-    }
+    std::vector<Block_range> ranges;
+    for(std::uint32_t c : eigen_components)
+      ranges.push_back({2 * static_cast<Eigen::Index>(component_begin[c]),
+                        2 * static_cast<Eigen::Index>(component_begin[c + 1] - component_begin[c])});
+    std::vector<double> lambdas, residuals;
+    Eigen::VectorXd eigenvectors = Eigen::VectorXd::Zero(x.size());
+    if(const Error_code code = smallest_eigenvectors(A, ldlt, mass, shift, ranges, options, eigenvectors, lambdas,
+                                                     residuals, report.iterations, message);
+       code != Error_code::OK)
+      return code;
     double largest = -std::numeric_limits<double>::infinity();
-    for(std::uint32_t c : eigen_components) {
-      report.residual = std::max(report.residual, residuals[c]);
-      largest = std::max(largest, report.component_eigenvalues[c]);
-      const Eigen::Index r0 = 2 * component_begin[c], len = 2 * (component_begin[c + 1] - component_begin[c]);
+    for(std::size_t q = 0; q < eigen_components.size(); ++q) {
+      const std::uint32_t c = eigen_components[q];
+      report.residual = std::max(report.residual, residuals[q]);
+      report.component_eigenvalues[c] = lambdas[q];
+      largest = std::max(largest, lambdas[q]);
       // Scale so that the mass-weighted mean of |u|² is 1.
-      const double area = 0.5 * mass.segment(r0, len).sum();
-      x.segment(r0, len) = std::sqrt(area) * X.block(r0, 0, len, 1);
+      const double area = 0.5 * mass.segment(ranges[q].begin, ranges[q].size).sum();
+      x.segment(ranges[q].begin, ranges[q].size) = std::sqrt(area) * eigenvectors.segment(ranges[q].begin, ranges[q].size);
     }
     report.eigenvalue = largest;
     report.converged = report.residual < options.tolerance;

@@ -36,8 +36,8 @@ struct Field_options
   Laplacian_weights weights = Laplacian_weights::COTAN;
   Boundary_condition boundary = Boundary_condition::FREE;
   double tolerance = 1e-8;                     ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
-  int max_iterations = 300;                    ///< cap of the (block) inverse iteration
-  int block_size = 4;                          ///< vectors iterated together (Rayleigh–Ritz): robust to (nearly) degenerate λ₁
+  int max_iterations = 500;                    ///< cap of the eigensolver iterations
+  int block_size = 1;                          ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
   std::uint32_t seed = 1;                      ///< seed of the start vectors
 
   static constexpr int max_symmetry = 360;
