@@ -3,6 +3,8 @@
 // resy render [MESH] -o out.png: a two-sided shaded picture with seams and boundaries.
 #include "render_cli_support.h"
 
+#include <ReSy/render/field_drawing.h>
+#include <ReSy/render/reflection_field_directions.h>
 #include <ReSy/render/render_surface.h>
 
 #include <chrono>
@@ -25,6 +27,12 @@ int run_render(const std::vector<std::string>& args)
     "the other side cool (blue); a one-sided surface shows both, and the colour flips across the seam");
   options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output picture (.png), required");
   add_surface_options(options);
+  add_field_options(options);
+  options.add_options()("singularities", "mark the field's singularities (red: positive index, blue: negative; size by |index|)")(
+    "streamlines", "draw evenly spaced streamlines of every line family of the field")(
+    "lic", "line integral convolution texture of the field")(
+    "separation", po::value<double>()->default_value(12.), "streamline spacing in pixels, in [2, 200]")(
+    "lic-length", po::value<double>()->default_value(10.), "LIC kernel half-length in pixels, in [1, 200]");
   options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
     "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
     "seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
@@ -76,6 +84,15 @@ int run_render(const std::vector<std::string>& args)
   if(render.threads < 0)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--threads", "must be >= 0");
 
+  const bool wants_field = vm.count("singularities") || vm.count("streamlines") || vm.count("lic");
+  if(wants_field && vm["field"].as<std::string>().empty())
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "render", "--singularities, --streamlines and --lic need --field FILE|smooth");
+  const double separation = vm["separation"].as<double>(), lic_length = vm["lic-length"].as<double>();
+  if(!(separation >= 2. && separation <= 200.))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--separation", "must be in [2, 200]");
+  if(!(lic_length >= 1. && lic_length <= 200.))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--lic-length", "must be in [1, 200]");
+
   const auto start = std::chrono::steady_clock::now();
   ReSy::Triangle_soup soup;
   std::string name;
@@ -85,9 +102,39 @@ int run_render(const std::vector<std::string>& args)
   ReSy::Section section;
   if(!choose_section(vm, connectivity, section, code))
     return code;
+  Loaded_field loaded;
+  if(!vm["field"].as<std::string>().empty() && !load_field(vm, soup, loaded, code))
+    return code;
   ReSy::Surface_renderer renderer(connectivity, section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
+  std::size_t streamlines = 0;
+  if(!loaded.field.is_empty()) {
+    const ReSy::Reflection_field_directions directions(loaded.field);
+    if(vm.count("lic")) {
+      ReSy::Lic_options lic;
+      lic.kernel_length = lic_length;
+      std::vector<float> intensity;
+      if(const auto error = ReSy::compute_lic(renderer, directions, lic, intensity); error != ReSy::Error_code::OK)
+        return fail(error, "--lic");
+      renderer.set_sample_intensity(std::move(intensity));
+    }
+    if(vm.count("streamlines")) {
+      ReSy::Streamline_options placement;
+      placement.separation = separation;
+      for(auto& line : ReSy::place_streamlines(renderer, directions, placement)) {
+        ReSy::Render_polyline polyline;
+        polyline.points = std::move(line.points);
+        polyline.color = {25, 25, 25, 255};
+        polyline.width = 1.2;
+        renderer.add_polyline(std::move(polyline));
+        ++streamlines;
+      }
+    }
+    if(vm.count("singularities"))
+      for(const auto& marker : ReSy::singularity_markers(ReSy::marked_singularities(loaded.singularities)))
+        renderer.add_marker(marker);
+  }
   ReSy::Image image;
   ReSy::Render_report report;
   if(const auto error = renderer.finish(image, &report); error != ReSy::Error_code::OK)
@@ -109,6 +156,13 @@ int run_render(const std::vector<std::string>& args)
     j["seam_edges"] = report.seam_edges;
     j["boundary_edges"] = report.boundary_edges;
     j["nonmanifold_edges"] = report.nonmanifold_edges;
+    if(!loaded.field.is_empty()) {
+      j["field"] = loaded.source;
+      j["n"] = loaded.field.symmetry();
+      j["singularities"] = loaded.singularities.singularities.size();
+      j["index_numerator_sum"] = loaded.singularities.numerator_sum;
+      j["streamlines"] = streamlines;
+    }
     j["covered_fraction"] = report.covered_fraction;
     j["front_fraction"] = report.front_fraction;
     j["render_seconds"] = report.seconds;

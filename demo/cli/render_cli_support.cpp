@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "render_cli_support.h"
 
+#include <ReSy/field/field_io.h>
+#include <ReSy/field/solve_reflection_field.h>
 #include <ReSy/render/render_surface.h>
 #include <ReSy/shapes/generate_shape.h>
 
@@ -58,6 +60,50 @@ bool choose_section(const po::variables_map& vm, const ReSy::Soup_connectivity& 
     section = ReSy::Section(connectivity.number_of_faces());
   else {
     exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--section " + kind, "use 'display' or 'stored'");
+    return false;
+  }
+  return true;
+}
+
+void add_field_options(po::options_description& options)
+{
+  options.add_options()("field", po::value<std::string>()->default_value(""),
+                        "direction field: a file written by 'resy field', or 'smooth' to compute the smoothest field here")(
+    "symmetry,N", po::value<int>()->default_value(4), "N of --field smooth");
+}
+
+bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Loaded_field& loaded, int& exit_code)
+{
+  const std::string source = vm["field"].as<std::string>();
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  std::string message;
+  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, "--field", "the mesh cannot carry a field: " + message + " (run 'resy repair' first)");
+    return false;
+  }
+  if(source == "smooth") {
+    ReSy::Field_options options;
+    options.n = vm["symmetry"].as<int>();
+    ReSy::Field_report report;
+    if(const auto error = ReSy::compute_smoothest_field(surface, options, loaded.field, report, &message);
+       error != ReSy::Error_code::OK) {
+      exit_code = fail(error, "--field smooth", message.empty() ? ReSy::get_error_message(error) : message);
+      return false;
+    }
+    loaded.source = "smooth (N = " + std::to_string(options.n) + ")";
+  } else {
+    ReSy::Text_read_report report;
+    if(const auto error = ReSy::read_reflection_field(source, surface, loaded.field, report); error != ReSy::Error_code::OK) {
+      std::string what = report.message.empty() ? ReSy::get_error_message(error) : report.message;
+      if(report.line > 0)
+        what = "line " + std::to_string(report.line) + ": " + what;
+      exit_code = fail(error, source, what);
+      return false;
+    }
+    loaded.source = source;
+  }
+  if(const auto error = ReSy::compute_singularities(loaded.field, loaded.singularities); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, "--field", "cannot compute the singularities");
     return false;
   }
   return true;

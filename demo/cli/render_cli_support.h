@@ -5,6 +5,8 @@
 
 #include "cli_support.h"
 
+#include <ReSy/field/Reflection_field.h>
+#include <ReSy/field/singularities.h>
 #include <ReSy/surface/Section.h>
 #include <ReSy/surface/Soup_connectivity.h>
 
@@ -22,6 +24,21 @@ bool load_surface(const po::variables_map& vm, ReSy::Triangle_soup& soup, std::s
 /// `stored`: every triangle as stored); returns false after printing an error for an unknown name
 bool choose_section(const po::variables_map& vm, const ReSy::Soup_connectivity& connectivity, ReSy::Section& section,
                     int& exit_code);
+
+/// the field options shared by `render` and `hatch`: `--field FILE|smooth`, `--symmetry N`
+void add_field_options(po::options_description& options);
+
+/// A field loaded (or computed) for the soup, with its singularities.
+struct Loaded_field
+{
+  ReSy::Reflection_field field;
+  ReSy::Singularity_report singularities;
+  std::string source;
+};
+
+/// loads `--field` for `soup` (a file written by `resy field`, or `smooth`: the smoothest field of
+/// `--symmetry` N computed here); prints the error and returns false on failure
+bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Loaded_field& loaded, int& exit_code);
 
 /// parses "AxB" (for example `--size 800x600`) into two integers; false if malformed
 bool parse_pair(const std::string& text, char separator, double& a, double& b);

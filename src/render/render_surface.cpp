@@ -53,7 +53,7 @@ Vec canonical_normal(const Triangle_soup& soup, const std::array<std::uint32_t, 
   return cross(sub(soup.points[s[1]], p0), sub(soup.points[s[2]], p0));
 }
 
-double bounding_radius(const Triangle_soup& soup)
+double soup_bounding_radius(const Triangle_soup& soup)
 {
   const double inf = std::numeric_limits<double>::infinity();
   Vec lo{inf, inf, inf}, hi{-inf, -inf, -inf};
@@ -183,13 +183,70 @@ Error_code Surface_renderer::rasterize()
   while(m_supersampling > 1 &&
         static_cast<std::uint64_t>(o.width) * o.height * m_supersampling * m_supersampling > (1ull << 26))
     --m_supersampling;
-  m_radius = bounding_radius(soup);
+  m_radius = soup_bounding_radius(soup);
   const Camera camera = fit_camera(soup, o.width, o.height, o.view).scaled(m_supersampling);
   const Error_code code = rasterize_surface(soup, camera, m_frame, o.threads);
   if(code != Error_code::OK)
     return code;
   m_rasterized = true;
   return Error_code::OK;
+}
+
+Point_3d Surface_renderer::light_direction() const
+{
+  // Slightly above and left of the eye, so that every visible part gets some light.
+  const Camera& c = m_frame.camera;
+  return normalized({-0.3 * c.right[0] + 0.4 * c.up[0] - c.forward[0], -0.3 * c.right[1] + 0.4 * c.up[1] - c.forward[1],
+                     -0.3 * c.right[2] + 0.4 * c.up[2] - c.forward[2]});
+}
+
+bool Surface_renderer::is_visible(const Point_3d& p) const
+{
+  if(!m_rasterized)
+    return false;
+  const Camera::Projection q = m_frame.camera.project(p);
+  if(!(q.x >= 0. && q.y >= 0. && q.x < m_frame.width() && q.y < m_frame.height()))
+    return false;
+  if(!m_frame.camera.orthographic && !(q.depth > 0.))
+    return false;
+  const std::size_t s = m_frame.index(static_cast<int>(q.x), static_cast<int>(q.y));
+  return m_frame.covered(s) && q.depth <= m_frame.depth(s) + depth_tolerance();
+}
+
+bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face, std::array<double, 3>& barycentric) const
+{
+  if(!m_rasterized || !(x >= 0. && y >= 0. && x < m_frame.width() && y < m_frame.height()))
+    return false;
+  const std::uint32_t f = m_frame.face(m_frame.index(static_cast<int>(x), static_cast<int>(y)));
+  if(f == Surface_frame::no_face)
+    return false;
+  const Triangle_indices& t = m_connectivity->soup().triangles[f];
+  const Camera::Projection& a = m_frame.projected[t[0]];
+  const Camera::Projection& b = m_frame.projected[t[1]];
+  const Camera::Projection& c = m_frame.projected[t[2]];
+  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  std::array<double, 3> l{1. / 3, 1. / 3, 1. / 3};
+  if(area != 0.) {
+    l[0] = ((b.x - x) * (c.y - y) - (b.y - y) * (c.x - x)) / area;
+    l[1] = ((c.x - x) * (a.y - y) - (c.y - y) * (a.x - x)) / area;
+    l[2] = 1. - l[0] - l[1];
+    if(!m_frame.camera.orthographic) {
+      l[0] /= a.depth;
+      l[1] /= b.depth;
+      l[2] /= c.depth;
+    }
+    for(double& v : l)
+      v = std::max(v, 0.);
+    const double sum = l[0] + l[1] + l[2];
+    if(sum > 0.)
+      for(double& v : l)
+        v /= sum;
+    else
+      l = {1. / 3, 1. / 3, 1. / 3};
+  }
+  face = f;
+  barycentric = l;
+  return true;
 }
 
 Error_code Surface_renderer::finish(Image& image, Render_report* report)
@@ -257,12 +314,8 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
       n = normalized(n);
   }
 
-  // A light slightly above and left of the eye (so every visible part gets some), highlight
-  // with the eye direction.
   const Vec back = scaled(camera.forward, -1.);
-  const Vec light = normalized({-0.3 * camera.right[0] + 0.4 * camera.up[0] + back[0],
-                                -0.3 * camera.right[1] + 0.4 * camera.up[1] + back[1],
-                                -0.3 * camera.right[2] + 0.4 * camera.up[2] + back[2]});
+  const Vec light = light_direction();
   const Vec half = normalized({light[0] + back[0], light[1] + back[1], light[2] + back[2]});
   const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
                                                           : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};

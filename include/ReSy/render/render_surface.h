@@ -11,6 +11,7 @@
 #include <ReSy/surface/Section.h>
 #include <ReSy/surface/Soup_connectivity.h>
 
+#include <array>
 #include <vector>
 
 namespace ReSy {
@@ -107,6 +108,24 @@ public:
   /// the visibility buffer at the sample resolution (`width * s` x `height * s`)
   const Surface_frame& frame() const { return m_frame; }
   int supersampling() const { return m_supersampling; }
+
+  /// the bounding radius of the soup (the unit of `line_depth_tolerance`)
+  double bounding_radius() const { return m_radius; }
+  /// the depth slack of overlays (`line_depth_tolerance` times the bounding radius)
+  double depth_tolerance() const { return m_options.line_depth_tolerance * m_radius; }
+  /// true if `p` lies on (or within `depth_tolerance()` behind) the visible surface of its sample
+  bool is_visible(const Point_3d& p) const;
+  /*!
+   * the surface point seen at sample coordinates (x, y) of `frame()`: its face and barycentric
+   * coordinates (weights of the face's stored vertices, perspective-correct, clamped into the
+   * triangle); false where the sample shows no surface
+   */
+  bool surface_point_at(double x, double y, std::uint32_t& face, std::array<double, 3>& barycentric) const;
+  /// the unit vector towards the light (above and left of the eye) used for shading and hatching tone
+  Point_3d light_direction() const;
+  const Soup_connectivity& connectivity() const { return *m_connectivity; }
+  const Section& section() const { return *m_section; }
+  const Render_options& options() const { return m_options; }
 
   /// multiplies the shaded colour of every sample by `intensity[sample]` (clamped to [0, 2])
   void set_sample_intensity(std::vector<float> intensity) { m_intensity = std::move(intensity); }
