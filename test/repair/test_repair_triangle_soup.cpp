@@ -535,3 +535,46 @@ TEST_CASE("describe_topology_change: names both surfaces, or the numbers when th
   b.euler_characteristic = 3;
   CHECK(ReSy::describe_topology_change(a, b).find("chi 0 -> 3") != std::string::npos);
 }
+
+TEST_CASE("repair_triangle_soup: random tangles of triangles always come out with a double cover", "[repair]")
+{
+  // Few points, many random triangles: edges with up to dozens of faces, duplicates, bowties,
+  // pairs that would share both endpoints. Whatever comes in, every edge ends with at most 2 faces,
+  // every vertex with one fan, and the vertex orders of the kept triangles are those stored.
+  std::mt19937 rng(2026);
+  for(int trial = 0; trial < 300; ++trial) {
+    std::uniform_int_distribution<int> points_count(4, 14), faces_count(1, 120);
+    Triangle_soup soup;
+    const int n = points_count(rng);
+    std::uniform_real_distribution<double> coordinate(-1., 1.);
+    for(int i = 0; i < n; ++i)
+      soup.points.push_back({coordinate(rng), coordinate(rng), coordinate(rng)});
+    std::uniform_int_distribution<std::uint32_t> vertex(0, static_cast<std::uint32_t>(n - 1));
+    const int F = faces_count(rng);
+    for(int f = 0; f < F; ++f)
+      soup.triangles.push_back({vertex(rng), vertex(rng), vertex(rng)});
+    const Triangle_soup input = soup;
+    Repair_report r;
+    const Error_code code = ReSy::repair_triangle_soup(soup, r);
+    CAPTURE(trial);
+    if(code == Error_code::ERROR_EMPTY_MESH) {
+      CHECK(soup.triangles == input.triangles); // only when every triangle had a repeated index
+      continue;
+    }
+    REQUIRE(code == Error_code::OK);
+    check_has_double_cover(soup);
+    CHECK(r.after.nonmanifold_edges == 0);
+    CHECK(r.after.nonmanifold_vertices == 0);
+    CHECK(r.after.faces + r.dropped_degenerate_faces + r.dropped_duplicate_faces == input.triangles.size());
+    CHECK(soup.points.size() == input.points.size() + r.added_vertices);
+    check_vertex_orders_kept(input, soup, r);
+    // Splitting only adds vertices and edges: V - E changes by what the report says.
+    Triangle_soup cleaned;
+    cleaned.points = input.points;
+    for(std::uint32_t f : r.face_source)
+      cleaned.triangles.push_back(input.triangles[f]);
+    const ReSy::Topology_report middle = ReSy::compute_topology_report(cleaned);
+    CHECK(r.after.vertices == middle.vertices + r.added_vertices);
+    CHECK(r.after.edges == middle.edges + r.added_edges + r.cut_edges);
+  }
+}
