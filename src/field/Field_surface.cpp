@@ -283,6 +283,7 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
   s.m_edge_boundary.assign(E, 0);
   s.m_edge_flip.assign(E, 0);
   s.m_edge_transport.assign(E, 0.);
+  s.m_edge_angle.assign(2 * E, 0.);
   s.m_edge_cotan.assign(E, 0.);
   double total_length = 0.;
   for(std::uint32_t e = 0; e < E; ++e) {
@@ -308,6 +309,8 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
       phi_ji = s.edge_angle_next(cj);
       phi_ij = s.edge_angle_previous(ci);
     }
+    s.m_edge_angle[2 * e] = phi_ij;
+    s.m_edge_angle[2 * e + 1] = phi_ji;
     const bool flip = s.m_corner_orientation[ci] != s.m_corner_orientation[cj];
     s.m_edge_flip[e] = flip ? 1 : 0;
     s.m_edge_transport[e] = flip ? pi + phi_ji + phi_ij : pi + phi_ji - phi_ij;

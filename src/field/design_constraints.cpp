@@ -17,7 +17,7 @@ constexpr double pi = 3.14159265358979323846;
 /// the outermost ring of a singular element must resolve its winding: |k| times the largest angle
 /// step between neighbouring outer vertices, as seen from the centre, stays below this
 constexpr double singular_ring_resolution = 0.75 * pi;
-constexpr int max_singular_rings = 4;
+constexpr int max_singular_rings = 8;
 
 double wrap_to_pi(double a)
 {
@@ -66,46 +66,160 @@ Error_code fail(Error_code code, const std::string& what, std::string* message)
   return code;
 }
 
-/// the power representative at vertex k of face f whose value in the face frame is `u_face`
-std::complex<double> face_to_vertex(const Field_surface& surface, std::uint32_t f, int k, int n, std::complex<double> u_face)
+/// A frame map z_chart = a·z (or a·conj(z)) from a vertex frame into the element's chart.
+struct Chart_map
 {
-  const std::uint32_t c = 3 * f + static_cast<std::uint32_t>(k);
-  const std::complex<double> rotation = power_of_angle(surface.vertex_to_face_angle(c), n);
-  // u_face = rotation·u (orientation +1) or rotation·conj(u) (orientation −1)
-  return surface.corner_orientation(c) > 0 ? std::conj(rotation) * u_face : rotation * std::conj(u_face);
-}
+  std::complex<double> a{1., 0.};
+  bool conjugate = false;
+  std::complex<double> apply(std::complex<double> z) const { return a * (conjugate ? std::conj(z) : z); }
+  /// the power representative in the vertex frame of a chart direction of angle `theta`
+  std::complex<double> vertex_value(double theta, int n) const
+  {
+    const std::complex<double> u = std::pow(std::conj(a), n) * power_of_angle(theta, n);
+    return conjugate ? std::conj(u) : u;
+  }
+};
 
-/// vertices within `rings` edges of `seeds`, with their ring distance
-void grow_rings(const Field_surface& surface, const std::vector<std::uint32_t>& seeds, int rings,
-                std::vector<std::uint32_t>& vertices, std::vector<int>& distance_of, std::vector<int>& distance)
+/*
+ * The element's neighbourhood as a discrete chart: the seeds get exact maps (the face frame
+ * through the vertex-to-face transport, or the vertex's own frame) and positions; every other
+ * vertex within `rings` edges is reached breadth first and gets its parent's map composed with
+ * the edge transport, and its parent's position plus the unfolded edge (a discrete exponential
+ * map). Values built from these maps are transport-consistent, so the winding of a singular
+ * element survives curvature and seams, and they do not depend on the stored vertex orders.
+ */
+struct Element_chart
 {
-  vertices.clear();
-  distance.clear();
-  for(std::uint32_t s : seeds)
-    if(distance_of[s] < 0) {
-      distance_of[s] = 0;
-      vertices.push_back(s);
-      distance.push_back(0);
-    }
-  for(std::size_t q = 0; q < vertices.size(); ++q) {
-    const std::uint32_t v = vertices[q];
-    if(distance[q] >= rings)
-      continue;
-    for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
-      const auto& ends = surface.edge_vertices(*it);
-      const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
-      if(distance_of[w] < 0) {
-        distance_of[w] = distance[q] + 1;
-        vertices.push_back(w);
-        distance.push_back(distance[q] + 1);
-      }
+  std::vector<std::uint32_t> vertices; // breadth-first order
+  std::vector<int> distance;
+  std::vector<Chart_map> map;
+  std::vector<std::complex<double>> position;
+};
+
+/*
+ * Spreads the holonomy of the region over all its edges. The breadth-first maps are exact along
+ * tree edges and carry the whole curvature of the region on the edges where branches meet; there
+ * a singular element's winding step and the defect can add up past π and lose a turn. A few
+ * Gauss–Seidel sweeps of the N = 1 connection Laplacian (seeds fixed) make the chart frames as
+ * parallel as possible everywhere, then the positions are re-solved as the least-squares
+ * unfolding of the edges in those frames.
+ */
+void relax_chart(const Field_surface& surface, const std::vector<int>& distance_of, Element_chart& chart)
+{
+  const std::size_t count = chart.vertices.size();
+  struct Link
+  {
+    std::size_t other;
+    std::complex<double> beta;     // a_self ≈ a_other · beta
+    std::complex<double> step;     // position_self − position_other, in the other's frame
+    std::complex<double> back;     // position_other − position_self, in the own frame
+  };
+  std::vector<std::vector<Link>> links(count);
+  std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
+  for(std::size_t q = 0; q < count; ++q)
+    slot[chart.vertices[q]] = q;
+  const auto& points = surface.soup().points;
+  for(std::size_t q = 0; q < count; ++q) {
+    const std::uint32_t w = chart.vertices[q];
+    for(auto it = surface.vertex_edges_begin(w); it != surface.vertex_edges_end(w); ++it) {
+      const std::uint32_t e = *it;
+      const auto& ends = surface.edge_vertices(e);
+      const int end_w = ends[0] == w ? 0 : 1;
+      const std::uint32_t v = ends[1 - end_w];
+      if(distance_of[v] < 0)
+        continue;
+      const std::size_t r = slot[v];
+      // Skip edges whose handedness disagrees with the chart (the region is not a disk there).
+      if((chart.map[q].conjugate != chart.map[r].conjugate) != surface.edge_flips(e))
+        continue;
+      const std::complex<double> b = transport_along_edge(surface, e, 1, w, 1.);
+      const double length = internal::norm(internal::sub(points[w], points[v]));
+      Link link;
+      link.other = r;
+      link.beta = chart.map[r].conjugate ? std::conj(b) : b;
+      link.step = std::polar(length, surface.edge_angle(e, 1 - end_w)); // v -> w, frame of v
+      link.back = std::polar(length, surface.edge_angle(e, end_w));     // w -> v, frame of w
+      links[q].push_back(link);
     }
   }
+  const int sweeps = 60;
+  for(int sweep = 0; sweep < sweeps; ++sweep)
+    for(std::size_t q = 0; q < count; ++q) {
+      if(chart.distance[q] == 0 || links[q].empty())
+        continue;
+      std::complex<double> sum = 0.;
+      for(const Link& l : links[q])
+        sum += chart.map[l.other].a * l.beta;
+      if(std::abs(sum) > 0.)
+        chart.map[q].a = sum / std::abs(sum);
+    }
+  for(int sweep = 0; sweep < sweeps; ++sweep)
+    for(std::size_t q = 0; q < count; ++q) {
+      if(chart.distance[q] == 0 || links[q].empty())
+        continue;
+      std::complex<double> sum = 0.;
+      for(const Link& l : links[q])
+        sum += chart.position[l.other] + 0.5 * (chart.map[l.other].apply(l.step) - chart.map[q].apply(l.back));
+      chart.position[q] = sum / static_cast<double>(links[q].size());
+    }
 }
 
-void clear_rings(const std::vector<std::uint32_t>& vertices, std::vector<int>& distance_of)
+void build_chart(const Field_surface& surface, const Surface_location& location, int rings,
+                 std::vector<int>& distance_of, Element_chart& chart)
 {
-  for(std::uint32_t v : vertices)
+  const auto& triangles = surface.soup().triangles;
+  const auto& points = surface.soup().points;
+  chart = Element_chart();
+  if(location.kind == Surface_location::Kind::FACE) {
+    const std::uint32_t f = location.index;
+    const Point_3d centre = location_point(surface, location);
+    // Seeds in increasing vertex order, so that the search does not depend on the stored order.
+    std::array<int, 3> order{{0, 1, 2}};
+    std::sort(order.begin(), order.end(), [&](int x, int y) { return triangles[f][x] < triangles[f][y]; });
+    for(int k : order) {
+      const std::uint32_t c = 3 * f + static_cast<std::uint32_t>(k);
+      const Vector_3d d = sub(points[triangles[f][k]], centre);
+      chart.vertices.push_back(triangles[f][k]);
+      chart.distance.push_back(0);
+      chart.map.push_back({std::polar(1., surface.vertex_to_face_angle(c)), surface.corner_orientation(c) < 0});
+      chart.position.emplace_back(dot(d, surface.face_e1(f)), dot(d, surface.face_e2(f)));
+    }
+  } else {
+    chart.vertices.push_back(location.index);
+    chart.distance.push_back(0);
+    chart.map.push_back(Chart_map());
+    chart.position.emplace_back(0., 0.);
+  }
+  for(std::uint32_t v : chart.vertices)
+    distance_of[v] = 0;
+  for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+    if(chart.distance[q] >= rings)
+      continue;
+    const std::uint32_t v = chart.vertices[q];
+    for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
+      const std::uint32_t e = *it;
+      const auto& ends = surface.edge_vertices(e);
+      const int end = ends[0] == v ? 0 : 1;
+      const std::uint32_t w = ends[1 - end];
+      if(distance_of[w] >= 0)
+        continue;
+      distance_of[w] = chart.distance[q] + 1;
+      // T_wv maps w's frame to v's: z -> b·z or b·conj(z); the chart map of w is M_v ∘ T_wv.
+      const std::complex<double> b = transport_along_edge(surface, e, 1, w, 1.);
+      const Chart_map mv = chart.map[q];
+      Chart_map mw;
+      mw.a = mv.a * (mv.conjugate ? std::conj(b) : b);
+      mw.conjugate = mv.conjugate != surface.edge_flips(e);
+      const double length = norm(sub(points[w], points[v]));
+      const std::complex<double> position = chart.position[q] + mv.apply(std::polar(length, surface.edge_angle(e, end)));
+      chart.vertices.push_back(w);
+      chart.distance.push_back(chart.distance[q] + 1);
+      chart.map.push_back(mw);
+      chart.position.push_back(position);
+    }
+  }
+  relax_chart(surface, distance_of, chart);
+  for(std::uint32_t v : chart.vertices)
     distance_of[v] = -1;
 }
 
@@ -121,12 +235,8 @@ Error_code add_design_elements(const Field_surface& surface, int n, const std::v
                                Field_constraints& constraints, std::vector<std::vector<std::uint32_t>>& element_vertices,
                                std::string* message)
 {
-  const auto& triangles = surface.soup().triangles;
-  const auto& points = surface.soup().points;
   element_vertices.assign(elements.size(), {});
   std::vector<int> distance_of(surface.number_of_vertices(), -1);
-  std::vector<std::uint32_t> region;
-  std::vector<int> distance;
 
   for(std::size_t index = 0; index < elements.size(); ++index) {
     const Design_element& element = elements[index];
@@ -167,91 +277,78 @@ Error_code add_design_elements(const Field_surface& surface, int n, const std::v
                   message);
 
     const bool in_face = location.kind == Surface_location::Kind::FACE;
-    // The chart face: the element's face, or the first face around its vertex.
-    const std::uint32_t f = in_face ? location.index : surface.fan_begin(location.index)[0] / 3;
-    std::vector<std::uint32_t> seeds;
-    if(in_face)
-      seeds.assign(triangles[f].begin(), triangles[f].end());
-    else
-      seeds.push_back(location.index);
-
+    const Surface_location at{location.kind, location.index, bary};
     Element_values result;
+    Element_chart chart;
     if(!is_singular) {
-      const int rings = std::max(0, element.rings);
-      grow_rings(surface, seeds, rings, region, distance_of, distance);
-      const std::complex<double> u_face = power_of_angle(surface.face_angle_of_direction(f, element.direction), n);
-      for(std::uint32_t v : region) {
-        int k = -1;
-        if(in_face)
-          for(int kk = 0; kk < 3; ++kk)
-            if(triangles[f][kk] == v)
-              k = kk;
-        result.vertices.push_back(v);
-        result.values.push_back(k >= 0 ? face_to_vertex(surface, f, k, n, u_face)
-                                       : power_of_angle(surface.vertex_angle_of_direction(v, element.direction), n));
+      // The direction's angle in the chart: the face frame, or the vertex frame.
+      const double theta = in_face ? surface.face_angle_of_direction(location.index, element.direction)
+                                   : surface.vertex_angle_of_direction(location.index, element.direction);
+      build_chart(surface, at, std::max(0, element.rings), distance_of, chart);
+      for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+        result.vertices.push_back(chart.vertices[q]);
+        result.values.push_back(chart.map[q].vertex_value(theta, n));
       }
-      clear_rings(region, distance_of);
     } else {
       const int k_index = element.index_numerator;
-      const Point_3d centre = location_point(surface, Surface_location{location.kind, location.index, bary});
       const double scale = std::max(surface.mean_edge_length(), 1e-300);
-      auto chart_vector = [&](std::uint32_t v) {
-        const Vector_3d d = sub(points[v], centre);
-        const Vector_3d& nf = surface.face_normal(f);
-        return sub(d, internal::scale(nf, dot(d, nf)));
-      };
-      // Reference direction: given, else towards the face's lowest-numbered vertex off the centre.
+      const int max_rings = element.rings >= 0 ? std::max(1, element.rings) : max_singular_rings;
+      build_chart(surface, at, max_rings, distance_of, chart);
+      // Reference direction in chart angles: given, else towards the lowest-numbered seed (or
+      // neighbour of a vertex location) off the centre: independent of the stored vertex orders.
       double theta_ref = 0.;
-      {
-        Vector_3d ref = element.direction;
-        if(!(norm(ref) > 0.)) {
-          std::uint32_t best = Field_surface::invalid;
-          for(std::uint32_t v : triangles[f])
-            if(norm(chart_vector(v)) > 1e-9 * scale && (best == Field_surface::invalid || v < best))
-              best = v;
-          ref = best == Field_surface::invalid ? surface.face_e1(f) : chart_vector(best);
-        }
-        theta_ref = surface.face_angle_of_direction(f, ref);
+      if(norm(element.direction) > 0.)
+        theta_ref = in_face ? surface.face_angle_of_direction(location.index, element.direction)
+                            : surface.vertex_angle_of_direction(location.index, element.direction);
+      else {
+        std::uint32_t best = Field_surface::invalid;
+        std::size_t best_q = 0;
+        for(std::size_t q = 0; q < chart.vertices.size(); ++q)
+          if(chart.distance[q] <= (in_face ? 0 : 1) && std::abs(chart.position[q]) > 1e-9 * scale &&
+             chart.vertices[q] < best) {
+            best = chart.vertices[q];
+            best_q = q;
+          }
+        if(best != Field_surface::invalid)
+          theta_ref = std::arg(chart.position[best_q]);
       }
-      auto chart_angle = [&](std::uint32_t v) { return surface.face_angle_of_direction(f, chart_vector(v)) - theta_ref; };
-
-      int rings = element.rings;
-      if(rings < 0) {
-        for(rings = 1; rings < max_singular_rings; ++rings) {
-          grow_rings(surface, seeds, rings, region, distance_of, distance);
+      auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
+      // Automatic size: the fewest rings whose outermost ring resolves the winding.
+      int rings = max_rings;
+      if(element.rings < 0) {
+        std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
+        for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+          distance_of[chart.vertices[q]] = chart.distance[q];
+          slot[chart.vertices[q]] = q;
+        }
+        for(rings = 1; rings < max_rings; ++rings) {
           double worst = 0.;
           bool grew = false;
-          for(std::size_t q = 0; q < region.size(); ++q) {
-            if(distance[q] != rings)
+          for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+            if(chart.distance[q] != rings)
               continue;
             grew = true;
-            for(auto it = surface.vertex_edges_begin(region[q]); it != surface.vertex_edges_end(region[q]); ++it) {
+            const std::uint32_t v = chart.vertices[q];
+            for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
               const auto& ends = surface.edge_vertices(*it);
-              const std::uint32_t w = ends[0] == region[q] ? ends[1] : ends[0];
+              const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
               if(distance_of[w] == rings)
-                worst = std::max(worst, std::abs(wrap_to_pi(chart_angle(w) - chart_angle(region[q]))));
+                worst = std::max(worst, std::abs(wrap_to_pi(chart_angle(slot[w]) - chart_angle(q))));
             }
           }
-          clear_rings(region, distance_of);
           if(!grew || worst * std::abs(k_index) < singular_ring_resolution)
             break;
         }
+        for(std::uint32_t v : chart.vertices)
+          distance_of[v] = -1;
       }
-      grow_rings(surface, seeds, rings, region, distance_of, distance);
-      for(std::uint32_t v : region) {
-        const Vector_3d w = chart_vector(v);
-        if(!(norm(w) > 1e-9 * scale))
-          continue; // the centre itself stays free
-        const double theta = theta_ref + k_index * chart_angle(v) / n;
-        int k = -1;
-        for(int kk = 0; kk < 3; ++kk)
-          if(triangles[f][kk] == v)
-            k = kk;
-        result.vertices.push_back(v);
-        result.values.push_back(k >= 0 ? face_to_vertex(surface, f, k, n, power_of_angle(theta, n))
-                                       : power_of_angle(surface.vertex_angle_of_direction(v, surface.face_direction(f, theta)), n));
+      for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+        if(chart.distance[q] > rings || !(std::abs(chart.position[q]) > 1e-9 * scale))
+          continue; // outside the chosen rings, or the centre itself (left free)
+        const double theta = theta_ref + k_index * chart_angle(q) / n;
+        result.vertices.push_back(chart.vertices[q]);
+        result.values.push_back(chart.map[q].vertex_value(theta, n));
       }
-      clear_rings(region, distance_of);
     }
 
     // ---- accumulate (overlapping elements add up, as Palacios–Zhang sum their basis fields) ----

@@ -123,6 +123,8 @@ public:
   bool edge_flips(std::uint32_t e) const { return m_edge_flip[e] != 0; }
   /// `κ_e` of the class comment
   double edge_transport_angle(std::uint32_t e) const { return m_edge_transport[e]; }
+  /// the angle of edge `e`, leaving its endpoint `edge_vertices(e)[end]`, in that endpoint's frame
+  double edge_angle(std::uint32_t e, int end) const { return m_edge_angle[2 * e + end]; }
   /// `(cot α + cot β)/2` over the corners opposite to `e`, each cotangent clamped to
   /// `[−max_cotangent, max_cotangent]`, the sum clamped to `[min_edge_weight, max_edge_weight]`
   double edge_cotan_weight(std::uint32_t e) const { return m_edge_cotan[e]; }
@@ -195,6 +197,7 @@ private:
   std::vector<std::uint8_t> m_edge_boundary;
   std::vector<std::uint8_t> m_edge_flip;
   std::vector<double> m_edge_transport;
+  std::vector<double> m_edge_angle;
   std::vector<double> m_edge_cotan;
   std::vector<std::uint32_t> m_edge_loop;
   std::vector<std::uint8_t> m_component_has_boundary;
