@@ -7,6 +7,7 @@ option(RESY_BUILD_DEMOS "Build the resy command-line tool and the examples" ON)
 option(RESY_BUILD_BENCHMARKS "Build the benchmarks in bench/" OFF)
 option(RESY_STRICT "Treat warnings as errors" OFF)
 option(RESY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RESY_BUILD_FUZZERS "Build the libFuzzer targets in test/fuzz (clang; see test/fuzz/run_fuzzers.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +37,10 @@ endif()
 if(RESY_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+
+if(RESY_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 if(RESY_BUILD_BENCHMARKS)

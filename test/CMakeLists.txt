@@ -15,7 +15,7 @@ set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy 
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer STREQUAL "support")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer MATCHES "^(support|fuzz)$")
     file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
     if(layer_sources)
       add_executable(resy_tests_${layer} ${layer_sources})

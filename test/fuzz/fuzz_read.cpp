@@ -1,0 +1,45 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// libFuzzer target for one reader (RESY_FUZZ_FORMAT), then the surface core on what it accepts:
+// a reader must either fail cleanly (empty soup, a message) or return indices in range, and the
+// connectivity, double cover and topology report must survive whatever it returned.
+#include <ReSy/IO/read_triangle_soup.h>
+#include <ReSy/surface/Cover_connectivity.h>
+#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Topology_report.h>
+
+#include <cstdint>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  if(size < 1)
+    return 0;
+  // The first byte chooses the options, so both strict and dropping readers are explored.
+  ReSy::Read_options options;
+  options.drop_degenerate_polygons = (data[0] & 1) != 0;
+  options.max_vertices = std::size_t(1) << 16;
+  options.max_faces = std::size_t(1) << 16;
+  const std::vector<char> buffer(data + 1, data + size);
+  ReSy::Triangle_soup soup;
+  ReSy::Read_report report;
+  const auto code = ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(), ReSy::Mesh_format::RESY_FUZZ_FORMAT,
+                                                         soup, report, options);
+  if(code != ReSy::Error_code::OK) {
+    if(!soup.points.empty() || !soup.triangles.empty() || report.message.empty())
+      __builtin_trap();
+    return 0;
+  }
+  for(const auto& t : soup.triangles)
+    for(auto v : t)
+      if(v >= soup.points.size())
+        __builtin_trap();
+  const ReSy::Soup_connectivity connectivity(soup);
+  const ReSy::Cover_connectivity cover(connectivity);
+  const auto topology = ReSy::compute_topology_report(soup, connectivity, cover);
+  // chi(cover) = 2 chi(split surface) is not checked here (non-manifold input); the count of
+  // faces must always match.
+  if(topology.faces != soup.triangles.size())
+    __builtin_trap();
+  return 0;
+}
