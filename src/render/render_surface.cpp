@@ -200,7 +200,7 @@ Point_3d Surface_renderer::light_direction() const
                      -0.3 * c.right[2] + 0.4 * c.up[2] - c.forward[2]});
 }
 
-bool Surface_renderer::is_visible(const Point_3d& p) const
+bool Surface_renderer::is_visible(const Point_3d& p, double radius) const
 {
   if(!m_rasterized)
     return false;
@@ -209,8 +209,15 @@ bool Surface_renderer::is_visible(const Point_3d& p) const
     return false;
   if(!m_frame.camera.orthographic && !(q.depth > 0.))
     return false;
-  const std::size_t s = m_frame.index(static_cast<int>(q.x), static_cast<int>(q.y));
-  return m_frame.covered(s) && q.depth <= m_frame.depth(s) + depth_tolerance();
+  // An empty sample hides nothing: points on the rim of the surface may fall just outside it.
+  const double r = std::max(radius, 0.) * m_supersampling;
+  const int x0 = std::max(0, static_cast<int>(std::floor(q.x - r))), x1 = std::min(m_frame.width() - 1, static_cast<int>(q.x + r));
+  const int y0 = std::max(0, static_cast<int>(std::floor(q.y - r))), y1 = std::min(m_frame.height() - 1, static_cast<int>(q.y + r));
+  for(int y = y0; y <= y1; ++y)
+    for(int x = x0; x <= x1; ++x)
+      if(q.depth <= m_frame.depth(m_frame.index(x, y)) + depth_tolerance())
+        return true;
+  return false;
 }
 
 bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face, std::array<double, 3>& barycentric) const
@@ -498,6 +505,39 @@ Error_code render_surface(const Triangle_soup& soup, const Section& section, con
     return code;
   return renderer.finish(image, report);
 }
+
+namespace internal {
+
+std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Soup_connectivity& connectivity, const Section& section)
+{
+  const Triangle_soup& soup = connectivity.soup();
+  const std::size_t F = soup.triangles.size();
+  const Cover_connectivity cover(connectivity);
+  std::vector<Vec> cover_normal(cover.number_of_vertices(), Vec{0., 0., 0.});
+  for(std::uint32_t f = 0; f < F; ++f) {
+    const Triangle_indices& t = soup.triangles[f];
+    if(!distinct(t))
+      continue;
+    int parity;
+    const auto sorted = sorted_vertices(t, parity);
+    const Vec n = scaled(canonical_normal(soup, sorted), parity);
+    for(std::uint32_t j = 0; j < 3; ++j)
+      for(int c = 0; c < 3; ++c) {
+        cover_normal[cover.target(6 * f + (j + 2) % 3)][c] += n[c];
+        cover_normal[cover.target(6 * f + 3 + j)][c] -= n[c];
+      }
+  }
+  std::vector<std::array<Point_3d, 3>> out(F, {Vec{0., 0., 0.}, Vec{0., 0., 0.}, Vec{0., 0., 0.}});
+  for(std::uint32_t f = 0; f < F; ++f) {
+    if(!distinct(soup.triangles[f]))
+      continue;
+    for(std::uint32_t j = 0; j < 3; ++j)
+      out[f][j] = normalized(cover_normal[section.is_reversed(f) ? cover.target(6 * f + 3 + j) : cover.target(6 * f + (j + 2) % 3)]);
+  }
+  return out;
+}
+
+} // namespace internal
 
 Section display_section(const Soup_connectivity& connectivity)
 {

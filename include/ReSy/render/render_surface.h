@@ -113,8 +113,11 @@ public:
   double bounding_radius() const { return m_radius; }
   /// the depth slack of overlays (`line_depth_tolerance` times the bounding radius)
   double depth_tolerance() const { return m_options.line_depth_tolerance * m_radius; }
-  /// true if `p` lies on (or within `depth_tolerance()` behind) the visible surface of its sample
-  bool is_visible(const Point_3d& p) const;
+  /// true if `p` projects into the raster and lies in front of (or within `depth_tolerance()`
+  /// behind) the surface seen at its sample, or at some sample within `radius` output pixels
+  /// (silhouettes need that: beside the rim the surface is much nearer than the rim itself); an
+  /// empty sample hides nothing
+  bool is_visible(const Point_3d& p, double radius = 0.) const;
   /*!
    * the surface point seen at sample coordinates (x, y) of `frame()`: its face and barycentric
    * coordinates (weights of the face's stored vertices, perspective-correct, clamped into the
@@ -168,6 +171,13 @@ Error_code render_surface(const Triangle_soup& soup,
  * volume). Non-orientable components have no outside; they keep the short seam.
  */
 Section display_section(const Soup_connectivity& connectivity);
+
+namespace internal {
+/// per triangle, the unit normals at its three stored corners, oriented like its chosen copy:
+/// the area-weighted normals of the cover vertices that copy contains (zero for a triangle with
+/// a repeated vertex)
+std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Soup_connectivity& connectivity, const Section& section);
+} // namespace internal
 
 } // namespace ReSy
 
