@@ -20,7 +20,7 @@ namespace {
 
 // libpng reports errors by longjmp; these functions hold no C++ objects with destructors
 // between setjmp and the libpng calls, so the jump is safe.
-bool write_png_rows(std::FILE* file, const Image& image, png_bytep* rows)
+bool write_png_rows(std::FILE* file, const Image& image, png_bytep* rows, bool opaque)
 {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if(png == nullptr)
@@ -36,9 +36,12 @@ bool write_png_rows(std::FILE* file, const Image& image, png_bytep* rows)
   }
   png_init_io(png, file);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
+               opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 9);
   png_write_info(png, info);
+  if(opaque)
+    png_set_filler(png, 0, PNG_FILLER_AFTER); // the rows stay RGBA in memory; libpng drops the alpha byte
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
@@ -110,7 +113,11 @@ Error_code write_png(const std::string& path, const Image& image)
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
   for(int y = 0; y < image.height; ++y)
     rows[y] = const_cast<png_bytep>(image.pixels.data() + 4 * static_cast<std::size_t>(image.width) * y);
-  const bool written = write_png_rows(file, image, rows.data());
+  // An opaque picture is written as RGB: a quarter less data to compress.
+  bool opaque = true;
+  for(std::size_t i = 3; i < image.pixels.size() && opaque; i += 4)
+    opaque = image.pixels[i] == 255;
+  const bool written = write_png_rows(file, image, rows.data(), opaque);
   const bool closed = std::fclose(file) == 0;
   if(!written || !closed) {
     std::remove(path.c_str());

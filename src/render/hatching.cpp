@@ -69,6 +69,41 @@ std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes, const 
   return chains;
 }
 
+/// Douglas-Peucker: the points of `p` needed to stay within `tolerance` of it
+std::vector<std::array<double, 2>> simplified(const std::vector<std::array<double, 2>>& p, double tolerance)
+{
+  if(p.size() < 3)
+    return p;
+  std::vector<std::uint8_t> keep(p.size(), 0);
+  keep.front() = keep.back() = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, p.size() - 1}};
+  while(!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    const double dx = p[b][0] - p[a][0], dy = p[b][1] - p[a][1], len = std::hypot(dx, dy);
+    double worst = -1.;
+    std::size_t at = a;
+    for(std::size_t k = a + 1; k < b; ++k) {
+      const double ex = p[k][0] - p[a][0], ey = p[k][1] - p[a][1];
+      const double d = len > 0. ? std::abs(ex * dy - ey * dx) / len : std::hypot(ex, ey);
+      if(d > worst) {
+        worst = d;
+        at = k;
+      }
+    }
+    if(worst > tolerance) {
+      keep[at] = 1;
+      stack.push_back({a, at});
+      stack.push_back({at, b});
+    }
+  }
+  std::vector<std::array<double, 2>> out;
+  for(std::size_t k = 0; k < p.size(); ++k)
+    if(keep[k])
+      out.push_back(p[k]);
+  return out;
+}
+
 std::string hex(const Color_rgba8& c)
 {
   char buffer[8];
@@ -92,19 +127,33 @@ Error_code write_svg(const std::string& path, const Vector_drawing& drawing)
   if(drawing.background[3] > 0)
     ok = ok && std::fprintf(file, "<rect width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", drawing.width, drawing.height,
                             hex(drawing.background).c_str()) > 0;
-  ok = ok && std::fprintf(file, "<g fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n") > 0;
+  // Consecutive strokes of one style share a group, so each polyline carries only its points.
+  bool open_group = false;
+  Color_rgba8 color{0, 0, 0, 0};
+  double width = -1.;
   for(const Stroke& s : drawing.strokes) {
     if(!ok)
       break;
     if(s.points.size() < 2)
       continue;
-    ok = std::fprintf(file, "<%s points=\"", s.closed ? "polygon" : "polyline") > 0;
+    if(!open_group || s.color != color || s.width != width) {
+      if(open_group)
+        ok = std::fprintf(file, "</g>\n") > 0;
+      color = s.color;
+      width = s.width;
+      open_group = true;
+      ok = ok && std::fprintf(file, "<g fill=\"none\" stroke=\"%s\" stroke-width=\"%.3g\"%s stroke-linecap=\"round\" stroke-linejoin=\"round\">\n",
+                              hex(color).c_str(), width,
+                              color[3] < 255 ? (" stroke-opacity=\"" + std::to_string(color[3] / 255.) + "\"").c_str() : "") > 0;
+    }
+    ok = ok && std::fprintf(file, "<%s points=\"", s.closed ? "polygon" : "polyline") > 0;
     for(std::size_t k = 0; k < s.points.size() && ok; ++k)
-      ok = std::fprintf(file, k ? " %.2f,%.2f" : "%.2f,%.2f", s.points[k][0], s.points[k][1]) > 0;
-    ok = ok && std::fprintf(file, "\" stroke=\"%s\" stroke-width=\"%.3g\"%s/>\n", hex(s.color).c_str(), s.width,
-                            s.color[3] < 255 ? (" stroke-opacity=\"" + std::to_string(s.color[3] / 255.) + "\"").c_str() : "") > 0;
+      ok = std::fprintf(file, k ? " %.1f,%.1f" : "%.1f,%.1f", s.points[k][0], s.points[k][1]) > 0;
+    ok = ok && std::fprintf(file, "\"/>\n") > 0;
   }
-  ok = ok && std::fprintf(file, "</g>\n</svg>\n") > 0;
+  if(open_group)
+    ok = ok && std::fprintf(file, "</g>\n") > 0;
+  ok = ok && std::fprintf(file, "</svg>\n") > 0;
   const bool closed = std::fclose(file) == 0;
   if(!ok || !closed) {
     std::remove(path.c_str());
@@ -277,7 +326,7 @@ Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directi
     std::size_t n = 0;
     for(auto& line : lines) {
       Stroke stroke;
-      stroke.points = std::move(line.pixels);
+      stroke.points = simplified(line.pixels, 0.1); // a tenth of a pixel: invisible, and far smaller files
       stroke.color = color;
       stroke.width = width;
       out.strokes.push_back(std::move(stroke));

@@ -182,7 +182,7 @@ TEST_CASE("write_svg: one polyline per stroke; errors for bad input", "[render]"
   ReSy::Vector_drawing drawing;
   drawing.width = 64;
   drawing.height = 48;
-  drawing.strokes.push_back({{{1., 2.}, {30.5, 40.25}, {60., 3.}}, {0, 0, 0, 255}, 1., false});
+  drawing.strokes.push_back({{{1., 2.}, {30.5, 40.26}, {60., 3.}}, {0, 0, 0, 255}, 1., false});
   drawing.strokes.push_back({{{5., 5.}, {10., 5.}}, {0, 160, 60, 255}, 2., false});
   const std::string path = ReSy_test::temporary_path(".svg");
   REQUIRE(ReSy::write_svg(path, drawing) == ReSy::Error_code::OK);
@@ -195,7 +195,7 @@ TEST_CASE("write_svg: one polyline per stroke; errors for bad input", "[render]"
     ++polylines;
   CHECK(polylines == 2);
   CHECK(svg.find("width=\"64\"") != std::string::npos);
-  CHECK(svg.find("30.50,40.25") != std::string::npos);
+  CHECK(svg.find("30.5,40.3") != std::string::npos);
   CHECK(svg.find("#00a03c") != std::string::npos);
   CHECK(ReSy::write_svg("/nonexistent-directory/x.svg", drawing) == ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
   CHECK(ReSy::write_svg(path, ReSy::Vector_drawing()) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);

@@ -51,8 +51,9 @@ struct Image
 
 /*!
  * \ingroup PkgReSyFunctions
- * writes `image` to `path` as an 8-bit RGBA PNG (libpng, no time stamp, so the same image gives the
- * same bytes).
+ * writes `image` to `path` as an 8-bit PNG, RGB when every pixel is opaque and RGBA otherwise
+ * (libpng, no time stamp, so the same image gives the same bytes; without libpng a minimal
+ * uncompressed RGBA encoder).
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` for an empty image or a pixel buffer of the
  * wrong size, or `ERROR_CANNOT_WRITE_FILE` (a partly written file is removed)
  */

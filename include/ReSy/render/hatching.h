@@ -33,7 +33,8 @@ struct Vector_drawing
 
 /*!
  * \ingroup PkgReSyFunctions
- * writes `drawing` as SVG 1.1 (one `polyline` per stroke, coordinates to 1/100 pixel).
+ * writes `drawing` as SVG 1.1: one `polyline` per stroke (coordinates to 1/10 pixel), consecutive
+ * strokes of one colour and width in one group.
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` for a drawing of size 0, or
  * `ERROR_CANNOT_WRITE_FILE` (a partly written file is removed)
  */
