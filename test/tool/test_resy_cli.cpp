@@ -171,3 +171,34 @@ TEST_CASE("resy generate: every shape's measured topology matches the textbook v
   CHECK(run("generate no-such-shape -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run("generate sphere --resolution 2 -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 }
+
+TEST_CASE("resy repair: the non-manifold Klein bottle becomes a manifold, the unwelded one a Klein bottle", "[tool][nonorientable]")
+{
+  RESY_REQUIRE_EXTERNAL_MESH(kleine, "vcglib_kleine_nonmanifold.ply");
+  RESY_REQUIRE_EXTERNAL_MESH(unwelded, "mesh_handler_klein_bottle_unwelded.obj");
+  const std::string out = ReSy_test::temporary_path(".ply");
+  Run r = run("info --json " + kleine);
+  REQUIRE(r.exit_code == 0);
+  auto j = nlohmann::json::parse(r.out);
+  CHECK(j["nonmanifold_edges"] == 8);
+  CHECK(j["orientable"].is_null());
+  CHECK(j["diagnosis"].get<std::string>().find("resy repair") != std::string::npos);
+  r = run("repair --json " + kleine + " -o " + out);
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["before"]["nonmanifold_edges"] == 8);
+  CHECK(j["after"]["nonmanifold_edges"] == 0);
+  CHECK(j["after"]["nonmanifold_vertices"] == 0);
+  r = run("info --json " + out);
+  CHECK(nlohmann::json::parse(r.out)["nonmanifold_edges"] == 0);
+
+  r = run("repair --json " + unwelded + " --weld-tolerance 1e-6 -o " + out);
+  REQUIRE(r.exit_code == 0);
+  j = nlohmann::json::parse(r.out);
+  CHECK(j["before"]["classification"] == "disk");
+  CHECK(j["after"]["classification"] == "Klein bottle");
+  CHECK(j["topology_changed"] == true);
+  CHECK(run("repair --json " + unwelded + " --weld-tolerance -1 -o " + out).exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run("repair " + unwelded).exit_code == 2); // -o is required
+}
