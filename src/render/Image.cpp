@@ -38,7 +38,7 @@ bool write_png_rows(std::FILE* file, const Image& image, png_bytep* rows, bool o
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
                opaque ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 9);
+  png_set_compression_level(png, 6);
   png_write_info(png, info);
   if(opaque)
     png_set_filler(png, 0, PNG_FILLER_AFTER); // the rows stay RGBA in memory; libpng drops the alpha byte
