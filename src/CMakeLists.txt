@@ -35,6 +35,23 @@ foreach(layer ${RESY_LAYER_DIRS})
     endif()
   endif()
 endforeach()
+# Layers that stand on other layers besides the core.
+set(RESY_LAYER_DEPENDS_render resy_field)
+set(RESY_LAYER_DEPENDS_topology resy_field)
+foreach(layer ${RESY_LAYER_DIRS})
+  if(TARGET resy_${layer} AND DEFINED RESY_LAYER_DEPENDS_${layer})
+    foreach(dependency ${RESY_LAYER_DEPENDS_${layer}})
+      if(TARGET ${dependency})
+        target_link_libraries(resy_${layer} PUBLIC ${dependency})
+      endif()
+    endforeach()
+  endif()
+  # A layer may add its own build settings (external libraries) in src/<layer>/CMakeLists.txt.
+  if(TARGET resy_${layer} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+  endif()
+endforeach()
+
 # Layers may call each other (the field layer uses the generators in tests, the CLI uses all):
 # static libraries resolve in link order, so list every layer twice.
 get_target_property(RESY_ALL_LAYERS resy INTERFACE_LINK_LIBRARIES)

@@ -11,6 +11,8 @@ target_compile_definitions(resy_test_support PRIVATE
 
 # Layers whose tests use other layers.
 set(RESY_TEST_LINK_field resy_field resy_shapes)
+set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
+set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
