@@ -202,3 +202,25 @@ TEST_CASE("resy repair: the non-manifold Klein bottle becomes a manifold, the un
         ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run("repair " + unwelded).exit_code == 2); // -o is required
 }
+
+TEST_CASE("resy demo: the main job writes index.html, report.json and pictures on the built-in Klein bottle", "[tool][nonorientable]")
+{
+  const std::string dir = ReSy_test::temporary_path("_demo");
+  const Run r = run("demo --json --size 200x200 --out " + dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stages"]["topology"]["classification"] == "Klein bottle");
+  CHECK(j["failed_stages"].empty());
+  // Poincare-Hopf on a closed surface: the numerators sum to N chi = 0, and the demo says so.
+  CHECK(j["stages"]["smoothest_field"]["index_sum_numerator"] == 0);
+  CHECK(j["poincare_hopf_holds"] == true);
+  for(const char* file : {"index.html", "report.json", "surface.png", "field.png", "oriented.off", "field_smooth.txt"}) {
+    INFO(file);
+    CHECK(std::ifstream(dir + "/" + file).good());
+  }
+  std::ifstream html(dir + "/index.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  CHECK(page.find("<img src=\"field.png\"") != std::string::npos);
+  CHECK(page.find("Klein bottle") != std::string::npos);
+  CHECK(run("demo /nonexistent.off --out " + dir).exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
+}
