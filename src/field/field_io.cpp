@@ -41,6 +41,8 @@ public:
     return false;
   }
   std::size_t line() const { return m_line; }
+  /// true when the last line ran into the end of the file without a newline (a cut-off file)
+  bool last_line_cut() const { return m_in.eof(); }
 
 private:
   std::istream& m_in;
@@ -174,11 +176,13 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
       return fail(report, lines.line(), Error_code::ERROR_TRUNCATED_FILE,
                   "the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " values");
     if(t.size() != 2 && t.size() != 5)
-      return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 're im' or 're im dx dy dz'");
+      return fail(report, lines.line(), lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
+                  "expected 're im' or 're im dx dy dz'");
     double x[5] = {0., 0., 0., 0., 0.};
     for(std::size_t k = 0; k < t.size(); ++k) {
       if(!parse_double(t[k], x[k]))
-        return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "'" + t[k] + "' is not a number");
+        return fail(report, lines.line(), lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
+                    "'" + t[k] + "' is not a number");
       if(!std::isfinite(x[k]))
         return fail(report, lines.line(), Error_code::ERROR_NON_FINITE_COORDINATE, "non-finite value");
     }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -36,7 +37,119 @@ struct Block_range
 };
 
 using Sparse_matrix = Eigen::SparseMatrix<double>;
-using Factorization = Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower>;
+
+/// Fill-reducing ordering on the vertex graph (the 2×2 block pattern), expanded so that the two
+/// unknowns of a vertex stay adjacent: as good a fill as AMD on the scalar pattern, and the
+/// factor's 2×2 blocks are contiguous (about 1.5 times faster than AMD on the expanded pattern).
+struct Block_amd_ordering
+{
+  template <typename MatrixType>
+  void operator()(const MatrixType& A, Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, typename MatrixType::StorageIndex>& perm)
+  {
+    using Index = typename MatrixType::StorageIndex;
+    const Index n = static_cast<Index>(A.rows() / 2);
+    std::vector<Eigen::Triplet<double, Index>> t;
+    t.reserve(static_cast<std::size_t>(A.nonZeros() / 2 + 1));
+    for(Index c = 0; c < A.outerSize(); ++c)
+      for(typename MatrixType::InnerIterator it(A, c); it; ++it)
+        if(it.row() % 2 == 0 && c % 2 == 0)
+          t.emplace_back(static_cast<Index>(it.row() / 2), static_cast<Index>(c / 2), 1.);
+    Eigen::SparseMatrix<double, 0, Index> B(n, n);
+    B.setFromTriplets(t.begin(), t.end());
+    const Eigen::SparseMatrix<double, 0, Index> S = B.template selfadjointView<Eigen::Lower>();
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, Index> p;
+    Eigen::AMDOrdering<Index> amd;
+    amd(S, p);
+    perm.resize(2 * n);
+    for(Index i = 0; i < n; ++i) {
+      perm.indices()[2 * i] = 2 * p.indices()[i];
+      perm.indices()[2 * i + 1] = 2 * p.indices()[i] + 1;
+    }
+  }
+};
+
+/*
+ * Solves with A = L_FF + (μ + ε)M_FF: either one sparse LDLT factorization (exact, solves are
+ * cheap, but the factorization costs O(n^1.5) time and O(n log n) memory), or Jacobi-preconditioned
+ * conjugate gradients (O(n) memory, no set-up). For the eigensolver the iterative variant solves
+ * (A + σM) on the eigen rows to a loose tolerance: LOBPCG only needs an approximate inverse, and
+ * σ ≈ the current Ritz value keeps the low modes well preconditioned.
+ */
+class Linear_solver
+{
+public:
+  Linear_solver(const Sparse_matrix& lower, const Eigen::VectorXd& mass, const Eigen::VectorXd& eigen_rows, bool direct)
+    : m_lower(lower), m_mass(mass), m_eigen_rows(eigen_rows), m_direct(direct)
+  {}
+
+  bool is_direct() const { return m_direct; }
+
+  bool prepare()
+  {
+    m_full = m_lower.selfadjointView<Eigen::Lower>();
+    if(m_direct) {
+      m_ldlt.compute(m_lower);
+      return m_ldlt.info() == Eigen::Success;
+    }
+    m_diagonal = m_full.diagonal();
+    return m_diagonal.allFinite() && (m_diagonal.array() > 0.).all();
+  }
+
+  /// X ≈ (A + σ·M·eigen_rows)⁻¹ B; `sigma` is used by the iterative variant only
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations, double sigma)
+  {
+    if(m_direct) {
+      X = m_ldlt.solve(B);
+      return m_ldlt.info() == Eigen::Success && X.allFinite();
+    }
+    const Eigen::VectorXd extra = sigma * m_mass.cwiseProduct(m_eigen_rows);
+    const Eigen::VectorXd inverse_diagonal = (m_diagonal + extra).cwiseInverse();
+    X.setZero(B.rows(), B.cols());
+    for(Eigen::Index c = 0; c < B.cols(); ++c) {
+      const Eigen::VectorXd b = B.col(c);
+      const double b_norm = b.norm();
+      if(b_norm == 0.)
+        continue;
+      // Preconditioned conjugate gradients from x = 0.
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size()), r = b, z = inverse_diagonal.cwiseProduct(r), p = z, q;
+      double rz = r.dot(z);
+      for(int it = 0; it < max_iterations; ++it) {
+        q.noalias() = m_full * p;
+        q += extra.cwiseProduct(p);
+        const double alpha = rz / p.dot(q);
+        x += alpha * p;
+        r -= alpha * q;
+        ++m_iterations;
+        if(r.norm() <= tolerance * b_norm)
+          break;
+        z = inverse_diagonal.cwiseProduct(r);
+        const double rz_next = r.dot(z);
+        p = z + (rz_next / rz) * p;
+        rz = rz_next;
+      }
+      X.col(c) = x;
+    }
+    return X.allFinite();
+  }
+
+  long iterations() const { return m_iterations; }
+  /// A·Y with the full symmetric matrix (much faster than a product with the self-adjoint view)
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& Y) const { return m_full * Y; }
+
+private:
+  const Sparse_matrix& m_lower;
+  const Eigen::VectorXd& m_mass;
+  const Eigen::VectorXd& m_eigen_rows;
+  bool m_direct;
+  Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Block_amd_ordering> m_ldlt;
+  Sparse_matrix m_full;
+  Eigen::VectorXd m_diagonal;
+  long m_iterations = 0;
+};
+
+/// inner tolerance and cap of the iterative preconditioner of the eigensolver
+constexpr double preconditioner_tolerance = 1e-2;
+constexpr int preconditioner_iterations = 20;
 
 /// M-orthonormalizes the columns of S in place (modified Gram–Schmidt, twice) and drops columns
 /// that become negligible; returns the number of columns kept (moved to the front).
@@ -69,7 +182,7 @@ int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m)
  * L·S is recomputed after every orthonormalization (tracking it through Gram–Schmidt loses
  * accuracy when W is nearly in span X, the classic LOBPCG breakdown).
  */
-Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ldlt, const Eigen::VectorXd& mass,
+Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& mass,
                                  double shift, const std::vector<Block_range>& ranges, const Field_options& options,
                                  Eigen::VectorXd& first, std::vector<double>& lambdas, std::vector<double>& residuals,
                                  int& iterations, std::string* message)
@@ -83,7 +196,7 @@ Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ld
     pmax = std::max(pmax, p[q]);
   }
   auto apply_l = [&](const Eigen::MatrixXd& Y) -> Eigen::MatrixXd {
-    Eigen::MatrixXd AY = A.selfadjointView<Eigen::Lower>() * Y;
+    Eigen::MatrixXd AY = solver.apply(Y);
     return AY - shift * (mass.asDiagonal() * Y);
   };
   // Start: deterministic Gaussian vectors after one inverse iteration.
@@ -94,9 +207,14 @@ Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ld
     for(Eigen::Index r = 0; r < ranges[q].size; ++r)
       for(int k = 0; k < p[q]; ++k)
         X(ranges[q].begin + r, k) = normal(rng);
-  X = ldlt.solve(mass.asDiagonal() * X).eval();
-  if(!X.allFinite())
-    return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration produced non-finite values", message);
+  // The iterative preconditioner's shift σ follows the smallest Ritz value (kept at least ε).
+  double sigma = 0.;
+  if(solver.is_direct()) {
+    Eigen::MatrixXd Y;
+    if(!solver.solve(mass.asDiagonal() * X, Y, 0., 0, 0.))
+      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration produced non-finite values", message);
+    X = Y;
+  }
   Eigen::MatrixXd LX = Eigen::MatrixXd::Zero(rows, pmax);
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(rows, pmax), LP = Eigen::MatrixXd::Zero(rows, pmax);
   std::vector<int> p_columns(B, 0); // columns of P in use per block
@@ -145,10 +263,10 @@ Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ld
       const Eigen::MatrixXd LS = LSg.block(r.begin, 0, r.size, k);
       Eigen::MatrixXd H = S[q].transpose() * LS;
       H = (0.5 * (H + H.transpose())).eval();
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(H);
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz_solver(H);
       const int keep = static_cast<int>(std::min<Eigen::Index>(k, p[q]));
-      const Eigen::MatrixXd C = solver.eigenvectors().leftCols(keep);
-      theta[q] = solver.eigenvalues().head(keep);
+      const Eigen::MatrixXd C = ritz_solver.eigenvectors().leftCols(keep);
+      theta[q] = ritz_solver.eigenvalues().head(keep);
       const int xc = x_columns[q];
       if(W && k > xc) {
         const auto extra = k - xc;
@@ -193,8 +311,15 @@ Error_code smallest_eigenvectors(const Sparse_matrix& A, const Factorization& ld
     if(all_done || iteration == options.max_iterations)
       break;
     iterations = iteration + 1;
-    const Eigen::MatrixXd W = ldlt.solve(R);
-    if(!W.allFinite())
+    if(!solver.is_direct()) {
+      double smallest = std::numeric_limits<double>::infinity();
+      for(std::size_t q = 0; q < B; ++q)
+        if(active[q])
+          smallest = std::min(smallest, theta[q][0]);
+      sigma = std::max(0., smallest);
+    }
+    Eigen::MatrixXd W;
+    if(!solver.solve(R, W, preconditioner_tolerance, preconditioner_iterations, sigma))
       return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the preconditioned solve produced non-finite values", message);
     if(const Error_code code = rayleigh_ritz(&W); code != Error_code::OK)
       return code;
@@ -327,13 +452,23 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
 
   // ---- factorization ------------------------------------------------------------------------
   const auto factor_start = Clock::now();
-  Eigen::SimplicialLDLT<Sparse, Eigen::Lower> ldlt;
-  if(nf > 0) {
-    ldlt.compute(A);
-    if(ldlt.info() != Eigen::Success)
-      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the LDLT factorization of the connection Laplacian failed",
-                  message);
-  }
+  Eigen::VectorXd eigen_rows = Eigen::VectorXd::Zero(mass.size());
+  for(std::uint32_t v = 0; v < V; ++v)
+    if(free_id[v] != invalid && !constrained[surface.vertex_component(v)])
+      eigen_rows[2 * free_id[v]] = eigen_rows[2 * free_id[v] + 1] = 1.;
+  bool has_eigen_rows = false;
+  for(std::size_t c = 0; c < C; ++c)
+    has_eigen_rows |= !constrained[c] && component_begin[c + 1] > component_begin[c];
+  // Measured: conjugate gradients win for a single Dirichlet solve at every size; a factorization
+  // pays off for the eigensolver's many solves on small meshes only.
+  const bool direct = options.solver == Linear_solver_kind::DIRECT ||
+                      (options.solver == Linear_solver_kind::AUTOMATIC && has_eigen_rows && 2 * nf <= direct_solver_limit);
+  Linear_solver solver(A, mass, eigen_rows, direct);
+  report.direct_solver = direct;
+  if(nf > 0 && !solver.prepare())
+    return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,
+                direct ? "the LDLT factorization of the connection Laplacian failed" : "the connection Laplacian has a non-positive diagonal",
+                message);
   report.seconds_factorization = seconds_since(factor_start);
 
   // ---- solves -------------------------------------------------------------------------------
@@ -343,9 +478,10 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   for(std::size_t c = 0; c < C; ++c)
     any_direct |= constrained[c] && component_begin[c + 1] > component_begin[c];
   if(any_direct) {
-    x = ldlt.solve(b);
-    if(ldlt.info() != Eigen::Success || !x.allFinite())
+    Eigen::MatrixXd X;
+    if(!solver.solve(b, X, options.linear_tolerance, std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
       return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the constrained solve failed", message);
+    x = X.col(0);
   }
 
   report.component_eigenvalues.assign(C, std::numeric_limits<double>::quiet_NaN());
@@ -364,7 +500,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
                         2 * static_cast<Eigen::Index>(component_begin[c + 1] - component_begin[c])});
     std::vector<double> lambdas, residuals;
     Eigen::VectorXd eigenvectors = Eigen::VectorXd::Zero(x.size());
-    if(const Error_code code = smallest_eigenvectors(A, ldlt, mass, shift, ranges, options, eigenvectors, lambdas,
+    if(const Error_code code = smallest_eigenvectors(solver, mass, shift, ranges, options, eigenvectors, lambdas,
                                                      residuals, report.iterations, message);
        code != Error_code::OK)
       return code;
@@ -391,6 +527,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
     else
       values[v] = {x[2 * free_id[v]], x[2 * free_id[v] + 1]};
   }
+  report.linear_iterations = solver.iterations();
   field = Reflection_field(surface_pointer, n, std::move(values));
   const double mass_norm = mass_norm_squared(field);
   report.energy = mass_norm > 0. ? connection_energy(field, options.weights) / mass_norm : 0.;

@@ -261,13 +261,16 @@ TEST_CASE("compute_smoothest_field: the eigenvalue is the smallest dense eigenva
     {"sphere (degenerate lambda)", field_test::octahedral_sphere(3)},
     {"torus grid (degenerate lambda)", ReSy_test::grid_surface("torus", 16, 10)},
     {"klein-bottle", field_test::shape("klein-bottle", 14)}};
+  std::string summary;
   for(const auto& [name, clean] : cases)
-    for(int n : {1, 4}) {
-      INFO(name << ", N = " << n);
+    for(int n : {1, 4})
+    for(const auto solver : {ReSy::Linear_solver_kind::DIRECT, ReSy::Linear_solver_kind::ITERATIVE}) {
+      INFO(name << ", N = " << n << (solver == ReSy::Linear_solver_kind::DIRECT ? ", direct" : ", iterative"));
       const auto surface = field_test::surface_of(ReSy_test::randomly_reversed(clean, 0.4, 4));
       const double dense = real_spectrum(*surface, n)[0];
       ReSy::Field_options options;
       options.n = n;
+      options.solver = solver;
       ReSy::Reflection_field field;
       ReSy::Field_report report;
       REQUIRE(ReSy::compute_smoothest_field(surface, options, field, report) == ReSy::Error_code::OK);
@@ -280,8 +283,10 @@ TEST_CASE("compute_smoothest_field: the eigenvalue is the smallest dense eigenva
       for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
         total_mass += surface->vertex_mass(v);
       CHECK(ReSy::mass_norm_squared(field) == Approx(total_mass).epsilon(1e-9));
-      WARN(name << ", N = " << n << ": lambda " << report.eigenvalue << " in " << report.iterations << " iterations");
+      summary += name + ", N = " + std::to_string(n) + (report.direct_solver ? " direct: " : " iterative: ") +
+                 std::to_string(report.iterations) + " iterations; ";
     }
+  WARN(summary);
 }
 
 TEST_CASE("compute_smoothest_field: each component gets its own eigenvector", "[field]")

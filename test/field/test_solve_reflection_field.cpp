@@ -93,9 +93,16 @@ TEST_CASE("compute_designed_field: regular elements are reproduced and the free 
                                    0.7 * towards_next[2] + 0.3 * towards_prev[2]});
     elements.push_back(ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(vg), inside_corner));
 
+    for(const auto solver : {ReSy::Linear_solver_kind::DIRECT, ReSy::Linear_solver_kind::ITERATIVE}) {
+    const bool direct = solver == ReSy::Linear_solver_kind::DIRECT;
+    INFO((direct ? "direct" : "iterative") << " solver");
+    ReSy::Field_options options;
+    options.n = n;
+    options.solver = solver;
     ReSy::Reflection_field field;
     ReSy::Field_report report;
-    REQUIRE(design(surface, elements, n, field, report) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::compute_designed_field(surface, elements, options, field, report) == ReSy::Error_code::OK);
+    CHECK(report.direct_solver == direct);
     REQUIRE(report.element_vertices.size() == elements.size());
     CHECK(report.element_vertices[0].size() == 3);
     CHECK(report.element_vertices[3] == std::vector<std::uint32_t>{vg});
@@ -130,7 +137,9 @@ TEST_CASE("compute_designed_field: regular elements are reproduced and the free 
       if(!constrained.count(v))
         for(int c = 0; c < 2; ++c)
           worst = std::max(worst, std::abs(Lu[2 * v + c]) / (scale[2 * v + c] + 1e-300));
-    CHECK(worst < 1e-9);
+    // Exact with the factorization; to the conjugate-gradient tolerance (1e-8 of the right-hand side) otherwise.
+    CHECK(worst < (direct ? 1e-9 : 1e-5));
+    }
   }
 }
 

@@ -24,6 +24,17 @@ enum class Boundary_condition
   ALIGNED = 1 ///< hard constraint: one direction along the boundary (the loop's travel direction)
 };
 
+/// How the sparse systems are solved.
+enum class Linear_solver_kind
+{
+  AUTOMATIC = 0, ///< DIRECT for eigenproblems up to `direct_solver_limit` unknowns, ITERATIVE otherwise
+  DIRECT = 1,    ///< one sparse LDLT factorization (Eigen SimplicialLDLT, AMD on the vertex graph)
+  ITERATIVE = 2  ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
+};
+
+/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes
+constexpr std::size_t direct_solver_limit = 20000;
+
 /// The shift of the factorized matrix on components solved as eigenproblems, relative to the
 /// spectral scale `tr L / tr M`: `A = L + ε M` with `ε = field_shift_relative · tr L / tr M`. It only makes
 /// `A` definite when `L` is singular (a parallel field exists) and does not change the eigenvectors.
@@ -39,6 +50,8 @@ struct Field_options
   int max_iterations = 500;                    ///< cap of the eigensolver iterations
   int block_size = 1;                          ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
   std::uint32_t seed = 1;                      ///< seed of the start vectors
+  Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
+  double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
 
   static constexpr int max_symmetry = 360;
 };
@@ -53,6 +66,8 @@ struct Field_report
   double residual = 0.;            ///< largest relative residual of an eigen-solved component
   bool converged = true;           ///< false if the iteration cap was reached first
   double shift = 0.;               ///< ε
+  bool direct_solver = true;       ///< whether the systems were factorized (else conjugate gradients)
+  long linear_iterations = 0;      ///< conjugate-gradient iterations in total (ITERATIVE)
   std::size_t free_vertices = 0;
   std::size_t constrained_vertices = 0; ///< hard constraints (design elements and aligned boundary)
   std::size_t soft_vertices = 0;

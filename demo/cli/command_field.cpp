@@ -1,0 +1,198 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// resy field [MESH] -N n --method smooth|design [--constraints FILE] [--boundary free|aligned]
+//            -o FIELD [--glyphs OUT.obj|.ply] [--json]: an N-ReSy direction field and its singularities.
+#include "cli_support.h"
+
+#include <ReSy/field/Field_surface.h>
+#include <ReSy/field/field_io.h>
+#include <ReSy/field/singularities.h>
+#include <ReSy/field/solve_reflection_field.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+namespace resy_cli {
+namespace {
+
+Json number_or_null(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
+
+std::string fraction(long numerator, int n) { return std::to_string(numerator) + "/" + std::to_string(n); }
+
+int run_field(const std::vector<std::string>& args)
+{
+  po::options_description options("resy field [MESH] -N n [options]; without MESH the built-in Klein bottle");
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
+    "symmetry,N", po::value<int>(), "symmetry order N >= 1 (default 4, or the constraint file's 'symmetry')")(
+    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector) or design (constraints)")(
+    "constraints", po::value<std::string>(), "design elements file (doc/field_file_format.md), for --method design")(
+    "boundary", po::value<std::string>()->default_value("free"), "free, or aligned (one direction along the boundary)")(
+    "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
+    "tolerance", po::value<double>()->default_value(ReSy::Field_options().tolerance), "relative eigen-residual")(
+    "max-iterations", po::value<int>()->default_value(ReSy::Field_options().max_iterations), "eigensolver iteration cap")(
+    "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
+    "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
+    "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
+    "json", "print one JSON object on stdout");
+  po::positional_options_description positional;
+  positional.add("mesh", 1);
+  po::variables_map vm;
+  int code = 0;
+  if(!parse(args, options, positional, vm, "field", code))
+    return code;
+  const auto start = std::chrono::steady_clock::now();
+  const std::string path = vm["mesh"].as<std::string>();
+  const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
+  const std::string method = vm["method"].as<std::string>(), boundary = vm["boundary"].as<std::string>();
+  const std::string weights = vm["weights"].as<std::string>();
+  if(method != "smooth" && method != "design")
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method", "must be 'smooth' or 'design', not '" + method + "'");
+  if(boundary != "free" && boundary != "aligned")
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary", "must be 'free' or 'aligned', not '" + boundary + "'");
+  if(weights != "cotan" && weights != "uniform")
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights", "must be 'cotan' or 'uniform', not '" + weights + "'");
+  if(method == "design" && !vm.count("constraints"))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method design", "needs --constraints FILE");
+  if(method == "smooth" && vm.count("constraints"))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--constraints", "is only used with --method design");
+  if(vm.count("glyphs")) {
+    const std::string g = vm["glyphs"].as<std::string>();
+    const std::string ext = g.size() >= 4 ? g.substr(g.size() - 4) : "";
+    if(ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
+      return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, g, "glyphs are written as .obj or .ply");
+  }
+  if(!(vm["glyph-length"].as<double>() > 0.))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length", "must be positive");
+
+  ReSy::Triangle_soup soup;
+  ReSy::Read_report read;
+  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
+    return ReSy::exit_code(error);
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  std::string message;
+  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK)
+    return fail(error, mesh_name, message);
+
+  ReSy::Field_options field_options;
+  field_options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
+  field_options.boundary = boundary == "aligned" ? ReSy::Boundary_condition::ALIGNED : ReSy::Boundary_condition::FREE;
+  field_options.weights = weights == "uniform" ? ReSy::Laplacian_weights::UNIFORM : ReSy::Laplacian_weights::COTAN;
+  field_options.tolerance = vm["tolerance"].as<double>();
+  field_options.max_iterations = vm["max-iterations"].as<int>();
+
+  std::vector<ReSy::Design_element> elements;
+  if(method == "design") {
+    const std::string file = vm["constraints"].as<std::string>();
+    int file_symmetry = 0;
+    ReSy::Text_read_report text;
+    if(const auto error = ReSy::read_design_elements(file, *surface, elements, file_symmetry, text); error != ReSy::Error_code::OK)
+      return fail(error, file, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
+    if(file_symmetry > 0) {
+      if(vm.count("symmetry") && file_symmetry != field_options.n)
+        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, file,
+                    "the file says 'symmetry " + std::to_string(file_symmetry) + "' but -N is " + std::to_string(field_options.n));
+      field_options.n = file_symmetry;
+    }
+  }
+
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  const auto error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &message)
+                                        : ReSy::compute_designed_field(surface, elements, field_options, field, report, &message);
+  if(error != ReSy::Error_code::OK)
+    return fail(error, method == "smooth" ? mesh_name : vm["constraints"].as<std::string>(), message);
+  if(!report.converged)
+    std::cerr << "resy field: warning: the eigensolver stopped after " << report.iterations
+              << " iterations with relative residual " << report.residual << " (tolerance " << field_options.tolerance
+              << "); the field is usable but not an eigenvector to that accuracy\n";
+  ReSy::Singularity_report singularities;
+  ReSy::compute_singularities(field, singularities);
+  if(singularities.inexact_faces > 0)
+    std::cerr << "resy field: warning: " << singularities.inexact_faces << " triangle indices were far from integers (max residual "
+              << singularities.max_rounding_residual << ")\n";
+
+  if(vm.count("output")) {
+    const std::string out = vm["output"].as<std::string>();
+    if(const auto e = ReSy::write_reflection_field(out, field, &singularities); e != ReSy::Error_code::OK)
+      return fail(e, out);
+  }
+  if(vm.count("glyphs")) {
+    const std::string out = vm["glyphs"].as<std::string>();
+    if(const auto e = ReSy::write_field_glyphs(out, field, vm["glyph-length"].as<double>()); e != ReSy::Error_code::OK)
+      return fail(e, out);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int n = field_options.n;
+
+  if(vm.count("json")) {
+    Json j;
+    j["mesh"] = mesh_name;
+    j["vertices"] = surface->number_of_used_vertices();
+    j["faces"] = surface->number_of_faces();
+    j["n"] = n;
+    j["method"] = method;
+    j["boundary"] = boundary;
+    j["weights"] = weights;
+    j["energy"] = report.energy;
+    j["eigenvalue"] = number_or_null(report.eigenvalue);
+    j["iterations"] = report.iterations;
+    j["residual"] = report.residual;
+    j["converged"] = report.converged;
+    j["constrained_vertices"] = report.constrained_vertices;
+    j["design_elements"] = elements.size();
+    Json list = Json::array();
+    for(const auto& s : singularities.singularities) {
+      Json k;
+      k["face"] = s.face;
+      k["position"] = {s.position[0], s.position[1], s.position[2]};
+      k["barycentric"] = {s.barycentric[0], s.barycentric[1], s.barycentric[2]};
+      k["index_numerator"] = s.index_numerator;
+      k["index"] = static_cast<double>(s.index_numerator) / n;
+      k["index_fraction"] = fraction(s.index_numerator, n);
+      list.push_back(k);
+    }
+    j["singularities"] = list;
+    j["index_sum"] = {{"numerator", singularities.numerator_sum},
+                      {"denominator", n},
+                      {"fraction", fraction(singularities.numerator_sum, n)},
+                      {"value", static_cast<double>(singularities.numerator_sum) / n}};
+    j["index_sum_numerator"] = singularities.numerator_sum;
+    j["euler_characteristic"] = singularities.euler_characteristic;
+    j["boundary_loops"] = surface->number_of_boundary_loops();
+    j["boundary_turning"] = singularities.boundary_turning;
+    j["boundary_turning_sum"] = singularities.boundary_turning_sum;
+    j["max_rounding_residual"] = singularities.max_rounding_residual;
+    j["output"] = vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
+    j["glyphs"] = vm.count("glyphs") ? Json(vm["glyphs"].as<std::string>()) : Json(nullptr);
+    j["seconds_assembly"] = report.seconds_assembly;
+    j["seconds_factorization"] = report.seconds_factorization;
+    j["seconds_solve"] = report.seconds_solve;
+    j["seconds"] = seconds;
+    print_json(j);
+  } else {
+    std::cout << "mesh:                 " << mesh_name << " (" << surface->number_of_used_vertices() << " vertices, "
+              << surface->number_of_faces() << " faces, chi " << singularities.euler_characteristic << ")\n"
+              << "field:                N = " << n << ", " << method << ", boundary " << boundary << "\n"
+              << "energy:               " << report.energy << "\n";
+    if(std::isfinite(report.eigenvalue))
+      std::cout << "eigenvalue:           " << report.eigenvalue << " (" << report.iterations << " iterations, residual "
+                << report.residual << ")\n";
+    std::cout << "singular triangles:   " << singularities.singularities.size() << ", index sum "
+              << fraction(singularities.numerator_sum, n) << " (N chi = " << n * singularities.euler_characteristic;
+    if(surface->number_of_boundary_loops() > 0)
+      std::cout << ", boundary turning " << singularities.boundary_turning_sum;
+    std::cout << ")\n";
+    if(vm.count("output"))
+      std::cout << "wrote " << vm["output"].as<std::string>() << "\n";
+    if(vm.count("glyphs"))
+      std::cout << "wrote " << vm["glyphs"].as<std::string>() << "\n";
+  }
+  return 0;
+}
+
+const Registration registration({"field", "N-ReSy direction field: smoothest or designed, with its singularities", run_field});
+
+} // namespace
+} // namespace resy_cli
