@@ -36,7 +36,7 @@ namespace ReSy {
  * \tparam ReversedMap a model of `WritablePropertyMap` with `face_descriptor` as key type and `bool` as value type
  * \tparam BaseVertexMap a model of `WritablePropertyMap` with `boost::graph_traits<PolygonMesh>::%vertex_descriptor`
  *         as key type and an integer value type
- * \tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+ * \tparam NamedParameters a sequence of CGAL named parameters
  *
  * \param points the soup's points
  * \param triangles the soup's triangles, as stored
