@@ -63,6 +63,9 @@ int run_field(const std::vector<std::string>& args)
     if(ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
       return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, g, "glyphs are written as .obj or .ply");
   }
+  if(vm.count("symmetry") && (vm["symmetry"].as<int>() < 1 || vm["symmetry"].as<int>() > ReSy::Field_options::max_symmetry))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N",
+                "the symmetry order must be between 1 and " + std::to_string(ReSy::Field_options::max_symmetry));
   if(!(vm["glyph-length"].as<double>() > 0.))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length", "must be positive");
 
