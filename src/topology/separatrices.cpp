@@ -1,0 +1,105 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include <ReSy/topology/separatrices.h>
+
+#include <ReSy/topology/internal/face_charts.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace ReSy {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+}
+
+std::vector<Radial_direction> radial_directions(const Reflection_field& field, std::uint32_t face,
+                                                const std::array<double, 3>& barycentric, int samples)
+{
+  std::vector<Radial_direction> out;
+  if(field.is_empty() || face >= field.surface().number_of_faces() || samples < 8)
+    return out;
+  const int n = field.symmetry();
+  const internal::Face_charts charts(field.surface());
+  const auto gradient = charts.barycentric_gradients(face);
+  std::complex<double> g_x = 0., g_y = 0.;
+  for(int k = 0; k < 3; ++k) {
+    const std::complex<double> r = field.vertex_value_in_face(face, k);
+    g_x += gradient[k][0] * r;
+    g_y += gradient[k][1] * r;
+  }
+  const std::complex<double> centre = field.face_representative(face, barycentric);
+  // Radius: a fraction of the triangle's inradius (only matters when the zero was clamped).
+  double perimeter = 0.;
+  for(int k = 0; k < 3; ++k) {
+    const auto& a = charts.corner(face, k);
+    const auto& b = charts.corner(face, (k + 1) % 3);
+    perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+  }
+  const double epsilon = perimeter > 0. ? 0.3 * 2. * field.surface().face_area(face) / perimeter : 1.;
+  auto u_at = [&](double phi) { return centre + epsilon * (std::cos(phi) * g_x + std::sin(phi) * g_y); };
+  auto rotated = [&](double phi) { return std::polar(1., -n * phi) * u_at(phi); };
+  const double step = 2 * pi / samples;
+  double previous = rotated(0.).imag();
+  for(int s = 1; s <= samples; ++s) {
+    const double phi = s * step;
+    const double current = rotated(phi).imag();
+    if(previous == 0. || (previous < 0.) != (current < 0.)) {
+      double lo = phi - step, hi = phi;
+      double f_lo = previous;
+      if(previous != 0.)
+        for(int it = 0; it < 60; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          const double f_mid = rotated(mid).imag();
+          if((f_mid < 0.) == (f_lo < 0.)) {
+            lo = mid;
+            f_lo = f_mid;
+          } else
+            hi = mid;
+        }
+      const double root = previous == 0. ? phi - step : 0.5 * (lo + hi);
+      const double c = rotated(root).real();
+      if(c > 0. || (c < 0. && n % 2 == 1)) {
+        Radial_direction r;
+        r.angle = std::remainder(root, 2 * pi);
+        r.direction = field.surface().face_direction(face, r.angle);
+        r.outgoing = c > 0.;
+        out.push_back(r);
+      }
+    }
+    previous = current;
+  }
+  return out;
+}
+
+Error_code trace_separatrices(const Reflection_field& field, const Singularity_report& singularities,
+                              const Streamline_options& options, std::vector<Separatrix>& separatrices)
+{
+  separatrices.clear();
+  if(field.is_empty() || singularities.face_numerators.size() != field.surface().number_of_faces())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  const Streamline_tracer tracer(field, options);
+  for(std::size_t i = 0; i < singularities.singularities.size(); ++i) {
+    const Singularity& s = singularities.singularities[i];
+    for(const Radial_direction& r : radial_directions(field, s.face, s.barycentric)) {
+      Separatrix x;
+      x.singularity = i;
+      x.face = s.face;
+      x.index_numerator = s.index_numerator;
+      x.radial = r;
+      x.line.seed_face = s.face;
+      x.line.points.push_back(tracer.charts().point(s.face, s.barycentric));
+      const std::array<double, 2> out_direction{std::cos(r.angle), std::sin(r.angle)};
+      // An incoming separatrix follows the member −e^{iφ} backwards, away from the zero.
+      const std::array<double, 2> member =
+        r.outgoing ? out_direction : std::array<double, 2>{-out_direction[0], -out_direction[1]};
+      x.line.stop_forward = tracer.trace_from(s.face, s.barycentric, member, r.outgoing ? +1 : -1, true, x.line);
+      x.line.stop_backward = Streamline_stop::SINGULAR_FACE;
+      separatrices.push_back(std::move(x));
+    }
+  }
+  return Error_code::OK;
+}
+
+} // namespace ReSy
