@@ -78,7 +78,7 @@ bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Lo
   std::shared_ptr<const ReSy::Field_surface> surface;
   std::string message;
   if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK) {
-    exit_code = fail(error, "--field", "the mesh cannot carry a field: " + message + " (run 'resy repair' first)");
+    exit_code = fail(error, "--field", "the mesh cannot carry a field: " + message);
     return false;
   }
   if(source == "smooth") {

@@ -13,6 +13,9 @@ namespace {
 constexpr int subpixel_bits = 8;
 constexpr std::int64_t subpixel = 1 << subpixel_bits;
 
+/// floor(v / 256) for any sign
+std::int64_t floor_div(std::int64_t v) { return v >= 0 ? v / subpixel : -((-v + subpixel - 1) / subpixel); }
+
 std::uint32_t float_bits(float f)
 {
   std::uint32_t b;
@@ -116,15 +119,15 @@ Error_code rasterize_surface(const Triangle_soup& soup, const Camera& camera, Su
                          x2 = fixed[v[2]][0], y2 = fixed[v[2]][1];
       const std::int64_t ymin = std::min({y0, y1, y2}), ymax = std::max({y0, y1, y2});
       // Sample (i, j) sits at (256 i + 128, 256 j + 128).
-      int j0 = static_cast<int>((ymin - subpixel / 2 + subpixel - 1) >> subpixel_bits);
-      int j1 = static_cast<int>((ymax - subpixel / 2) >> subpixel_bits);
+      int j0 = static_cast<int>(floor_div(ymin - subpixel / 2 + subpixel - 1));
+      int j1 = static_cast<int>(floor_div(ymax - subpixel / 2));
       j0 = std::max(j0, y_lo);
       j1 = std::min(j1, y_hi);
       if(j0 > j1)
         continue;
       const std::int64_t xmin = std::min({x0, x1, x2}), xmax = std::max({x0, x1, x2});
-      int i0 = static_cast<int>((xmin - subpixel / 2 + subpixel - 1) >> subpixel_bits);
-      int i1 = static_cast<int>((xmax - subpixel / 2) >> subpixel_bits);
+      int i0 = static_cast<int>(floor_div(xmin - subpixel / 2 + subpixel - 1));
+      int i1 = static_cast<int>(floor_div(xmax - subpixel / 2));
       i0 = std::max(i0, 0);
       i1 = std::min(i1, W - 1);
       if(i0 > i1)
@@ -150,13 +153,15 @@ Error_code rasterize_surface(const Triangle_soup& soup, const Camera& camera, Su
       const double inv_area = 1. / static_cast<double>(sign * area);
       const double q0 = key_value[v[0]], q1 = key_value[v[1]], q2 = key_value[v[2]];
       for(int j = j0; j <= j1; ++j) {
-        const std::int64_t py = (static_cast<std::int64_t>(j) << subpixel_bits) + subpixel / 2;
-        const std::int64_t px0 = (static_cast<std::int64_t>(i0) << subpixel_bits) + subpixel / 2;
+        const std::int64_t py = static_cast<std::int64_t>(j) * subpixel + subpixel / 2;
+        const std::int64_t px0 = static_cast<std::int64_t>(i0) * subpixel + subpixel / 2;
         std::int64_t w0 = A[0] * px0 + B[0] * py + C[0];
         std::int64_t w1 = A[1] * px0 + B[1] * py + C[1];
         std::int64_t w2 = A[2] * px0 + B[2] * py + C[2];
         std::uint64_t* row = result.keys.data() + static_cast<std::size_t>(j) * W;
-        for(int i = i0; i <= i1; ++i, w0 += A[0] << subpixel_bits, w1 += A[1] << subpixel_bits, w2 += A[2] << subpixel_bits) {
+        // Steps of one sample (a multiplication: shifting a negative value left is undefined).
+        const std::int64_t s0 = A[0] * subpixel, s1 = A[1] * subpixel, s2 = A[2] * subpixel;
+        for(int i = i0; i <= i1; ++i, w0 += s0, w1 += s1, w2 += s2) {
           if((w0 | w1 | w2) < 0)
             continue;
           // Barycentrics of the unbiased edge functions (the bias is below the float resolution).

@@ -21,8 +21,9 @@ struct Render_options
 {
   int width = 800, height = 800;   ///< output size in pixels, each in [1, 16384]
   View_options view;
-  /// samples per pixel along each axis (anti-aliasing), in [1, 8]; lowered automatically so that
-  /// the sample raster stays below 2^26 samples (about 512 MB of buffers)
+  /// samples per pixel along each axis (anti-aliasing), in [1, 8]; lowered automatically (down to
+  /// 1) while the sample raster exceeds 2^26 samples. Buffers take about 16 bytes per sample, so
+  /// 16384 x 16384 at one sample per pixel needs about 4 GB
   int supersampling = 2;
   int threads = 0;                 ///< worker threads, 0 = hardware concurrency (at most 8)
   bool draw_seams = false;         ///< the section's seam edges (where the side colour flips)
