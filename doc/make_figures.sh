@@ -25,7 +25,7 @@ mkdir -p "$out"
 
 # Boy's surface (Bryant-Kusner), seen from below: streamlines and singularities of the smoothest
 # 4-direction field (red positive, blue negative index; the numerators add up to N chi = 4).
-"$resy" render --shape boy-bryant-kusner --resolution 64 -o "$out/boy_field.png" --size 500x500 --view 0,-60 --separation 14 \
+"$resy" render --shape boy-bryant-kusner --resolution 64 -o "$out/boy_field.png" --size 480x480 --view 0,-60 --separation 16 \
   --seams --field smooth -N 4 --streamlines --singularities
 
 # Pen-and-ink hatching of the Klein bottle along the same kind of field (SVG, with a PNG preview).
