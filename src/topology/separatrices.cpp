@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <fstream>
+#include <iomanip>
 
 namespace ReSy {
 
@@ -100,6 +102,37 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
     }
   }
   return Error_code::OK;
+}
+
+Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n)
+{
+  std::ofstream out(path);
+  if(!out)
+    return Error_code::ERROR_CANNOT_WRITE_FILE;
+  out << "# ReSy separatrices: " << separatrices.size() << " polylines, grouped by singularity\n" << std::setprecision(10);
+  for(const Separatrix& x : separatrices)
+    for(const Point_3d& p : x.line.points)
+      out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  std::size_t base = 1;
+  std::size_t group = static_cast<std::size_t>(-1);
+  for(const Separatrix& x : separatrices) {
+    if(x.singularity != group) {
+      group = x.singularity;
+      out << "g singularity_" << group << '\n';
+    }
+    out << "# singularity " << x.singularity << " face " << x.face << " index " << x.index_numerator << '/' << n
+        << (x.radial.outgoing ? " outgoing" : " incoming") << " length " << x.line.length << " stop "
+        << streamline_stop_name(x.line.stop_forward) << '\n';
+    if(x.line.points.size() >= 2) {
+      out << 'l';
+      for(std::size_t k = 0; k < x.line.points.size(); ++k)
+        out << ' ' << base + k;
+      out << '\n';
+    }
+    base += x.line.points.size();
+  }
+  out.close();
+  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
 }
 
 } // namespace ReSy

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace ReSy {
@@ -54,6 +55,14 @@ struct Separatrix
  */
 Error_code trace_separatrices(const Reflection_field& field, const Singularity_report& singularities,
                               const Streamline_options& options, std::vector<Separatrix>& separatrices);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * writes separatrices as an OBJ file: one group `g singularity_<i>` per singularity, one `l`
+ * record per separatrix, each preceded by a comment with its singularity, index and stop reason.
+ * \returns `OK` or `ERROR_CANNOT_WRITE_FILE`
+ */
+Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n);
 
 } // namespace ReSy
 
