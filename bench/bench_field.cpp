@@ -81,7 +81,7 @@ void run(const char* name, bool klein, int nu, int nv)
 
   ReSy::Field_options options;
   options.n = 4;
-  options.max_iterations = 5000;
+  options.max_iterations = 5000; // let the eigensolver converge, to time it to the default tolerance
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   t = Clock::now();

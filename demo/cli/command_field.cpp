@@ -32,6 +32,8 @@ int run_field(const std::vector<std::string>& args)
     "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
     "tolerance", po::value<double>()->default_value(ReSy::Field_options().tolerance), "relative eigen-residual")(
     "max-iterations", po::value<int>()->default_value(ReSy::Field_options().max_iterations), "eigensolver iteration cap")(
+    "block-size", po::value<int>()->default_value(ReSy::Field_options().block_size), "eigensolver block size (1..32)")(
+    "solver", po::value<std::string>()->default_value("auto"), "auto, direct (LDLT) or iterative (conjugate gradients)")(
     "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
     "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
     "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
@@ -53,6 +55,9 @@ int run_field(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary", "must be 'free' or 'aligned', not '" + boundary + "'");
   if(weights != "cotan" && weights != "uniform")
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights", "must be 'cotan' or 'uniform', not '" + weights + "'");
+  const std::string solver = vm["solver"].as<std::string>();
+  if(solver != "auto" && solver != "direct" && solver != "iterative")
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--solver", "must be 'auto', 'direct' or 'iterative', not '" + solver + "'");
   if(method == "design" && !vm.count("constraints"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method design", "needs --constraints FILE");
   if(method == "smooth" && vm.count("constraints"))
@@ -84,6 +89,10 @@ int run_field(const std::vector<std::string>& args)
   field_options.weights = weights == "uniform" ? ReSy::Laplacian_weights::UNIFORM : ReSy::Laplacian_weights::COTAN;
   field_options.tolerance = vm["tolerance"].as<double>();
   field_options.max_iterations = vm["max-iterations"].as<int>();
+  field_options.block_size = vm["block-size"].as<int>();
+  field_options.solver = solver == "direct"      ? ReSy::Linear_solver_kind::DIRECT
+                         : solver == "iterative" ? ReSy::Linear_solver_kind::ITERATIVE
+                                                 : ReSy::Linear_solver_kind::AUTOMATIC;
 
   std::vector<ReSy::Design_element> elements;
   if(method == "design") {
@@ -143,6 +152,8 @@ int run_field(const std::vector<std::string>& args)
     j["iterations"] = report.iterations;
     j["residual"] = report.residual;
     j["converged"] = report.converged;
+    j["solver"] = report.direct_solver ? "direct" : "iterative";
+    j["linear_iterations"] = report.linear_iterations;
     j["constrained_vertices"] = report.constrained_vertices;
     j["design_elements"] = elements.size();
     Json list = Json::array();

@@ -149,7 +149,6 @@ private:
 
 /// inner tolerance and cap of the iterative preconditioner of the eigensolver
 constexpr double preconditioner_tolerance = 1e-2;
-constexpr int preconditioner_iterations = 20;
 
 /// M-orthonormalizes the columns of S in place (modified Gram–Schmidt, twice) and drops columns
 /// that become negligible; returns the number of columns kept (moved to the front).
@@ -319,7 +318,7 @@ Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& m
       sigma = std::max(0., smallest);
     }
     Eigen::MatrixXd W;
-    if(!solver.solve(R, W, preconditioner_tolerance, preconditioner_iterations, sigma))
+    if(!solver.solve(R, W, preconditioner_tolerance, options.preconditioner_iterations, sigma))
       return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the preconditioned solve produced non-finite values", message);
     if(const Error_code code = rayleigh_ritz(&W); code != Error_code::OK)
       return code;
@@ -342,6 +341,10 @@ Error_code check_field_options(const Field_options& options, std::string* messag
     return fail(Error_code::ERROR_INVALID_ARGUMENT, "the tolerance must be positive", message);
   if(options.max_iterations < 1)
     return fail(Error_code::ERROR_INVALID_ARGUMENT, "max_iterations must be at least 1", message);
+  if(options.preconditioner_iterations < 1)
+    return fail(Error_code::ERROR_INVALID_ARGUMENT, "preconditioner_iterations must be at least 1", message);
+  if(!(options.linear_tolerance > 0.) || !std::isfinite(options.linear_tolerance))
+    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the linear tolerance must be positive", message);
   if(options.block_size < 1 || options.block_size > 32)
     return fail(Error_code::ERROR_INVALID_ARGUMENT, "block_size must be between 1 and 32", message);
   return Error_code::OK;

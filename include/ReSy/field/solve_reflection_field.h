@@ -52,6 +52,7 @@ struct Field_options
   std::uint32_t seed = 1;                      ///< seed of the start vectors
   Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
   double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
+  int preconditioner_iterations = 20;          ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
 
   static constexpr int max_symmetry = 360;
 };
