@@ -10,7 +10,7 @@ target_compile_definitions(resy_test_support PRIVATE
   RESY_DEFAULT_EXTERNAL_DATA="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
 
 # Layers whose tests use other layers.
-set(RESY_TEST_LINK_field resy_field resy_shapes)
+set(RESY_TEST_LINK_field resy_field resy_shapes resy_IO)
 set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
 set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary

@@ -17,6 +17,8 @@
 #include <CGAL/number_utils.h>
 #include <CGAL/property_map.h>
 
+#include <ReSy/internal/gather_triangle_soup.h>
+
 #include <complex>
 #include <cstdint>
 #include <memory>
@@ -55,8 +57,14 @@ inline Error_code solve_on_soup(const Triangle_soup& soup, const Field_options& 
  * \tparam ReflectionFieldMap a model of `ReflectionFieldMap` (doc/Concepts/ReflectionFieldMap.h) with
  *         `std::size_t` as key type
  *
- * \param report, field, message optional outputs: the solver report, the field with its frames
- *        (for directions and interpolation), a one-line description of a failure
+ * \param points the soup's points
+ * \param triangles the soup's triangles, as stored
+ * \param field_map receives the power representative of every used vertex
+ * \param options the symmetry order and solver knobs
+ * \param elements design elements (empty: the smoothest field)
+ * \param report optional output: the solver report
+ * \param field optional output: the field with its frames (for directions and interpolation)
+ * \param message optional output: a one-line description of a failure
  * \returns `OK`, the input errors of `make_field_surface()`, or the solver errors
  */
 template <typename PointRange, typename TriangleRange, typename ReflectionFieldMap,
@@ -72,22 +80,8 @@ Error_code compute_reflection_field(const PointRange& points,
                                     std::string* message = nullptr)
 {
   Triangle_soup soup;
-  soup.points.reserve(points.size());
-  for(const auto& p : points)
-    soup.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-  soup.triangles.reserve(triangles.size());
-  for(const auto& t : triangles) {
-    std::array<std::uint32_t, 3> idx{};
-    std::size_t n = 0;
-    for(auto i : t) {
-      if(n == 3)
-        return Error_code::ERROR_DEGENERATE_POLYGON;
-      idx[n++] = static_cast<std::uint32_t>(i);
-    }
-    if(n != 3)
-      return Error_code::ERROR_DEGENERATE_POLYGON;
-    soup.triangles.push_back(idx);
-  }
+  if(const Error_code code = internal::gather_triangle_soup(points, triangles, soup); code != Error_code::OK)
+    return code;
   Reflection_field result;
   Field_report local_report;
   const Error_code code = internal::solve_on_soup(soup, options, elements, result, local_report, message);

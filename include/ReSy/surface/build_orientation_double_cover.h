@@ -4,6 +4,7 @@
 #define RESY_SURFACE_BUILD_ORIENTATION_DOUBLE_COVER_H
 
 #include <ReSy/Error_code.h>
+#include <ReSy/internal/gather_triangle_soup.h>
 #include <ReSy/surface/Cover_connectivity.h>
 #include <ReSy/surface/Soup_connectivity.h>
 #include <ReSy/Triangle_soup.h>
@@ -71,26 +72,13 @@ Error_code build_orientation_double_cover(const PointRange& points,
 
   // Gather into the compiled core's arrays.
   Triangle_soup soup;
-  soup.points.reserve(points.size());
-  for(const auto& p : points)
-    soup.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-  soup.triangles.reserve(triangles.size());
-  for(const auto& t : triangles) {
-    std::array<std::size_t, 3> idx{};
-    std::size_t n = 0;
-    for(auto i : t) {
-      if(n == 3)
-        return Error_code::ERROR_DEGENERATE_POLYGON;
-      idx[n++] = static_cast<std::size_t>(i);
-    }
-    if(n != 3)
+  if(const Error_code code = internal::gather_triangle_soup(points, triangles, soup); code != Error_code::OK)
+    return code;
+  for(const auto& t : soup.triangles) {
+    if(t[0] >= soup.points.size() || t[1] >= soup.points.size() || t[2] >= soup.points.size())
+      return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
       return Error_code::ERROR_DEGENERATE_POLYGON;
-    for(std::size_t i : idx)
-      if(i >= points.size())
-        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
-    if(idx[0] == idx[1] || idx[1] == idx[2] || idx[2] == idx[0])
-      return Error_code::ERROR_DEGENERATE_POLYGON;
-    soup.triangles.push_back({static_cast<std::uint32_t>(idx[0]), static_cast<std::uint32_t>(idx[1]), static_cast<std::uint32_t>(idx[2])});
   }
   const Soup_connectivity connectivity(soup);
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e)
