@@ -2,8 +2,6 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/topology/edit_singularities.h>
 
-#include <ReSy/field/Design_element.h>
-#include <ReSy/field/internal/field_constraints.h>
 #include <ReSy/internal/Union_find.h>
 #include <ReSy/topology/internal/face_charts.h>
 
@@ -23,8 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t invalid = Field_surface::invalid;
-/// the largest singular element the field layer builds (its `rings` limit)
-constexpr int max_element_rings = 16;
 
 Point_3d centroid(const Field_surface& surface, std::uint32_t f)
 {
@@ -211,6 +207,247 @@ Error_code solve_dirichlet(const Field_surface& surface, int n, Laplacian_weight
   return Error_code::OK;
 }
 
+constexpr double two_pi = 6.28318530717958647692;
+
+double wrap_angle(double a) { return a - two_pi * std::round(a / two_pi); }
+
+/// Sparse SPD solve of a scalar problem on the free vertices; false if it fails.
+bool solve_scalar(const std::vector<Eigen::Triplet<double>>& triplets, Eigen::Index size, const Eigen::VectorXd& rhs,
+                  Eigen::VectorXd& x)
+{
+  Eigen::SparseMatrix<double> A(size, size);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+  if(ldlt.info() != Eigen::Success)
+    return false;
+  x = ldlt.solve(rhs);
+  return ldlt.info() == Eigen::Success && x.allFinite();
+}
+
+/*
+ * Re-solves the field on the interior of a disk region R so that its triangles get the index
+ * numerators `wanted` (0 everywhere for a cancellation), keeping every other value.
+ *
+ * A linear (Dirichlet) re-solve of the representatives would keep the zeros of a field that is
+ * already nearly harmonic, such as a smoothest field, so the directions are solved as lifted
+ * angles instead (the angle form of math.md §1.1/§2.1). R is a disk, so its vertex frames can be
+ * given signs σ_v that make every edge orientation-preserving (σ flips across `edge_flips`); with
+ * b_v = σ_v·arg(u_v), the field layer's Δ of edge e = (i, j) is σ_j·(b_j − b_i − c_e) mod 2π, c_e =
+ * σ_j·N·κ_e. Writing b_j − b_i − c_e = 2π p_e + d_e with |d_e| < π, the numerator of a triangle is
+ * (N K_f − Σ ε c_e)/2π − Σ ε p_e (ε the boundary orientation of the triangle in R), so the index
+ * changes only through the integer jumps p_e. The jumps are changed along a spanning tree of the
+ * dual graph of R (edges with a free end), which moves every unit of index to where it is wanted
+ * (Stokes: the total is kept); then the angles b minimize Σ w_e (b_j − b_i − c_e − 2π p_e)² with
+ * the values outside the interior fixed — a lifted harmonic angle field, without zeros as long as
+ * every |d_e| stays below π. The moduli are the harmonic interpolation of the fixed ones; with an
+ * `exact_face` the moduli at its corners are set so that its interpolant vanishes at `exact_b`.
+ */
+Error_code resolve_region(const Reflection_field& field, const Singularity_report& singularities,
+                          const std::vector<std::uint8_t>& in, const std::vector<std::uint32_t>& region_faces,
+                          const std::unordered_map<std::uint32_t, int>& wanted, std::uint32_t exact_face,
+                          const std::array<double, 3>& exact_b, Laplacian_weights weights, std::vector<std::uint8_t>& free,
+                          Reflection_field& out, std::string& why)
+{
+  const Field_surface& surface = field.surface();
+  const auto& triangles = surface.soup().triangles;
+  const int n = field.symmetry();
+  const std::uint32_t V = static_cast<std::uint32_t>(surface.number_of_vertices());
+  free = interior_vertices(surface, in);
+  // Edges of R and the signs σ by breadth-first search over them.
+  std::vector<std::uint32_t> edges;
+  {
+    std::unordered_map<std::uint32_t, int> seen;
+    for(std::uint32_t f : region_faces)
+      for(std::uint32_t k = 0; k < 3; ++k)
+        if(seen.emplace(surface.edge_of_side(3 * f + k), 0).second)
+          edges.push_back(surface.edge_of_side(3 * f + k));
+  }
+  std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> incident;
+  for(std::uint32_t e : edges)
+    for(int end = 0; end < 2; ++end)
+      incident[surface.edge_vertices(e)[end]].push_back(e);
+  std::vector<int> sigma(V, 0);
+  {
+    const std::uint32_t root = triangles[region_faces.front()][0];
+    sigma[root] = 1;
+    std::vector<std::uint32_t> stack{root};
+    while(!stack.empty()) {
+      const std::uint32_t v = stack.back();
+      stack.pop_back();
+      for(std::uint32_t e : incident[v]) {
+        const auto& ends = surface.edge_vertices(e);
+        const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
+        const int s = surface.edge_flips(e) ? -sigma[v] : sigma[v];
+        if(sigma[w] == 0) {
+          sigma[w] = s;
+          stack.push_back(w);
+        } else if(sigma[w] != s) {
+          why = "the frames of the region cannot be made consistent (not a disk?)";
+          return Error_code::OK;
+        }
+      }
+    }
+  }
+  // Lifted angles and the jumps of the current field.
+  std::vector<double> b(V, 0.);
+  for(const auto& [v, list] : incident)
+    b[v] = sigma[v] * std::arg(field.representative(v));
+  std::unordered_map<std::uint32_t, double> connection; // c_e
+  std::unordered_map<std::uint32_t, long> jump;         // p_e
+  for(std::uint32_t e : edges) {
+    const auto [i, j] = surface.edge_vertices(e);
+    const double c = sigma[j] * n * surface.edge_transport_angle(e);
+    connection[e] = c;
+    const double x = b[j] - b[i] - c;
+    jump[e] = std::lround((x - wrap_angle(x)) / two_pi);
+  }
+  // The index to move: current minus wanted numerator, per triangle of R.
+  std::unordered_map<std::uint32_t, long> excess;
+  long total = 0;
+  for(std::uint32_t f : region_faces) {
+    const auto it = wanted.find(f);
+    const long x = singularities.face_numerators[f] - (it == wanted.end() ? 0 : it->second);
+    excess[f] = x;
+    total += x;
+  }
+  if(total != 0) {
+    why = "the wanted indices do not sum to those of the region";
+    return Error_code::OK;
+  }
+  // ε_fe: +1 if triangle f, oriented as R (τ_f), runs edge e from its smaller to its larger end.
+  // τ_f follows from σ: σ_v = τ_f · corner_orientation(v in f) for every corner.
+  auto epsilon = [&](std::uint32_t f, std::uint32_t k) {
+    const int tau = sigma[triangles[f][0]] * surface.corner_orientation(3 * f);
+    const std::uint32_t e = surface.edge_of_side(3 * f + k);
+    const bool forward = triangles[f][k] == surface.edge_vertices(e)[0];
+    return tau * (forward ? 1 : -1);
+  };
+  // Dual spanning forest through edges with a free end; leaves pass their excess to their parents.
+  {
+    std::unordered_map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> parent; // face -> (parent, own side)
+    std::unordered_map<std::uint32_t, char> visited;
+    std::vector<std::uint32_t> order;
+    for(std::uint32_t root : region_faces) {
+      if(visited.count(root))
+        continue;
+      visited[root] = 1;
+      const std::size_t first = order.size();
+      order.push_back(root);
+      for(std::size_t q = first; q < order.size(); ++q) {
+        const std::uint32_t f = order[q];
+        for(std::uint32_t k = 0; k < 3; ++k) {
+          const std::uint32_t e = surface.edge_of_side(3 * f + k);
+          const auto& ends = surface.edge_vertices(e);
+          if(!free[ends[0]] && !free[ends[1]])
+            continue; // its jump is fixed by the kept values
+          for(auto it = surface.fan_begin(ends[0]); it != surface.fan_end(ends[0]); ++it) {
+            const std::uint32_t g = Field_surface::corner_face(*it);
+            if(g == f || !in[g] || visited.count(g))
+              continue;
+            for(std::uint32_t m = 0; m < 3; ++m)
+              if(surface.edge_of_side(3 * g + m) == e) {
+                visited[g] = 1;
+                parent[g] = {f, 3 * g + m};
+                order.push_back(g);
+              }
+          }
+        }
+      }
+      for(std::size_t q = order.size() - 1; q > first; --q) {
+        const std::uint32_t f = order[q];
+        const auto [up, side] = parent[f];
+        // With only the parent edge left, Σ_e ε δp_e = excess_f gives δp = ε·excess (ε = ±1);
+        // the parent runs that edge the other way and inherits the excess.
+        jump[surface.edge_of_side(side)] += epsilon(f, side % 3) * excess[f];
+        excess[up] += excess[f];
+        excess[f] = 0;
+      }
+      if(excess[root] != 0) {
+        why = "part of the region is cut off by kept values and holds index";
+        return Error_code::OK;
+      }
+    }
+  }
+  // Lifted harmonic angles and harmonic moduli on the free vertices.
+  std::vector<std::uint32_t> id(V, invalid);
+  std::uint32_t count = 0;
+  for(const auto& [v, list] : incident)
+    if(free[v])
+      id[v] = count++;
+  if(count == 0) {
+    why = "the region has no interior vertex";
+    return Error_code::OK;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd rhs_angle = Eigen::VectorXd::Zero(count), rhs_modulus = Eigen::VectorXd::Zero(count);
+  for(std::uint32_t e : edges) {
+    const auto [i, j] = surface.edge_vertices(e);
+    if(!free[i] && !free[j])
+      continue;
+    const double w = edge_weight(surface, e, weights);
+    const double g = connection[e] + two_pi * static_cast<double>(jump[e]); // b_j − b_i ≈ g
+    for(const std::uint32_t x : {i, j}) {
+      if(!free[x])
+        continue;
+      const std::uint32_t y = x == i ? j : i;
+      triplets.emplace_back(id[x], id[x], w);
+      rhs_angle[id[x]] += w * (x == j ? g : -g);
+      if(free[y])
+        triplets.emplace_back(id[x], id[y], -w);
+      else {
+        rhs_angle[id[x]] += w * b[y];
+        rhs_modulus[id[x]] += w * std::abs(field.representative(y));
+      }
+    }
+  }
+  Eigen::VectorXd angle, modulus;
+  if(!solve_scalar(triplets, count, rhs_angle, angle) || !solve_scalar(triplets, count, rhs_modulus, modulus))
+    return Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM;
+  std::vector<std::complex<double>> values = field.representatives();
+  for(std::uint32_t v = 0; v < V; ++v)
+    if(id[v] != invalid)
+      values[v] = std::polar(std::max(modulus[id[v]], 1e-300), sigma[v] * angle[id[v]]);
+  if(exact_face != invalid) {
+    // Moduli λ_k/b_k at the corners, Σ λ_k e^{iα_k} = 0 (α_k the face-frame angles): the
+    // interpolant then vanishes at exact_b.
+    const auto& t = triangles[exact_face];
+    std::complex<double> unit_in_face[3];
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t c = 3 * exact_face + static_cast<std::uint32_t>(k);
+      const std::complex<double> u = values[t[k]] / std::abs(values[t[k]]);
+      unit_in_face[k] = power_of_angle(surface.vertex_to_face_angle(c), n) * (surface.corner_orientation(c) > 0 ? u : std::conj(u));
+    }
+    // λ ∝ the cofactors of [cos α; sin α; 1].
+    double lambda[3];
+    for(int k = 0; k < 3; ++k) {
+      const std::complex<double>& p = unit_in_face[(k + 1) % 3];
+      const std::complex<double>& q = unit_in_face[(k + 2) % 3];
+      lambda[k] = p.real() * q.imag() - p.imag() * q.real();
+    }
+    const double sum = lambda[0] + lambda[1] + lambda[2];
+    if(!(std::abs(sum) > 0.)) {
+      why = "the target triangle does not wind";
+      return Error_code::OK;
+    }
+    double mean = 0.;
+    for(int k = 0; k < 3; ++k) {
+      lambda[k] /= sum;
+      if(!(lambda[k] > 0.)) {
+        why = "the directions at the target triangle do not surround a zero";
+        return Error_code::OK;
+      }
+      mean += std::abs(values[t[k]]) / 3.;
+    }
+    double scale = 0.;
+    for(int k = 0; k < 3; ++k)
+      scale += lambda[k] / exact_b[k] / 3.;
+    for(int k = 0; k < 3; ++k)
+      values[t[k]] *= (mean / scale) * (lambda[k] / exact_b[k]) / std::abs(values[t[k]]);
+  }
+  out = Reflection_field(field.surface_pointer(), n, std::move(values));
+  return Error_code::OK;
+}
+
 /// the closest point of triangle `f` to `p`, as barycentric coordinates (Ericson's regions)
 std::array<double, 3> closest_point(const Field_surface& surface, std::uint32_t f, const Point_3d& p, double& distance)
 {
@@ -336,7 +573,6 @@ Error_code cancel_in_context(const Edit_context& context, std::uint32_t a, std::
                              bool clusters, Reflection_field& result, Edit_report& report)
 {
   const Reflection_field& field = *context.field;
-  const int n = field.symmetry();
   std::vector<std::uint8_t> blocked(field.surface().number_of_faces(), 0);
   if(!clusters)
     for(const Singularity& s : context.singularities.singularities)
@@ -348,23 +584,40 @@ Error_code cancel_in_context(const Edit_context& context, std::uint32_t a, std::
   }
   report.reason = "a singularity remained in the region after " + std::to_string(options.max_rings) + " rings";
   return grow_and_try(context, path, {a, b}, options, clusters, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
-    const std::vector<std::uint8_t> free = interior_vertices(field.surface(), in);
-    std::vector<std::complex<double>> values = field.representatives();
-    report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
-    if(report.free_vertices == 0)
-      return Error_code::OK;
-    if(const Error_code e = solve_dirichlet(field.surface(), n, options.weights, free, values); e != Error_code::OK)
+    std::vector<std::uint8_t> free;
+    Reflection_field candidate;
+    std::string why;
+    if(const Error_code e = resolve_region(field, context.singularities, in, report.region_faces, {}, invalid, {}, options.weights,
+                                           free, candidate, why);
+       e != Error_code::OK)
       return e;
-    Reflection_field candidate(field.surface_pointer(), n, std::move(values));
-    Singularity_report after;
-    compute_singularities(candidate, after);
-    for(std::uint32_t f : report.region_faces)
-      if(after.face_numerators[f] != 0) {
-        report.reason = "singular triangles remained in the region after " + std::to_string(options.max_rings) + " rings";
+    report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
+    auto clean = [&](const Reflection_field& x) {
+      if(x.is_empty())
+        return false;
+      Singularity_report after;
+      compute_singularities(x, after);
+      for(std::uint32_t f : report.region_faces)
+        if(after.face_numerators[f] != 0)
+          return false;
+      return true;
+    };
+    if(!clean(candidate)) {
+      // Where the lifted angles turn too fast (by more than π/N across an edge), the linear
+      // harmonic extension of the representatives sometimes does better (noise clusters).
+      std::vector<std::complex<double>> values = field.representatives();
+      if(const Error_code e = solve_dirichlet(field.surface(), field.symmetry(), options.weights, free, values);
+         e != Error_code::OK)
+        return e;
+      candidate = Reflection_field(field.surface_pointer(), field.symmetry(), std::move(values));
+      if(!clean(candidate)) {
+        report.reason = why.empty() ? "singular triangles remained in the region after " + std::to_string(options.max_rings) + " rings"
+                                    : why + " (" + std::to_string(report.rings) + " rings)";
         return Error_code::OK;
       }
+    }
     result = std::move(candidate);
-    report.reason = "cancelled the pair in a disk of " + std::to_string(report.region_faces.size()) + " triangles (" +
+    report.reason = "cancelled in a disk of " + std::to_string(report.region_faces.size()) + " triangles (" +
                     std::to_string(report.rings) + " rings)";
     done = true;
     return Error_code::OK;
@@ -549,138 +802,35 @@ Error_code move_singularity(const Reflection_field& field, std::size_t index, co
     report.reason = "no path of triangles joins the singularity to the target without passing another one";
     return Error_code::OK;
   }
-  // The element must cover the old zero, so that no trace of it survives: its rings reach from
-  // the target triangle to the old one.
-  int element_rings = 0;
-  {
-    std::vector<int> hops(surface.number_of_vertices(), -1);
-    std::vector<std::uint32_t> frontier;
-    for(std::uint32_t v : surface.soup().triangles[target_face]) {
-      hops[v] = 0;
-      frontier.push_back(v);
-    }
-    const auto& old_corners = surface.soup().triangles[s.face];
-    auto reached = [&] { return hops[old_corners[0]] >= 0 && hops[old_corners[1]] >= 0 && hops[old_corners[2]] >= 0; };
-    while(!reached() && !frontier.empty() && element_rings <= max_element_rings) {
-      std::vector<std::uint32_t> next;
-      for(std::uint32_t v : frontier)
-        for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
-          const auto& ends = surface.edge_vertices(*it);
-          const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
-          if(hops[w] < 0) {
-            hops[w] = element_rings + 1;
-            next.push_back(w);
-          }
-        }
-      frontier.swap(next);
-      ++element_rings;
-    }
-    element_rings = std::max(1, element_rings);
-    if(element_rings > max_element_rings) {
-      report.reason = "the target is more than " + std::to_string(max_element_rings - 1) +
-                      " edges from the singularity; move it in shorter steps";
-      return Error_code::OK;
-    }
-  }
-  // The element's phase: the rotation (of its reference direction) that best matches the old
-  // directions on its support, weighted by the distance from the target.
-  internal::Field_constraints element(surface.number_of_vertices());
-  std::vector<std::uint32_t> element_support;
-  {
-    const Surface_location at = Surface_location::in_face(target_face, target_b);
-    const Point_3d centre = location_point(surface, at);
-    double best_mismatch = std::numeric_limits<double>::infinity();
-    constexpr int candidates = 72;
-    for(int c = 0; c < candidates; ++c) {
-      Design_element e = Design_element::singular(at, s.index_numerator);
-      e.rings = element_rings;
-      e.direction = surface.face_direction(target_face, 2 * 3.14159265358979323846 * c / candidates);
-      internal::Field_constraints trial(surface.number_of_vertices());
-      std::vector<std::vector<std::uint32_t>> vertices;
-      std::string message;
-      if(internal::add_design_elements(surface, n, {e}, trial, vertices, &message) != Error_code::OK || vertices.empty())
-        continue;
-      double mismatch = 0.;
-      for(std::uint32_t v : vertices[0]) {
-        const std::complex<double> old = field.representative(v);
-        const double modulus = std::abs(old);
-        if(!(modulus > 0.))
-          continue;
-        mismatch += distance_3(surface.soup().points[v], centre) * std::norm(trial.hard_value[v] - old / modulus);
-      }
-      if(mismatch < best_mismatch) {
-        best_mismatch = mismatch;
-        element = trial;
-        element_support = vertices[0];
-      }
-    }
-    if(element_support.empty()) {
-      report.reason = "no singular element could be built at the target";
-      return Error_code::OK;
-    }
-  }
-  // In the target triangle the exact linear element s·e^{ic}·w (or w̄), whose interpolant
-  // vanishes exactly at the target, with the phase and scale of the element's values there.
-  const auto& charts = context.charts;
-  const auto& corners = surface.soup().triangles[target_face];
-  std::complex<double> exact[3];
-  {
-    const auto xt = charts.to_chart(target_face, target_b);
-    std::complex<double> model[3], match = 0.;
-    double model_size = 0., element_size = 0.;
-    for(int k = 0; k < 3; ++k) {
-      const auto& q = charts.corner(target_face, k);
-      const std::complex<double> w(q[0] - xt[0], q[1] - xt[1]);
-      model[k] = s.index_numerator > 0 ? w : std::conj(w);
-      const std::uint32_t c = 3 * target_face + static_cast<std::uint32_t>(k);
-      const std::complex<double> u = element.is_hard[corners[k]] ? element.hard_value[corners[k]] : std::complex<double>(1., 0.);
-      const std::complex<double> in_face =
-        power_of_angle(surface.vertex_to_face_angle(c), n) * (surface.corner_orientation(c) > 0 ? u : std::conj(u));
-      match += std::conj(model[k]) * in_face;
-      model_size += std::abs(model[k]);
-      element_size += std::abs(in_face);
-    }
-    const std::complex<double> phase = std::abs(match) > 0. ? match / std::abs(match) : std::complex<double>(1., 0.);
-    const double scale = model_size > 0. ? element_size / model_size : 1.;
-    for(int k = 0; k < 3; ++k) {
-      const std::uint32_t c = 3 * target_face + static_cast<std::uint32_t>(k);
-      const std::complex<double> u = scale * phase * model[k] / power_of_angle(surface.vertex_to_face_angle(c), n);
-      exact[k] = surface.corner_orientation(c) > 0 ? u : std::conj(u);
-    }
-  }
-  report.reason = "no region of up to " + std::to_string(element_rings + 1 + options.max_rings) +
-                  " rings around the path held the element with only the moved singularity";
-  Edit_options grown = options;
-  grown.initial_rings = options.initial_rings + element_rings + 1;
-  grown.max_rings = options.max_rings + element_rings + 1;
+  report.reason = "a singularity other than the moved one remained in the region after " +
+                  std::to_string(options.max_rings) + " rings";
+  const std::unordered_map<std::uint32_t, int> wanted{{target_face, s.index_numerator}};
   const Error_code code = grow_and_try(
-    context, path, {s.face}, grown, false, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
-      std::vector<std::uint8_t> free = interior_vertices(surface, in);
-      for(std::uint32_t v : element_support)
-        if(!free[v])
-          return Error_code::OK; // the element needs a shell of free vertices around it: grow
-      std::vector<std::complex<double>> values = field.representatives();
-      for(std::uint32_t v : element_support) {
-        values[v] = element.hard_value[v];
-        free[v] = 0;
-      }
-      for(int k = 0; k < 3; ++k) {
-        values[corners[k]] = exact[k];
-        free[corners[k]] = 0;
-      }
-      report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
-      if(const Error_code e = solve_dirichlet(surface, n, options.weights, free, values); e != Error_code::OK)
+    context, path, {s.face}, options, false, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
+      const std::vector<std::uint8_t> interior = interior_vertices(surface, in);
+      for(std::uint32_t v : surface.soup().triangles[target_face])
+        if(!interior[v])
+          return Error_code::OK; // the exact zero needs free corners: grow
+      std::vector<std::uint8_t> free;
+      Reflection_field candidate;
+      std::string why;
+      if(const Error_code e = resolve_region(field, context.singularities, in, report.region_faces, wanted, target_face,
+                                             target_b, options.weights, free, candidate, why);
+         e != Error_code::OK)
         return e;
-      Reflection_field candidate(field.surface_pointer(), n, std::move(values));
+      report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
+      if(candidate.is_empty()) {
+        report.reason = why + " (" + std::to_string(report.rings) + " rings)";
+        return Error_code::OK;
+      }
       Singularity_report after;
       compute_singularities(candidate, after);
       for(std::uint32_t f : report.region_faces)
         if(after.face_numerators[f] != (f == target_face ? s.index_numerator : 0))
           return Error_code::OK;
       result = std::move(candidate);
-      report.reason = "moved the singularity to triangle " + std::to_string(target_face) + " with an element of " +
-                      std::to_string(element_rings) + " rings in a disk of " + std::to_string(report.region_faces.size()) +
-                      " triangles (" + std::to_string(report.rings) + " rings around the path)";
+      report.reason = "moved the singularity to triangle " + std::to_string(target_face) + " in a disk of " +
+                      std::to_string(report.region_faces.size()) + " triangles (" + std::to_string(report.rings) + " rings)";
       done = true;
       return Error_code::OK;
     });

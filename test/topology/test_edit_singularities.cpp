@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <tuple>
 
 using namespace topology_test;
 
@@ -204,43 +205,47 @@ TEST_CASE("cancel_singularity_pair: refuses what it cannot do, with a reason, an
   check_unchanged_outside(field, result, report);
 }
 
-TEST_CASE("cancel_singularity_pair: close pairs on non-orientable surfaces, Poincare-Hopf kept")
+TEST_CASE("cancel_singularity_pair: pairs of smoothest fields on non-orientable surfaces, Poincare-Hopf kept")
 {
+  // A smoothest field is nearly harmonic, so a linear re-solve of the representatives would give
+  // the pair back; the lifted-angle re-solve removes it. The twelve closest opposite pairs are tried:
+  // each either disappears (and nothing else changes) or is refused for a stated reason.
   for(const std::string name : {"klein-bottle", "boy", "klein-figure8"}) {
     const auto surface = surface_of(ReSy_test::randomly_reversed(shape(name, 24), 0.3, 9));
     const int n = 4;
     const auto field = smoothest(surface, n);
     const auto before = singularities_of(field);
     REQUIRE(before.numerator_sum == n * surface->euler_characteristic());
-    // The closest pair of opposite singularities.
-    double best = 1e300;
-    std::size_t bi = 0, bj = 0;
+    std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;
     for(std::size_t i = 0; i < before.singularities.size(); ++i)
       for(std::size_t j = 0; j < before.singularities.size(); ++j)
-        if(before.singularities[i].index_numerator == 1 && before.singularities[j].index_numerator == -1) {
-          const double d = distance(before.singularities[i].position, before.singularities[j].position);
-          if(d < best) {
-            best = d;
-            bi = i;
-            bj = j;
-          }
-        }
-    if(best > 1e299) {
-      WARN(name << ": no pair of opposite singularities in the smoothest field");
-      continue;
+        if(before.singularities[i].index_numerator == 1 && before.singularities[j].index_numerator == -1)
+          pairs.emplace_back(distance(before.singularities[i].position, before.singularities[j].position), i, j);
+    std::sort(pairs.begin(), pairs.end());
+    REQUIRE(!pairs.empty());
+    int succeeded = 0;
+    for(std::size_t q = 0; q < std::min<std::size_t>(12, pairs.size()); ++q) {
+      const auto [d, i, j] = pairs[q];
+      ReSy::Reflection_field result;
+      ReSy::Edit_report report;
+      REQUIRE(ReSy::cancel_singularity_pair(field, i, j, ReSy::Edit_options(), result, report) == ReSy::Error_code::OK);
+      INFO(name << ": pair at distance " << d << ": " << report.reason);
+      const auto after = singularities_of(result);
+      CHECK(after.numerator_sum == n * surface->euler_characteristic());
+      CHECK(report.numerator_sum_after == report.numerator_sum_before);
+      if(report.success) {
+        ++succeeded;
+        CHECK(after.singularities.size() == before.singularities.size() - 2);
+        CHECK(after.face_numerators[before.singularities[i].face] == 0);
+        CHECK(after.face_numerators[before.singularities[j].face] == 0);
+        check_unchanged_outside(field, result, report);
+      } else {
+        CHECK(report.reason.find("another singularity") != std::string::npos);
+        CHECK(result.representatives() == field.representatives());
+      }
     }
-    ReSy::Reflection_field result;
-    ReSy::Edit_report report;
-    REQUIRE(ReSy::cancel_singularity_pair(field, bi, bj, ReSy::Edit_options(), result, report) == ReSy::Error_code::OK);
-    INFO(name << ": pair at distance " << best << ": " << report.reason);
-    const auto after = singularities_of(result);
-    CHECK(after.numerator_sum == n * surface->euler_characteristic());
-    CHECK(report.numerator_sum_after == report.numerator_sum_before);
-    if(report.success) {
-      CHECK(after.singularities.size() == before.singularities.size() - 2);
-      check_unchanged_outside(field, result, report);
-    } else
-      CHECK(result.representatives() == field.representatives());
+    INFO(name);
+    CHECK(succeeded >= 1);
   }
 }
 
@@ -358,7 +363,8 @@ TEST_CASE("reduce_singularities: noise pairs on a torus with Gaussian vertex noi
                                   << report.seconds << " s");
   CHECK(report.singularities_before == before.singularities.size());
   CHECK(report.singularities_after == after.singularities.size());
-  // Measured: 146 -> 0 in 43 cancellations (σ = 0.2 h; 0.3 h leaves 106 of 464, too dense for 4 h).
+  // Measured (threshold 4 h): σ = 0.2 h 146 -> 4 in 54 cancellations, 0.3 h 464 -> 10, 0.5 h 797 -> 237
+  // (the remaining ones are farther than 4 h from a partner).
   CHECK(report.singularities_before >= 50); // the noise makes pairs
   CHECK(report.singularities_after <= report.singularities_before / 10);
   CHECK(report.singularities_before - report.singularities_after >= 2 * report.cancellations);

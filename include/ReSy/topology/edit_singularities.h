@@ -63,17 +63,23 @@ struct Edit_report
  * cancels the singularities `first` and `second` (indices into the singularities of `field`, as
  * `compute_singularities()` lists them), whose numerators must be opposite (math.md §3.2): the
  * region R is the shortest dual path between their triangles (avoiding other singular
- * triangles), dilated by `initial_rings` rings; R must be a topological disk (χ = 1, one boundary
- * loop) containing no other singularity. The vertices inside R (not on its boundary, not on the
- * surface boundary) are re-solved as the harmonic extension of the values around them
- * (Dirichlet problem of the connection Laplacian; everything else is kept bit for bit), so the
- * index sum of R — and of the surface — cannot change. If a singularity remains in R, R grows by
- * one ring, up to `max_rings`.
+ * triangles), dilated by `initial_rings` vertex rings; R must be a topological disk (χ = 1, one
+ * boundary loop) containing no other singularity. The vertices inside R (not on its boundary, not
+ * on the surface boundary) are re-solved, everything else is kept bit for bit (Dirichlet on the
+ * complement), so the index sum of R — and of the surface — cannot change.
+ *
+ * The re-solve is not the linear harmonic extension of the representatives: that keeps the zeros
+ * of a field that is already nearly harmonic (a smoothest field). Instead the directions are
+ * lifted to real angles on the disk (frames made consistent by signs, integer period jumps moved
+ * along a dual spanning tree so that every triangle gets index 0) and the angles are solved as a
+ * harmonic function with the kept values as boundary data; the moduli are interpolated
+ * harmonically. If a triangle of R still has an index (the angles turn by more than π/N across
+ * an edge), R grows by one ring, up to `max_rings`.
  * \returns `OK` (then `report.success` says whether the pair is gone, and `report.reason` why
  * not: not a disk, another singularity in the way, still singular after `max_rings`), or
  * `ERROR_INVALID_ARGUMENT` (empty field, index out of range, the same singularity twice,
- * numerators that do not cancel), or `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`. On refusal `result` is
- * a copy of `field`.
+ * numerators that do not cancel, bad rings), or `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`. On refusal
+ * `result` is a copy of `field`.
  */
 Error_code cancel_singularity_pair(const Reflection_field& field, std::size_t first, std::size_t second,
                                    const Edit_options& options, Reflection_field& result, Edit_report& report);
@@ -81,16 +87,12 @@ Error_code cancel_singularity_pair(const Reflection_field& field, std::size_t fi
 /*!
  * \ingroup PkgReSyFunctions
  * moves singularity `index` (numerator ±1) to the surface point nearest to `target` (math.md
- * §3.3). A singular element of the same index (the field layer's `Design_element`, built in a
- * transport-consistent chart) is centred at the target, with as many rings as reach the old
- * singular triangle, so that it overwrites the old zero, and with the rotation that best matches
- * the old directions on its support; in the target triangle its values are replaced by the exact
- * linear element `s·e^{ic}·w` (or `s·e^{ic}·w̄`), w the offset from the target in the triangle's
- * chart, whose interpolant vanishes exactly at the target. The region R is the dual path from the
- * old triangle to the target triangle dilated so that one ring of free vertices surrounds the
- * element (plus `initial_rings − 1`, growing up to `max_rings` more); it must be a disk without
- * other singularities. The free vertices of R are re-solved (Dirichlet outside R and on the
- * element). Targets more than 15 edges away are refused: move in steps.
+ * §3.3): the region R is the dual path from its triangle to the target triangle, dilated as for a
+ * cancellation (a disk without other singularities, whose interior holds the target triangle's
+ * corners). Inside R the field is re-solved as for a cancellation, except that the period jumps
+ * carry the index to the target triangle (the branch cut of a singular element there), and the
+ * moduli at its corners are set so that its linear interpolant vanishes exactly at the target.
+ * Values outside R's interior are kept bit for bit, so the index sum cannot change.
  * \returns as `cancel_singularity_pair()`; `ERROR_INVALID_ARGUMENT` also for a numerator other
  * than ±1 or a non-finite target
  */
