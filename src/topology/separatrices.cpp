@@ -23,8 +23,30 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
   if(field.is_empty() || face >= field.surface().number_of_faces() || samples < 8)
     return out;
   const int n = field.symmetry();
-  const internal::Face_charts charts(field.surface());
-  const auto gradient = charts.barycentric_gradients(face);
+  const Field_surface& surface = field.surface();
+  // The chart of this one triangle (as internal::Face_charts builds it): its frame, origin at v0.
+  std::array<std::array<double, 2>, 3> corner{};
+  {
+    const auto& t = surface.soup().triangles[face];
+    const Point_3d& p0 = surface.soup().points[t[0]];
+    for(int k = 1; k < 3; ++k) {
+      const Point_3d& p = surface.soup().points[t[k]];
+      const Vector_3d d{p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]};
+      const Vector_3d& e1 = surface.face_e1(face);
+      const Vector_3d& e2 = surface.face_e2(face);
+      corner[k] = {d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2], d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]};
+    }
+  }
+  const double area2 = (corner[1][0] - corner[0][0]) * (corner[2][1] - corner[0][1]) -
+                       (corner[1][1] - corner[0][1]) * (corner[2][0] - corner[0][0]);
+  if(!(std::abs(area2) > 0.))
+    return out;
+  std::array<std::array<double, 2>, 3> gradient{};
+  for(int k = 0; k < 3; ++k) {
+    const auto& a = corner[(k + 1) % 3];
+    const auto& c = corner[(k + 2) % 3];
+    gradient[k] = {(a[1] - c[1]) / area2, (c[0] - a[0]) / area2};
+  }
   std::complex<double> g_x = 0., g_y = 0.;
   for(int k = 0; k < 3; ++k) {
     const std::complex<double> r = field.vertex_value_in_face(face, k);
@@ -34,12 +56,9 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
   const std::complex<double> centre = field.face_representative(face, barycentric);
   // Radius: a fraction of the triangle's inradius (only matters when the zero was clamped).
   double perimeter = 0.;
-  for(int k = 0; k < 3; ++k) {
-    const auto& a = charts.corner(face, k);
-    const auto& b = charts.corner(face, (k + 1) % 3);
-    perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
-  }
-  const double epsilon = perimeter > 0. ? 0.3 * 2. * field.surface().face_area(face) / perimeter : 1.;
+  for(int k = 0; k < 3; ++k)
+    perimeter += std::hypot(corner[(k + 1) % 3][0] - corner[k][0], corner[(k + 1) % 3][1] - corner[k][1]);
+  const double epsilon = perimeter > 0. ? 0.3 * 2. * surface.face_area(face) / perimeter : 1.;
   auto u_at = [&](double phi) { return centre + epsilon * (std::cos(phi) * g_x + std::sin(phi) * g_y); };
   auto rotated = [&](double phi) { return std::polar(1., -n * phi) * u_at(phi); };
   const double step = 2 * pi / samples;
@@ -65,7 +84,7 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
       if(c > 0. || (c < 0. && n % 2 == 1)) {
         Radial_direction r;
         r.angle = std::remainder(root, 2 * pi);
-        r.direction = field.surface().face_direction(face, r.angle);
+        r.direction = surface.face_direction(face, r.angle);
         r.outgoing = c > 0.;
         out.push_back(r);
       }

@@ -207,6 +207,8 @@ bool Streamline_tracer::closest_member(std::uint32_t face, const std::array<doub
 Streamline_stop Streamline_tracer::trace_from(std::uint32_t face, const std::array<double, 3>& barycentric,
                                               std::array<double, 2> d, int sign, bool leave_straight, Streamline& line) const
 {
+  if(!m_charts || face >= m_charts->number_of_faces())
+    return Streamline_stop::DEGENERATE_FACE;
   const internal::Face_charts& charts = *m_charts;
   const auto& numerators = m_singularities.face_numerators;
   std::uint32_t f = face;

@@ -116,10 +116,11 @@ public:
   Error_code trace(const Streamline_seed& seed, Streamline& line) const;
 
   /*!
-   * traces from a chart point `x` of `face` moving along `sign·d`, `d` a chart direction of the
-   * field (the member followed). The start face is not tested for being singular (`exempt_start`)
-   * and, with `leave_straight`, the first step goes straight along `sign·d` (used at a zero of the
-   * field). Appends points and faces to `line` (its first point must already be there).
+   * traces from the point `barycentric` of `face` moving along `sign·d`, `d` a chart direction of
+   * the field (the member followed; the chart is the face frame). The start face is only tested
+   * for being singular when the tracer comes back into it, and with `leave_straight` the first
+   * step goes straight along `sign·d` (used at a zero of the field). Appends points and faces to
+   * `line` (its first point must already be there) and adds to its length and crossing counts.
    */
   Streamline_stop trace_from(std::uint32_t face, const std::array<double, 3>& barycentric, std::array<double, 2> d,
                              int sign, bool leave_straight, Streamline& line) const;
