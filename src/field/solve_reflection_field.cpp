@@ -8,6 +8,9 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/OrderingMethods>
 #include <Eigen/SparseCore>
+#if defined(RESY_HAS_CHOLMOD)
+#include <cholmod.h>
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -68,8 +71,130 @@ struct Block_amd_ordering
   }
 };
 
+#if defined(RESY_HAS_CHOLMOD)
+/// Pattern of the vertex graph (one node per 2×2 block) of the lower triangle `A`, as CSC arrays.
+void vertex_pattern(const Sparse_matrix& A, std::vector<int>& column_begin, std::vector<int>& rows)
+{
+  const Eigen::Index n = A.rows() / 2;
+  column_begin.assign(static_cast<std::size_t>(n) + 1, 0);
+  rows.clear();
+  for(Eigen::Index c = 0; c < A.outerSize(); c += 2) {
+    for(Sparse_matrix::InnerIterator it(A, c); it; ++it)
+      if(it.row() % 2 == 0)
+        rows.push_back(static_cast<int>(it.row() / 2));
+    column_begin[static_cast<std::size_t>(c / 2) + 1] = static_cast<int>(rows.size());
+  }
+}
+
 /*
- * Solves with A = L_FF + (μ + ε)M_FF: either one sparse LDLT factorization (exact, solves are
+ * Supernodal Cholesky factorization by CHOLMOD: the dense kernels on supernodes factor the
+ * connection Laplacian a few times faster than Eigen's simplicial LDLT. The fill-reducing ordering
+ * is METIS nested dissection (far less fill than AMD on these meshes: 4.0M vs 5.2M entries, 2.4
+ * times fewer flops on the 50k-face torus) of the vertex graph, expanded to the two unknowns of a
+ * vertex: the same fill as METIS on the scalar pattern, for a quarter of the ordering work.
+ */
+class Cholmod_cholesky
+{
+public:
+  Cholmod_cholesky()
+  {
+    cholmod_start(&m_common);
+    m_common.print = 0;
+  }
+  ~Cholmod_cholesky()
+  {
+    if(m_factor)
+      cholmod_free_factor(&m_factor, &m_common);
+    cholmod_finish(&m_common);
+  }
+  Cholmod_cholesky(const Cholmod_cholesky&) = delete;
+  Cholmod_cholesky& operator=(const Cholmod_cholesky&) = delete;
+
+  /// factorizes the symmetric matrix whose lower triangle is `lower` (compressed); false unless definite
+  bool factorize(const Sparse_matrix& lower)
+  {
+    if(m_factor)
+      cholmod_free_factor(&m_factor, &m_common);
+    const std::size_t rows = static_cast<std::size_t>(lower.rows());
+    if(!lower.isCompressed() || rows % 2 != 0)
+      return false;
+    std::vector<int> column_begin, vertex_rows;
+    vertex_pattern(lower, column_begin, vertex_rows);
+    const std::size_t n = rows / 2;
+    std::vector<double> ones(vertex_rows.size(), 1.);
+    cholmod_sparse graph = view(n, column_begin.data(), vertex_rows.data(), ones.data(), vertex_rows.size());
+    std::vector<int> vertex_order(n);
+    bool ordered = n > 1 && cholmod_metis(&graph, nullptr, 0, 0, vertex_order.data(), &m_common) != 0;
+    if(!ordered)
+      ordered = cholmod_amd(&graph, nullptr, 0, vertex_order.data(), &m_common) != 0;
+    if(!ordered)
+      for(std::size_t v = 0; v < n; ++v)
+        vertex_order[v] = static_cast<int>(v);
+    std::vector<int> order(rows);
+    for(std::size_t v = 0; v < n; ++v) {
+      order[2 * v] = 2 * vertex_order[v];
+      order[2 * v + 1] = 2 * vertex_order[v] + 1;
+    }
+    cholmod_sparse matrix = view(rows, const_cast<int*>(lower.outerIndexPtr()), const_cast<int*>(lower.innerIndexPtr()),
+                                 const_cast<double*>(lower.valuePtr()), static_cast<std::size_t>(lower.nonZeros()));
+    m_common.nmethods = 1;
+    m_common.method[0].ordering = CHOLMOD_GIVEN;
+    m_common.postorder = 1;
+    m_common.supernodal = CHOLMOD_SUPERNODAL;
+    m_factor = cholmod_analyze_p(&matrix, order.data(), nullptr, 0, &m_common);
+    if(!m_factor)
+      return false;
+    return cholmod_factorize(&matrix, m_factor, &m_common) != 0 && m_common.status == CHOLMOD_OK &&
+           m_factor->minor == m_factor->n;
+  }
+
+  bool too_large() const { return m_common.status == CHOLMOD_OUT_OF_MEMORY || m_common.status == CHOLMOD_TOO_LARGE; }
+
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
+    cholmod_dense b{};
+    b.nrow = static_cast<std::size_t>(B.rows());
+    b.ncol = static_cast<std::size_t>(B.cols());
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(B.data());
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, m_factor, &b, &m_common);
+    if(!x)
+      return false;
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
+    cholmod_free_dense(&x, &m_common);
+    return true;
+  }
+
+private:
+  /// a symmetric CHOLMOD matrix (lower triangle stored) on the caller's arrays
+  static cholmod_sparse view(std::size_t n, int* column_begin, int* rows, double* values, std::size_t nonzeros)
+  {
+    cholmod_sparse A{};
+    A.nrow = A.ncol = n;
+    A.nzmax = nonzeros;
+    A.p = column_begin;
+    A.i = rows;
+    A.x = values;
+    A.stype = -1;
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    return A;
+  }
+
+  cholmod_common m_common;
+  cholmod_factor* m_factor = nullptr;
+};
+#endif
+
+/*
+ * Solves with A = L_FF + (μ + ε)M_FF: either one sparse Cholesky factorization (CHOLMOD if the
+ * build found it, else Eigen's SimplicialLDLT; exact, solves are
  * cheap, but the factorization costs O(n^1.5) time and O(n log n) memory), or Jacobi-preconditioned
  * conjugate gradients (O(n) memory, no set-up). For the eigensolver the iterative variant solves
  * (A + σM) on the eigen rows to a loose tolerance: LOBPCG only needs an approximate inverse, and
@@ -83,13 +208,27 @@ public:
   {}
 
   bool is_direct() const { return m_direct; }
+  void use_iterative() { m_direct = false; }
+  /// whether a failed factorization ran out of memory or of 32-bit indices (rather than meeting an indefinite pivot)
+  bool factor_too_large() const
+  {
+#if defined(RESY_HAS_CHOLMOD)
+    return m_cholmod.too_large();
+#else
+    return false;
+#endif
+  }
 
   bool prepare()
   {
     m_full = m_lower.selfadjointView<Eigen::Lower>();
     if(m_direct) {
+#if defined(RESY_HAS_CHOLMOD)
+      return m_cholmod.factorize(m_lower);
+#else
       m_ldlt.compute(m_lower);
       return m_ldlt.info() == Eigen::Success;
+#endif
     }
     m_diagonal = m_full.diagonal();
     return m_diagonal.allFinite() && (m_diagonal.array() > 0.).all();
@@ -99,8 +238,12 @@ public:
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations, double sigma)
   {
     if(m_direct) {
+#if defined(RESY_HAS_CHOLMOD)
+      return m_cholmod.solve(B, X) && X.allFinite();
+#else
       X = m_ldlt.solve(B);
       return m_ldlt.info() == Eigen::Success && X.allFinite();
+#endif
     }
     const Eigen::VectorXd extra = sigma * m_mass.cwiseProduct(m_eigen_rows);
     const Eigen::VectorXd inverse_diagonal = (m_diagonal + extra).cwiseInverse();
@@ -141,7 +284,11 @@ private:
   const Eigen::VectorXd& m_mass;
   const Eigen::VectorXd& m_eigen_rows;
   bool m_direct;
+#if defined(RESY_HAS_CHOLMOD)
+  Cholmod_cholesky m_cholmod;
+#else
   Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Block_amd_ordering> m_ldlt;
+#endif
   Sparse_matrix m_full;
   Eigen::VectorXd m_diagonal;
   long m_iterations = 0;
@@ -462,15 +609,28 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   bool has_eigen_rows = false;
   for(std::size_t c = 0; c < C; ++c)
     has_eigen_rows |= !constrained[c] && component_begin[c + 1] > component_begin[c];
-  // Measured: conjugate gradients win for a single Dirichlet solve at every size; a factorization
-  // pays off for the eigensolver's many solves on small meshes only.
+  // Measured: conjugate gradients win for a single Dirichlet solve at every size (also against
+  // CHOLMOD: 50k faces 0.35 s vs 0.6 s CPU); a factorization pays off for the eigensolver's many
+  // solves, with CHOLMOD at every size measured (up to 1M faces), with SimplicialLDLT on small meshes only.
+#if defined(RESY_HAS_CHOLMOD)
+  const bool automatic_direct = has_eigen_rows;
+#else
+  const bool automatic_direct = has_eigen_rows && 2 * nf <= direct_solver_limit;
+#endif
   const bool direct = options.solver == Linear_solver_kind::DIRECT ||
-                      (options.solver == Linear_solver_kind::AUTOMATIC && has_eigen_rows && 2 * nf <= direct_solver_limit);
+                      (options.solver == Linear_solver_kind::AUTOMATIC && automatic_direct);
   Linear_solver solver(A, mass, eigen_rows, direct);
-  report.direct_solver = direct;
-  if(nf > 0 && !solver.prepare())
+  bool prepared = nf == 0 || solver.prepare();
+  // A factor too large for memory or 32-bit indices: AUTOMATIC falls back to linear memory.
+  if(!prepared && direct && options.solver == Linear_solver_kind::AUTOMATIC && solver.factor_too_large()) {
+    solver.use_iterative();
+    prepared = solver.prepare();
+  }
+  report.direct_solver = solver.is_direct();
+  if(!prepared)
     return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,
-                direct ? "the LDLT factorization of the connection Laplacian failed" : "the connection Laplacian has a non-positive diagonal",
+                solver.is_direct() ? "the sparse factorization of the connection Laplacian failed"
+                                   : "the connection Laplacian has a non-positive diagonal",
                 message);
   report.seconds_factorization = seconds_since(factor_start);
 

@@ -27,12 +27,12 @@ enum class Boundary_condition
 /// How the sparse systems are solved.
 enum class Linear_solver_kind
 {
-  AUTOMATIC = 0, ///< DIRECT for eigenproblems up to `direct_solver_limit` unknowns, ITERATIVE otherwise
-  DIRECT = 1,    ///< one sparse LDLT factorization (Eigen SimplicialLDLT, AMD on the vertex graph)
+  AUTOMATIC = 0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns), ITERATIVE otherwise
+  DIRECT = 1,    ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
   ITERATIVE = 2  ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
 };
 
-/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes
+/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without CHOLMOD
 constexpr std::size_t direct_solver_limit = 20000;
 
 /// The shift of the factorized matrix on components solved as eigenproblems, relative to the
