@@ -186,7 +186,8 @@ int run_demo(const std::vector<std::string>& args)
   // 4. Field topology: streamlines and separatrices, where the tool has them.
   if(have_field)
     record("streamlines", run_stage("streamlines and separatrices", "streamlines",
-                                    with_mesh({"--json", "--field", in_out("field_smooth.txt"), "-o", in_out("streamlines.obj")})));
+                                    with_mesh({"--json", "--field", in_out("field_smooth.txt"), "-o", in_out("streamlines.obj"),
+                                               "--separatrices", in_out("separatrices.obj")})));
   // 5. Pictures.
   std::vector<std::pair<std::string, std::string>> pictures;
   auto picture = [&](const std::string& key, const std::string& file, const std::string& caption, std::vector<std::string> extra) {

@@ -5,6 +5,7 @@
 #include "cli_support.h"
 
 #include <ReSy/field/Field_surface.h>
+#include <ReSy/field/curvature_field.h>
 #include <ReSy/field/field_io.h>
 #include <ReSy/field/singularities.h>
 #include <ReSy/field/solve_reflection_field.h>
@@ -26,7 +27,7 @@ int run_field(const std::vector<std::string>& args)
   po::options_description options("resy field [MESH] -N n [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
     "symmetry,N", po::value<int>(), "symmetry order N >= 1 (default 4, or the constraint file's 'symmetry')")(
-    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector) or design (constraints)")(
+    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector), design (constraints) or curvature (aligned with principal directions; N even)")(
     "constraints", po::value<std::string>(), "design elements file (doc/field_file_format.md), for --method design")(
     "boundary", po::value<std::string>()->default_value("free"), "free, or aligned (one direction along the boundary)")(
     "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
@@ -49,8 +50,9 @@ int run_field(const std::vector<std::string>& args)
   const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
   const std::string method = vm["method"].as<std::string>(), boundary = vm["boundary"].as<std::string>();
   const std::string weights = vm["weights"].as<std::string>();
-  if(method != "smooth" && method != "design")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method", "must be 'smooth' or 'design', not '" + method + "'");
+  if(method != "smooth" && method != "design" && method != "curvature")
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method",
+                "must be 'smooth', 'design' or 'curvature', not '" + method + "'");
   if(boundary != "free" && boundary != "aligned")
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary", "must be 'free' or 'aligned', not '" + boundary + "'");
   if(weights != "cotan" && weights != "uniform")
@@ -60,7 +62,7 @@ int run_field(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--solver", "must be 'auto', 'direct' or 'iterative', not '" + solver + "'");
   if(method == "design" && !vm.count("constraints"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method design", "needs --constraints FILE");
-  if(method == "smooth" && vm.count("constraints"))
+  if(method != "design" && vm.count("constraints"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--constraints", "is only used with --method design");
   if(vm.count("glyphs")) {
     const std::string g = vm["glyphs"].as<std::string>();
@@ -111,10 +113,19 @@ int run_field(const std::vector<std::string>& args)
 
   ReSy::Reflection_field field;
   ReSy::Field_report report;
-  const auto error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &message)
-                                        : ReSy::compute_designed_field(surface, elements, field_options, field, report, &message);
+  ReSy::Error_code error = ReSy::Error_code::OK;
+  if(method == "curvature") {
+    ReSy::Curvature_field_options curvature;
+    curvature.field = field_options;
+    ReSy::Curvature_field_report curvature_report;
+    error = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &message);
+    report = curvature_report.solve;
+  } else {
+    error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &message)
+                               : ReSy::compute_designed_field(surface, elements, field_options, field, report, &message);
+  }
   if(error != ReSy::Error_code::OK)
-    return fail(error, method == "smooth" ? mesh_name : vm["constraints"].as<std::string>(), message);
+    return fail(error, method == "design" ? vm["constraints"].as<std::string>() : mesh_name, message);
   if(!report.converged)
     std::cerr << "resy field: warning: the eigensolver stopped after " << report.iterations
               << " iterations with relative residual " << report.residual << " (tolerance " << field_options.tolerance

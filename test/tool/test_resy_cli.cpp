@@ -224,3 +224,16 @@ TEST_CASE("resy demo: the main job writes index.html, report.json and pictures o
   CHECK(page.find("Klein bottle") != std::string::npos);
   CHECK(run("demo /nonexistent.off --out " + dir).exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
 }
+
+TEST_CASE("resy field --method curvature: a torus of revolution has no umbilics, so no singularities", "[tool]")
+{
+  const std::string torus = ReSy_test::temporary_path(".off"), field = ReSy_test::temporary_path(".txt");
+  REQUIRE(run("generate torus --resolution 24 -o " + torus).exit_code == 0);
+  const Run r = run("field --json --method curvature -N 4 " + torus + " -o " + field);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["singularities"].empty());
+  CHECK(j["index_sum_numerator"] == 0);
+  // Odd N has no curvature alignment: a clear refusal.
+  CHECK(run("field --method curvature -N 3 " + torus + " -o " + field).exit_code != 0);
+}
