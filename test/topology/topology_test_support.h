@@ -9,6 +9,7 @@
 #include <ReSy/field/solve_reflection_field.h>
 #include <ReSy/shapes/generate_shape.h>
 
+#include "../field/field_test_support.h"
 #include "hand_made.h"
 #include "test_data.h"
 
@@ -25,27 +26,10 @@
 
 namespace topology_test {
 
-constexpr double pi = 3.14159265358979323846;
-
-inline std::shared_ptr<const ReSy::Field_surface> surface_of(const ReSy::Triangle_soup& soup)
-{
-  std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  const ReSy::Error_code code = ReSy::make_field_surface(soup, surface, &message);
-  INFO(message);
-  REQUIRE(code == ReSy::Error_code::OK);
-  return surface;
-}
-
-inline ReSy::Triangle_soup shape(const std::string& name, int resolution)
-{
-  ReSy::Triangle_soup soup;
-  ReSy::Shape_info info;
-  ReSy::Shape_options options;
-  options.resolution = resolution;
-  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
-  return soup;
-}
+// The field tests' helpers (pi, surface_of, shape) serve here too.
+using field_test::pi;
+using field_test::shape;
+using field_test::surface_of;
 
 /// the field whose first direction at every vertex is `direction(p)` (projected into the star by the field layer)
 inline ReSy::Reflection_field field_from_directions(const std::shared_ptr<const ReSy::Field_surface>& surface, int n,
