@@ -292,7 +292,7 @@ int run_demo(const std::vector<std::string>& args)
   if(stages.contains("orientation")) {
     const Json& o = stages["orientation"];
     html << "<h2>Orientation</h2>\n<table>\n"
-         << row("seam edges", number(o["seam_edges_before"]) + " stored &rarr; " + number(o["seam_edges_after"]),
+         << row("seam edges", number(o["seam_edges_before"]) + " stored -> " + number(o["seam_edges_after"]),
                 "a <em>section</em> picks one copy of each triangle; the seam is where the picked copies are not neighbours in the "
                 "cover. Orientable surfaces get no seam; a non-orientable one keeps one that no choice removes. Nothing is cut.")
          << row("reversed triangles", number(o["reversed_faces"]), "written to oriented.off with their vertex order reversed")
