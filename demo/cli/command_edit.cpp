@@ -3,7 +3,7 @@
 // resy edit [MESH] [--field FILE] (--cancel I J | --move I --to X,Y,Z | --reduce [--max-distance D])
 //           -o OUT [--json]: topological editing of an N-ReSy field (singularity indices I, J as
 //           'resy field' lists them: the singular triangles in increasing order).
-#include "cli_support.h"
+#include "field_cli_support.h"
 
 #include <ReSy/field/Field_surface.h>
 #include <ReSy/field/field_io.h>
@@ -83,27 +83,13 @@ int run_edit(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--rings/--max-rings", "need 0 <= rings <= max-rings");
 
   ReSy::Triangle_soup soup;
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
-    return ReSy::exit_code(error);
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK)
-    return fail(error, mesh_name, message);
+  if(!load_field_surface(path, soup, surface, code))
+    return code;
   ReSy::Reflection_field field;
-  std::string source = "smooth";
-  if(vm.count("field")) {
-    source = vm["field"].as<std::string>();
-    ReSy::Text_read_report text;
-    if(const auto e = ReSy::read_reflection_field(source, surface, field, text); e != ReSy::Error_code::OK)
-      return fail(e, source, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
-  } else {
-    ReSy::Field_options field_options;
-    field_options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
-    ReSy::Field_report field_report;
-    if(const auto e = ReSy::compute_smoothest_field(surface, field_options, field, field_report, &message); e != ReSy::Error_code::OK)
-      return fail(e, "smoothest field", message);
-  }
+  std::string source;
+  if(!load_or_compute_field(vm, surface, field, source, code))
+    return code;
   ReSy::Singularity_report before;
   ReSy::compute_singularities(field, before);
 

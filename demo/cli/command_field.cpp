@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // resy field [MESH] -N n --method smooth|design [--constraints FILE] [--boundary free|aligned]
 //            -o FIELD [--glyphs OUT.obj|.ply] [--json]: an N-ReSy direction field and its singularities.
-#include "cli_support.h"
+#include "field_cli_support.h"
 
 #include <ReSy/field/Field_surface.h>
 #include <ReSy/field/curvature_field.h>
@@ -77,13 +77,10 @@ int run_field(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length", "must be positive");
 
   ReSy::Triangle_soup soup;
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
-    return ReSy::exit_code(error);
   std::shared_ptr<const ReSy::Field_surface> surface;
+  if(!load_field_surface(path, soup, surface, code))
+    return code;
   std::string message;
-  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK)
-    return fail(error, mesh_name, message);
 
   ReSy::Field_options field_options;
   field_options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;

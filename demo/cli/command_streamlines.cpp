@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 // resy streamlines [MESH] [--field FILE | -N n] [--lines K] [--separatrices OUT.obj] -o LINES.obj [--json]:
 // streamlines of every member direction of an N-ReSy field, as OBJ polylines.
-#include "cli_support.h"
+#include "field_cli_support.h"
 
 #include <ReSy/field/Field_surface.h>
 #include <ReSy/field/field_io.h>
@@ -20,36 +20,6 @@ namespace resy_cli {
 namespace {
 
 /// the field of `--field FILE`, or the smoothest field with `-N` (default 4)
-bool load_or_compute_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::Field_surface>& surface,
-                           ReSy::Reflection_field& field, std::string& source, int& exit_code)
-{
-  if(vm.count("field")) {
-    source = vm["field"].as<std::string>();
-    ReSy::Text_read_report text;
-    if(const auto e = ReSy::read_reflection_field(source, surface, field, text); e != ReSy::Error_code::OK) {
-      exit_code = fail(e, source, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
-      return false;
-    }
-    if(vm.count("symmetry") && vm["symmetry"].as<int>() != field.symmetry()) {
-      exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, source,
-                       "the field has N = " + std::to_string(field.symmetry()) + " but -N is " +
-                         std::to_string(vm["symmetry"].as<int>()));
-      return false;
-    }
-    return true;
-  }
-  source = "smooth";
-  ReSy::Field_options options;
-  options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
-  ReSy::Field_report report;
-  std::string message;
-  if(const auto e = ReSy::compute_smoothest_field(surface, options, field, report, &message); e != ReSy::Error_code::OK) {
-    exit_code = fail(e, "smoothest field", message);
-    return false;
-  }
-  return true;
-}
-
 int run_streamlines(const std::vector<std::string>& args)
 {
   po::options_description options("resy streamlines [MESH] [options]; without MESH the built-in Klein bottle");
@@ -78,13 +48,9 @@ int run_streamlines(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "streamlines", "nothing to do: give -o FILE, --separatrices FILE or --json");
 
   ReSy::Triangle_soup soup;
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
-    return ReSy::exit_code(error);
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK)
-    return fail(error, mesh_name, message);
+  if(!load_field_surface(path, soup, surface, code))
+    return code;
   ReSy::Reflection_field field;
   std::string source;
   if(!load_or_compute_field(vm, surface, field, source, code))

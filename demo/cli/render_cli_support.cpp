@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "render_cli_support.h"
 
+#include "field_cli_support.h"
+
 #include <ReSy/field/field_io.h>
 #include <ReSy/field/solve_reflection_field.h>
 #include <ReSy/render/render_surface.h>
@@ -92,14 +94,8 @@ bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Lo
     }
     loaded.source = "smooth (N = " + std::to_string(options.n) + ")";
   } else {
-    ReSy::Text_read_report report;
-    if(const auto error = ReSy::read_reflection_field(source, surface, loaded.field, report); error != ReSy::Error_code::OK) {
-      std::string what = report.message.empty() ? ReSy::get_error_message(error) : report.message;
-      if(report.line > 0)
-        what = "line " + std::to_string(report.line) + ": " + what;
-      exit_code = fail(error, source, what);
+    if(!read_field_file(source, surface, loaded.field, exit_code))
       return false;
-    }
     loaded.source = source;
   }
   if(const auto error = ReSy::compute_singularities(loaded.field, loaded.singularities); error != ReSy::Error_code::OK) {

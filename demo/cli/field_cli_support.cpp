@@ -1,0 +1,67 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include "field_cli_support.h"
+
+#include <ReSy/field/field_io.h>
+#include <ReSy/field/solve_reflection_field.h>
+
+namespace resy_cli {
+
+bool load_field_surface(const std::string& path, ReSy::Triangle_soup& soup,
+                        std::shared_ptr<const ReSy::Field_surface>& surface, int& exit_code)
+{
+  ReSy::Read_report read;
+  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK) {
+    exit_code = ReSy::exit_code(error);
+    return false;
+  }
+  std::string message;
+  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, path.empty() ? builtin_mesh_name : path, message);
+    return false;
+  }
+  return true;
+}
+
+bool read_field_file(const std::string& path, const std::shared_ptr<const ReSy::Field_surface>& surface,
+                     ReSy::Reflection_field& field, int& exit_code)
+{
+  ReSy::Text_read_report text;
+  if(const auto error = ReSy::read_reflection_field(path, surface, field, text); error != ReSy::Error_code::OK) {
+    std::string what = text.message.empty() ? ReSy::get_error_message(error) : text.message;
+    if(text.line > 0)
+      what = "line " + std::to_string(text.line) + ": " + what;
+    exit_code = fail(error, path, what);
+    return false;
+  }
+  return true;
+}
+
+bool load_or_compute_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::Field_surface>& surface,
+                           ReSy::Reflection_field& field, std::string& source, int& exit_code)
+{
+  if(vm.count("field")) {
+    source = vm["field"].as<std::string>();
+    if(!read_field_file(source, surface, field, exit_code))
+      return false;
+    if(vm.count("symmetry") && vm["symmetry"].as<int>() != field.symmetry()) {
+      exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, source,
+                       "the field has N = " + std::to_string(field.symmetry()) + " but -N is " +
+                         std::to_string(vm["symmetry"].as<int>()));
+      return false;
+    }
+    return true;
+  }
+  source = "smooth";
+  ReSy::Field_options options;
+  options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
+  ReSy::Field_report report;
+  std::string message;
+  if(const auto error = ReSy::compute_smoothest_field(surface, options, field, report, &message); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, "smoothest field", message);
+    return false;
+  }
+  return true;
+}
+
+} // namespace resy_cli
