@@ -79,37 +79,7 @@ inline ReSy::Singularity_report singularities_of(const ReSy::Reflection_field& f
 
 /// a sphere from an octahedron subdivided `levels` times and projected to the unit sphere
 /// (well-shaped triangles, unlike the poles of the parametric sphere)
-inline ReSy::Triangle_soup subdivided_sphere(int levels)
-{
-  ReSy::Triangle_soup soup = ReSy_test::octahedron();
-  for(int level = 0; level < levels; ++level) {
-    std::vector<ReSy::Triangle_indices> triangles;
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoint;
-    auto middle = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto it = midpoint.find(key);
-      if(it != midpoint.end())
-        return it->second;
-      const auto p = soup.points[a], q = soup.points[b];
-      soup.points.push_back({0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2])});
-      return midpoint[key] = static_cast<std::uint32_t>(soup.points.size() - 1);
-    };
-    for(const auto& t : soup.triangles) {
-      const std::uint32_t a = middle(t[0], t[1]), b = middle(t[1], t[2]), c = middle(t[2], t[0]);
-      triangles.push_back({t[0], a, c});
-      triangles.push_back({a, t[1], b});
-      triangles.push_back({c, b, t[2]});
-      triangles.push_back({a, b, c});
-    }
-    soup.triangles = triangles;
-  }
-  for(auto& p : soup.points) {
-    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    for(double& x : p)
-      x /= r;
-  }
-  return soup;
-}
+inline ReSy::Triangle_soup subdivided_sphere(int levels) { return field_test::octahedral_sphere(levels); }
 
 inline double distance(const ReSy::Point_3d& a, const ReSy::Point_3d& b)
 {
