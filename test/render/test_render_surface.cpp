@@ -16,29 +16,7 @@ using ReSy::Color_rgba8;
 using ReSy::Image;
 
 /// a UV sphere whose triangles are ordered counter-clockwise seen from outside
-ReSy::Triangle_soup outward_sphere(int nu, int nv)
-{
-  ReSy::Triangle_soup soup;
-  const double pi = std::acos(-1.);
-  soup.points.push_back({0., 0., 1.});
-  for(int j = 1; j < nv; ++j)
-    for(int i = 0; i < nu; ++i) {
-      const double t = pi * j / nv, p = 2 * pi * i / nu;
-      soup.points.push_back({std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)});
-    }
-  soup.points.push_back({0., 0., -1.});
-  const auto ring = [&](int j, int i) { return static_cast<std::uint32_t>(1 + (j - 1) * nu + (i % nu)); };
-  const std::uint32_t south = static_cast<std::uint32_t>(soup.points.size() - 1);
-  for(int i = 0; i < nu; ++i) {
-    soup.triangles.push_back({0, ring(1, i), ring(1, i + 1)});
-    for(int j = 1; j + 1 < nv; ++j) {
-      soup.triangles.push_back({ring(j, i), ring(j + 1, i), ring(j + 1, i + 1)});
-      soup.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j, i + 1)});
-    }
-    soup.triangles.push_back({ring(nv - 1, i), south, ring(nv - 1, i + 1)});
-  }
-  return soup;
-}
+ReSy::Triangle_soup outward_sphere(int nu, int nv) { return ReSy_test::outward_uv_sphere(nu, nv); }
 
 double signed_volume(const ReSy::Triangle_soup& soup)
 {

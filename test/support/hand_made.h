@@ -13,6 +13,8 @@ ReSy::Triangle_soup moebius_strip(int n);
 ReSy::Triangle_soup projective_plane_6();
 /// the octahedron (a sphere, consistently ordered)
 ReSy::Triangle_soup octahedron();
+/// a UV sphere (nu longitudes, nv latitude bands, single-vertex poles) ordered counter-clockwise seen from outside
+ReSy::Triangle_soup outward_uv_sphere(int nu, int nv);
 
 } // namespace ReSy_test
 
