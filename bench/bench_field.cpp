@@ -72,9 +72,9 @@ void run(const char* name, bool klein, int nu, int nv)
   std::printf("%s: %zu vertices, %zu triangles\n", name, soup.points.size(), soup.triangles.size());
   auto t = Clock::now();
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  if(ReSy::make_field_surface(soup, surface, &message) != ReSy::Error_code::OK) {
-    std::printf("  make_field_surface failed: %s\n", message.c_str());
+  ReSy::Error_detail detail;
+  if(ReSy::make_field_surface(soup, surface, &detail) != ReSy::Error_code::OK) {
+    std::printf("  make_field_surface failed: %s\n", detail.message.c_str());
     return;
   }
   std::printf("  surface (frames, transports, weights): %8.3f s\n", since(t));

@@ -49,10 +49,12 @@ int main(int argc, char** argv)
 
   const auto total = std::chrono::steady_clock::now();
   t = std::chrono::steady_clock::now();
-  const ReSy::Soup_connectivity connectivity(soup);
+  std::shared_ptr<const ReSy::Surface> surface;
+  if(ReSy::make_surface(soup, surface) != ReSy::Error_code::OK)
+    return 1;
   std::printf("connectivity      %7.3f s\n", seconds_since(t));
   t = std::chrono::steady_clock::now();
-  const ReSy::Section section = ReSy::display_section(connectivity);
+  const ReSy::Section section = ReSy::display_section(*surface);
   std::printf("display section   %7.3f s\n", seconds_since(t));
 
   ReSy::Render_options options;
@@ -60,7 +62,7 @@ int main(int argc, char** argv)
   options.draw_seams = true;
   options.threads = threads;
   options.supersampling = supersampling;
-  ReSy::Surface_renderer renderer(connectivity, section, options);
+  ReSy::Surface_renderer renderer(*surface, section, options);
   t = std::chrono::steady_clock::now();
   if(renderer.rasterize() != ReSy::Error_code::OK)
     return 1;

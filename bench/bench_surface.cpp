@@ -82,17 +82,18 @@ int run_resy(const std::string& path)
   ReSy::Triangle_soup soup;
   ReSy::Read_report read;
   if(ReSy::read_triangle_soup(path, soup, read) != ReSy::Error_code::OK) {
-    std::cerr << "read failed: " << read.message << "\n";
+    std::cerr << "read failed: " << read.error.message << "\n";
     return 1;
   }
   const double t1 = now();
-  std::unique_ptr<ReSy::Orientation_double_cover> surface;
-  if(ReSy::Orientation_double_cover::create(soup, surface) != ReSy::Error_code::OK)
+  std::shared_ptr<const ReSy::Surface> surface;
+  if(ReSy::make_surface(std::move(soup), surface) != ReSy::Error_code::OK)
     return 1;
+  const auto& cover = surface->double_cover(); // the Surface_mesh is built on first use
   const double t2 = now();
-  const auto report = ReSy::compute_topology_report(surface->base(), surface->base_connectivity(), surface->cover_connectivity());
+  const auto report = ReSy::compute_topology_report(*surface);
   const double t3 = now();
-  std::cout << "resy  read " << t1 - t0 << " s, cover (connectivity + Surface_mesh of " << surface->cover().number_of_faces()
+  std::cout << "resy  read " << t1 - t0 << " s, cover (connectivity + Surface_mesh of " << cover.cover().number_of_faces()
             << " faces) " << t2 - t1 << " s, report " << t3 - t2 << " s, total " << t3 - t0 << " s, peak "
             << peak_megabytes() << " MB; " << report.classification << ", chi " << report.euler_characteristic << "\n";
   return 0;

@@ -6,6 +6,8 @@ function(resy_add_layer target)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:include>)
+  # Private headers (src/internal/geometry.h, src/<layer>/*.h) are included as "layer/name.h".
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_features(${target} PUBLIC cxx_std_17)
   resy_set_warnings(${target})
 endfunction()

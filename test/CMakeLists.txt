@@ -24,6 +24,8 @@ foreach(layer ${RESY_TEST_LAYERS})
       # Each layer's tests link that layer (and what RESY_TEST_LINK_<layer> adds), so a layer
       # builds and tests on its own while others are being changed.
       target_link_libraries(resy_tests_${layer} PRIVATE resy_test_support)
+      # white-box tests may include the private headers beside the sources
+      target_include_directories(resy_tests_${layer} PRIVATE ${PROJECT_SOURCE_DIR}/src)
       if(DEFINED RESY_TEST_LINK_${layer})
         target_link_libraries(resy_tests_${layer} PRIVATE ${RESY_TEST_LINK_${layer}})
       elseif(TARGET resy_${layer})

@@ -29,12 +29,35 @@ ReSy::Error_code load_mesh(const std::string& path, ReSy::Triangle_soup& soup, R
   }
   const ReSy::Error_code code = ReSy::read_triangle_soup(path, soup, report, options);
   if(code != ReSy::Error_code::OK) {
-    std::string message = report.message.empty() ? ReSy::get_error_message(code) : report.message;
-    if(report.line > 0)
-      message = "line " + std::to_string(report.line) + ": " + message;
+    std::string message = report.error.message.empty() ? ReSy::get_error_message(code) : report.error.message;
+    if(report.error.line > 0)
+      message = "line " + std::to_string(report.error.line) + ": " + message;
     fail(code, path, message);
   }
   return code;
+}
+
+bool make_cli_surface(ReSy::Triangle_soup soup, const std::string& name, std::shared_ptr<const ReSy::Surface>& surface,
+                      int& exit_code, const ReSy::Surface_requirements& requirements)
+{
+  ReSy::Error_detail detail;
+  if(const auto error = ReSy::make_surface(std::move(soup), surface, requirements, &detail); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, name, detail.message);
+    return false;
+  }
+  return true;
+}
+
+bool load_surface(const std::string& path, std::shared_ptr<const ReSy::Surface>& surface, int& exit_code,
+                  const ReSy::Surface_requirements& requirements, ReSy::Read_report* read)
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Read_report local;
+  if(const auto error = load_mesh(path, soup, read ? *read : local); error != ReSy::Error_code::OK) {
+    exit_code = ReSy::exit_code(error);
+    return false;
+  }
+  return make_cli_surface(std::move(soup), path.empty() ? builtin_mesh_name : path, surface, exit_code, requirements);
 }
 
 int fail(ReSy::Error_code code, const std::string& what, const std::string& message)

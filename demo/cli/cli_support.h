@@ -5,6 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/IO/read_triangle_soup.h>
+#include <ReSy/surface/Surface.h>
 #include <ReSy/surface/Topology_report.h>
 
 #include <boost/program_options.hpp>
@@ -46,6 +47,17 @@ constexpr const char* builtin_mesh_name = "<built-in Klein bottle>";
 /// one line `resy: PATH: problem` on stderr and returns the error.
 ReSy::Error_code load_mesh(const std::string& path, ReSy::Triangle_soup& soup, ReSy::Read_report& report,
                            const ReSy::Read_options& options = ReSy::Read_options());
+
+/// The one loader of every subcommand that takes a mesh: reads `path` (or builds the built-in
+/// surface) with `load_mesh()` and makes the one `ReSy::Surface` of it (validated once, with
+/// `requirements`). Prints `resy: PATH: problem` and returns false (with `exit_code` set) on failure.
+bool load_surface(const std::string& path, std::shared_ptr<const ReSy::Surface>& surface, int& exit_code,
+                  const ReSy::Surface_requirements& requirements = ReSy::Surface_requirements(),
+                  ReSy::Read_report* read = nullptr);
+
+/// makes the one `ReSy::Surface` of a soup already loaded (or generated) under the name `name`
+bool make_cli_surface(ReSy::Triangle_soup soup, const std::string& name, std::shared_ptr<const ReSy::Surface>& surface,
+                      int& exit_code, const ReSy::Surface_requirements& requirements = ReSy::Surface_requirements());
 
 /// prints `resy: WHAT: MESSAGE` on stderr and returns the exit code of `code`
 int fail(ReSy::Error_code code, const std::string& what, const std::string& message = std::string());

@@ -82,9 +82,8 @@ int run_edit(const std::vector<std::string>& args)
   if(edit_options.initial_rings < 0 || edit_options.max_rings < edit_options.initial_rings)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--rings/--max-rings", "need 0 <= rings <= max-rings");
 
-  ReSy::Triangle_soup soup;
   std::shared_ptr<const ReSy::Field_surface> surface;
-  if(!load_field_surface(path, soup, surface, code))
+  if(!load_field_surface(path, surface, code))
     return code;
   ReSy::Reflection_field field;
   std::string source;

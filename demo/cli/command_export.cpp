@@ -33,13 +33,12 @@ int run_export(const std::vector<std::string>& args)
   if(!vm.count("seams") && !vm.count("boundary") && !vm.count("nonmanifold") && !vm.count("colored"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "export", "nothing to write: give --seams, --boundary, --nonmanifold or --colored");
 
-  ReSy::Triangle_soup soup;
+  std::shared_ptr<const ReSy::Surface> surface;
   std::string name;
-  if(!load_surface(vm, soup, name, code))
+  if(!load_surface(vm, surface, name, code))
     return code;
-  const ReSy::Soup_connectivity connectivity(soup);
   ReSy::Section section;
-  if(!choose_section(vm, connectivity, section, code))
+  if(!choose_section(vm, *surface, section, code))
     return code;
 
   Json j;
@@ -52,18 +51,18 @@ int run_export(const std::vector<std::string>& args)
   for(const auto& [flag, kind] : kinds) {
     if(!vm.count(flag))
       continue;
-    ReSy::Edge_group group{flag, ReSy::select_edges(connectivity, section, kind)};
+    ReSy::Edge_group group{flag, ReSy::select_edges(*surface, section, kind)};
     j[std::string(flag) + "_edges"] = group.edges.size();
-    j[std::string(flag) + "_polylines"] = ReSy::chain_edges(connectivity, group.edges).size();
+    j[std::string(flag) + "_polylines"] = ReSy::chain_edges(*surface, group.edges).size();
     files[vm[flag].as<std::string>()].push_back(std::move(group));
   }
   for(const auto& [path, groups] : files)
-    if(const auto error = ReSy::write_edges_obj(path, connectivity, groups); error != ReSy::Error_code::OK)
+    if(const auto error = ReSy::write_edges_obj(path, *surface, groups); error != ReSy::Error_code::OK)
       return fail(error, path);
   if(vm.count("colored")) {
     const std::string path = vm["colored"].as<std::string>();
-    const auto colors = ReSy::edge_class_vertex_colors(connectivity, section);
-    if(const auto error = ReSy::write_colored_ply(path, soup, section, colors); error != ReSy::Error_code::OK)
+    const auto colors = ReSy::edge_class_vertex_colors(*surface, section);
+    if(const auto error = ReSy::write_colored_ply(path, surface->soup(), section, colors); error != ReSy::Error_code::OK)
       return fail(error, path);
     j["colored"] = path;
   }

@@ -76,11 +76,10 @@ int run_field(const std::vector<std::string>& args)
   if(!(vm["glyph-length"].as<double>() > 0.))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length", "must be positive");
 
-  ReSy::Triangle_soup soup;
   std::shared_ptr<const ReSy::Field_surface> surface;
-  if(!load_field_surface(path, soup, surface, code))
+  if(!load_field_surface(path, surface, code))
     return code;
-  std::string message;
+  ReSy::Error_detail detail;
 
   ReSy::Field_options field_options;
   field_options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
@@ -97,7 +96,7 @@ int run_field(const std::vector<std::string>& args)
   if(method == "design") {
     const std::string file = vm["constraints"].as<std::string>();
     int file_symmetry = 0;
-    ReSy::Text_read_report text;
+    ReSy::Error_detail text;
     if(const auto error = ReSy::read_design_elements(file, *surface, elements, file_symmetry, text); error != ReSy::Error_code::OK)
       return fail(error, file, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
     if(file_symmetry > 0) {
@@ -115,14 +114,14 @@ int run_field(const std::vector<std::string>& args)
     ReSy::Curvature_field_options curvature;
     curvature.field = field_options;
     ReSy::Curvature_field_report curvature_report;
-    error = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &message);
+    error = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail);
     report = curvature_report.solve;
   } else {
-    error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &message)
-                               : ReSy::compute_designed_field(surface, elements, field_options, field, report, &message);
+    error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &detail)
+                               : ReSy::compute_designed_field(surface, elements, field_options, field, report, &detail);
   }
   if(error != ReSy::Error_code::OK)
-    return fail(error, method == "design" ? vm["constraints"].as<std::string>() : mesh_name, message);
+    return fail(error, method == "design" ? vm["constraints"].as<std::string>() : mesh_name, detail.message);
   if(!report.converged)
     std::cerr << "resy field: warning: the eigensolver stopped after " << report.iterations
               << " iterations with relative residual " << report.residual << " (tolerance " << field_options.tolerance

@@ -69,16 +69,15 @@ int run_hatch(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--hatch-width", "must be in [0.05, 20]");
 
   const auto start = std::chrono::steady_clock::now();
-  ReSy::Triangle_soup soup;
+  std::shared_ptr<const ReSy::Surface> surface;
   std::string name;
-  if(!load_surface(vm, soup, name, code))
+  if(!load_surface(vm, surface, name, code))
     return code;
-  const ReSy::Soup_connectivity connectivity(soup);
   ReSy::Section section;
-  if(!choose_section(vm, connectivity, section, code))
+  if(!choose_section(vm, *surface, section, code))
     return code;
   Loaded_field loaded;
-  if(!load_field(vm, soup, loaded, code))
+  if(!load_field(vm, surface, loaded, code))
     return code;
   ReSy::Render_options render;
   render.width = static_cast<int>(w);
@@ -87,7 +86,7 @@ int run_hatch(const std::vector<std::string>& args)
   render.view.elevation_degrees = el;
   render.view.orthographic = vm.count("orthographic") > 0;
   render.supersampling = 2;
-  ReSy::Surface_renderer renderer(connectivity, section, render);
+  ReSy::Surface_renderer renderer(*surface, section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
   const ReSy::Reflection_field_directions directions(loaded.field);

@@ -26,11 +26,11 @@ int run_info(const std::vector<std::string>& args)
   const std::string path = vm["mesh"].as<std::string>();
 
   const auto start = std::chrono::steady_clock::now();
-  ReSy::Triangle_soup soup;
+  std::shared_ptr<const ReSy::Surface> surface;
   ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
-    return ReSy::exit_code(error);
-  const ReSy::Topology_report report = ReSy::compute_topology_report(soup);
+  if(!load_surface(path, surface, code, ReSy::Surface_requirements(), &read))
+    return code;
+  const ReSy::Topology_report report = ReSy::compute_topology_report(*surface);
   // A closed non-orientable surface cannot be embedded in space, whatever the triangle test finds:
   // on a coarse mesh the intersections may lie only between triangles that share a vertex.
   bool closed_nonorientable = false;
@@ -39,7 +39,7 @@ int run_info(const std::vector<std::string>& args)
   ReSy::Self_intersection_report intersections;
   const bool check_intersections = vm.count("self-intersections") > 0;
   if(check_intersections)
-    intersections = ReSy::count_self_intersections(soup);
+    intersections = ReSy::count_self_intersections(surface->soup());
   const bool embedded = intersections.intersecting_pairs == 0 && !closed_nonorientable;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

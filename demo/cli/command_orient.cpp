@@ -32,16 +32,15 @@ int run_orient(const std::vector<std::string>& args)
      ReSy::format_from_extension(output) == ReSy::Mesh_format::STL_ASCII)
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "write .off, .obj or .ply");
 
-  ReSy::Triangle_soup soup;
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK)
-    return ReSy::exit_code(error);
-  const ReSy::Soup_connectivity connectivity(soup);
+  std::shared_ptr<const ReSy::Surface> surface;
+  if(!load_surface(path, surface, code))
+    return code;
+  const ReSy::Soup_connectivity& connectivity = surface->connectivity();
   ReSy::Section section;
   ReSy::Orientation_options orientation_options;
   orientation_options.max_improvement_passes = vm["passes"].as<int>();
   const auto report = ReSy::orient_with_few_seams(connectivity, section, orientation_options);
-  const auto oriented = section.applied_to(soup);
+  const auto oriented = section.applied_to(surface->soup());
   if(const auto error = ReSy::write_triangle_soup(output, oriented); error != ReSy::Error_code::OK)
     return fail(error, output);
   const auto topology = ReSy::compute_topology_report(oriented);

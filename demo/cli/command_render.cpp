@@ -94,18 +94,17 @@ int run_render(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--lic-length", "must be in [1, 200]");
 
   const auto start = std::chrono::steady_clock::now();
-  ReSy::Triangle_soup soup;
+  std::shared_ptr<const ReSy::Surface> surface;
   std::string name;
-  if(!load_surface(vm, soup, name, code))
+  if(!load_surface(vm, surface, name, code))
     return code;
-  const ReSy::Soup_connectivity connectivity(soup);
   ReSy::Section section;
-  if(!choose_section(vm, connectivity, section, code))
+  if(!choose_section(vm, *surface, section, code))
     return code;
   Loaded_field loaded;
-  if(!vm["field"].as<std::string>().empty() && !load_field(vm, soup, loaded, code))
+  if(!vm["field"].as<std::string>().empty() && !load_field(vm, surface, loaded, code))
     return code;
-  ReSy::Surface_renderer renderer(connectivity, section, render);
+  ReSy::Surface_renderer renderer(*surface, section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
   std::size_t streamlines = 0;

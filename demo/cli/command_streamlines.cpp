@@ -47,9 +47,8 @@ int run_streamlines(const std::vector<std::string>& args)
   if(!vm.count("output") && !vm.count("json") && !vm.count("separatrices"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "streamlines", "nothing to do: give -o FILE, --separatrices FILE or --json");
 
-  ReSy::Triangle_soup soup;
   std::shared_ptr<const ReSy::Field_surface> surface;
-  if(!load_field_surface(path, soup, surface, code))
+  if(!load_field_surface(path, surface, code))
     return code;
   ReSy::Reflection_field field;
   std::string source;

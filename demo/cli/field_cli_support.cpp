@@ -7,26 +7,28 @@
 
 namespace resy_cli {
 
-bool load_field_surface(const std::string& path, ReSy::Triangle_soup& soup,
-                        std::shared_ptr<const ReSy::Field_surface>& surface, int& exit_code)
+bool make_cli_field_surface(const std::shared_ptr<const ReSy::Surface>& surface, const std::string& name,
+                            std::shared_ptr<const ReSy::Field_surface>& field_surface, int& exit_code)
 {
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK) {
-    exit_code = ReSy::exit_code(error);
-    return false;
-  }
-  std::string message;
-  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK) {
-    exit_code = fail(error, path.empty() ? builtin_mesh_name : path, message);
+  ReSy::Error_detail detail;
+  if(const auto error = ReSy::make_field_surface(surface, field_surface, &detail); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, name, detail.message);
     return false;
   }
   return true;
 }
 
+bool load_field_surface(const std::string& path, std::shared_ptr<const ReSy::Field_surface>& field_surface, int& exit_code)
+{
+  std::shared_ptr<const ReSy::Surface> surface;
+  return load_surface(path, surface, exit_code) &&
+         make_cli_field_surface(surface, path.empty() ? builtin_mesh_name : path, field_surface, exit_code);
+}
+
 bool read_field_file(const std::string& path, const std::shared_ptr<const ReSy::Field_surface>& surface,
                      ReSy::Reflection_field& field, int& exit_code)
 {
-  ReSy::Text_read_report text;
+  ReSy::Error_detail text;
   if(const auto error = ReSy::read_reflection_field(path, surface, field, text); error != ReSy::Error_code::OK) {
     std::string what = text.message.empty() ? ReSy::get_error_message(error) : text.message;
     if(text.line > 0)
@@ -56,9 +58,9 @@ bool load_or_compute_field(const po::variables_map& vm, const std::shared_ptr<co
   ReSy::Field_options options;
   options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
   ReSy::Field_report report;
-  std::string message;
-  if(const auto error = ReSy::compute_smoothest_field(surface, options, field, report, &message); error != ReSy::Error_code::OK) {
-    exit_code = fail(error, "smoothest field", message);
+  ReSy::Error_detail detail;
+  if(const auto error = ReSy::compute_smoothest_field(surface, options, field, report, &detail); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, "smoothest field", detail.message);
     return false;
   }
   return true;

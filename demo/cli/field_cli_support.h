@@ -13,10 +13,12 @@
 
 namespace resy_cli {
 
-/// reads `path` (or builds the built-in surface) and the frames a field needs; prints the error
-/// and returns false on failure
-bool load_field_surface(const std::string& path, ReSy::Triangle_soup& soup,
-                        std::shared_ptr<const ReSy::Field_surface>& surface, int& exit_code);
+/// the frames a field needs on a loaded surface; prints the error and returns false on failure
+bool make_cli_field_surface(const std::shared_ptr<const ReSy::Surface>& surface, const std::string& name,
+                            std::shared_ptr<const ReSy::Field_surface>& field_surface, int& exit_code);
+
+/// `load_surface()` followed by `make_cli_field_surface()`
+bool load_field_surface(const std::string& path, std::shared_ptr<const ReSy::Field_surface>& surface, int& exit_code);
 
 /// reads a field file written by `resy field` for `surface`; prints `resy: FILE: line L: problem` and
 /// returns false on failure

@@ -24,10 +24,12 @@ void add_surface_options(po::options_description& options)
     "which copy of each triangle is shown: 'display' (short seam; closed orientable parts outside out) or 'stored'");
 }
 
-bool load_surface(const po::variables_map& vm, ReSy::Triangle_soup& soup, std::string& name, int& exit_code)
+bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surface>& surface, std::string& name,
+                  int& exit_code)
 {
   const std::string shape = vm["shape"].as<std::string>();
   if(!shape.empty()) {
+    ReSy::Triangle_soup soup;
     ReSy::Shape_options options;
     options.resolution = vm["resolution"].as<int>();
     ReSy::Shape_info info;
@@ -40,26 +42,20 @@ bool load_surface(const po::variables_map& vm, ReSy::Triangle_soup& soup, std::s
       return false;
     }
     name = "shape:" + shape;
-    return true;
+    return make_cli_surface(std::move(soup), name, surface, exit_code);
   }
   const std::string path = vm["mesh"].as<std::string>();
-  ReSy::Read_report read;
-  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK) {
-    exit_code = ReSy::exit_code(error);
-    return false;
-  }
   name = path.empty() ? builtin_mesh_name : path;
-  return true;
+  return load_surface(path, surface, exit_code);
 }
 
-bool choose_section(const po::variables_map& vm, const ReSy::Soup_connectivity& connectivity, ReSy::Section& section,
-                    int& exit_code)
+bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, ReSy::Section& section, int& exit_code)
 {
   const std::string kind = vm["section"].as<std::string>();
   if(kind == "display")
-    section = ReSy::display_section(connectivity);
+    section = ReSy::display_section(surface);
   else if(kind == "stored")
-    section = ReSy::Section(connectivity.number_of_faces());
+    section = ReSy::Section(surface.number_of_faces());
   else {
     exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--section " + kind, "use 'display' or 'stored'");
     return false;
@@ -74,22 +70,23 @@ void add_field_options(po::options_description& options)
     "symmetry,N", po::value<int>()->default_value(4), "N of --field smooth");
 }
 
-bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Loaded_field& loaded, int& exit_code)
+bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::Surface>& mesh, Loaded_field& loaded,
+                int& exit_code)
 {
   const std::string source = vm["field"].as<std::string>();
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  if(const auto error = ReSy::make_field_surface(soup, surface, &message); error != ReSy::Error_code::OK) {
-    exit_code = fail(error, "--field", "the mesh cannot carry a field: " + message);
+  ReSy::Error_detail detail;
+  if(const auto error = ReSy::make_field_surface(mesh, surface, &detail); error != ReSy::Error_code::OK) {
+    exit_code = fail(error, "--field", "the mesh cannot carry a field: " + detail.message);
     return false;
   }
   if(source == "smooth") {
     ReSy::Field_options options;
     options.n = vm["symmetry"].as<int>();
     ReSy::Field_report report;
-    if(const auto error = ReSy::compute_smoothest_field(surface, options, loaded.field, report, &message);
+    if(const auto error = ReSy::compute_smoothest_field(surface, options, loaded.field, report, &detail);
        error != ReSy::Error_code::OK) {
-      exit_code = fail(error, "--field smooth", message.empty() ? ReSy::get_error_message(error) : message);
+      exit_code = fail(error, "--field smooth", detail.message.empty() ? ReSy::get_error_message(error) : detail.message);
       return false;
     }
     loaded.source = "smooth (N = " + std::to_string(options.n) + ")";

@@ -8,7 +8,7 @@
 #include <ReSy/field/Reflection_field.h>
 #include <ReSy/field/singularities.h>
 #include <ReSy/surface/Section.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 
 #include <string>
 
@@ -17,13 +17,14 @@ namespace resy_cli {
 /// the mesh options shared by `render`, `export` and `hatch`: a file, or `--shape NAME`
 void add_surface_options(po::options_description& options);
 
-/// loads the mesh named by the options (`--shape` wins over MESH); prints the error and returns false on failure
-bool load_surface(const po::variables_map& vm, ReSy::Triangle_soup& soup, std::string& name, int& exit_code);
+/// loads the surface named by the options (`--shape` wins over MESH) with `load_surface()`; prints the
+/// error and returns false on failure
+bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surface>& surface, std::string& name,
+                  int& exit_code);
 
 /// the section named by `--section` (`display`: short seam, closed orientable parts outside-out;
 /// `stored`: every triangle as stored); returns false after printing an error for an unknown name
-bool choose_section(const po::variables_map& vm, const ReSy::Soup_connectivity& connectivity, ReSy::Section& section,
-                    int& exit_code);
+bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, ReSy::Section& section, int& exit_code);
 
 /// the field options shared by `render` and `hatch`: `--field FILE|smooth`, `--symmetry N`
 void add_field_options(po::options_description& options);
@@ -36,9 +37,10 @@ struct Loaded_field
   std::string source;
 };
 
-/// loads `--field` for `soup` (a file written by `resy field`, or `smooth`: the smoothest field of
+/// loads `--field` for `surface` (a file written by `resy field`, or `smooth`: the smoothest field of
 /// `--symmetry` N computed here); prints the error and returns false on failure
-bool load_field(const po::variables_map& vm, const ReSy::Triangle_soup& soup, Loaded_field& loaded, int& exit_code);
+bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::Surface>& surface, Loaded_field& loaded,
+                int& exit_code);
 
 /// parses "AxB" (for example `--size 800x600`) into two integers; false if malformed
 bool parse_pair(const std::string& text, char separator, double& a, double& b);

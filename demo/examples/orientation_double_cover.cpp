@@ -12,10 +12,11 @@ int main()
   ReSy::Shape_info info;
   ReSy::generate_shape("mobius", band, info);
 
-  std::unique_ptr<ReSy::Orientation_double_cover> surface;
-  if(ReSy::Orientation_double_cover::create(band, surface) != ReSy::Error_code::OK)
+  std::shared_ptr<const ReSy::Surface> surface; // the one surface value: soup, edges, cover
+  if(ReSy::make_surface(band, surface) != ReSy::Error_code::OK)
     return EXIT_FAILURE;
-  const auto& cover = surface->cover(); // an ordinary, consistently oriented CGAL::Surface_mesh
+  const ReSy::Orientation_double_cover& double_cover = surface->double_cover();
+  const auto& cover = double_cover.cover(); // an ordinary, consistently oriented CGAL::Surface_mesh
 
   std::size_t border_halfedges = 0;
   for(auto h : cover.halfedges())
@@ -25,8 +26,8 @@ int main()
             << " faces, chi = " << chi << ", " << border_halfedges << " border halfedges\n";
 
   // Each cover face knows its base triangle and whether it is the reversed copy.
-  const auto base_face = surface->base_face_map();
-  const auto reversed = surface->reversed_map();
+  const auto base_face = double_cover.base_face_map();
+  const auto reversed = double_cover.reversed_map();
   const auto f = *cover.faces().begin();
   std::cout << "cover face " << f << " is triangle " << get(base_face, f) << (get(reversed, f) ? " reversed\n" : " as stored\n");
   return chi == 0 && cover.is_valid(false) ? EXIT_SUCCESS : EXIT_FAILURE;

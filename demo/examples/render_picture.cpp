@@ -3,7 +3,7 @@
 #include <ReSy/render/Image.h>
 #include <ReSy/render/render_surface.h>
 #include <ReSy/shapes/generate_shape.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -15,14 +15,16 @@ int main(int argc, char** argv)
   ReSy::generate_shape("boy", soup, info);
   const std::string output = argc > 1 ? argv[1] : "boy.png";
 
-  const ReSy::Soup_connectivity connectivity(soup);
-  const ReSy::Section section = ReSy::display_section(connectivity); // short seam
+  std::shared_ptr<const ReSy::Surface> surface;
+  if(ReSy::make_surface(soup, surface) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
+  const ReSy::Section section = ReSy::display_section(*surface); // short seam
   ReSy::Render_options options;
   options.width = options.height = 400;
   options.draw_seams = true;
   ReSy::Image image;
   ReSy::Render_report report;
-  if(ReSy::render_surface(soup, section, options, image, &report) != ReSy::Error_code::OK ||
+  if(ReSy::render_surface(*surface, section, options, image, &report) != ReSy::Error_code::OK ||
      ReSy::write_png(output, image) != ReSy::Error_code::OK) {
     std::cerr << "cannot render " << output << "\n";
     return EXIT_FAILURE;

@@ -21,17 +21,17 @@ int main()
       std::swap(t[1], t[2]);
 
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  if(ReSy::make_field_surface(soup, surface, &message) != ReSy::Error_code::OK) {
-    std::cerr << message << "\n";
+  ReSy::Error_detail detail;
+  if(ReSy::make_field_surface(soup, surface, &detail) != ReSy::Error_code::OK) {
+    std::cerr << detail.message << "\n";
     return EXIT_FAILURE;
   }
   ReSy::Field_options options;
   options.n = 4;
   ReSy::Reflection_field field;
   ReSy::Field_report report;
-  if(ReSy::compute_smoothest_field(surface, options, field, report, &message) != ReSy::Error_code::OK) {
-    std::cerr << message << "\n";
+  if(ReSy::compute_smoothest_field(surface, options, field, report, &detail) != ReSy::Error_code::OK) {
+    std::cerr << detail.message << "\n";
     return EXIT_FAILURE;
   }
 

@@ -12,7 +12,7 @@ int main(int argc, char** argv)
   if(argc > 1) {
     ReSy::Read_report read;
     if(ReSy::read_triangle_soup(argv[1], soup, read) != ReSy::Error_code::OK) {
-      std::cerr << argv[1] << ": " << read.message << "\n";
+      std::cerr << argv[1] << ": " << read.error.message << "\n";
       return EXIT_FAILURE;
     }
   } else {

@@ -3,6 +3,10 @@
 #ifndef RESY_ERROR_CODE_H
 #define RESY_ERROR_CODE_H
 
+#include <cstddef>
+#include <string>
+#include <utility>
+
 namespace ReSy {
 
 /*!
@@ -30,6 +34,33 @@ enum class Error_code
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, ///< a factorization or solve failed
   ERROR_NOT_CONVERGED            ///< an iterative method did not reach its tolerance
 };
+
+/*!
+ * \ingroup PkgReSyRef
+ * What went wrong, beyond the `Error_code`: the one channel every ReSy function uses for details
+ * (readers, surface validation, solvers, editing refusals). Functions take an optional
+ * `Error_detail*`; on failure they fill it, on success they leave it unchanged.
+ */
+struct Error_detail
+{
+  /// one line naming the problem and the element (for example "vertex 12 has 2 separate fans of
+  /// triangles"); without the file name, which the caller knows
+  std::string message;
+  /// 1-based line of a text file where the problem is, 0 when it has no line
+  std::size_t line = 0;
+};
+
+namespace internal {
+/// stores `message` (and `line`) in `detail` when it is given, and returns `code`
+inline Error_code fail(Error_code code, Error_detail* detail, std::string message, std::size_t line = 0)
+{
+  if(detail) {
+    detail->message = std::move(message);
+    detail->line = line;
+  }
+  return code;
+}
+} // namespace internal
 
 /// returns a one-line English description of `code`
 const char* get_error_message(Error_code code);

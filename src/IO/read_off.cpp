@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include <ReSy/IO/internal/read_support.h>
+#include "IO/read_support.h"
 
 #include <algorithm>
 #include <cstdint>

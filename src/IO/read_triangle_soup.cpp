@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/IO/read_triangle_soup.h>
 
-#include <ReSy/IO/internal/read_support.h>
+#include "IO/read_support.h"
 
 #include <cctype>
 #include <cstdio>
@@ -60,8 +60,8 @@ Error_code fail(Error_code code, std::size_t line, std::string message, Triangle
   const Mesh_format format = report.format;
   report = Read_report();
   report.format = format;
-  report.line = line;
-  report.message = std::move(message);
+  report.error.line = line;
+  report.error.message = std::move(message);
   return code;
 }
 

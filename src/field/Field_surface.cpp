@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/Field_surface.h>
 
-#include <ReSy/field/internal/vector_3d.h>
-#include <ReSy/internal/Union_find.h>
-#include <ReSy/surface/Cover_connectivity.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include "internal/Union_find.h"
+#include "internal/geometry.h"
+
+#include <CGAL/assertions.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,34 +14,15 @@ namespace ReSy {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
+using internal::circle_distance;
 using internal::cross;
 using internal::dot;
 using internal::norm;
 using internal::normalize;
+using internal::pi;
 using internal::scale;
 using internal::sub;
-
-Error_code fail(Error_code code, const std::string& what, std::string* message)
-{
-  if(message)
-    *message = what;
-  return code;
-}
-
-double wrap_to_two_pi(double a)
-{
-  a = std::fmod(a, 2 * pi);
-  return a < 0 ? a + 2 * pi : a;
-}
-
-/// angular distance between two angles on the circle
-double circle_distance(double a, double b)
-{
-  const double d = wrap_to_two_pi(a - b);
-  return std::min(d, 2 * pi - d);
-}
+using internal::wrap_to_two_pi;
 
 /// corner angles of one triangle; corners next to a zero-length edge get an equal share of what
 /// the well-defined corners leave of π, so that angle sums stay meaningful on degenerate input
@@ -84,63 +65,45 @@ double clamped_cotangent(const Point_3d& apex, const Point_3d& a, const Point_3d
 
 } // namespace
 
-Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const Field_surface>& result, std::string* message)
+namespace internal {
+
+/// The stages of `make_field_surface()`, each filling some arrays of the surface.
+struct Field_surface_builder
 {
-  result.reset();
-  if(input.triangles.empty())
-    return fail(Error_code::ERROR_EMPTY_MESH, "the mesh has no triangles", message);
-  const std::size_t V = input.points.size(), F = input.triangles.size();
-  if(V >= Field_surface::invalid || 6 * F >= Field_surface::invalid)
-    return fail(Error_code::ERROR_SIZE_LIMIT, "the mesh is too large for 32-bit indices", message);
-  for(std::size_t f = 0; f < F; ++f) {
-    const auto& t = input.triangles[f];
-    for(int k = 0; k < 3; ++k)
-      if(t[k] >= V)
-        return fail(Error_code::ERROR_INDEX_OUT_OF_RANGE,
-                    "triangle " + std::to_string(f) + " refers to vertex " + std::to_string(t[k]) + " but there are " +
-                      std::to_string(V) + " points",
-                    message);
-    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
-      return fail(Error_code::ERROR_DEGENERATE_POLYGON, "triangle " + std::to_string(f) + " has a repeated vertex", message);
-    for(int k = 0; k < 3; ++k)
-      for(double x : input.points[t[k]])
-        if(!std::isfinite(x))
-          return fail(Error_code::ERROR_NON_FINITE_COORDINATE,
-                      "vertex " + std::to_string(t[k]) + " has a non-finite coordinate", message);
-  }
+  Field_surface& s;
+  const Surface& surface;
+  const Soup_connectivity& connectivity;
+  const std::vector<Point_3d>& points;
+  const std::vector<Triangle_indices>& triangles;
+  std::vector<std::uint32_t> first_corner; // per vertex: its first corner 3f+k (smallest f)
 
-  auto surface = std::make_shared<Field_surface>();
-  Field_surface& s = *surface;
-  s.m_soup = input;
-  const auto& points = s.m_soup.points;
-  const auto& triangles = s.m_soup.triangles;
-
-  const Soup_connectivity connectivity(s.m_soup);
-  const std::size_t E = connectivity.number_of_edges();
-  for(std::uint32_t e = 0; e < E; ++e)
-    if(!connectivity.is_manifold_edge(e)) {
-      const auto ends = connectivity.edge_vertices(e);
-      return fail(Error_code::ERROR_NON_MANIFOLD_EDGE,
-                  "edge (" + std::to_string(ends.first) + ", " + std::to_string(ends.second) + ") has " +
-                    std::to_string(connectivity.edge_degree(e)) + " triangles; run 'resy repair' to split it",
-                  message);
-    }
-  const Cover_connectivity cover(connectivity);
-
-  // A manifold vertex has exactly two lifts (one per local orientation); more means several fans.
+  void build(const std::shared_ptr<const Surface>& input)
   {
-    std::vector<std::uint32_t> lifts(V, 0);
-    for(std::uint32_t c = 0; c < cover.number_of_vertices(); ++c)
-      ++lifts[cover.base_vertex(c)];
-    for(std::uint32_t v = 0; v < V; ++v)
-      if(lifts[v] > 2)
-        return fail(Error_code::ERROR_NON_MANIFOLD_VERTEX,
-                    "vertex " + std::to_string(v) + " has " + std::to_string(lifts[v] / 2) +
-                      " separate fans of triangles; run 'resy repair' to split it",
-                    message);
+    s.m_surface = input;
+    face_geometry();
+    fans();
+    flattened_frames();
+    face_angles();
+    edges();
+    vertex_edges();
+    masses_and_components();
+    boundary_loops();
+    s.m_euler_characteristic = static_cast<long>(s.m_number_of_used_vertices) - static_cast<long>(surface.number_of_edges()) +
+                               static_cast<long>(surface.number_of_faces());
   }
+  void face_geometry();
+  void fans();
+  void flattened_frames();
+  void face_angles();
+  void edges();
+  void vertex_edges();
+  void masses_and_components();
+  void boundary_loops();
+};
 
-  // ---- per-face geometry ----------------------------------------------------------------
+void Field_surface_builder::face_geometry()
+{
+  const std::size_t F = triangles.size();
   s.m_corner_angle.resize(3 * F);
   s.m_face_area.resize(F);
   s.m_face_frame.resize(3 * F);
@@ -167,9 +130,14 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
     s.m_face_frame[3 * f + 1] = cross(n, e1);
     s.m_face_frame[3 * f + 2] = n;
   }
+}
 
-  // ---- fans -------------------------------------------------------------------------------
-  std::vector<std::uint32_t> first_corner(V, Field_surface::invalid);
+void Field_surface_builder::fans()
+{
+  // The frame of v lives on the cover vertex at corner (f,+) of its first triangle; its fan is the
+  // oriented one-ring of that lift in the double cover.
+  const std::size_t V = points.size(), F = triangles.size();
+  first_corner.assign(V, Field_surface::invalid);
   s.m_fan_offsets.assign(V + 1, 0);
   for(std::uint32_t f = 0; f < F; ++f)
     for(std::uint32_t k = 0; k < 3; ++k) {
@@ -184,57 +152,28 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
   s.m_corner_orientation.assign(3 * F, 0);
   s.m_vertex_lift.assign(V, Field_surface::invalid);
   s.m_vertex_boundary.assign(V, 0);
-
-  auto corner_of_incoming = [](std::uint32_t h) {
-    // the head of (f, s, kk) is v_{kk+1} for s = 0 and v_kk for s = 1
-    const std::uint32_t f = h / 6, kk = h % 3;
-    return 3 * f + (Cover_connectivity::is_reversed(h) ? kk : (kk + 1) % 3);
-  };
+  std::vector<Surface::Oriented_corner> fan;
   for(std::uint32_t v = 0; v < V; ++v) {
     if(first_corner[v] == Field_surface::invalid)
       continue;
     ++s.m_number_of_used_vertices;
-    const std::uint32_t degree = s.m_fan_offsets[v + 1] - s.m_fan_offsets[v];
-    const std::uint32_t f0 = first_corner[v] / 3, k0 = first_corner[v] % 3;
-    const std::uint32_t h0 = 6 * f0 + (k0 + 2) % 3; // (f0, +) side v_{k-1} -> v_k: incoming
-    s.m_vertex_lift[v] = cover.target(h0);
-    // Turn clockwise (h -> opposite(next(h))) to the boundary, or all the way round.
-    std::uint32_t start = h0;
-    bool boundary = false;
-    for(std::uint32_t h = h0, steps = 0;; ++steps) {
-      const std::uint32_t o = cover.opposite(Cover_connectivity::next(h));
-      if(o == Cover_connectivity::invalid) {
-        start = h;
-        boundary = true;
-        break;
-      }
-      h = o;
-      if(h == h0 || steps > degree)
-        break;
-    }
-    s.m_vertex_boundary[v] = boundary ? 1 : 0;
-    // Counter-clockwise: h_{i+1} = prev(opposite(h_i)).
-    std::uint32_t count = 0, h = start;
+    const std::uint32_t h0 = Surface::incoming_halfedge(first_corner[v], false);
+    s.m_vertex_lift[v] = surface.corner_lift(first_corner[v], false);
     bool closed = false;
-    while(count < degree) {
-      const std::uint32_t c = corner_of_incoming(h);
-      s.m_fan_corners[s.m_fan_offsets[v] + count++] = c;
-      s.m_corner_orientation[c] = Cover_connectivity::is_reversed(h) ? -1 : 1;
-      const std::uint32_t o = cover.opposite(h);
-      if(o == Cover_connectivity::invalid)
-        break;
-      h = Cover_connectivity::prev(o);
-      if(h == start) {
-        closed = true;
-        break;
-      }
+    surface.oriented_fan(s.m_vertex_lift[v], fan, closed, h0);
+    s.m_vertex_boundary[v] = closed ? 0 : 1;
+    std::uint32_t count = 0;
+    for(const Surface::Oriented_corner& c : fan) {
+      s.m_fan_corners[s.m_fan_offsets[v] + count++] = c.corner;
+      s.m_corner_orientation[c.corner] = c.reversed ? -1 : 1;
     }
-    if(count != degree || boundary == closed)
-      return fail(Error_code::ERROR_NON_MANIFOLD_VERTEX,
-                  "the triangles at vertex " + std::to_string(v) + " do not form one fan; run 'resy repair'", message);
+    CGAL_assertion(count == s.m_fan_offsets[v + 1] - s.m_fan_offsets[v]); // one fan per vertex (checked)
   }
+}
 
-  // ---- flattened frames ---------------------------------------------------------------------
+void Field_surface_builder::flattened_frames()
+{
+  const std::size_t V = points.size(), F = triangles.size();
   s.m_cone_angle.assign(V, 0.);
   s.m_flattened_angle.assign(3 * F, 0.);
   s.m_fan_angle.assign(3 * F, 0.);
@@ -259,6 +198,11 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
       phi += beta;
     }
   }
+}
+
+void Field_surface_builder::face_angles()
+{
+  const std::size_t F = triangles.size();
   s.m_face_curvature.resize(F);
   s.m_vertex_to_face_angle.resize(3 * F);
   for(std::uint32_t f = 0; f < F; ++f) {
@@ -274,12 +218,11 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
     }
     s.m_face_curvature[f] = sum - pi;
   }
+}
 
-  // ---- edges --------------------------------------------------------------------------------
-  s.m_side_edge.resize(3 * F);
-  for(std::uint32_t side = 0; side < 3 * F; ++side)
-    s.m_side_edge[side] = connectivity.edge_of_side(side);
-  s.m_edge_vertices.resize(E);
+void Field_surface_builder::edges()
+{
+  const std::size_t E = connectivity.number_of_edges();
   s.m_edge_boundary.assign(E, 0);
   s.m_edge_flip.assign(E, 0);
   s.m_edge_transport.assign(E, 0.);
@@ -289,7 +232,6 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
   for(std::uint32_t e = 0; e < E; ++e) {
     const auto ends = connectivity.edge_vertices(e);
     const std::uint32_t i = ends.first, j = ends.second;
-    s.m_edge_vertices[e] = {i, j};
     s.m_edge_boundary[e] = connectivity.is_boundary_edge(e) ? 1 : 0;
     total_length += norm(sub(points[i], points[j]));
     const std::uint32_t side = connectivity.sides_begin(e)[0];
@@ -323,37 +265,43 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
     s.m_edge_cotan[e] = std::clamp(w, Field_surface::min_edge_weight, Field_surface::max_edge_weight);
   }
   s.m_mean_edge_length = E > 0 ? total_length / static_cast<double>(E) : 0.;
+}
 
+void Field_surface_builder::vertex_edges()
+{
+  const std::size_t V = points.size(), E = connectivity.number_of_edges();
   s.m_vertex_edge_offsets.assign(V + 1, 0);
   for(std::uint32_t e = 0; e < E; ++e) {
-    ++s.m_vertex_edge_offsets[s.m_edge_vertices[e][0] + 1];
-    ++s.m_vertex_edge_offsets[s.m_edge_vertices[e][1] + 1];
+    const auto ends = connectivity.edge_vertices(e);
+    ++s.m_vertex_edge_offsets[ends.first + 1];
+    ++s.m_vertex_edge_offsets[ends.second + 1];
   }
   for(std::size_t v = 0; v < V; ++v)
     s.m_vertex_edge_offsets[v + 1] += s.m_vertex_edge_offsets[v];
   s.m_vertex_edges.resize(2 * E);
-  {
-    std::vector<std::uint32_t> fill(s.m_vertex_edge_offsets.begin(), s.m_vertex_edge_offsets.end() - 1);
-    for(std::uint32_t e = 0; e < E; ++e)
-      for(int end = 0; end < 2; ++end)
-        s.m_vertex_edges[fill[s.m_edge_vertices[e][end]]++] = e;
+  std::vector<std::uint32_t> fill(s.m_vertex_edge_offsets.begin(), s.m_vertex_edge_offsets.end() - 1);
+  for(std::uint32_t e = 0; e < E; ++e) {
+    const auto ends = connectivity.edge_vertices(e);
+    s.m_vertex_edges[fill[ends.first]++] = e;
+    s.m_vertex_edges[fill[ends.second]++] = e;
   }
+}
 
-  // ---- masses, components ------------------------------------------------------------------
+void Field_surface_builder::masses_and_components()
+{
+  const std::size_t V = points.size(), F = triangles.size(), E = connectivity.number_of_edges();
   s.m_vertex_mass.assign(V, 0.);
   for(std::uint32_t f = 0; f < F; ++f)
     for(int k = 0; k < 3; ++k)
       s.m_vertex_mass[triangles[f][k]] += s.m_face_area[f] / 3.;
-  {
-    double mean = 0.;
-    for(std::uint32_t v = 0; v < V; ++v)
-      mean += s.m_vertex_mass[v];
-    mean /= static_cast<double>(std::max<std::size_t>(1, s.m_number_of_used_vertices));
-    const double floor = mean > 0. ? 1e-12 * mean : 1.;
-    for(std::uint32_t v = 0; v < V; ++v)
-      if(s.is_used_vertex(v))
-        s.m_vertex_mass[v] = std::max(s.m_vertex_mass[v], floor);
-  }
+  double mean = 0.;
+  for(std::uint32_t v = 0; v < V; ++v)
+    mean += s.m_vertex_mass[v];
+  mean /= static_cast<double>(std::max<std::size_t>(1, s.m_number_of_used_vertices));
+  const double floor = mean > 0. ? 1e-12 * mean : 1.;
+  for(std::uint32_t v = 0; v < V; ++v)
+    if(s.is_used_vertex(v))
+      s.m_vertex_mass[v] = std::max(s.m_vertex_mass[v], floor);
   s.m_vertex_component.assign(V, Field_surface::invalid);
   for(std::uint32_t v = 0; v < V; ++v)
     if(first_corner[v] != Field_surface::invalid)
@@ -361,48 +309,76 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
   s.m_component_has_boundary.assign(connectivity.number_of_components(), 0);
   for(std::uint32_t e = 0; e < E; ++e)
     if(s.m_edge_boundary[e])
-      s.m_component_has_boundary[s.m_vertex_component[s.m_edge_vertices[e][0]]] = 1;
+      s.m_component_has_boundary[s.m_vertex_component[connectivity.edge_vertices(e).first]] = 1;
+}
 
-  // ---- boundary loops and tangents --------------------------------------------------------
+void Field_surface_builder::boundary_loops()
+{
+  const Cover_connectivity& cover = surface.cover_connectivity();
+  const std::size_t V = points.size(), E = connectivity.number_of_edges();
   s.m_edge_loop.assign(E, Field_surface::invalid);
   s.m_boundary_tangent.assign(V, 0.);
-  if(cover.number_of_boundary_loops() > 0) {
-    internal::Union_find loops(cover.number_of_boundary_loops());
-    for(std::uint32_t e = 0; e < E; ++e)
-      if(s.m_edge_boundary[e]) {
-        const std::uint32_t side = connectivity.sides_begin(e)[0];
-        const std::uint32_t h = 6 * (side / 3) + side % 3;
-        loops.unite(cover.boundary_loop(h), cover.boundary_loop(h + 3));
-      }
-    std::vector<std::uint32_t> base_loop;
-    s.m_number_of_boundary_loops = loops.compact(base_loop);
-    // Each base loop is travelled as its lower-numbered cover lift runs.
-    std::vector<std::uint32_t> representative(s.m_number_of_boundary_loops, Field_surface::invalid);
-    for(std::uint32_t l = 0; l < cover.number_of_boundary_loops(); ++l)
-      if(representative[base_loop[l]] == Field_surface::invalid)
-        representative[base_loop[l]] = l;
-    for(std::uint32_t e = 0; e < E; ++e)
-      if(s.m_edge_boundary[e]) {
-        const std::uint32_t side = connectivity.sides_begin(e)[0];
-        const std::uint32_t f = side / 3, k = side % 3;
-        const std::uint32_t h = 6 * f + k;
-        const std::uint32_t loop = base_loop[cover.boundary_loop(h)];
-        s.m_edge_loop[e] = loop;
-        // The lift on the representative loop runs v_k -> v_{k+1} (copy +) or v_{k+1} -> v_k (copy −).
-        if(cover.boundary_loop(h) == representative[loop]) {
-          const std::uint32_t c = 3 * f + k;
-          s.m_boundary_tangent[triangles[f][k]] = s.edge_angle_next(c);
-        } else {
-          const std::uint32_t c = 3 * f + (k + 1) % 3;
-          s.m_boundary_tangent[triangles[f][(k + 1) % 3]] = s.edge_angle_previous(c);
-        }
-      }
+  if(cover.number_of_boundary_loops() == 0)
+    return;
+  internal::Union_find loops(cover.number_of_boundary_loops());
+  for(std::uint32_t e = 0; e < E; ++e)
+    if(s.m_edge_boundary[e]) {
+      const std::uint32_t side = connectivity.sides_begin(e)[0];
+      const std::uint32_t f = side / 3, k = side % 3;
+      loops.unite(cover.boundary_loop(Surface::cover_halfedge(f, false, k)),
+                  cover.boundary_loop(Surface::cover_halfedge(f, true, k)));
+    }
+  std::vector<std::uint32_t> base_loop;
+  s.m_number_of_boundary_loops = loops.compact(base_loop);
+  // Each base loop is travelled as its lower-numbered cover lift runs.
+  std::vector<std::uint32_t> representative(s.m_number_of_boundary_loops, Field_surface::invalid);
+  for(std::uint32_t l = 0; l < cover.number_of_boundary_loops(); ++l)
+    if(representative[base_loop[l]] == Field_surface::invalid)
+      representative[base_loop[l]] = l;
+  for(std::uint32_t e = 0; e < E; ++e) {
+    if(!s.m_edge_boundary[e])
+      continue;
+    const std::uint32_t side = connectivity.sides_begin(e)[0];
+    const std::uint32_t f = side / 3, k = side % 3;
+    const std::uint32_t h = Surface::cover_halfedge(f, false, k);
+    const std::uint32_t loop = base_loop[cover.boundary_loop(h)];
+    s.m_edge_loop[e] = loop;
+    // The lift on the representative loop runs v_k -> v_{k+1} (copy +) or v_{k+1} -> v_k (copy −).
+    if(cover.boundary_loop(h) == representative[loop]) {
+      const std::uint32_t c = 3 * f + k;
+      s.m_boundary_tangent[triangles[f][k]] = s.edge_angle_next(c);
+    } else {
+      const std::uint32_t c = 3 * f + (k + 1) % 3;
+      s.m_boundary_tangent[triangles[f][(k + 1) % 3]] = s.edge_angle_previous(c);
+    }
   }
+}
 
-  s.m_euler_characteristic =
-    static_cast<long>(s.m_number_of_used_vertices) - static_cast<long>(E) + static_cast<long>(F);
+} // namespace internal
+
+Error_code make_field_surface(const std::shared_ptr<const Surface>& input,
+                              std::shared_ptr<const Field_surface>& result,
+                              Error_detail* detail)
+{
+  result.reset();
+  if(!input)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
+  if(const Error_code code = input->check(Surface_requirements::manifold(), detail); code != Error_code::OK)
+    return code;
+  auto surface = std::make_shared<Field_surface>();
+  internal::Field_surface_builder b{*surface, *input, input->connectivity(), input->points(), input->triangles(), {}};
+  b.build(input);
   result = std::move(surface);
   return Error_code::OK;
+}
+
+Error_code make_field_surface(const Triangle_soup& soup, std::shared_ptr<const Field_surface>& result, Error_detail* detail)
+{
+  result.reset();
+  std::shared_ptr<const Surface> surface;
+  if(const Error_code code = make_surface(soup, surface, Surface_requirements::manifold(), detail); code != Error_code::OK)
+    return code;
+  return make_field_surface(surface, result, detail);
 }
 
 // ---- tangent directions ---------------------------------------------------------------------
@@ -410,15 +386,15 @@ Error_code make_field_surface(const Triangle_soup& input, std::shared_ptr<const 
 Vector_3d Field_surface::corner_wedge_direction(std::uint32_t c, double lambda) const
 {
   const std::uint32_t f = c / 3, k = c % 3;
-  const auto& t = m_soup.triangles[f];
-  const Point_3d& p = m_soup.points[t[k]];
+  const auto& t = soup().triangles[f];
+  const Point_3d& p = soup().points[t[k]];
   // The fan's first edge of the corner goes to a, the second to b.
   const std::uint32_t a = m_corner_orientation[c] > 0 ? t[(k + 1) % 3] : t[(k + 2) % 3];
   const std::uint32_t b = m_corner_orientation[c] > 0 ? t[(k + 2) % 3] : t[(k + 1) % 3];
-  Vector_3d ea = sub(m_soup.points[a], p);
+  Vector_3d ea = sub(soup().points[a], p);
   if(!normalize(ea))
     return face_e1(f);
-  const Vector_3d pb = sub(m_soup.points[b], p);
+  const Vector_3d pb = sub(soup().points[b], p);
   Vector_3d tb = sub(pb, scale(ea, dot(pb, ea)));
   if(!normalize(tb))
     return ea;
@@ -428,17 +404,17 @@ Vector_3d Field_surface::corner_wedge_direction(std::uint32_t c, double lambda) 
 double Field_surface::corner_wedge_angle(std::uint32_t c, const Vector_3d& d, double& in_plane) const
 {
   const std::uint32_t f = c / 3, k = c % 3;
-  const auto& t = m_soup.triangles[f];
-  const Point_3d& p = m_soup.points[t[k]];
+  const auto& t = soup().triangles[f];
+  const Point_3d& p = soup().points[t[k]];
   const std::uint32_t a = m_corner_orientation[c] > 0 ? t[(k + 1) % 3] : t[(k + 2) % 3];
   const std::uint32_t b = m_corner_orientation[c] > 0 ? t[(k + 2) % 3] : t[(k + 1) % 3];
   const Vector_3d& n = face_normal(f);
   const Vector_3d dp = sub(d, scale(n, dot(d, n)));
   in_plane = norm(dp);
-  Vector_3d ea = sub(m_soup.points[a], p);
+  Vector_3d ea = sub(soup().points[a], p);
   if(!normalize(ea))
     return 0.;
-  const Vector_3d pb = sub(m_soup.points[b], p);
+  const Vector_3d pb = sub(soup().points[b], p);
   Vector_3d tb = sub(pb, scale(ea, dot(pb, ea)));
   if(!normalize(tb))
     return std::atan2(0., dot(dp, ea));

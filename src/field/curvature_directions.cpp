@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/curvature_directions.h>
 
-#include <ReSy/field/internal/vector_3d.h>
+#include <ReSy/surface/Orientation_double_cover.h>
+
+#include "internal/geometry.h"
 
 #include <CGAL/Eigen_svd.h>
 #include <CGAL/Monge_via_jet_fitting.h>
@@ -15,12 +17,37 @@ namespace ReSy {
 
 namespace {
 
-Error_code fail(Error_code code, const std::string& what, std::string* message)
+/// The one-ring neighbours of every used base vertex, read from the one-ring of its frame's lift in
+/// the double cover (a `CGAL::Surface_mesh`), ordered by edge index; CSR over base vertices.
+struct One_rings
 {
-  if(message)
-    *message = what;
-  return code;
-}
+  std::vector<std::uint32_t> offsets{0};
+  std::vector<std::uint32_t> neighbours;
+
+  explicit One_rings(const Field_surface& surface)
+  {
+    const Orientation_double_cover& cover = surface.surface().double_cover();
+    const Orientation_double_cover::Mesh& mesh = cover.cover();
+    const auto base_vertex = cover.base_vertex_map();
+    const auto base_side = cover.base_side_map();
+    const Soup_connectivity& connectivity = surface.surface().connectivity();
+    const std::size_t V = surface.number_of_vertices();
+    offsets.assign(V + 1, 0);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> ring; // (edge, neighbour)
+    for(std::uint32_t v = 0; v < V; ++v) {
+      if(surface.is_used_vertex(v)) {
+        ring.clear();
+        const Orientation_double_cover::vertex_descriptor lift(surface.vertex_lift(v));
+        for(const auto h : CGAL::halfedges_around_target(mesh.halfedge(lift), mesh))
+          ring.emplace_back(connectivity.edge_of_side(base_side[h]), base_vertex[mesh.source(h)]);
+        std::sort(ring.begin(), ring.end());
+        for(const auto& [e, b] : ring)
+          neighbours.push_back(b);
+      }
+      offsets[v + 1] = static_cast<std::uint32_t>(neighbours.size());
+    }
+  }
+};
 
 } // namespace
 
@@ -38,13 +65,13 @@ Vector_3d vertex_lift_normal(const Field_surface& surface, std::uint32_t v)
 }
 
 Error_code estimate_principal_curvatures(const Field_surface& surface, const Curvature_options& options,
-                                         std::vector<Principal_curvatures>& curvatures, std::string* message)
+                                         std::vector<Principal_curvatures>& curvatures, Error_detail* detail)
 {
   curvatures.clear();
   if(options.degree < 1 || options.degree > 4)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the jet degree must be between 1 and 4", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the jet degree must be between 1 and 4");
   if(options.min_rings < 1 || options.max_rings < options.min_rings || options.max_rings > 64)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the rings must satisfy 1 <= min_rings <= max_rings <= 64", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the rings must satisfy 1 <= min_rings <= max_rings <= 64");
   using Kernel = CGAL::Simple_cartesian<double>;
   using Fitting = CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, CGAL::Eigen_svd>;
   const int d = options.degree;
@@ -54,7 +81,8 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
   const std::size_t V = surface.number_of_vertices();
   const auto& points = surface.soup().points;
   curvatures.assign(V, Principal_curvatures());
-  // Ring gathering by breadth-first search over edges, with a per-vertex stamp instead of a set.
+  // Ring gathering by breadth-first search over the cover's one-rings, with a per-vertex stamp.
+  const One_rings rings_of(surface);
   std::vector<std::uint32_t> stamp(V, Field_surface::invalid);
   std::vector<std::uint32_t> ring, next, gathered;
   std::vector<Kernel::Point_3> sample;
@@ -68,9 +96,8 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
     while(rings < options.max_rings && (rings < options.min_rings || gathered.size() < needed) && !ring.empty()) {
       next.clear();
       for(std::uint32_t a : ring)
-        for(auto it = surface.vertex_edges_begin(a); it != surface.vertex_edges_end(a); ++it) {
-          const auto& ends = surface.edge_vertices(*it);
-          const std::uint32_t b = ends[0] == a ? ends[1] : ends[0];
+        for(std::uint32_t i = rings_of.offsets[a]; i < rings_of.offsets[a + 1]; ++i) {
+          const std::uint32_t b = rings_of.neighbours[i];
           if(stamp[b] != v) {
             stamp[b] = v;
             next.push_back(b);

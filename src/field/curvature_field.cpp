@@ -3,7 +3,7 @@
 #include <ReSy/field/curvature_field.h>
 
 #include <ReSy/field/connection_laplacian.h>
-#include <ReSy/field/internal/field_constraints.h>
+#include "field/field_constraints.h"
 
 #include <algorithm>
 #include <chrono>
@@ -12,13 +12,6 @@
 namespace ReSy {
 
 namespace {
-
-Error_code fail(Error_code code, const std::string& what, std::string* message)
-{
-  if(message)
-    *message = what;
-  return code;
-}
 
 Curvature_alignment resolve(Curvature_alignment alignment, int n)
 {
@@ -32,22 +25,21 @@ Curvature_alignment resolve(Curvature_alignment alignment, int n)
 Error_code curvature_alignment_targets(const Field_surface& surface, const std::vector<Principal_curvatures>& curvatures,
                                        int n, Curvature_alignment alignment, double weak_anisotropy,
                                        std::vector<std::complex<double>>& targets, std::vector<double>& weights,
-                                       double* median_anisotropy, std::string* message)
+                                       double* median_anisotropy, Error_detail* detail)
 {
   const std::size_t V = surface.number_of_vertices();
   if(curvatures.size() != V)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "one curvature estimate per vertex is needed", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "one curvature estimate per vertex is needed");
   if(n < 1 || n > Field_options::max_symmetry)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the symmetry order is out of range", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the symmetry order is out of range");
   alignment = resolve(alignment, n);
   if(n % 2 != 0)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT,
-                "curvature directions are lines (defined up to sign): N must be even, not " + std::to_string(n), message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "curvature directions are lines (defined up to sign): N must be even, not " + std::to_string(n));
   if(alignment == Curvature_alignment::PRINCIPAL_CROSS && n % 4 != 0)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT,
-                "both principal directions are only representable when 4 divides N (got " + std::to_string(n) + ")", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "both principal directions are only representable when 4 divides N (got " + std::to_string(n) + ")");
   if(!(weak_anisotropy >= 0.) || !std::isfinite(weak_anisotropy))
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "weak_anisotropy must be a finite number >= 0", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "weak_anisotropy must be a finite number >= 0");
   targets.assign(V, std::complex<double>(0., 0.));
   weights.assign(V, 0.);
   std::vector<double> anisotropy(V, 0.);
@@ -96,20 +88,20 @@ Error_code curvature_alignment_targets(const Field_surface& surface, const std::
 
 Error_code compute_curvature_aligned_field(const std::shared_ptr<const Field_surface>& surface,
                                            const Curvature_field_options& options, Reflection_field& field,
-                                           Curvature_field_report& report, std::string* message)
+                                           Curvature_field_report& report, Error_detail* detail)
 {
   report = Curvature_field_report();
   if(!surface)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "no surface", message);
-  if(const Error_code code = internal::check_field_options(options.field, message); code != Error_code::OK)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
+  if(const Error_code code = internal::check_field_options(options.field, detail); code != Error_code::OK)
     return code;
   if(!(options.alignment_weight > 0.) || !std::isfinite(options.alignment_weight))
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the alignment weight must be positive", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the alignment weight must be positive");
   const int n = options.field.n;
   report.alignment = resolve(options.alignment, n);
   const auto start = std::chrono::steady_clock::now();
   std::vector<Principal_curvatures> curvatures;
-  if(const Error_code code = estimate_principal_curvatures(*surface, options.curvature, curvatures, message);
+  if(const Error_code code = estimate_principal_curvatures(*surface, options.curvature, curvatures, detail);
      code != Error_code::OK)
     return code;
   for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
@@ -118,7 +110,7 @@ Error_code compute_curvature_aligned_field(const std::shared_ptr<const Field_sur
   std::vector<std::complex<double>> targets;
   std::vector<double> weights;
   if(const Error_code code = curvature_alignment_targets(*surface, curvatures, n, options.alignment, options.weak_anisotropy,
-                                                         targets, weights, &report.median_anisotropy, message);
+                                                         targets, weights, &report.median_anisotropy, detail);
      code != Error_code::OK)
     return code;
   report.seconds_curvature = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -140,7 +132,7 @@ Error_code compute_curvature_aligned_field(const std::shared_ptr<const Field_sur
   if(options.field.boundary == Boundary_condition::ALIGNED)
     internal::add_aligned_boundary(*surface, n, constraints);
   const auto solve_start = std::chrono::steady_clock::now();
-  const Error_code code = internal::solve_field(surface, options.field, constraints, field, report.solve, message);
+  const Error_code code = internal::solve_field(surface, options.field, constraints, field, report.solve, detail);
   report.seconds_solve = std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   return code;
 }

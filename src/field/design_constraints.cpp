@@ -3,8 +3,8 @@
 #include <ReSy/field/Design_element.h>
 
 #include <ReSy/field/Reflection_field.h>
-#include <ReSy/field/internal/field_constraints.h>
-#include <ReSy/field/internal/vector_3d.h>
+#include "field/field_constraints.h"
+#include "internal/geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,13 +58,6 @@ std::uint32_t nearest_vertex(const Field_surface& surface, const Point_3d& p)
 namespace internal {
 
 namespace {
-
-Error_code fail(Error_code code, const std::string& what, std::string* message)
-{
-  if(message)
-    *message = what;
-  return code;
-}
 
 /// A frame map z_chart = a·z (or a·conj(z)) from a vertex frame into the element's chart.
 struct Chart_map
@@ -233,7 +226,7 @@ struct Element_values
 
 Error_code add_design_elements(const Field_surface& surface, int n, const std::vector<Design_element>& elements,
                                Field_constraints& constraints, std::vector<std::vector<std::uint32_t>>& element_vertices,
-                               std::string* message)
+                               Error_detail* detail)
 {
   element_vertices.assign(elements.size(), {});
   std::vector<int> distance_of(surface.number_of_vertices(), -1);
@@ -246,35 +239,31 @@ Error_code add_design_elements(const Field_surface& surface, int n, const std::v
     std::array<double, 3> bary = location.barycentric;
     if(location.kind == Surface_location::Kind::FACE) {
       if(location.index >= surface.number_of_faces())
-        return fail(Error_code::ERROR_INVALID_ARGUMENT,
-                    name + ": face " + std::to_string(location.index) + " does not exist", message);
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": face " + std::to_string(location.index) + " does not exist");
       double sum = 0.;
       for(double b : bary) {
         if(!std::isfinite(b) || b < -1e-9)
-          return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": barycentric coordinates must be finite and non-negative",
-                      message);
+          return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates must be finite and non-negative");
         sum += b;
       }
       if(!(sum > 0.))
-        return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": barycentric coordinates sum to zero", message);
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates sum to zero");
       for(double& b : bary)
         b = std::max(0., b) / sum;
     } else if(location.index >= surface.number_of_vertices() || !surface.is_used_vertex(location.index))
-      return fail(Error_code::ERROR_INVALID_ARGUMENT,
-                  name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh", message);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh");
     for(double d : element.direction)
       if(!std::isfinite(d))
-        return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": the direction is not finite", message);
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the direction is not finite");
     if(!std::isfinite(element.weight) || element.weight < 0.)
-      return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": the weight must be finite and non-negative", message);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the weight must be finite and non-negative");
     if(element.rings < -1 || element.rings > 16)
-      return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": rings must be between -1 and 16", message);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": rings must be between -1 and 16");
     const bool is_singular = element.kind == Design_element_kind::SINGULAR;
     if(!is_singular && !(norm(element.direction) > 0.))
-      return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": a regular element needs a nonzero direction", message);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a regular element needs a nonzero direction");
     if(is_singular && element.index_numerator == 0)
-      return fail(Error_code::ERROR_INVALID_ARGUMENT, name + ": a singular element needs a nonzero index numerator k",
-                  message);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a singular element needs a nonzero index numerator k");
 
     const bool in_face = location.kind == Surface_location::Kind::FACE;
     const Surface_location at{location.kind, location.index, bary};

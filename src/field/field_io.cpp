@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/field_io.h>
 
-#include <ReSy/field/internal/vector_3d.h>
+#include "internal/geometry.h"
 
 #include <cctype>
 #include <cerrno>
@@ -69,7 +69,7 @@ bool parse_long(const std::string& s, long& x)
   return end == s.c_str() + s.size() && errno != ERANGE;
 }
 
-Error_code fail(Text_read_report& report, std::size_t line, Error_code code, const std::string& message)
+Error_code fail(Error_detail& report, std::size_t line, Error_code code, const std::string& message)
 {
   report.line = line;
   report.message = message;
@@ -124,9 +124,9 @@ Error_code write_reflection_field(const std::string& path, const Reflection_fiel
 }
 
 Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Text_read_report& report)
+                                 Reflection_field& field, Error_detail& report)
 {
-  report = Text_read_report();
+  report = Error_detail();
   if(!surface)
     return fail(report, 0, Error_code::ERROR_INVALID_ARGUMENT, "no surface to read the field for");
   Token_lines lines(in);
@@ -207,11 +207,11 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
 }
 
 Error_code read_reflection_field(const std::string& path, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Text_read_report& report)
+                                 Reflection_field& field, Error_detail& report)
 {
   std::ifstream in(path);
   if(!in) {
-    report = Text_read_report();
+    report = Error_detail();
     report.message = "cannot open the file";
     return Error_code::ERROR_CANNOT_OPEN_FILE;
   }
@@ -221,9 +221,9 @@ Error_code read_reflection_field(const std::string& path, const std::shared_ptr<
 // ---- constraint files ----------------------------------------------------------------------------
 
 Error_code read_design_elements(std::istream& in, const Field_surface& surface, std::vector<Design_element>& elements,
-                                int& symmetry, Text_read_report& report)
+                                int& symmetry, Error_detail& report)
 {
-  report = Text_read_report();
+  report = Error_detail();
   elements.clear();
   symmetry = 0;
   Token_lines lines(in);
@@ -343,11 +343,11 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
 }
 
 Error_code read_design_elements(const std::string& path, const Field_surface& surface, std::vector<Design_element>& elements,
-                                int& symmetry, Text_read_report& report)
+                                int& symmetry, Error_detail& report)
 {
   std::ifstream in(path);
   if(!in) {
-    report = Text_read_report();
+    report = Error_detail();
     report.message = "cannot open the file";
     return Error_code::ERROR_CANNOT_OPEN_FILE;
   }

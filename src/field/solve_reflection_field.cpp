@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/solve_reflection_field.h>
 
-#include <ReSy/field/internal/field_constraints.h>
+#include "field/field_constraints.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -24,13 +24,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-Error_code fail(Error_code code, const std::string& what, std::string* message)
-{
-  if(message)
-    *message = what;
-  return code;
-}
 
 
 struct Block_range
@@ -331,7 +324,7 @@ int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m)
 Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& mass,
                                  double shift, const std::vector<Block_range>& ranges, const Field_options& options,
                                  Eigen::VectorXd& first, std::vector<double>& lambdas, std::vector<double>& residuals,
-                                 int& iterations, std::string* message)
+                                 int& iterations, Error_detail* detail)
 {
   const Eigen::Index rows = mass.size();
   const std::size_t B = ranges.size();
@@ -358,7 +351,7 @@ Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& m
   if(solver.is_direct()) {
     Eigen::MatrixXd Y;
     if(!solver.solve(mass.asDiagonal() * X, Y, 0., 0, 0.))
-      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the inverse iteration produced non-finite values", message);
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the inverse iteration produced non-finite values");
     X = Y;
   }
   Eigen::MatrixXd LX = Eigen::MatrixXd::Zero(rows, pmax);
@@ -400,7 +393,7 @@ Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& m
         Sg.block(ranges[q].begin, 0, ranges[q].size, S[q].cols()) = S[q];
     const Eigen::MatrixXd LSg = apply_l(Sg);
     if(!LSg.allFinite())
-      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the eigensolver produced non-finite values", message);
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the eigensolver produced non-finite values");
     for(std::size_t q = 0; q < B; ++q) {
       if(!active[q])
         continue;
@@ -466,7 +459,7 @@ Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& m
     }
     Eigen::MatrixXd W;
     if(!solver.solve(R, W, preconditioner_tolerance, options.preconditioner_iterations, sigma))
-      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the preconditioned solve produced non-finite values", message);
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the preconditioned solve produced non-finite values");
     if(const Error_code code = rayleigh_ritz(&W); code != Error_code::OK)
       return code;
   }
@@ -477,29 +470,27 @@ Error_code smallest_eigenvectors(Linear_solver& solver, const Eigen::VectorXd& m
 
 } // namespace
 
-Error_code check_field_options(const Field_options& options, std::string* message)
+Error_code check_field_options(const Field_options& options, Error_detail* detail)
 {
   if(options.n < 1 || options.n > Field_options::max_symmetry)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT,
-                "the symmetry order N must be between 1 and " + std::to_string(Field_options::max_symmetry) +
-                  " (got " + std::to_string(options.n) + ")",
-                message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the symmetry order N must be between 1 and " + std::to_string(Field_options::max_symmetry) +
+                  " (got " + std::to_string(options.n) + ")");
   if(!(options.tolerance > 0.) || !std::isfinite(options.tolerance))
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the tolerance must be positive", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the tolerance must be positive");
   if(options.max_iterations < 1)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "max_iterations must be at least 1", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "max_iterations must be at least 1");
   if(options.preconditioner_iterations < 1)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "preconditioner_iterations must be at least 1", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "preconditioner_iterations must be at least 1");
   if(!(options.linear_tolerance > 0.) || !std::isfinite(options.linear_tolerance))
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "the linear tolerance must be positive", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the linear tolerance must be positive");
   if(options.block_size < 1 || options.block_size > 32)
-    return fail(Error_code::ERROR_INVALID_ARGUMENT, "block_size must be between 1 and 32", message);
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "block_size must be between 1 and 32");
   return Error_code::OK;
 }
 
 Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_pointer, const Field_options& options,
                        const Field_constraints& constraints, Reflection_field& field, Field_report& report,
-                       std::string* message)
+                       Error_detail* detail)
 {
   using Sparse = Eigen::SparseMatrix<double>;
   const auto start = Clock::now();
@@ -628,10 +619,8 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   }
   report.direct_solver = solver.is_direct();
   if(!prepared)
-    return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM,
-                solver.is_direct() ? "the sparse factorization of the connection Laplacian failed"
-                                   : "the connection Laplacian has a non-positive diagonal",
-                message);
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, solver.is_direct() ? "the sparse factorization of the connection Laplacian failed"
+                                   : "the connection Laplacian has a non-positive diagonal");
   report.seconds_factorization = seconds_since(factor_start);
 
   // ---- solves -------------------------------------------------------------------------------
@@ -643,7 +632,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   if(any_direct) {
     Eigen::MatrixXd X;
     if(!solver.solve(b, X, options.linear_tolerance, std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
-      return fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, "the constrained solve failed", message);
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the constrained solve failed");
     x = X.col(0);
   }
 
@@ -664,7 +653,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
     std::vector<double> lambdas, residuals;
     Eigen::VectorXd eigenvectors = Eigen::VectorXd::Zero(x.size());
     if(const Error_code code = smallest_eigenvectors(solver, mass, shift, ranges, options, eigenvectors, lambdas,
-                                                     residuals, report.iterations, message);
+                                                     residuals, report.iterations, detail);
        code != Error_code::OK)
       return code;
     double largest = -std::numeric_limits<double>::infinity();
@@ -701,39 +690,39 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
 } // namespace internal
 
 Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface, const Field_options& options,
-                                   Reflection_field& field, Field_report& report, std::string* message)
+                                   Reflection_field& field, Field_report& report, Error_detail* detail)
 {
   report = Field_report();
   if(!surface)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, "no surface", message);
-  if(const Error_code code = internal::check_field_options(options, message); code != Error_code::OK)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
+  if(const Error_code code = internal::check_field_options(options, detail); code != Error_code::OK)
     return code;
   internal::Field_constraints constraints(surface->number_of_vertices());
   if(options.boundary == Boundary_condition::ALIGNED)
     internal::add_aligned_boundary(*surface, options.n, constraints);
-  return internal::solve_field(surface, options, constraints, field, report, message);
+  return internal::solve_field(surface, options, constraints, field, report, detail);
 }
 
 Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& surface,
                                   const std::vector<Design_element>& elements, const Field_options& options,
-                                  Reflection_field& field, Field_report& report, std::string* message)
+                                  Reflection_field& field, Field_report& report, Error_detail* detail)
 {
   report = Field_report();
   if(!surface)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, "no surface", message);
-  if(const Error_code code = internal::check_field_options(options, message); code != Error_code::OK)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
+  if(const Error_code code = internal::check_field_options(options, detail); code != Error_code::OK)
     return code;
   const auto start = std::chrono::steady_clock::now();
   internal::Field_constraints constraints(surface->number_of_vertices());
   if(const Error_code code =
-       internal::add_design_elements(*surface, options.n, elements, constraints, report.element_vertices, message);
+       internal::add_design_elements(*surface, options.n, elements, constraints, report.element_vertices, detail);
      code != Error_code::OK)
     return code;
   if(options.boundary == Boundary_condition::ALIGNED)
     internal::add_aligned_boundary(*surface, options.n, constraints);
   const double seconds_constraints = internal::seconds_since(start);
   auto element_vertices = std::move(report.element_vertices);
-  const Error_code code = internal::solve_field(surface, options, constraints, field, report, message);
+  const Error_code code = internal::solve_field(surface, options, constraints, field, report, detail);
   report.element_vertices = std::move(element_vertices);
   report.seconds_assembly += seconds_constraints;
   return code;

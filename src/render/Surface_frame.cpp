@@ -64,16 +64,12 @@ double Surface_frame::depth(std::size_t sample) const
   return 1. / bits_float(0xffffffffu - k);
 }
 
-Error_code rasterize_surface(const Triangle_soup& soup, const Camera& camera, Surface_frame& frame, int threads)
+Error_code rasterize_surface(const Surface& surface, const Camera& camera, Surface_frame& frame, int threads)
 {
-  if(camera.width <= 0 || camera.height <= 0 || camera.width > 65536 || camera.height > 65536 ||
-     soup.triangles.size() >= Surface_frame::no_face)
+  if(camera.width <= 0 || camera.height <= 0 || camera.width > 65536 || camera.height > 65536)
     return Error_code::ERROR_INVALID_ARGUMENT;
+  const Triangle_soup& soup = surface.soup();
   const std::size_t n = soup.points.size();
-  for(const auto& t : soup.triangles)
-    for(const auto v : t)
-      if(v >= n)
-        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
 
   const int workers = internal::render_thread_count(threads);
   Surface_frame result;

@@ -8,8 +8,9 @@
 
 namespace ReSy {
 
-std::vector<std::uint32_t> select_edges(const Soup_connectivity& connectivity, const Section& section, Edge_class kind)
+std::vector<std::uint32_t> select_edges(const Surface& surface, const Section& section, Edge_class kind)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   std::vector<std::uint32_t> edges;
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
     const std::uint32_t degree = connectivity.edge_degree(e);
@@ -23,8 +24,9 @@ std::vector<std::uint32_t> select_edges(const Soup_connectivity& connectivity, c
   return edges;
 }
 
-std::vector<Vertex_chain> chain_edges(const Soup_connectivity& connectivity, const std::vector<std::uint32_t>& edges)
+std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<std::uint32_t>& edges)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   // Incidence of the selected edges, as CSR over the vertices they touch.
   const std::size_t n = connectivity.soup().points.size(), m = edges.size();
   std::vector<std::uint32_t> offset(n + 1, 0), incident(2 * m);
@@ -79,8 +81,9 @@ std::vector<Vertex_chain> chain_edges(const Soup_connectivity& connectivity, con
   return chains;
 }
 
-Error_code write_edges_obj(const std::string& path, const Soup_connectivity& connectivity, const std::vector<Edge_group>& groups)
+Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   for(const auto& g : groups)
     for(const std::uint32_t e : g.edges)
       if(e >= connectivity.number_of_edges())
@@ -106,7 +109,7 @@ Error_code write_edges_obj(const std::string& path, const Soup_connectivity& con
   for(const auto& g : groups) {
     if(!ok)
       break;
-    const auto chains = chain_edges(connectivity, g.edges);
+    const auto chains = chain_edges(surface, g.edges);
     ok = std::fprintf(file, "g %s\n# %zu edges in %zu polylines\n", g.name.c_str(), g.edges.size(), chains.size()) > 0;
     for(const auto& chain : chains) {
       ok = ok && std::fputc('l', file) != EOF;
@@ -123,12 +126,13 @@ Error_code write_edges_obj(const std::string& path, const Soup_connectivity& con
   return Error_code::OK;
 }
 
-std::vector<Color_rgba8> edge_class_vertex_colors(const Soup_connectivity& connectivity, const Section& section,
+std::vector<Color_rgba8> edge_class_vertex_colors(const Surface& surface, const Section& section,
                                                   const Vertex_color_options& options)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   std::vector<std::uint8_t> rank(connectivity.soup().points.size(), 0);
   const auto mark = [&](Edge_class kind, std::uint8_t r) {
-    for(const std::uint32_t e : select_edges(connectivity, section, kind)) {
+    for(const std::uint32_t e : select_edges(surface, section, kind)) {
       auto& a = rank[connectivity.edge_vertices(e).first];
       auto& b = rank[connectivity.edge_vertices(e).second];
       a = std::max(a, r);

@@ -70,7 +70,7 @@ std::vector<Render_marker> singularity_markers(const std::vector<Marked_singular
 
 Point_3d Surface_tracer::position(const Surface_point& p) const
 {
-  const Triangle_soup& soup = m_connectivity->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const auto& t = soup.triangles[p.face];
   Vec q{0., 0., 0.};
   for(int k = 0; k < 3; ++k)
@@ -80,7 +80,7 @@ Point_3d Surface_tracer::position(const Surface_point& p) const
 
 Point_3d Surface_tracer::tangential(std::uint32_t face, const Point_3d& d) const
 {
-  const Triangle_soup& soup = m_connectivity->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const auto& t = soup.triangles[face];
   const Vec n = unit(cross(sub(soup.points[t[1]], soup.points[t[0]]), sub(soup.points[t[2]], soup.points[t[0]])));
   return sub(d, mul(n, dot(d, n)));
@@ -88,7 +88,7 @@ Point_3d Surface_tracer::tangential(std::uint32_t face, const Point_3d& d) const
 
 bool Surface_tracer::move(Surface_point& p, Point_3d& direction, double distance) const
 {
-  const Triangle_soup& soup = m_connectivity->soup();
+  const Triangle_soup& soup = m_surface->soup();
   double remaining = distance;
   for(int crossing = 0; crossing < 256; ++crossing) {
     const auto& t = soup.triangles[p.face];
@@ -136,7 +136,7 @@ bool Surface_tracer::move(Surface_point& p, Point_3d& direction, double distance
     remaining -= exit;
     const int ka = (k_exit + 1) % 3, kb = (k_exit + 2) % 3;
     const std::uint32_t side = 3 * p.face + static_cast<std::uint32_t>(ka); // side v_ka -> v_kb
-    const std::uint32_t other = m_connectivity->opposite_side(side);
+    const std::uint32_t other = m_surface->connectivity().opposite_side(side);
     if(other == Soup_connectivity::invalid) {
       p.barycentric = b;
       return false;
@@ -186,7 +186,7 @@ class Streamline_placer
 {
 public:
   Streamline_placer(const Surface_renderer& renderer, const Tangent_directions& field, const Streamline_options& options)
-    : m_renderer(renderer), m_field(field), m_tracer(renderer.connectivity()), m_options(options),
+    : m_renderer(renderer), m_field(field), m_tracer(renderer.surface()), m_options(options),
       m_camera(renderer.frame().camera), m_s(renderer.supersampling())
   {
     m_separation = std::max(options.separation, 1.);
@@ -494,7 +494,7 @@ Error_code compute_lic(const Surface_renderer& renderer, const Tangent_direction
   const int s = renderer.supersampling(), W = frame.width() / s, H = frame.height() / s;
   const std::size_t n = static_cast<std::size_t>(W) * H;
   const int F = std::max(1, line_families(field.symmetry()));
-  const Surface_tracer tracer(renderer.connectivity());
+  const Surface_tracer tracer(renderer.surface());
   const int workers = internal::render_thread_count(renderer.options().threads);
   const auto sample_of = [&](int i, int j) { return frame.index(i * s + s / 2, j * s + s / 2); };
 

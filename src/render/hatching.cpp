@@ -217,9 +217,9 @@ Image rasterize_drawing(const Vector_drawing& drawing, int supersampling)
 std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer)
 {
   const Soup_connectivity& connectivity = renderer.connectivity();
-  const Triangle_soup& soup = connectivity.soup();
+  const Triangle_soup& soup = renderer.surface().soup();
   const Camera& camera = renderer.frame().camera;
-  const auto normals = internal::oriented_corner_normals(connectivity, renderer.section());
+  const auto normals = internal::oriented_corner_normals(renderer.surface(), renderer.section());
   const std::size_t E = connectivity.number_of_edges();
   std::vector<Vec> crossing(E, Vec{0., 0., 0.});
   std::vector<std::uint8_t> has_crossing(E, 0);
@@ -261,10 +261,11 @@ std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer)
   return curves;
 }
 
-std::vector<Surface_curve> edge_curves(const Soup_connectivity& connectivity, const std::vector<std::uint32_t>& edges)
+std::vector<Surface_curve> edge_curves(const Surface& surface, const std::vector<std::uint32_t>& edges)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   std::vector<Surface_curve> curves;
-  for(const auto& chain : chain_edges(connectivity, edges)) {
+  for(const auto& chain : chain_edges(surface, edges)) {
     Surface_curve c;
     for(const std::uint32_t v : chain)
       c.push_back(connectivity.soup().points[v]);
@@ -338,9 +339,9 @@ Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directi
   for(const auto& h : hatches)
     r.hatch_points += h.pixels.size();
   r.hatch_lines = add(std::move(hatches), {0, 0, 0, 255}, options.hatch_width);
-  const Soup_connectivity& connectivity = renderer.connectivity();
+  const Surface& surface = renderer.surface();
   if(options.draw_seams)
-    add(visible_parts(renderer, edge_curves(connectivity, select_edges(connectivity, renderer.section(), Edge_class::SEAM))),
+    add(visible_parts(renderer, edge_curves(surface, select_edges(surface, renderer.section(), Edge_class::SEAM))),
         options.seam_color, options.seam_width);
   if(options.draw_silhouettes) {
     const auto curves = silhouette_curves(renderer);
@@ -349,7 +350,7 @@ Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directi
   }
   if(options.draw_boundary)
     r.outline_strokes +=
-      add(visible_parts(renderer, edge_curves(connectivity, select_edges(connectivity, renderer.section(), Edge_class::BOUNDARY))),
+      add(visible_parts(renderer, edge_curves(surface, select_edges(surface, renderer.section(), Edge_class::BOUNDARY))),
           {0, 0, 0, 255}, options.outline_width);
   drawing = std::move(out);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

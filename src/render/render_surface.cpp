@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/render/render_surface.h>
 
-#include <ReSy/surface/Cover_connectivity.h>
 
 #include <algorithm>
 #include <chrono>
@@ -147,9 +146,8 @@ private:
 
 } // namespace
 
-Surface_renderer::Surface_renderer(const Soup_connectivity& connectivity, const Section& section,
-                                   const Render_options& options)
-  : m_connectivity(&connectivity), m_section(&section), m_options(options)
+Surface_renderer::Surface_renderer(const Surface& surface, const Section& section, const Render_options& options)
+  : m_surface(&surface), m_section(&section), m_options(options)
 {
 }
 
@@ -158,25 +156,14 @@ Error_code Surface_renderer::rasterize()
   m_start_seconds = now_seconds();
   m_rasterized = false;
   const Render_options& o = m_options;
-  const Triangle_soup& soup = m_connectivity->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
   if(!in(o.width, 1, 16384) || !in(o.height, 1, 16384) || !in(o.supersampling, 1, 8) || !in(o.line_width, 0.5, 64.) ||
      !in(o.ambient, 0., 1.) || !in(o.specular, 0., 1.) || !in(o.line_depth_tolerance, 0., 1.) ||
      !std::isfinite(o.view.azimuth_degrees) || !in(o.view.elevation_degrees, -90., 90.) || !in(o.view.margin, 0., 0.45) ||
      o.threads < 0 || m_section->size() != soup.triangles.size())
     return Error_code::ERROR_INVALID_ARGUMENT;
-  std::size_t triangles = 0;
-  for(const auto& t : soup.triangles) {
-    for(const auto v : t)
-      if(v >= soup.points.size())
-        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
-    triangles += distinct(t);
-    for(const auto v : t)
-      for(const double c : soup.points[v])
-        if(!std::isfinite(c))
-          return Error_code::ERROR_NON_FINITE_COORDINATE;
-  }
-  if(triangles == 0)
+  if(m_surface->number_of_faces() == m_surface->number_of_repeated_vertex_faces())
     return Error_code::ERROR_EMPTY_MESH;
 
   m_supersampling = o.supersampling;
@@ -185,7 +172,7 @@ Error_code Surface_renderer::rasterize()
     --m_supersampling;
   m_radius = soup_bounding_radius(soup);
   const Camera camera = fit_camera(soup, o.width, o.height, o.view).scaled(m_supersampling);
-  const Error_code code = rasterize_surface(soup, camera, m_frame, o.threads);
+  const Error_code code = rasterize_surface(*m_surface, camera, m_frame, o.threads);
   if(code != Error_code::OK)
     return code;
   m_rasterized = true;
@@ -227,7 +214,7 @@ bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face,
   const std::uint32_t f = m_frame.face(m_frame.index(static_cast<int>(x), static_cast<int>(y)));
   if(f == Surface_frame::no_face)
     return false;
-  const Triangle_indices& t = m_connectivity->soup().triangles[f];
+  const Triangle_indices& t = m_surface->triangles()[f];
   const Camera::Projection& a = m_frame.projected[t[0]];
   const Camera::Projection& b = m_frame.projected[t[1]];
   const Camera::Projection& c = m_frame.projected[t[2]];
@@ -261,8 +248,8 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   if(!m_rasterized)
     return Error_code::ERROR_INVALID_ARGUMENT;
   const Render_options& o = m_options;
-  const Soup_connectivity& connectivity = *m_connectivity;
-  const Triangle_soup& soup = connectivity.soup();
+  const Triangle_soup& soup = m_surface->soup();
+  const Soup_connectivity& connectivity = m_surface->connectivity();
   const Section& section = *m_section;
   const Surface_frame& frame = m_frame;
   const Camera& camera = frame.camera;
@@ -293,32 +280,19 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   std::vector<Vec> cover_normal;
   std::vector<std::array<std::uint32_t, 3>> corner_vertex; // per face, in increasing base-vertex order
   if(o.smooth_shading) {
-    const Cover_connectivity cover(connectivity);
-    cover_normal.assign(cover.number_of_vertices(), Vec{0., 0., 0.});
-    corner_vertex.assign(F, {Cover_connectivity::invalid, Cover_connectivity::invalid, Cover_connectivity::invalid});
+    cover_normal = internal::cover_vertex_normals(*m_surface);
+    corner_vertex.assign(F, {Surface::invalid, Surface::invalid, Surface::invalid});
     for(std::uint32_t f = 0; f < F; ++f) {
       const Triangle_indices& t = soup.triangles[f];
       if(!distinct(t))
         continue;
       int parity;
       const auto s = sorted_vertices(t, parity);
-      const Vec n = scaled(canonical_normal(soup, s), parity); // normal of the stored order
-      for(std::uint32_t j = 0; j < 3; ++j) {
-        // Copy 0 (stored order) has vertex j at the head of side j-1; copy 1 at the head of side j.
-        const std::uint32_t v0 = cover.target(6 * f + (j + 2) % 3), v1 = cover.target(6 * f + 3 + j);
-        for(int c = 0; c < 3; ++c) {
-          cover_normal[v0][c] += n[c];
-          cover_normal[v1][c] -= n[c];
-        }
-      }
-      const bool reversed = section.is_reversed(f);
       for(std::uint32_t k = 0; k < 3; ++k) {
         const std::uint32_t j = t[0] == s[k] ? 0 : t[1] == s[k] ? 1 : 2;
-        corner_vertex[f][k] = reversed ? cover.target(6 * f + 3 + j) : cover.target(6 * f + (j + 2) % 3);
+        corner_vertex[f][k] = m_surface->corner_lift(3 * f + j, section.is_reversed(f));
       }
     }
-    for(auto& n : cover_normal)
-      n = normalized(n);
   }
 
   const Vec back = scaled(camera.forward, -1.);
@@ -489,17 +463,10 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   return Error_code::OK;
 }
 
-Error_code render_surface(const Triangle_soup& soup, const Section& section, const Render_options& options, Image& image,
+Error_code render_surface(const Surface& surface, const Section& section, const Render_options& options, Image& image,
                           Render_report* report)
 {
-  for(const auto& t : soup.triangles)
-    for(const auto v : t)
-      if(v >= soup.points.size())
-        return Error_code::ERROR_INDEX_OUT_OF_RANGE;
-  if(section.size() != soup.triangles.size())
-    return Error_code::ERROR_INVALID_ARGUMENT;
-  const Soup_connectivity connectivity(soup);
-  Surface_renderer renderer(connectivity, section, options);
+  Surface_renderer renderer(surface, section, options);
   const Error_code code = renderer.rasterize();
   if(code != Error_code::OK)
     return code;
@@ -508,42 +475,54 @@ Error_code render_surface(const Triangle_soup& soup, const Section& section, con
 
 namespace internal {
 
-std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Soup_connectivity& connectivity, const Section& section)
+std::vector<Point_3d> cover_vertex_normals(const Surface& surface)
 {
-  const Triangle_soup& soup = connectivity.soup();
-  const std::size_t F = soup.triangles.size();
-  const Cover_connectivity cover(connectivity);
-  std::vector<Vec> cover_normal(cover.number_of_vertices(), Vec{0., 0., 0.});
-  for(std::uint32_t f = 0; f < F; ++f) {
+  // Oriented vertex normals: one per cover vertex, accumulated over the cover's consistently
+  // oriented one-ring. A chosen copy reads the lift it contains, so nothing is ever averaged across
+  // the seam.
+  const Triangle_soup& soup = surface.soup();
+  std::vector<Vec> cover_normal(surface.cover_connectivity().number_of_vertices(), Vec{0., 0., 0.});
+  for(std::uint32_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle_indices& t = soup.triangles[f];
     if(!distinct(t))
       continue;
     int parity;
     const auto sorted = sorted_vertices(t, parity);
-    const Vec n = scaled(canonical_normal(soup, sorted), parity);
+    const Vec n = scaled(canonical_normal(soup, sorted), parity); // normal of the stored order
     for(std::uint32_t j = 0; j < 3; ++j)
       for(int c = 0; c < 3; ++c) {
-        cover_normal[cover.target(6 * f + (j + 2) % 3)][c] += n[c];
-        cover_normal[cover.target(6 * f + 3 + j)][c] -= n[c];
+        cover_normal[surface.corner_lift(3 * f + j, false)][c] += n[c];
+        cover_normal[surface.corner_lift(3 * f + j, true)][c] -= n[c];
       }
   }
+  for(auto& n : cover_normal)
+    n = normalized(n);
+  return cover_normal;
+}
+
+std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Surface& surface, const Section& section)
+{
+  const Triangle_soup& soup = surface.soup();
+  const std::size_t F = soup.triangles.size();
+  const std::vector<Vec> cover_normal = cover_vertex_normals(surface);
   std::vector<std::array<Point_3d, 3>> out(F, {Vec{0., 0., 0.}, Vec{0., 0., 0.}, Vec{0., 0., 0.}});
   for(std::uint32_t f = 0; f < F; ++f) {
     if(!distinct(soup.triangles[f]))
       continue;
     for(std::uint32_t j = 0; j < 3; ++j)
-      out[f][j] = normalized(cover_normal[section.is_reversed(f) ? cover.target(6 * f + 3 + j) : cover.target(6 * f + (j + 2) % 3)]);
+      out[f][j] = cover_normal[surface.corner_lift(3 * f + j, section.is_reversed(f))];
   }
   return out;
 }
 
 } // namespace internal
 
-Section display_section(const Soup_connectivity& connectivity)
+Section display_section(const Surface& surface)
 {
+  const Soup_connectivity& connectivity = surface.connectivity();
   Section section;
   orient_with_few_seams(connectivity, section);
-  const Triangle_soup& soup = connectivity.soup();
+  const Triangle_soup& soup = surface.soup();
   const std::size_t F = soup.triangles.size(), C = connectivity.number_of_components();
   // Enclosed volume of each closed, seam-free, manifold component in the chosen orientation.
   std::vector<double> volume(C, 0.);

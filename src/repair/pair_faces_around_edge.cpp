@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include <ReSy/repair/internal/repair_steps.h>
+#include "repair/repair_steps.h"
 
 #include <algorithm>
 #include <cmath>

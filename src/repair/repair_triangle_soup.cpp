@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/repair/repair_triangle_soup.h>
 
-#include <ReSy/internal/Union_find.h>
-#include <ReSy/internal/exact_predicates.h>
-#include <ReSy/repair/internal/repair_steps.h>
+#include "internal/Union_find.h"
+#include "internal/exact_predicates.h"
+#include "repair/repair_steps.h"
 #include <ReSy/surface/Soup_connectivity.h>
 
 #include <algorithm>

@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: MIT
 // Point welding: exact merging by sorting, then tolerance merging on a grid with exact distance
 // tests. The only translation unit of the repair layer that includes a CGAL kernel.
-#include <ReSy/repair/internal/repair_steps.h>
+#include "repair/repair_steps.h"
 
-#include <ReSy/internal/Union_find.h>
+#include "internal/Union_find.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

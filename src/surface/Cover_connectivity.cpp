@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/surface/Cover_connectivity.h>
 
-#include <ReSy/internal/Union_find.h>
+#include "internal/Union_find.h"
 
 namespace ReSy {
 

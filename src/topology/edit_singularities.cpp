@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/topology/edit_singularities.h>
 
-#include <ReSy/internal/Union_find.h>
-#include <ReSy/topology/internal/face_charts.h>
+#include "internal/Union_find.h"
+#include "topology/face_charts.h"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>

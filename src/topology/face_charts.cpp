@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include <ReSy/topology/internal/face_charts.h>
+#include "topology/face_charts.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include <ReSy/topology/internal/orientation_2.h>
+#include "topology/orientation_2.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/topology/separatrices.h>
 
-#include <ReSy/topology/internal/face_charts.h>
+#include "topology/face_charts.h"
 
 #include <algorithm>
 #include <cmath>

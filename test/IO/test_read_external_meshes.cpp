@@ -30,7 +30,7 @@ void check_external(const std::string& path, const Expected& e)
   ReSy::Triangle_soup soup;
   ReSy::Read_report report;
   const Error_code code = ReSy::read_triangle_soup(path, soup, report);
-  INFO(path << ": " << report.message);
+  INFO(path << ": " << report.error.message);
   REQUIRE(code == Error_code::OK);
   CHECK(report.format == e.format);
   CHECK(soup.points.size() == e.vertices);

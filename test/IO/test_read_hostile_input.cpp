@@ -34,17 +34,17 @@ void check_rejected(const Hostile_case& c, const ReSy::Read_options& options = R
 {
   INFO(c.what << " (" << c.suffix << ")");
   const auto r = read_bytes(c.bytes, c.suffix, options);
-  INFO("message: " << r.report.message << " line " << r.report.line);
+  INFO("message: " << r.report.error.message << " line " << r.report.error.line);
   CHECK(ReSy::get_error_name(r.code) == std::string(ReSy::get_error_name(c.expected)));
   if(r.code == Error_code::OK)
     return;
   CHECK(r.soup.points.empty());
   CHECK(r.soup.triangles.empty());
-  CHECK(!r.report.message.empty());
-  CHECK(r.report.message.find('\n') == std::string::npos);
+  CHECK(!r.report.error.message.empty());
+  CHECK(r.report.error.message.find('\n') == std::string::npos);
   CHECK(r.report.polygons == 0);
   if(c.line != 0)
-    CHECK(r.report.line == c.line);
+    CHECK(r.report.error.line == c.line);
 }
 
 const std::string off_vertices = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n";
@@ -108,7 +108,7 @@ TEST_CASE("read_triangle_soup: missing, unreadable and unknown files", "[unit]")
   ReSy::Triangle_soup soup;
   ReSy::Read_report report;
   CHECK(ReSy::read_triangle_soup("/nonexistent/dir/mesh.off", soup, report) == Error_code::ERROR_CANNOT_OPEN_FILE);
-  CHECK(!report.message.empty());
+  CHECK(!report.error.message.empty());
   const std::string directory = ReSy_test::temporary_path(".off");
   std::filesystem::create_directories(directory);
   CHECK(ReSy::read_triangle_soup(directory, soup, report) == Error_code::ERROR_CANNOT_OPEN_FILE);
@@ -446,8 +446,8 @@ void check_outcome(Error_code code, const ReSy::Triangle_soup& soup, const ReSy:
   } else {
     REQUIRE(soup.points.empty());
     REQUIRE(soup.triangles.empty());
-    REQUIRE(!report.message.empty());
-    REQUIRE(report.message.find('\n') == std::string::npos);
+    REQUIRE(!report.error.message.empty());
+    REQUIRE(report.error.message.find('\n') == std::string::npos);
   }
 }
 
@@ -468,7 +468,7 @@ TEST_CASE("read_triangle_soup_from_buffer: every prefix of a valid file is read 
       const bool binary = format == Mesh_format::PLY_BINARY_LITTLE_ENDIAN ||
                           (format == Mesh_format::STL_ASCII && bytes[0] == ' ');
       if(binary && n >= (format == Mesh_format::STL_ASCII ? 84u : 3u)) {
-        INFO("prefix of " << n << " bytes: " << report.message);
+        INFO("prefix of " << n << " bytes: " << report.error.message);
         CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
       }
     }

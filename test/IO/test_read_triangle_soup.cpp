@@ -412,7 +412,7 @@ TEST_CASE("read_triangle_soup: PLY in every encoding and layout gives the same s
           spec.coordinate_type = coordinate_type;
           INFO(encoding << " extras " << extras << " faces first " << faces_first << " " << coordinate_type);
           const auto r = read_bytes(make_ply(ply_points, ply_polygons, spec), ".ply");
-          INFO(r.report.message);
+          INFO(r.report.error.message);
           REQUIRE(r.code == Error_code::OK);
           CHECK(r.report.format == (encoding == "ascii"                  ? Mesh_format::PLY_ASCII
                                     : encoding == "binary_little_endian" ? Mesh_format::PLY_BINARY_LITTLE_ENDIAN
@@ -437,7 +437,7 @@ TEST_CASE("read_triangle_soup: PLY list length and index types", "[unit]")
           spec.list_name = list_name;
           INFO(encoding << " list " << count_type << " " << index_type << " " << list_name);
           const auto r = read_bytes(make_ply(ply_points, ply_polygons, spec), ".ply");
-          INFO(r.report.message);
+          INFO(r.report.error.message);
           REQUIRE(r.code == Error_code::OK);
           CHECK(r.soup.triangles == ply_triangles);
         }
@@ -520,7 +520,7 @@ TEST_CASE("read_triangle_soup: binary STL is recognized by its size even when it
     {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}}, {{{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {{{1, 0, 0}, {0, 0, 0}, {0, 0, 1}}}};
   for(const std::string header : {"solid binary but pretending", "made by a binary writer", ""}) {
     const auto r = read_bytes(stl_binary(header, tris), ".stl");
-    INFO(header << ": " << r.report.message);
+    INFO(header << ": " << r.report.error.message);
     REQUIRE(r.code == Error_code::OK);
     CHECK(r.report.format == Mesh_format::STL_BINARY);
     CHECK(r.soup.points == std::vector<ReSy::Point_3d>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}});

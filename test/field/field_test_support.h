@@ -25,9 +25,9 @@ constexpr double pi = 3.14159265358979323846;
 inline std::shared_ptr<const ReSy::Field_surface> surface_of(const ReSy::Triangle_soup& soup)
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
-  const ReSy::Error_code code = ReSy::make_field_surface(soup, surface, &message);
-  INFO(message);
+  ReSy::Error_detail detail;
+  const ReSy::Error_code code = ReSy::make_field_surface(soup, surface, &detail);
+  INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return surface;
 }

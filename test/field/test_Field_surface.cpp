@@ -172,19 +172,19 @@ TEST_CASE("Reflection_field: bringing a vertex value into a face maps the corner
 TEST_CASE("make_field_surface: refuses input without a double cover or a tangent plane", "[field][robustness]")
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
-  std::string message;
+  ReSy::Error_detail detail;
   ReSy::Triangle_soup fin;
   fin.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
   fin.triangles = {{0, 1, 2}, {0, 1, 3}, {1, 0, 4}};
-  CHECK(ReSy::make_field_surface(fin, surface, &message) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
-  CHECK(message.find("edge (0, 1)") != std::string::npos);
+  CHECK(ReSy::make_field_surface(fin, surface, &detail) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
+  CHECK(detail.message.find("edge (0, 1)") != std::string::npos);
   CHECK_FALSE(surface);
 
   ReSy::Triangle_soup bowtie;
   bowtie.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
   bowtie.triangles = {{0, 1, 2}, {0, 3, 4}};
-  CHECK(ReSy::make_field_surface(bowtie, surface, &message) == ReSy::Error_code::ERROR_NON_MANIFOLD_VERTEX);
-  CHECK(message.find("vertex 0") != std::string::npos);
+  CHECK(ReSy::make_field_surface(bowtie, surface, &detail) == ReSy::Error_code::ERROR_NON_MANIFOLD_VERTEX);
+  CHECK(detail.message.find("vertex 0") != std::string::npos);
 
   ReSy::Triangle_soup bad = ReSy_test::octahedron();
   CHECK(ReSy::make_field_surface(ReSy::Triangle_soup(), surface) == ReSy::Error_code::ERROR_EMPTY_MESH);

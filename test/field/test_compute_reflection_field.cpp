@@ -63,10 +63,10 @@ TEST_CASE("compute_reflection_field: writes the core's values into a vector-back
   CHECK(ReSy::compute_reflection_field(points, triangles, CGAL::make_property_map(values)) ==
         ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
   triangles.back() = {0, 1, 9999};
-  std::string message;
+  ReSy::Error_detail detail;
   CHECK(ReSy::compute_reflection_field(points, triangles, CGAL::make_property_map(values), options, {}, nullptr, nullptr,
-                                       &message) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
-  CHECK(message.find("9999") != std::string::npos);
+                                       &detail) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(detail.message.find("9999") != std::string::npos);
 }
 
 TEST_CASE("compute_reflection_field: works on a CGAL::Surface_mesh with a vertex property map", "[field][facade]")

@@ -320,11 +320,11 @@ TEST_CASE("compute_smoothest_field: invalid options are refused", "[field][robus
   const auto surface = field_test::surface_of(ReSy_test::octahedron());
   ReSy::Reflection_field field;
   ReSy::Field_report report;
-  std::string message;
+  ReSy::Error_detail detail;
   ReSy::Field_options options;
   options.n = 0;
-  CHECK(ReSy::compute_smoothest_field(surface, options, field, report, &message) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
-  CHECK(message.find("N must be") != std::string::npos);
+  CHECK(ReSy::compute_smoothest_field(surface, options, field, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(detail.message.find("N must be") != std::string::npos);
   options.n = -3;
   CHECK(ReSy::compute_designed_field(surface, {}, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options = ReSy::Field_options();

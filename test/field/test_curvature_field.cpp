@@ -56,9 +56,9 @@ ReSy::Reflection_field curvature_field(const std::shared_ptr<const ReSy::Field_s
   options.field.n = n;
   options.alignment = alignment;
   ReSy::Reflection_field field;
-  std::string message;
-  const ReSy::Error_code code = ReSy::compute_curvature_aligned_field(surface, options, field, report, &message);
-  INFO(message);
+  ReSy::Error_detail detail;
+  const ReSy::Error_code code = ReSy::compute_curvature_aligned_field(surface, options, field, report, &detail);
+  INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return field;
 }

@@ -39,7 +39,7 @@ TEST_CASE("write_reflection_field: a written field reads back bit for bit", "[fi
     const std::string path = ReSy_test::temporary_path(".field");
     REQUIRE(ReSy::write_reflection_field(path, field, &singularities) == ReSy::Error_code::OK);
     ReSy::Reflection_field back;
-    ReSy::Text_read_report report;
+    ReSy::Error_detail report;
     REQUIRE(ReSy::read_reflection_field(path, surface, back, report) == ReSy::Error_code::OK);
     CHECK(back.symmetry() == n);
     CHECK(back.representatives() == field.representatives()); // exact: 17 significant digits
@@ -57,7 +57,7 @@ TEST_CASE("read_reflection_field: refuses foreign, truncated and malformed files
   REQUIRE(ReSy::write_reflection_field(out, field) == ReSy::Error_code::OK);
   const std::string text = out.str();
   ReSy::Reflection_field back;
-  ReSy::Text_read_report report;
+  ReSy::Error_detail report;
 
   // Another mesh.
   const auto other = field_test::surface_of(ReSy_test::octahedron());
@@ -100,7 +100,7 @@ TEST_CASE("read_design_elements: parses the documented constraint format", "[fie
                         "regular point 3.01 0 0.02 direction 0 1 0\n");
   std::vector<ReSy::Design_element> elements;
   int symmetry = 0;
-  ReSy::Text_read_report report;
+  ReSy::Error_detail report;
   REQUIRE(ReSy::read_design_elements(in, *surface, elements, symmetry, report) == ReSy::Error_code::OK);
   CHECK(symmetry == 4);
   REQUIRE(elements.size() == 5);
@@ -172,7 +172,7 @@ TEST_CASE("read_design_elements: garbage gives a clear error naming the line", "
     std::istringstream in(c.text);
     std::vector<ReSy::Design_element> elements;
     int symmetry = 0;
-    ReSy::Text_read_report report;
+    ReSy::Error_detail report;
     CHECK(ReSy::read_design_elements(in, *surface, elements, symmetry, report) == c.code);
     CHECK(report.line == c.line);
     INFO(report.message);

@@ -310,13 +310,13 @@ TEST_CASE("compute_designed_field: invalid elements are refused with a message",
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   ReSy::Field_options options;
-  std::string message;
+  ReSy::Error_detail detail;
   const auto face = ReSy::Surface_location::in_face(0, {0.3, 0.3, 0.4});
   auto refused = [&](const ReSy::Design_element& e, const char* words) {
-    message.clear();
-    CHECK(ReSy::compute_designed_field(surface, {e}, options, field, report, &message) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
-    INFO(message);
-    CHECK(message.find(words) != std::string::npos);
+    detail.message.clear();
+    CHECK(ReSy::compute_designed_field(surface, {e}, options, field, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    INFO(detail.message);
+    CHECK(detail.message.find(words) != std::string::npos);
   };
   refused(ReSy::Design_element::regular(ReSy::Surface_location::in_face(8, {1, 0, 0}), {1, 0, 0}), "face 8 does not exist");
   refused(ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(6), {1, 0, 0}), "vertex 6");

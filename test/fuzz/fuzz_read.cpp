@@ -4,8 +4,7 @@
 // a reader must either fail cleanly (empty soup, a message) or return indices in range, and the
 // connectivity, double cover and topology report must survive whatever it returned.
 #include <ReSy/IO/read_triangle_soup.h>
-#include <ReSy/surface/Cover_connectivity.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 #include <ReSy/surface/Topology_report.h>
 
 #include <cstdint>
@@ -26,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto code = ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(), ReSy::Mesh_format::RESY_FUZZ_FORMAT,
                                                          soup, report, options);
   if(code != ReSy::Error_code::OK) {
-    if(!soup.points.empty() || !soup.triangles.empty() || report.message.empty())
+    if(!soup.points.empty() || !soup.triangles.empty() || report.error.message.empty())
       __builtin_trap();
     return 0;
   }
@@ -34,9 +33,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for(auto v : t)
       if(v >= soup.points.size())
         __builtin_trap();
-  const ReSy::Soup_connectivity connectivity(soup);
-  const ReSy::Cover_connectivity cover(connectivity);
-  const auto topology = ReSy::compute_topology_report(soup, connectivity, cover);
+  std::shared_ptr<const ReSy::Surface> surface;
+  if(ReSy::make_surface(soup, surface) != ReSy::Error_code::OK)
+    __builtin_trap(); // the reader accepted it: indices are in range and coordinates finite
+  const auto topology = ReSy::compute_topology_report(*surface);
   // chi(cover) = 2 chi(split surface) is not checked here (non-manifold input); the count of
   // faces must always match.
   if(topology.faces != soup.triangles.size())

@@ -4,6 +4,8 @@
 
 #include "test_data.h"
 
+#include "surface_of.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -28,7 +30,7 @@ TEST_CASE("rasterize_surface: a triangulated square has no holes and no double c
   for(std::uint32_t seed : {0u, 1u}) {
     const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("disk", 23, 17), 0.5, seed);
     ReSy::Surface_frame frame;
-    REQUIRE(ReSy::rasterize_surface(soup, top_view(soup, 211), frame, 2) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), top_view(soup, 211), frame, 2) == ReSy::Error_code::OK);
     std::size_t covered = 0;
     for(int y = 0; y < frame.height(); ++y) {
       int first = -1, last = -1, count = 0;
@@ -63,7 +65,7 @@ TEST_CASE("rasterize_surface: the nearest triangle wins, whatever the thread cou
       view.elevation_degrees = 90.;
       view.orthographic = orthographic;
       ReSy::Surface_frame frame;
-      REQUIRE(ReSy::rasterize_surface(soup, ReSy::fit_camera(soup, 64, 64, view), frame, threads) == ReSy::Error_code::OK);
+      REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), ReSy::fit_camera(soup, 64, 64, view), frame, threads) == ReSy::Error_code::OK);
       std::size_t near = 0, far = 0;
       double depth_near = 0.;
       for(std::size_t s = 0; s < frame.keys.size(); ++s) {

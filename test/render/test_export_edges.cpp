@@ -6,6 +6,8 @@
 
 #include "test_data.h"
 
+#include "surface_of.h"
+
 #include <catch2/catch.hpp>
 
 #include <fstream>
@@ -29,7 +31,8 @@ TEST_CASE("chain_edges: boundary loops come out as closed chains", "[render]")
   for(const auto& [kind, loops] : {std::pair<const char*, std::size_t>{"mobius", 1}, {"cylinder", 2}, {"klein", 0}}) {
     INFO(kind);
     const auto soup = ReSy_test::grid_surface(kind, 20, 6);
-    const ReSy::Soup_connectivity c(soup);
+    const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
     const auto boundary = ReSy::select_edges(c, ReSy::Section(soup.triangles.size()), ReSy::Edge_class::BOUNDARY);
     const auto chains = ReSy::chain_edges(c, boundary);
     CHECK(chains.size() == loops);
@@ -44,7 +47,8 @@ TEST_CASE("chain_edges: boundary loops come out as closed chains", "[render]")
 TEST_CASE("chain_edges: the seam of a Klein bottle section is covered once by closed chains", "[render][nonorientable]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 24, 10);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
   const auto seams = ReSy::select_edges(c, section, ReSy::Edge_class::SEAM);
   REQUIRE(!seams.empty());
@@ -60,7 +64,8 @@ TEST_CASE("chain_edges: the seam of a Klein bottle section is covered once by cl
 TEST_CASE("write_edges_obj: polylines name the seam and boundary vertices", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("mobius", 20, 4);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
   const auto seams = ReSy::select_edges(c, section, ReSy::Edge_class::SEAM);
   const auto boundary = ReSy::select_edges(c, section, ReSy::Edge_class::BOUNDARY);
@@ -95,13 +100,14 @@ TEST_CASE("write_edges_obj: polylines name the seam and boundary vertices", "[re
 TEST_CASE("write_colored_ply: a binary PLY whose faces are the chosen copies", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 12, 6);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
   const auto colors = ReSy::edge_class_vertex_colors(c, section);
   // Seam vertices are coloured, the others plain.
   const auto seams = ReSy::select_edges(c, section, ReSy::Edge_class::SEAM);
   const ReSy::Vertex_color_options palette;
-  CHECK(colors[c.edge_vertices(seams.front()).first] == palette.seam);
+  CHECK(colors[c.connectivity().edge_vertices(seams.front()).first] == palette.seam);
   CHECK(std::count(colors.begin(), colors.end(), palette.plain) > 0);
 
   const std::string path = ReSy_test::temporary_path(".ply");

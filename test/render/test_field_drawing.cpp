@@ -4,6 +4,8 @@
 
 #include "test_data.h"
 
+#include "surface_of.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -52,7 +54,8 @@ TEST_CASE("Surface_tracer: straight lines on a flat mesh, whatever the stored or
 {
   for(std::uint32_t seed : {0u, 3u}) {
     const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("disk", 13, 9), 0.5, seed);
-    const ReSy::Soup_connectivity c(soup);
+    const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
     const ReSy::Surface_tracer tracer(c);
     // Start in the triangle containing (0.1, 0.2) and walk along a slanted line across many triangles.
     ReSy::Surface_point p;
@@ -91,7 +94,8 @@ TEST_CASE("Surface_tracer: a geodesic around a polygonal cylinder closes after o
   // perimeter returns to the start, in the same direction, across every edge of the ring.
   const int n = 24;
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("cylinder", n, 4), 0.5, 11);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Surface_tracer tracer(c);
   ReSy::Surface_point p{0, {0.6, 0.2, 0.2}};
   const ReSy::Point_3d start = tracer.position(p);
@@ -118,7 +122,8 @@ TEST_CASE("Surface_tracer: a geodesic around a polygonal cylinder closes after o
 TEST_CASE("place_streamlines: a constant cross field gives evenly spaced straight lines", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("disk", 20, 20);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section(soup.triangles.size());
   const ReSy::Render_options o = top_view(200);
   ReSy::Surface_renderer renderer(c, section, o);
@@ -156,7 +161,8 @@ TEST_CASE("place_streamlines: a constant cross field gives evenly spaced straigh
 TEST_CASE("compute_lic: the texture is smeared along the field", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("disk", 8, 8);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section(soup.triangles.size());
   ReSy::Render_options o = top_view(160);
   o.supersampling = 1;
@@ -221,7 +227,8 @@ TEST_CASE("singularity_markers: colour by sign, size by magnitude, hidden ones n
   cube.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   cube.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                     {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-  const ReSy::Soup_connectivity c(cube);
+  const auto c_surface = ReSy_test::surface_of(cube);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section(cube.triangles.size());
   for(const double z : {1., 0.}) {
     ReSy::Surface_renderer renderer(c, section, top_view(120));

@@ -5,6 +5,8 @@
 #include "hand_made.h"
 #include "test_data.h"
 
+#include "surface_of.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -65,7 +67,8 @@ TEST_CASE("silhouette_curves: the silhouette of a sphere is its apparent contour
   for(std::uint32_t seed : {0u, 5u}) {
     // Stored orders at random: the silhouette is a property of the geometry alone.
     const auto soup_r = ReSy_test::randomly_reversed(soup, seed ? 0.5 : 0., seed);
-    const ReSy::Soup_connectivity c(soup_r);
+    const auto c_surface = ReSy_test::surface_of(soup_r);
+  const ReSy::Surface& c = *c_surface;
     const ReSy::Section section(soup_r.triangles.size());
     ReSy::Surface_renderer renderer(c, section, o);
     REQUIRE(renderer.rasterize() == ReSy::Error_code::OK);
@@ -101,9 +104,10 @@ TEST_CASE("silhouette_curves: on a one-sided surface the silhouette depends on n
   std::vector<ReSy::Point_3d> reference;
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     const auto soup = seed == 0 ? base : ReSy_test::randomly_reversed(base, 0.4, seed);
-    const ReSy::Soup_connectivity c(soup);
+    const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
     for(const ReSy::Section& section : {ReSy::display_section(c), ReSy::Section(soup.triangles.size())}) {
-      REQUIRE(section.number_of_seam_edges(c) > 0);
+      REQUIRE(section.number_of_seam_edges(c.connectivity()) > 0);
       ReSy::Surface_renderer renderer(c, section, o);
       REQUIRE(renderer.rasterize() == ReSy::Error_code::OK);
       const auto curves = ReSy::silhouette_curves(renderer);
@@ -127,7 +131,8 @@ TEST_CASE("silhouette_curves: on a one-sided surface the silhouette depends on n
 TEST_CASE("hatch_surface: more ink in shadow than in light, none on the background", "[render]")
 {
   const auto soup = sphere(64, 32);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section(soup.triangles.size());
   ReSy::Render_options o;
   o.width = o.height = 240;

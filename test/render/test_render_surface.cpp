@@ -5,6 +5,8 @@
 #include "hand_made.h"
 #include "test_data.h"
 
+#include "surface_of.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -68,7 +70,7 @@ Image render(const ReSy::Triangle_soup& soup, const ReSy::Section& section, cons
              ReSy::Render_report* report = nullptr)
 {
   Image image;
-  REQUIRE(ReSy::render_surface(soup, section, options, image, report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::render_surface(*ReSy_test::surface_of(soup), section, options, image, report) == ReSy::Error_code::OK);
   return image;
 }
 
@@ -85,7 +87,8 @@ ReSy::Render_options small_options()
 TEST_CASE("render_surface: the picture has the requested size", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 24, 12);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
   for(const auto& [w, h] : {std::pair<int, int>{240, 180}, {1, 1}, {37, 301}}) {
     auto o = small_options();
@@ -122,7 +125,8 @@ TEST_CASE("render_surface: the surface covers a plausible share of the picture",
   for(const char* kind : {"klein", "mobius", "torus"}) {
     INFO(kind);
     const auto soup = ReSy_test::grid_surface(kind, 32, 12);
-    const ReSy::Soup_connectivity c(soup);
+    const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
     ReSy::Render_report report;
     const Image image = render(soup, ReSy::display_section(c), small_options(), &report);
     const Census n = census(image, small_options());
@@ -154,15 +158,16 @@ TEST_CASE("render_surface: the surface covers a plausible share of the picture",
 TEST_CASE("render_surface: seam pixels appear exactly when seams are drawn", "[render][nonorientable]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 32, 16);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
-  REQUIRE(section.number_of_seam_edges(c) > 0); // a Klein bottle has no seam-free section
+  REQUIRE(section.number_of_seam_edges(c.connectivity()) > 0); // a Klein bottle has no seam-free section
   auto o = small_options();
   o.draw_seams = true;
   ReSy::Render_report report;
   const Census with = census(render(soup, section, o, &report), o);
   CHECK(with.seam > 20);
-  CHECK(report.seam_edges == section.number_of_seam_edges(c));
+  CHECK(report.seam_edges == section.number_of_seam_edges(c.connectivity()));
   o.draw_seams = false;
   const Census without = census(render(soup, section, o), o);
   CHECK(without.seam == 0);
@@ -170,7 +175,8 @@ TEST_CASE("render_surface: seam pixels appear exactly when seams are drawn", "[r
   o.draw_boundary = true;
   CHECK(census(render(soup, section, o), o).boundary == 0);
   const auto band = ReSy_test::grid_surface("mobius", 32, 6);
-  const ReSy::Soup_connectivity bc(band);
+  const auto bc_surface = ReSy_test::surface_of(band);
+  const ReSy::Surface& bc = *bc_surface;
   CHECK(census(render(band, ReSy::display_section(bc), o), o).boundary > 20);
 }
 
@@ -181,7 +187,8 @@ TEST_CASE("render_surface: one-sided surfaces show both side colours under every
     for(std::uint32_t seed = 0; seed < 3; ++seed) {
       INFO(kind << " seed " << seed);
       const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface(kind, 32, 12), 0.3, seed);
-      const ReSy::Soup_connectivity c(soup);
+      const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
       // The display section, and the section as stored (random flips: many seams).
       for(const ReSy::Section& section : {ReSy::display_section(c), ReSy::Section(soup.triangles.size())}) {
         const Census n = census(render(soup, section, o), o);
@@ -196,7 +203,8 @@ TEST_CASE("render_surface: a closed oriented sphere seen from outside shows only
 {
   const auto soup = outward_sphere(40, 20);
   REQUIRE(signed_volume(soup) > 0.); // outward as stored
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   auto o = small_options();
   for(const auto& [az, el] : {std::pair<double, double>{30., 25.}, {200., -60.}, {0., 90.}}) {
     INFO("view " << az << "," << el);
@@ -207,7 +215,8 @@ TEST_CASE("render_surface: a closed oriented sphere seen from outside shows only
     CHECK(stored.cool == 0);
     // Stored inside out: the display section turns it outside out again, the stored one does not.
     const auto inverted = all_reversed(soup);
-    const ReSy::Soup_connectivity ci(inverted);
+    const auto ci_surface = ReSy_test::surface_of(inverted);
+  const ReSy::Surface& ci = *ci_surface;
     const Census shown = census(render(inverted, ReSy::display_section(ci), o), o);
     CHECK(shown.cool == 0);
     CHECK(shown.warm == stored.warm);
@@ -263,14 +272,15 @@ TEST_CASE("render_surface: shading does not depend on where the seam is", "[rend
   // sides the same colour and no lines, two sections with different seams give one picture; a
   // normal averaged across the seam would leave a dark pinch line along it instead.
   const auto soup = ReSy_test::grid_surface("klein", 40, 16);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   auto o = small_options();
   o.front_color = o.back_color = {180, 180, 180, 255};
   const ReSy::Section display = ReSy::display_section(c);
   ReSy::Section moved = display;
   for(std::uint32_t f = 0; f < soup.triangles.size(); f += 3)
     moved.flip(f);
-  REQUIRE(moved.number_of_seam_edges(c) > 2 * display.number_of_seam_edges(c));
+  REQUIRE(moved.number_of_seam_edges(c.connectivity()) > 2 * display.number_of_seam_edges(c.connectivity()));
   for(bool smooth : {true, false}) {
     o.smooth_shading = smooth;
     CHECK(render(soup, display, o).pixels == render(soup, moved, o).pixels);
@@ -280,7 +290,8 @@ TEST_CASE("render_surface: shading does not depend on where the seam is", "[rend
 TEST_CASE("render_surface: output is deterministic and independent of the thread count", "[render]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 48, 16);
-  const ReSy::Soup_connectivity c(soup);
+  const auto c_surface = ReSy_test::surface_of(soup);
+  const ReSy::Surface& c = *c_surface;
   const ReSy::Section section = ReSy::display_section(c);
   auto o = small_options();
   o.draw_seams = true;
@@ -310,7 +321,12 @@ TEST_CASE("render_surface: bad arguments give errors, not pictures", "[render][r
   const auto expect = [&](const ReSy::Triangle_soup& s, const ReSy::Section& sec, const ReSy::Render_options& o,
                           ReSy::Error_code code) {
     image = Image();
-    CHECK(ReSy::render_surface(s, sec, o, image) == code);
+    // The surface value refuses bad soups (make_surface), the renderer bad options.
+    std::shared_ptr<const ReSy::Surface> surface;
+    ReSy::Error_code got = ReSy::make_surface(s, surface);
+    if(got == ReSy::Error_code::OK)
+      got = ReSy::render_surface(*surface, sec, o, image);
+    CHECK(got == code);
     CHECK(image.empty());
   };
   auto o = small_options();
@@ -360,11 +376,11 @@ TEST_CASE("render_surface: degenerate geometry still gives a picture", "[render]
   line.points = {{0., 0., 0.}, {1., 0., 0.}, {2., 0., 0.}, {3., 0., 0.}};
   line.triangles = {{0, 1, 2}, {1, 2, 3}};
   Image image;
-  CHECK(ReSy::render_surface(line, ReSy::Section(2), small_options(), image) == ReSy::Error_code::OK);
+  CHECK(ReSy::render_surface(*ReSy_test::surface_of(line), ReSy::Section(2), small_options(), image) == ReSy::Error_code::OK);
   CHECK(image.width == small_options().width);
   // One point repeated: a zero-size bounding box.
   ReSy::Triangle_soup point;
   point.points = {{1., 1., 1.}, {1., 1., 1.}, {1., 1., 1.}};
   point.triangles = {{0, 1, 2}};
-  CHECK(ReSy::render_surface(point, ReSy::Section(1), small_options(), image) == ReSy::Error_code::OK);
+  CHECK(ReSy::render_surface(*ReSy_test::surface_of(point), ReSy::Section(1), small_options(), image) == ReSy::Error_code::OK);
 }

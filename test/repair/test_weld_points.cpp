@@ -1,7 +1,7 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include <ReSy/internal/Union_find.h>
-#include <ReSy/repair/internal/repair_steps.h>
+#include "internal/Union_find.h"
+#include "repair/repair_steps.h"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/shapes/generate_shape.h>
 
-#include <ReSy/internal/exact_predicates.h>
+#include "internal/exact_predicates.h"
 #include <ReSy/surface/Topology_report.h>
 
 #include <catch2/catch.hpp>

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/surface/Orientation_double_cover.h>
 
+#include <ReSy/surface/Section.h>
 #include <ReSy/surface/Topology_report.h>
 
 #include "hand_made.h"
@@ -29,11 +30,28 @@ std::size_t border_cycles(const Cover::Mesh& m)
   return cycles;
 }
 
-std::unique_ptr<Cover> make(const ReSy::Triangle_soup& soup)
+/// the requirements of a soup that has a double cover with two copies of every face
+ReSy::Surface_requirements coverable()
 {
-  std::unique_ptr<Cover> cover;
-  REQUIRE(Cover::create(soup, cover) == ReSy::Error_code::OK);
-  return cover;
+  ReSy::Surface_requirements r;
+  r.allow_empty = false;
+  r.allow_repeated_vertices = false;
+  r.allow_nonmanifold_edges = false;
+  return r;
+}
+
+/// the surface of `soup` (kept alive by the caller) and its cover as a Surface_mesh
+struct Made
+{
+  std::shared_ptr<const ReSy::Surface> surface;
+  const Cover* operator->() const { return &surface->double_cover(); }
+};
+
+Made make(const ReSy::Triangle_soup& soup)
+{
+  Made made;
+  REQUIRE(ReSy::make_surface(soup, made.surface, coverable()) == ReSy::Error_code::OK);
+  return made;
 }
 
 } // namespace
@@ -114,7 +132,7 @@ TEST_CASE("Orientation_double_cover: the one-ring of a base vertex is consistent
 {
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 8, 6), 0.5, 4);
   const auto cover = make(soup);
-  const auto& c = cover->base_connectivity();
+  const auto& c = cover.surface->connectivity();
   for(std::uint32_t v = 0; v < soup.points.size(); ++v) {
     const auto ring = cover->oriented_one_ring(v);
     REQUIRE(ring.size() == 6); // grid vertices have valence 6
@@ -137,36 +155,57 @@ TEST_CASE("Orientation_double_cover: the one-ring of a base vertex is consistent
   }
 }
 
-TEST_CASE("Orientation_double_cover: seam editing moves the seam but not the cover", "[unit][nonorientable]")
+TEST_CASE("Orientation_double_cover: seam editing moves the seam by the region boundary, not the cover", "[unit][nonorientable]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 10, 6);
-  auto cover = make(soup);
-  const auto& c = cover->base_connectivity();
+  const auto cover = make(soup);
+  const auto& c = cover.surface->connectivity();
   const std::size_t vertices = cover->cover().number_of_vertices();
-  std::size_t before = 0;
+  ReSy::Section section(soup.triangles.size());
+  std::vector<bool> before(c.number_of_edges());
+  std::size_t seams = 0;
   for(std::uint32_t e = 0; e < c.number_of_edges(); ++e)
-    before += cover->is_seam_edge(e);
-  CHECK(before == 6); // the grid's identification column
-  cover->flip_section({0, 1});
-  std::size_t after = 0;
-  for(std::uint32_t e = 0; e < c.number_of_edges(); ++e)
-    after += cover->is_seam_edge(e);
-  CHECK(after != before);
+    seams += before[e] = section.is_seam_edge(c, e);
+  CHECK(seams == 6); // the grid's identification column
+  const std::vector<std::uint32_t> region = {0, 1, 7, 20, 21};
+  section.flip(region);
+  // The boundary of the region, found here from the triangles' vertex sets: edges shared by one
+  // face inside and one outside.
+  std::set<std::uint32_t> inside(region.begin(), region.end());
+  std::size_t changed = 0;
+  for(std::uint32_t e = 0; e < c.number_of_edges(); ++e) {
+    const auto [a, b] = c.edge_vertices(e);
+    int in = 0, total = 0;
+    for(std::uint32_t f = 0; f < soup.triangles.size(); ++f) {
+      const auto& t = soup.triangles[f];
+      const bool has_a = t[0] == a || t[1] == a || t[2] == a, has_b = t[0] == b || t[1] == b || t[2] == b;
+      if(has_a && has_b) {
+        ++total;
+        in += inside.count(f) ? 1 : 0;
+      }
+    }
+    REQUIRE(total == 2);
+    const bool on_boundary = in == 1;
+    CHECK(section.is_seam_edge(c, e) == (before[e] != on_boundary));
+    changed += on_boundary;
+  }
+  CHECK(changed > 0);
   CHECK(cover->cover().number_of_vertices() == vertices);
-  CHECK(cover->lift_in_section(0) == cover->lift(0, true));
+  CHECK(cover->lift(0, section) == cover->lift(0, true));
+  CHECK(cover->lift(2, section) == cover->lift(2, false));
 }
 
-TEST_CASE("Orientation_double_cover: refuses input without a double cover", "[unit]")
+TEST_CASE("Orientation_double_cover: the surface refuses input without a double cover", "[unit]")
 {
-  std::unique_ptr<Cover> cover;
+  std::shared_ptr<const ReSy::Surface> surface;
   ReSy::Triangle_soup soup;
-  CHECK(Cover::create(soup, cover) == ReSy::Error_code::ERROR_EMPTY_MESH);
+  CHECK(ReSy::make_surface(soup, surface, coverable()) == ReSy::Error_code::ERROR_EMPTY_MESH);
   soup.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
   soup.triangles = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  CHECK(Cover::create(soup, cover) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
-  CHECK(cover == nullptr);
+  CHECK(ReSy::make_surface(soup, surface, coverable()) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
+  CHECK(surface == nullptr);
   soup.triangles = {{0, 1, 1}};
-  CHECK(Cover::create(soup, cover) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+  CHECK(ReSy::make_surface(soup, surface, coverable()) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
   soup.triangles = {{0, 1, 7}};
-  CHECK(Cover::create(soup, cover) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(ReSy::make_surface(soup, surface, coverable()) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
 }

@@ -49,8 +49,7 @@ struct Read_report
   std::size_t triangulated_polygons = 0;       ///< polygons with more than 3 vertices that were split
   std::size_t dropped_degenerate_polygons = 0; ///< only with `Read_options::drop_degenerate_polygons`
   std::size_t stl_merged_points = 0;           ///< STL stores no indices: exactly equal corners are one vertex
-  std::size_t line = 0;                        ///< 1-based line of the problem for text formats, 0 if none
-  std::string message;                         ///< on failure, one line naming the problem (without the path)
+  Error_detail error;                          ///< on failure: one line naming the problem (without the path) and, for text formats, its line
 };
 
 /*!
@@ -66,8 +65,8 @@ struct Read_report
  * `face` are skipped, and binary input is checked against the sizes its header implies before
  * anything is allocated; STL is binary when its size is 84 + 50 n bytes for the count n it stores.
  *
- * \returns `Error_code::OK`, or the reason the file was rejected (details in `report.message`,
- * and `report.line` for text formats). On failure `soup` is left empty and the counts of `report`
+ * \returns `Error_code::OK`, or the reason the file was rejected (details in `report.error`).
+ * On failure `soup` is left empty and the counts of `report`
  * are zero.
  */
 Error_code read_triangle_soup(const std::string& path,

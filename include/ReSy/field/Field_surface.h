@@ -5,6 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/Triangle_soup.h>
+#include <ReSy/surface/Surface.h>
 
 #include <array>
 #include <cstdint>
@@ -17,6 +18,10 @@ namespace ReSy {
 
 /// a 3D vector as three doubles (same layout as `Point_3d`)
 using Vector_3d = std::array<double, 3>;
+
+namespace internal {
+struct Field_surface_builder;
+}
 
 /*!
  * \ingroup PkgReSyClasses
@@ -48,8 +53,8 @@ using Vector_3d = std::array<double, 3>;
  * flattened vertex frame to the bisector of the corner in the face plane (with a conjugation when
  * the corner orientation is −1): `vertex_to_face_angle()`.
  *
- * Build it with `make_field_surface()`, which refuses input that has no double cover or no
- * tangent plane at some vertex. The object keeps a copy of the soup.
+ * Build it with `make_field_surface()` from a `Surface`, which it shares (no copy of the soup, the
+ * same edge numbering); surfaces without a tangent plane at some vertex are refused.
  */
 class Field_surface
 {
@@ -59,10 +64,13 @@ public:
   /// an empty surface; use `make_field_surface()` to build one
   Field_surface() = default;
 
-  const Triangle_soup& soup() const { return m_soup; }
-  std::size_t number_of_vertices() const { return m_soup.points.size(); }
-  std::size_t number_of_faces() const { return m_soup.triangles.size(); }
-  std::size_t number_of_edges() const { return m_edge_vertices.size(); }
+  /// the surface the frames belong to
+  const Surface& surface() const { return *m_surface; }
+  const std::shared_ptr<const Surface>& surface_pointer() const { return m_surface; }
+  const Triangle_soup& soup() const { return m_surface->soup(); }
+  std::size_t number_of_vertices() const { return m_surface->number_of_vertices(); }
+  std::size_t number_of_faces() const { return m_surface->number_of_faces(); }
+  std::size_t number_of_edges() const { return m_surface->number_of_edges(); }
   /// vertices referenced by some triangle (the others carry no field)
   std::size_t number_of_used_vertices() const { return m_number_of_used_vertices; }
 
@@ -87,7 +95,7 @@ public:
 
   // ---- corners (c = 3f+k: vertex k of triangle f) -----------------------------------------
   static std::uint32_t corner_face(std::uint32_t c) { return c / 3; }
-  std::uint32_t corner_vertex(std::uint32_t c) const { return m_soup.triangles[c / 3][c % 3]; }
+  std::uint32_t corner_vertex(std::uint32_t c) const { return m_surface->corner_vertex(c); }
   /// +1 if the fan of the corner's vertex traverses the triangle in its stored order, else −1
   int corner_orientation(std::uint32_t c) const { return m_corner_orientation[c]; }
   /// the Euclidean corner angle
@@ -113,11 +121,15 @@ public:
   /// the unit normal from the stored vertex order (orientation dependent: use for projections only)
   const Vector_3d& face_normal(std::uint32_t f) const { return m_face_frame[3 * f + 2]; }
   /// the edge under side `3f+k` (from `v_k` to `v_{k+1}`)
-  std::uint32_t edge_of_side(std::uint32_t side) const { return m_side_edge[side]; }
+  std::uint32_t edge_of_side(std::uint32_t side) const { return m_surface->connectivity().edge_of_side(side); }
 
   // ---- edges ---------------------------------------------------------------------------
   /// the two vertices of edge `e`, smaller index first
-  const std::array<std::uint32_t, 2>& edge_vertices(std::uint32_t e) const { return m_edge_vertices[e]; }
+  std::array<std::uint32_t, 2> edge_vertices(std::uint32_t e) const
+  {
+    const auto ends = m_surface->connectivity().edge_vertices(e);
+    return {ends.first, ends.second};
+  }
   bool is_boundary_edge(std::uint32_t e) const { return m_edge_boundary[e] != 0; }
   /// true when the frames of the two endpoints have opposite handedness relative to the edge's triangles
   bool edge_flips(std::uint32_t e) const { return m_edge_flip[e] != 0; }
@@ -166,11 +178,11 @@ public:
   double mean_edge_length() const { return m_mean_edge_length; }
 
 private:
-  friend Error_code make_field_surface(const Triangle_soup&, std::shared_ptr<const Field_surface>&, std::string*);
+  friend struct internal::Field_surface_builder;
   double corner_wedge_angle(std::uint32_t c, const Vector_3d& d, double& in_plane) const;
   Vector_3d corner_wedge_direction(std::uint32_t c, double lambda) const;
 
-  Triangle_soup m_soup;
+  std::shared_ptr<const Surface> m_surface;
   std::size_t m_number_of_used_vertices = 0;
   long m_euler_characteristic = 0;
   double m_mean_edge_length = 0.;
@@ -192,8 +204,6 @@ private:
   std::vector<double> m_face_area;
   std::vector<double> m_face_curvature;
   std::vector<Vector_3d> m_face_frame;
-  std::vector<std::uint32_t> m_side_edge;
-  std::vector<std::array<std::uint32_t, 2>> m_edge_vertices;
   std::vector<std::uint8_t> m_edge_boundary;
   std::vector<std::uint8_t> m_edge_flip;
   std::vector<double> m_edge_transport;
@@ -206,16 +216,25 @@ private:
 
 /*!
  * \ingroup PkgReSyFunctions
- * builds the frames, transports and weights of `soup`.
- * \returns `OK`, or `ERROR_EMPTY_MESH`, `ERROR_INDEX_OUT_OF_RANGE`, `ERROR_NON_FINITE_COORDINATE`,
- * `ERROR_DEGENERATE_POLYGON` (a triangle with a repeated vertex), `ERROR_NON_MANIFOLD_EDGE` (an edge
- * with three or more triangles: no double cover), `ERROR_NON_MANIFOLD_VERTEX` (a vertex whose
- * triangles form several fans: no tangent plane). On failure `surface` is reset and `message`
- * (if given) names the first offending element.
+ * builds the frames, transports and weights of `surface`, which must be a non-empty manifold
+ * (`Surface_requirements::manifold()`: no triangle with a repeated vertex, no edge with three or more
+ * triangles, one fan per vertex).
+ * \returns `OK`, or the error of `Surface::check()` for the first requirement `surface` violates
+ * (`ERROR_EMPTY_MESH`, `ERROR_DEGENERATE_POLYGON`, `ERROR_NON_MANIFOLD_EDGE`, `ERROR_NON_MANIFOLD_VERTEX`),
+ * with `detail` naming the element. On failure `field_surface` is reset.
+ */
+Error_code make_field_surface(const std::shared_ptr<const Surface>& surface,
+                              std::shared_ptr<const Field_surface>& field_surface,
+                              Error_detail* detail = nullptr);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * the same for a soup: `make_surface()` (which validates it) followed by the function above.
+ * \returns also the errors of `make_surface()`
  */
 Error_code make_field_surface(const Triangle_soup& soup,
-                              std::shared_ptr<const Field_surface>& surface,
-                              std::string* message = nullptr);
+                              std::shared_ptr<const Field_surface>& field_surface,
+                              Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -33,13 +33,13 @@ namespace internal {
 
 inline Error_code solve_on_soup(const Triangle_soup& soup, const Field_options& options,
                                 const std::vector<Design_element>& elements, Reflection_field& field, Field_report& report,
-                                std::string* message)
+                                Error_detail* detail)
 {
   std::shared_ptr<const Field_surface> surface;
-  if(const Error_code code = make_field_surface(soup, surface, message); code != Error_code::OK)
+  if(const Error_code code = make_field_surface(soup, surface, detail); code != Error_code::OK)
     return code;
-  return elements.empty() ? compute_smoothest_field(surface, options, field, report, message)
-                          : compute_designed_field(surface, elements, options, field, report, message);
+  return elements.empty() ? compute_smoothest_field(surface, options, field, report, detail)
+                          : compute_designed_field(surface, elements, options, field, report, detail);
 }
 
 } // namespace internal
@@ -64,7 +64,7 @@ inline Error_code solve_on_soup(const Triangle_soup& soup, const Field_options& 
  * \param elements design elements (empty: the smoothest field)
  * \param report optional output: the solver report
  * \param field optional output: the field with its frames (for directions and interpolation)
- * \param message optional output: a one-line description of a failure
+ * \param detail optional output: a one-line description of a failure
  * \returns `OK`, the input errors of `make_field_surface()`, or the solver errors
  */
 template <typename PointRange, typename TriangleRange, typename ReflectionFieldMap,
@@ -77,14 +77,14 @@ Error_code compute_reflection_field(const PointRange& points,
                                     const std::vector<Design_element>& elements = std::vector<Design_element>(),
                                     Field_report* report = nullptr,
                                     Reflection_field* field = nullptr,
-                                    std::string* message = nullptr)
+                                    Error_detail* detail = nullptr)
 {
   Triangle_soup soup;
   if(const Error_code code = internal::gather_triangle_soup(points, triangles, soup); code != Error_code::OK)
     return code;
   Reflection_field result;
   Field_report local_report;
-  const Error_code code = internal::solve_on_soup(soup, options, elements, result, local_report, message);
+  const Error_code code = internal::solve_on_soup(soup, options, elements, result, local_report, detail);
   if(report)
     *report = local_report;
   if(code != Error_code::OK)
@@ -118,7 +118,7 @@ Error_code compute_reflection_field(const TriangleMesh& mesh,
                                     const std::vector<Design_element>& elements = std::vector<Design_element>(),
                                     Field_report* report = nullptr,
                                     Reflection_field* field = nullptr,
-                                    std::string* message = nullptr,
+                                    Error_detail* detail = nullptr,
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
@@ -147,7 +147,7 @@ Error_code compute_reflection_field(const TriangleMesh& mesh,
   }
   Reflection_field result;
   Field_report local_report;
-  const Error_code code = internal::solve_on_soup(soup, options, elements, result, local_report, message);
+  const Error_code code = internal::solve_on_soup(soup, options, elements, result, local_report, detail);
   if(report)
     *report = local_report;
   if(code != Error_code::OK)

@@ -58,7 +58,7 @@ struct Curvature_options
  * are marked invalid
  */
 Error_code estimate_principal_curvatures(const Field_surface& surface, const Curvature_options& options,
-                                         std::vector<Principal_curvatures>& curvatures, std::string* message = nullptr);
+                                         std::vector<Principal_curvatures>& curvatures, Error_detail* detail = nullptr);
 
 /// the unit normal of the lift of `v`: the angle-weighted mean of its fan's face normals, each
 /// taken with the fan's orientation (zero for an unused vertex or a flat-folded star)

@@ -65,7 +65,7 @@ struct Curvature_field_report
 Error_code curvature_alignment_targets(const Field_surface& surface, const std::vector<Principal_curvatures>& curvatures,
                                        int n, Curvature_alignment alignment, double weak_anisotropy,
                                        std::vector<std::complex<double>>& targets, std::vector<double>& weights,
-                                       double* median_anisotropy = nullptr, std::string* message = nullptr);
+                                       double* median_anisotropy = nullptr, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -79,7 +79,7 @@ Error_code curvature_alignment_targets(const Field_surface& surface, const std::
  */
 Error_code compute_curvature_aligned_field(const std::shared_ptr<const Field_surface>& surface,
                                            const Curvature_field_options& options, Reflection_field& field,
-                                           Curvature_field_report& report, std::string* message = nullptr);
+                                           Curvature_field_report& report, Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

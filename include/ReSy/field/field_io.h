@@ -15,13 +15,6 @@
 
 namespace ReSy {
 
-/// Where reading a text file failed.
-struct Text_read_report
-{
-  std::size_t line = 0;   ///< 1-based line of the problem, 0 if none
-  std::string message;
-};
-
 /*!
  * \ingroup PkgReSyFunctions
  * writes `field` in the ReSy field text format (doc/field_file_format.md): the symmetry, the
@@ -42,9 +35,9 @@ Error_code write_reflection_field(const std::string& path, const Reflection_fiel
  * `ERROR_NON_FINITE_COORDINATE`, or `ERROR_INVALID_ARGUMENT` (the file belongs to another mesh)
  */
 Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Text_read_report& report);
+                                 Reflection_field& field, Error_detail& report);
 Error_code read_reflection_field(const std::string& path, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Text_read_report& report);
+                                 Reflection_field& field, Error_detail& report);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -56,9 +49,9 @@ Error_code read_reflection_field(const std::string& path, const std::shared_ptr<
  * (k = 0, zero direction, negative weight)
  */
 Error_code read_design_elements(std::istream& in, const Field_surface& surface, std::vector<Design_element>& elements,
-                                int& symmetry, Text_read_report& report);
+                                int& symmetry, Error_detail& report);
 Error_code read_design_elements(const std::string& path, const Field_surface& surface,
-                                std::vector<Design_element>& elements, int& symmetry, Text_read_report& report);
+                                std::vector<Design_element>& elements, int& symmetry, Error_detail& report);
 
 /// writes `elements` in the constraint text format (for round trips and examples)
 Error_code write_design_elements(std::ostream& out, const std::vector<Design_element>& elements, int symmetry);

@@ -94,7 +94,7 @@ Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& s
                                    const Field_options& options,
                                    Reflection_field& field,
                                    Field_report& report,
-                                   std::string* message = nullptr);
+                                   Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -111,7 +111,7 @@ Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& su
                                   const Field_options& options,
                                   Reflection_field& field,
                                   Field_report& report,
-                                  std::string* message = nullptr);
+                                  Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

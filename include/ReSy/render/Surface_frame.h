@@ -5,6 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/Triangle_soup.h>
+#include <ReSy/surface/Surface.h>
 #include <ReSy/render/Camera.h>
 
 #include <cstdint>
@@ -51,15 +52,14 @@ struct Surface_frame
 
 /*!
  * \ingroup PkgReSyFunctions
- * rasterizes every triangle of `soup` (with three distinct in-range vertices) into `frame` with
+ * rasterizes every triangle of `surface` (with three distinct vertices) into `frame` with
  * the given camera, using `threads` worker threads (0: the hardware concurrency, at most 8), each
  * owning a band of rows. Samples are pixel centres; edges are exact in 1/256-pixel fixed point
  * with a top-left tie rule.
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` for a raster of size 0 or above 65536 per
- * side or a soup with more than 2^32-1 triangles, `ERROR_INDEX_OUT_OF_RANGE`, or
- * `ERROR_NON_FINITE_COORDINATE` for a used point that is not finite or projects behind the eye
+ * side, or `ERROR_NON_FINITE_COORDINATE` for a used point that projects to infinity or behind the eye
  */
-Error_code rasterize_surface(const Triangle_soup& soup, const Camera& camera, Surface_frame& frame, int threads = 0);
+Error_code rasterize_surface(const Surface& surface, const Camera& camera, Surface_frame& frame, int threads = 0);
 
 namespace internal {
 /// the worker count used for `threads` (0 = hardware concurrency, capped at 8)

@@ -7,7 +7,7 @@
 #include <ReSy/Triangle_soup.h>
 #include <ReSy/render/Image.h>
 #include <ReSy/surface/Section.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 
 #include <string>
 #include <vector>
@@ -23,7 +23,7 @@ enum class Edge_class
 };
 
 /// the edges of `connectivity` of class `kind` (the section matters for `SEAM` only), increasing
-std::vector<std::uint32_t> select_edges(const Soup_connectivity& connectivity, const Section& section, Edge_class kind);
+std::vector<std::uint32_t> select_edges(const Surface& surface, const Section& section, Edge_class kind);
 
 /// A named set of edges, written as one OBJ group.
 struct Edge_group
@@ -41,7 +41,7 @@ using Vertex_chain = std::vector<std::uint32_t>;
  * selected edges is not two, the remaining edges form closed loops. Every edge is in exactly one
  * chain; the result is deterministic (chains start at the smallest vertex or edge index).
  */
-std::vector<Vertex_chain> chain_edges(const Soup_connectivity& connectivity, const std::vector<std::uint32_t>& edges);
+std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<std::uint32_t>& edges);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -50,7 +50,7 @@ std::vector<Vertex_chain> chain_edges(const Soup_connectivity& connectivity, con
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` for an edge index out of range, or
  * `ERROR_CANNOT_WRITE_FILE` (a partly written file is removed)
  */
-Error_code write_edges_obj(const std::string& path, const Soup_connectivity& connectivity, const std::vector<Edge_group>& groups);
+Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups);
 
 /// Colours of `edge_class_vertex_colors()`.
 struct Vertex_color_options
@@ -63,7 +63,7 @@ struct Vertex_color_options
 
 /// per soup vertex: the colour of the most important edge class it touches (non-manifold, then
 /// boundary, then seam), else `plain`
-std::vector<Color_rgba8> edge_class_vertex_colors(const Soup_connectivity& connectivity,
+std::vector<Color_rgba8> edge_class_vertex_colors(const Surface& surface,
                                                   const Section& section,
                                                   const Vertex_color_options& options = Vertex_color_options());
 

@@ -5,7 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/render/render_surface.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 
 #include <array>
 #include <cstdint>
@@ -74,7 +74,7 @@ struct Surface_point
 class Surface_tracer
 {
 public:
-  explicit Surface_tracer(const Soup_connectivity& connectivity) : m_connectivity(&connectivity) {}
+  explicit Surface_tracer(const Surface& surface) : m_surface(&surface) {}
 
   Point_3d position(const Surface_point& p) const;
   /// projects `d` into the plane of `face` (unnormalized)
@@ -87,7 +87,7 @@ public:
   bool move(Surface_point& p, Point_3d& direction, double distance) const;
 
 private:
-  const Soup_connectivity* m_connectivity;
+  const Surface* m_surface;
 };
 
 /// Knobs of `place_streamlines()`, in output pixels.

@@ -58,7 +58,7 @@ using Surface_curve = std::vector<Point_3d>;
 std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer);
 
 /// the chains (`chain_edges()`) of `edges` as curves
-std::vector<Surface_curve> edge_curves(const Soup_connectivity& connectivity, const std::vector<std::uint32_t>& edges);
+std::vector<Surface_curve> edge_curves(const Surface& surface, const std::vector<std::uint32_t>& edges);
 
 /// the visible pieces of `curves`, sampled every `step` output pixels (a hidden sample cuts the
 /// curve; visibility as `Surface_renderer::is_visible(p, radius)`), in output pixel coordinates

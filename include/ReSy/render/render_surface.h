@@ -9,7 +9,7 @@
 #include <ReSy/render/Image.h>
 #include <ReSy/render/Surface_frame.h>
 #include <ReSy/surface/Section.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 
 #include <array>
 #include <vector>
@@ -96,14 +96,14 @@ struct Render_marker
 class Surface_renderer
 {
 public:
-  /// `connectivity` (and its soup) and `section` must outlive the renderer
-  Surface_renderer(const Soup_connectivity& connectivity, const Section& section, const Render_options& options);
+  /// `surface` and `section` must outlive the renderer
+  Surface_renderer(const Surface& surface, const Section& section, const Render_options& options);
 
   /*!
-   * validates the input and rasterizes.
+   * checks the options and rasterizes.
    * \returns `Error_code::OK`; `ERROR_INVALID_ARGUMENT` for an option out of range or a section
    * whose size differs from the number of triangles; `ERROR_EMPTY_MESH` when no triangle has three
-   * distinct vertices; `ERROR_NON_FINITE_COORDINATE` for a used point that is NaN or infinite
+   * distinct vertices; `ERROR_NON_FINITE_COORDINATE` for a point that projects to infinity
    */
   Error_code rasterize();
   /// the visibility buffer at the sample resolution (`width * s` x `height * s`)
@@ -127,7 +127,8 @@ public:
   bool surface_point_at(double x, double y, std::uint32_t& face, std::array<double, 3>& barycentric) const;
   /// the unit vector towards the light (above and left of the eye) used for shading and hatching tone
   Point_3d light_direction() const;
-  const Soup_connectivity& connectivity() const { return *m_connectivity; }
+  const Surface& surface() const { return *m_surface; }
+  const Soup_connectivity& connectivity() const { return m_surface->connectivity(); }
   const Section& section() const { return *m_section; }
   const Render_options& options() const { return m_options; }
 
@@ -140,7 +141,7 @@ public:
   Error_code finish(Image& image, Render_report* report = nullptr);
 
 private:
-  const Soup_connectivity* m_connectivity;
+  const Surface* m_surface;
   const Section* m_section;
   Render_options m_options;
   int m_supersampling = 1;
@@ -155,11 +156,10 @@ private:
 
 /*!
  * \ingroup PkgReSyFunctions
- * renders `soup` with the chosen copies of `section` into `image` (see `Surface_renderer`).
- * \returns as `Surface_renderer::rasterize()`, plus `ERROR_INDEX_OUT_OF_RANGE` for a triangle
- * referring to a missing point (checked before anything else is built)
+ * renders `surface` with the chosen copies of `section` into `image` (see `Surface_renderer`).
+ * \returns as `Surface_renderer::rasterize()`
  */
-Error_code render_surface(const Triangle_soup& soup,
+Error_code render_surface(const Surface& surface,
                           const Section& section,
                           const Render_options& options,
                           Image& image,
@@ -171,13 +171,15 @@ Error_code render_surface(const Triangle_soup& soup,
  * closed orientable component turned so that its front side is its outside (positive enclosed
  * volume). Non-orientable components have no outside; they keep the short seam.
  */
-Section display_section(const Soup_connectivity& connectivity);
+Section display_section(const Surface& surface);
 
 namespace internal {
+/// one unit normal per cover vertex: the area-weighted normals of the copies around it in the
+/// cover's consistent orientation (the two lifts of a base vertex get opposite normals)
+std::vector<Point_3d> cover_vertex_normals(const Surface& surface);
 /// per triangle, the unit normals at its three stored corners, oriented like its chosen copy:
-/// the area-weighted normals of the cover vertices that copy contains (zero for a triangle with
-/// a repeated vertex)
-std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Soup_connectivity& connectivity, const Section& section);
+/// the normals of the cover vertices that copy contains (zero for a triangle with a repeated vertex)
+std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Surface& surface, const Section& section);
 } // namespace internal
 
 } // namespace ReSy

@@ -3,35 +3,33 @@
 #ifndef RESY_SURFACE_ORIENTATION_DOUBLE_COVER_H
 #define RESY_SURFACE_ORIENTATION_DOUBLE_COVER_H
 
-#include <ReSy/Error_code.h>
-#include <ReSy/surface/Cover_connectivity.h>
 #include <ReSy/surface/Section.h>
-#include <ReSy/surface/Soup_connectivity.h>
-#include <ReSy/Triangle_soup.h>
+#include <ReSy/surface/Surface.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <cstdint>
-#include <memory>
-#include <utility>
 #include <vector>
 
 namespace ReSy {
 
 /*!
  * \ingroup PkgReSyClasses
- * A possibly non-orientable triangle surface, stored as its base triangle soup plus its
- * orientation double cover as an ordinary `CGAL::Surface_mesh` (always orientable and manifold),
- * and a `Section` that chooses which copy of every triangle is shown, hence where the seam runs.
+ * The orientation double cover of a `Surface` as an ordinary `CGAL::Surface_mesh` (always
+ * orientable and manifold), so that CGAL algorithms for oriented meshes run on a possibly
+ * non-orientable surface. It is part of the surface value: get it with `Surface::double_cover()`.
  *
- * Cover face `2f` is base triangle `f` in its stored vertex order, `2f+1` the reversed copy. The
- * cover carries the property maps `f:resy_base_face`, `f:resy_reversed`, `v:resy_base_vertex` and
- * `h:resy_partner` (the halfedge of the other copy over the same base edge: the corner pair), so any
- * CGAL algorithm for oriented meshes runs on the cover and its results can be pushed down.
+ * Cover face `2f+s` is copy `s` of base triangle `f` (0: stored vertex order, 1: reversed), cover
+ * vertex `w` is vertex `w` of `Surface::cover_connectivity()`. Property maps: `f:resy_base_face`,
+ * `f:resy_reversed`, `v:resy_base_vertex`, `h:resy_partner` (the halfedge of the other copy over
+ * the same base side: the paper's corner pair), `h:resy_base_side` (the side `3f+k` under a
+ * halfedge; border halfedges carry the side of their opposite) and `e:resy_seam_as_stored` (the
+ * base edge's two triangles traverse it in the same direction). Triangles with a repeated vertex
+ * have no copy: their two faces are removed elements of the mesh.
  *
- * Build with `create()`, which refuses non-manifold edges (`ERROR_NON_MANIFOLD_EDGE`): they have
- * no double cover. Non-manifold vertices are fine: each fan lifts to its own pair of cover vertices.
+ * Which copy is shown (the section, hence the seam) is not part of the cover: it is a `Section`
+ * value beside it. Seam editing changes the section, never the cover.
  */
 class Orientation_double_cover
 {
@@ -41,11 +39,14 @@ public:
   using Mesh = CGAL::Surface_mesh<Point_3>;
   using vertex_descriptor = Mesh::Vertex_index;
   using halfedge_descriptor = Mesh::Halfedge_index;
+  using edge_descriptor = Mesh::Edge_index;
   using face_descriptor = Mesh::Face_index;
   using Base_face_map = Mesh::Property_map<face_descriptor, std::uint32_t>;
   using Reversed_map = Mesh::Property_map<face_descriptor, bool>;
   using Base_vertex_map = Mesh::Property_map<vertex_descriptor, std::uint32_t>;
   using Partner_map = Mesh::Property_map<halfedge_descriptor, halfedge_descriptor>;
+  using Base_side_map = Mesh::Property_map<halfedge_descriptor, std::uint32_t>;
+  using Seam_map = Mesh::Property_map<edge_descriptor, bool>;
 
   /// one face of a consistently oriented one-ring: a base face and whether it is seen reversed
   struct Oriented_face
@@ -54,12 +55,10 @@ public:
     bool reversed;
   };
 
-  /// builds the surface of `soup` (copied) with the section that shows every triangle as stored
-  static Error_code create(const Triangle_soup& soup, std::unique_ptr<Orientation_double_cover>& result);
+  Orientation_double_cover(const Orientation_double_cover&) = delete;
+  Orientation_double_cover& operator=(const Orientation_double_cover&) = delete;
 
-  const Triangle_soup& base() const { return m_soup; }
-  const Soup_connectivity& base_connectivity() const { return *m_connectivity; }
-  const Cover_connectivity& cover_connectivity() const { return *m_cover_connectivity; }
+  const Surface& surface() const { return *m_surface; }
   /// the double cover as a CGAL mesh (consistently oriented, twice as many faces as the base)
   const Mesh& cover() const { return m_mesh; }
 
@@ -67,19 +66,26 @@ public:
   Reversed_map reversed_map() const { return m_reversed; }
   Base_vertex_map base_vertex_map() const { return m_base_vertex; }
   Partner_map partner_map() const { return m_partner; }
+  Base_side_map base_side_map() const { return m_base_side; }
+  Seam_map seam_as_stored_map() const { return m_seam; }
 
   /// the cover face over base face `f`: the stored order (`reversed == false`) or the reversed copy
-  face_descriptor lift(std::uint32_t f, bool reversed) const { return face_descriptor(2 * f + (reversed ? 1 : 0)); }
-  /// the copy of `f` that the section shows
-  face_descriptor lift_in_section(std::uint32_t f) const { return lift(f, m_section.is_reversed(f)); }
+  face_descriptor lift(std::uint32_t f, bool reversed) const { return face_descriptor(Surface::cover_face(f, reversed)); }
+  /// the copy of `f` that `section` shows
+  face_descriptor lift(std::uint32_t f, const Section& section) const { return lift(f, section.is_reversed(f)); }
   /// the cover vertex over base vertex `v` at its corner in copy `reversed` of base face `f`
   /// \pre `v` is a vertex of base face `f`
   vertex_descriptor lift(std::uint32_t v, std::uint32_t f, bool reversed) const;
   /// every cover vertex over base vertex `v` (two per fan)
   std::vector<vertex_descriptor> lifts(std::uint32_t v) const;
+  /// the mesh halfedge over side `k` of copy `reversed` of base face `f` (`Surface::cover_halfedge()`)
+  halfedge_descriptor halfedge(std::uint32_t f, bool reversed, std::uint32_t k) const
+  {
+    return halfedge_descriptor(m_cover_halfedge[Surface::cover_halfedge(f, reversed, k)]);
+  }
 
   /// the deck involution: the other copy of the same base face, vertex or (oriented) edge
-  face_descriptor deck(face_descriptor f) const { return face_descriptor(static_cast<std::uint32_t>(f) ^ 1u); }
+  face_descriptor deck(face_descriptor f) const { return face_descriptor(Surface::deck_face(static_cast<std::uint32_t>(f))); }
   vertex_descriptor deck(vertex_descriptor v) const;
   /// maps a cover halfedge a->b to the cover halfedge a->b over the same base edge in the other copy
   /// layer (the involution reverses orientation, so the image has the deck face on its right)
@@ -91,29 +97,21 @@ public:
   /// the same for the first fan of base vertex `v`, seen from the lift at its corner in copy (f, +)
   std::vector<Oriented_face> oriented_one_ring(std::uint32_t v) const;
 
-  /// the current section (which copy of each base face is shown)
-  const Section& section() const { return m_section; }
-  void set_section(const Section& section);
-  /// seam editing: flip the shown copy of every face of `faces`. The seam changes by the boundary of
-  /// the region; the cover does not change.
-  void flip_section(const std::vector<std::uint32_t>& faces);
-  /// true when base edge `e` (an index of `base_connectivity()`) is a seam of the current section
-  bool is_seam_edge(std::uint32_t e) const { return m_section.is_seam_edge(*m_connectivity, e); }
-
 private:
-  Orientation_double_cover() = default;
-  void build_mesh();
+  friend class Surface;
+  explicit Orientation_double_cover(const Surface& surface);
+  void build_connectivity();
+  void build_property_maps();
 
-  Triangle_soup m_soup;
-  std::unique_ptr<Soup_connectivity> m_connectivity;
-  std::unique_ptr<Cover_connectivity> m_cover_connectivity;
-  Section m_section;
+  const Surface* m_surface;
   Mesh m_mesh;
   std::vector<std::uint32_t> m_cover_halfedge; // cover-connectivity halfedge -> mesh halfedge index
   Base_face_map m_base_face;
   Reversed_map m_reversed;
   Base_vertex_map m_base_vertex;
   Partner_map m_partner;
+  Base_side_map m_base_side;
+  Seam_map m_seam;
 };
 
 } // namespace ReSy

@@ -11,8 +11,7 @@
 
 namespace ReSy {
 
-class Soup_connectivity;
-class Cover_connectivity;
+class Surface;
 
 /// Three-valued answer: a component with a non-manifold edge has no double cover, so its
 /// orientability is not defined until `resy repair` splits the edge.
@@ -63,19 +62,15 @@ struct Topology_report
 
 /*!
  * \ingroup PkgReSyFunctions
- * computes the topology of `soup` as stored. Orientability comes from the orientation double
+ * computes the topology of `surface` as stored. Orientability comes from the orientation double
  * cover (a component is orientable iff it lifts to two components), so it does not depend on the
  * stored vertex orders; seam counts do.
  */
+Topology_report compute_topology_report(const Surface& surface);
+
+/// the same for a soup (`make_surface()` with the default requirements, then the above)
+/// \pre every index is in range and every used coordinate is finite
 Topology_report compute_topology_report(const Triangle_soup& soup);
-
-/// the same, reusing a connectivity already built for `soup`
-Topology_report compute_topology_report(const Triangle_soup& soup, const Soup_connectivity& connectivity);
-
-/// the same, reusing the connectivity and the double cover already built for `soup`
-Topology_report compute_topology_report(const Triangle_soup& soup,
-                                        const Soup_connectivity& connectivity,
-                                        const Cover_connectivity& cover);
 
 /// the textbook name of a connected compact surface, e.g. "Klein bottle" or "non-orientable
 /// genus 3 with 2 boundary loops"; "invalid" when the numbers describe no surface

@@ -5,8 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/internal/gather_triangle_soup.h>
-#include <ReSy/surface/Cover_connectivity.h>
-#include <ReSy/surface/Soup_connectivity.h>
+#include <ReSy/surface/Surface.h>
 #include <ReSy/Triangle_soup.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
@@ -17,6 +16,8 @@
 #include <CGAL/property_map.h>
 
 #include <array>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace ReSy {
@@ -50,7 +51,7 @@ namespace ReSy {
  *
  * \returns `Error_code::OK`; `ERROR_INDEX_OUT_OF_RANGE` or `ERROR_DEGENERATE_POLYGON` for bad triangles;
  * `ERROR_NON_MANIFOLD_EDGE` when an edge has three or more faces (no double cover exists); `cover` is then empty.
- * \sa `Orientation_double_cover`, the same on `CGAL::Surface_mesh` with the seam and section API
+ * \sa `Surface::double_cover()`, the same cover as a `CGAL::Surface_mesh` inside the one surface value
  */
 template <typename PointRange, typename TriangleRange, typename PolygonMesh, typename BaseFaceMap,
           typename ReversedMap, typename BaseVertexMap,
@@ -70,21 +71,17 @@ Error_code build_orientation_double_cover(const PointRange& points,
   const VPM vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                      get_property_map(CGAL::vertex_point, cover));
 
-  // Gather into the compiled core's arrays.
+  // Gather into the compiled core's arrays; make_surface() validates them.
   Triangle_soup soup;
   if(const Error_code code = internal::gather_triangle_soup(points, triangles, soup); code != Error_code::OK)
     return code;
-  for(const auto& t : soup.triangles) {
-    if(t[0] >= soup.points.size() || t[1] >= soup.points.size() || t[2] >= soup.points.size())
-      return Error_code::ERROR_INDEX_OUT_OF_RANGE;
-    if(t[0] == t[1] || t[1] == t[2] || t[2] == t[0])
-      return Error_code::ERROR_DEGENERATE_POLYGON;
-  }
-  const Soup_connectivity connectivity(soup);
-  for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e)
-    if(!connectivity.is_manifold_edge(e))
-      return Error_code::ERROR_NON_MANIFOLD_EDGE;
-  const Cover_connectivity c(connectivity);
+  Surface_requirements requirements;
+  requirements.allow_repeated_vertices = false;
+  requirements.allow_nonmanifold_edges = false;
+  std::shared_ptr<const Surface> surface;
+  if(const Error_code code = make_surface(std::move(soup), surface, requirements); code != Error_code::OK)
+    return code;
+  const Cover_connectivity& c = surface->cover_connectivity();
 
   // Scatter: one vertex per cover vertex, two faces per triangle, through CGAL's Euler operations
   // (the cover is an oriented manifold, so every add_face succeeds).
