@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <string>
 
 using ReSy::Error_code;
@@ -95,4 +96,21 @@ TEST_CASE("read_triangle_soup: toggle_klein_open_tube.obj, quads with texture an
 {
   RESY_REQUIRE_EXTERNAL_MESH(path, "toggle_klein_open_tube.obj");
   check_external(path, {6272, 6144, 12288, 6144, 0, Mesh_format::OBJ});
+}
+
+TEST_CASE("external meshes: required in CI, optional elsewhere", "[external]")
+{
+  // .ci/run sets RESY_REQUIRE_EXTERNAL_DATA=1: then a missing shared mesh fails its test instead of
+  // skipping it. Checked here on the switch itself (the macro's FAIL branch depends only on it).
+  const char* saved = std::getenv("RESY_REQUIRE_EXTERNAL_DATA");
+  const std::string previous = saved ? saved : "";
+  ::setenv("RESY_REQUIRE_EXTERNAL_DATA", "1", 1);
+  CHECK(ReSy_test::external_data_required());
+  ::setenv("RESY_REQUIRE_EXTERNAL_DATA", "0", 1);
+  CHECK_FALSE(ReSy_test::external_data_required());
+  ::unsetenv("RESY_REQUIRE_EXTERNAL_DATA");
+  CHECK_FALSE(ReSy_test::external_data_required());
+  CHECK_FALSE(ReSy_test::external_mesh("no-such-mesh-anywhere.off").has_value());
+  if(saved)
+    ::setenv("RESY_REQUIRE_EXTERNAL_DATA", previous.c_str(), 1);
 }

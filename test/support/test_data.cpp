@@ -26,6 +26,12 @@ std::optional<std::string> external_mesh(const std::string& name)
   return std::nullopt;
 }
 
+bool external_data_required()
+{
+  const char* env = std::getenv("RESY_REQUIRE_EXTERNAL_DATA");
+  return env != nullptr && *env != '\0' && std::string(env) != "0";
+}
+
 std::string temporary_path(const std::string& suffix)
 {
   static std::atomic<int> counter{0};

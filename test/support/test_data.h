@@ -25,11 +25,19 @@ ReSy::Triangle_soup randomly_reversed(const ReSy::Triangle_soup& soup, double fr
 /// `kind`: "disk", "cylinder", "torus", "mobius" or "klein"; vertices are identified by index
 ReSy::Triangle_soup grid_surface(const std::string& kind, int nu, int nv);
 
+/// true when meshes written by others must be present (the environment variable
+/// RESY_REQUIRE_EXTERNAL_DATA is set to a non-empty value other than 0, as `.ci/run` does)
+bool external_data_required();
+
 } // namespace ReSy_test
 
+// Skips the test with a message where the shared meshes are absent, but fails it where they are
+// required (in CI), so that a missing data folder never passes as an empty test.
 #define RESY_REQUIRE_EXTERNAL_MESH(var, name)                                                \
   const auto var##_opt = ReSy_test::external_mesh(name);                                   \
   if(!var##_opt) {                                                                         \
+    if(ReSy_test::external_data_required())                                                \
+      FAIL("external mesh " << name << " not found, and RESY_REQUIRE_EXTERNAL_DATA is set"); \
     WARN("skipped: external mesh " << name << " not found (set RESY_EXTERNAL_DATA)");      \
     return;                                                                                \
   }                                                                                        \
