@@ -114,7 +114,7 @@ void Field_surface_builder::face_geometry()
       s.m_corner_angle[3 * f + k] = angles[k];
     const Vector_3d u = sub(points[t[1]], points[t[0]]), w = sub(points[t[2]], points[t[0]]);
     Vector_3d n = cross(u, w);
-    s.m_face_area[f] = 0.5 * norm(n);
+    s.m_face_area[f] = surface.to_stored_length(0.5 * norm(n), 2);
     Vector_3d e1 = u;
     if(!normalize(e1)) {
       e1 = w;
@@ -264,7 +264,7 @@ void Field_surface_builder::edges()
     }
     s.m_edge_cotan[e] = std::clamp(w, Field_surface::min_edge_weight, Field_surface::max_edge_weight);
   }
-  s.m_mean_edge_length = E > 0 ? total_length / static_cast<double>(E) : 0.;
+  s.m_mean_edge_length = E > 0 ? surface.to_stored_length(total_length / static_cast<double>(E)) : 0.;
 }
 
 void Field_surface_builder::vertex_edges()
@@ -366,7 +366,9 @@ Error_code make_field_surface(const std::shared_ptr<const Surface>& input,
   if(const Error_code code = input->check(Surface_requirements::manifold(), detail); code != Error_code::OK)
     return code;
   auto surface = std::make_shared<Field_surface>();
-  internal::Field_surface_builder b{*surface, *input, input->connectivity(), input->points(), input->triangles(), {}};
+  // Every geometric quantity comes from the normalized points (an exact power-of-two scaling): angles,
+  // frames and weights are those of the stored points, and nothing overflows at any input scale.
+  internal::Field_surface_builder b{*surface, *input, input->connectivity(), input->normalized_points(), input->triangles(), {}};
   b.build(input);
   result = std::move(surface);
   return Error_code::OK;
@@ -387,14 +389,14 @@ Vector_3d Field_surface::corner_wedge_direction(std::uint32_t c, double lambda) 
 {
   const std::uint32_t f = c / 3, k = c % 3;
   const auto& t = soup().triangles[f];
-  const Point_3d& p = soup().points[t[k]];
+  const Point_3d& p = surface().normalized_points()[t[k]];
   // The fan's first edge of the corner goes to a, the second to b.
   const std::uint32_t a = m_corner_orientation[c] > 0 ? t[(k + 1) % 3] : t[(k + 2) % 3];
   const std::uint32_t b = m_corner_orientation[c] > 0 ? t[(k + 2) % 3] : t[(k + 1) % 3];
-  Vector_3d ea = sub(soup().points[a], p);
+  Vector_3d ea = sub(surface().normalized_points()[a], p);
   if(!normalize(ea))
     return face_e1(f);
-  const Vector_3d pb = sub(soup().points[b], p);
+  const Vector_3d pb = sub(surface().normalized_points()[b], p);
   Vector_3d tb = sub(pb, scale(ea, dot(pb, ea)));
   if(!normalize(tb))
     return ea;
@@ -405,16 +407,16 @@ double Field_surface::corner_wedge_angle(std::uint32_t c, const Vector_3d& d, do
 {
   const std::uint32_t f = c / 3, k = c % 3;
   const auto& t = soup().triangles[f];
-  const Point_3d& p = soup().points[t[k]];
+  const Point_3d& p = surface().normalized_points()[t[k]];
   const std::uint32_t a = m_corner_orientation[c] > 0 ? t[(k + 1) % 3] : t[(k + 2) % 3];
   const std::uint32_t b = m_corner_orientation[c] > 0 ? t[(k + 2) % 3] : t[(k + 1) % 3];
   const Vector_3d& n = face_normal(f);
   const Vector_3d dp = sub(d, scale(n, dot(d, n)));
   in_plane = norm(dp);
-  Vector_3d ea = sub(soup().points[a], p);
+  Vector_3d ea = sub(surface().normalized_points()[a], p);
   if(!normalize(ea))
     return 0.;
-  const Vector_3d pb = sub(soup().points[b], p);
+  const Vector_3d pb = sub(surface().normalized_points()[b], p);
   Vector_3d tb = sub(pb, scale(ea, dot(pb, ea)));
   if(!normalize(tb))
     return std::atan2(0., dot(dp, ea));

@@ -79,7 +79,10 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
   const std::size_t needed = options.min_points > 0 ? std::max(options.min_points, coefficients)
                                                     : std::max<std::size_t>(12, 2 * coefficients);
   const std::size_t V = surface.number_of_vertices();
-  const auto& points = surface.soup().points;
+  // The fit runs on the normalized points (exact power-of-two scaling, see Surface), curvatures are
+  // converted back to the units of the stored points.
+  const auto& points = surface.surface().normalized_points();
+  const int exponent = surface.surface().scale_exponent();
   curvatures.assign(V, Principal_curvatures());
   // Ring gathering by breadth-first search over the cover's one-rings, with a per-vertex stamp.
   const One_rings rings_of(surface);
@@ -127,8 +130,8 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
     const auto n = oriented.normal_direction();
     const auto d1 = oriented.maximal_principal_direction();
     const auto d2 = oriented.minimal_principal_direction();
-    out.k_max = oriented.principal_curvatures(0);
-    out.k_min = oriented.principal_curvatures(1);
+    out.k_max = std::ldexp(oriented.principal_curvatures(0), -exponent);
+    out.k_min = std::ldexp(oriented.principal_curvatures(1), -exponent);
     out.normal = {n.x(), n.y(), n.z()};
     out.d_max = {d1.x(), d1.y(), d1.z()};
     out.d_min = {d2.x(), d2.y(), d2.z()};

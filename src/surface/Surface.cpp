@@ -18,6 +18,20 @@ const Orientation_double_cover& Surface::double_cover() const
   return *m_double_cover;
 }
 
+void Surface::normalize_geometry()
+{
+  const auto& b = m_bounding_box;
+  // The largest extent (no squares: they could overflow), or the largest coordinate for a point.
+  double extent = std::max({b[3] - b[0], b[4] - b[1], b[5] - b[2]});
+  if(!(extent > 0.) || !std::isfinite(extent))
+    extent = std::max({std::abs(b[0]), std::abs(b[1]), std::abs(b[2]), std::abs(b[3]), std::abs(b[4]), std::abs(b[5])});
+  m_scale_exponent = extent > 0. && std::isfinite(extent) ? std::ilogb(extent) : 0;
+  m_normalized_points.resize(m_soup.points.size());
+  for(std::size_t v = 0; v < m_soup.points.size(); ++v)
+    for(int i = 0; i < 3; ++i)
+      m_normalized_points[v][i] = std::ldexp(m_soup.points[v][i], -m_scale_exponent);
+}
+
 void Surface::build_lifts()
 {
   const Cover_connectivity& c = *m_cover;
@@ -151,6 +165,7 @@ Error_code make_surface(Triangle_soup soup,
   }
   s.m_bounding_box = box[0] <= box[3] ? box : std::array<double, 6>{{0., 0., 0., 0., 0., 0.}};
   s.m_soup = std::move(soup);
+  s.normalize_geometry();
   for(std::uint32_t f = 0; f < F; ++f) {
     const auto& t = s.m_soup.triangles[f];
     if((t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) && s.m_repeated_vertex_faces++ == 0)

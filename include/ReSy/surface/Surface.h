@@ -9,6 +9,7 @@
 #include <ReSy/surface/Soup_connectivity.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -161,10 +162,24 @@ public:
   /// the axis-aligned bounding box of the used vertices: `{min x, min y, min z, max x, max y, max z}`
   const std::array<double, 6>& bounding_box() const { return m_bounding_box; }
 
+  // ---- geometry for numerics at any scale ----------------------------------------------------
+  /*!
+   * the points scaled by `2^-scale_exponent()`, where the exponent puts the largest extent of the
+   * bounding box in [1, 2). Numerical layers compute on these: products of coordinates (areas, Gram
+   * determinants, masses) then stay far from overflow and underflow for any input scale, and since
+   * the scaling is a power of two it is exact, so angles, unit vectors and ratios are bit for bit those
+   * of the stored points and lengths convert back exactly (`to_stored_length()`).
+   */
+  const std::vector<Point_3d>& normalized_points() const { return m_normalized_points; }
+  int scale_exponent() const { return m_scale_exponent; }
+  /// a length (or, with `power` 2, an area) of the normalized frame in the units of the stored points
+  double to_stored_length(double length, int power = 1) const { return std::ldexp(length, power * m_scale_exponent); }
+
 private:
   friend Error_code make_surface(Triangle_soup, std::shared_ptr<const Surface>&, const Surface_requirements&,
                                  Error_detail*);
   Surface() = default;
+  void normalize_geometry();
   void build_lifts();
 
   Triangle_soup m_soup;
@@ -181,6 +196,8 @@ private:
   std::uint32_t m_first_nonmanifold_edge = invalid;
   std::uint32_t m_first_nonmanifold_vertex = invalid;
   std::array<double, 6> m_bounding_box{{0., 0., 0., 0., 0., 0.}};
+  int m_scale_exponent = 0;
+  std::vector<Point_3d> m_normalized_points;
   mutable std::once_flag m_double_cover_once;
   mutable std::unique_ptr<Orientation_double_cover> m_double_cover;
 };
