@@ -10,11 +10,12 @@
 namespace ReSy {
 namespace internal {
 
-/// Disjoint sets over 0..n-1 with path halving and union by size; `compact()` numbers the classes densely.
+/// Disjoint sets over 0..n-1 with path halving, the smaller root index kept as the root of a union;
+/// `compact()` numbers the classes densely by first appearance (independent of the roots chosen).
 class Union_find
 {
 public:
-  explicit Union_find(std::size_t n) : m_parent(n), m_size(n, 1) { std::iota(m_parent.begin(), m_parent.end(), 0u); }
+  explicit Union_find(std::size_t n) : m_parent(n) { std::iota(m_parent.begin(), m_parent.end(), 0u); }
 
   std::uint32_t find(std::uint32_t x)
   {
@@ -31,10 +32,9 @@ public:
     b = find(b);
     if(a == b)
       return;
-    if(m_size[a] < m_size[b])
+    if(a > b)
       std::swap(a, b);
     m_parent[b] = a;
-    m_size[a] += m_size[b];
   }
 
   /// writes a dense class id (0..k-1, numbered by first appearance) per element and returns k
@@ -55,7 +55,6 @@ public:
 
 private:
   std::vector<std::uint32_t> m_parent;
-  std::vector<std::uint32_t> m_size;
 };
 
 } // namespace internal

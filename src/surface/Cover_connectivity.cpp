@@ -45,6 +45,7 @@ Cover_connectivity::Cover_connectivity(const Soup_connectivity& connectivity) : 
     std::uint32_t& id = renumber[corner_class[h]];
     if(id == invalid) {
       id = static_cast<std::uint32_t>(m_vertex_base.size());
+      m_vertex_halfedge.push_back(h);
       const std::uint32_t f = base_face(h), k = h % 3;
       m_vertex_base.push_back(is_reversed(h) ? triangles[f][k] : triangles[f][(k + 1) % 3]);
     }

@@ -33,37 +33,38 @@ Soup_connectivity::Soup_connectivity(const Triangle_soup& soup)
   }
   for(std::size_t v = 0; v < V; ++v)
     bucket_offsets[v + 1] += bucket_offsets[v];
-  std::vector<std::uint32_t> bucket(bucket_offsets[V]);
+  // Each entry is the key (larger vertex << 32 | side): sorting the keys of a bucket orders its
+  // sides by edge, then by side index, with no indirection in the comparisons.
+  std::vector<std::uint64_t> bucket(bucket_offsets[V]);
   {
     std::vector<std::uint32_t> fill(bucket_offsets.begin(), bucket_offsets.end() - 1);
     for(std::size_t f = 0; f < F; ++f) {
       if(has_repeated_vertex(triangles[f]))
         continue;
-      for(std::uint32_t k = 0; k < 3; ++k)
-        bucket[fill[std::min(triangles[f][k], triangles[f][(k + 1) % 3])]++] = static_cast<std::uint32_t>(3 * f + k);
+      for(std::uint32_t k = 0; k < 3; ++k) {
+        const std::uint32_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+        bucket[fill[std::min(a, b)]++] = (std::uint64_t(std::max(a, b)) << 32) | static_cast<std::uint32_t>(3 * f + k);
+      }
     }
   }
 
-  auto other = [&](std::uint32_t side) { return std::max(side_tail(side), side_head(side)); };
   m_edge_offsets.reserve(bucket.size() / 2 + 2);
   m_edge_sides.reserve(bucket.size());
   m_edge_offsets.push_back(0);
   for(std::size_t v = 0; v < V; ++v) {
     auto b = bucket.begin() + bucket_offsets[v], e = bucket.begin() + bucket_offsets[v + 1];
-    std::sort(b, e, [&](std::uint32_t x, std::uint32_t y) {
-      const std::uint32_t ox = other(x), oy = other(y);
-      return ox != oy ? ox < oy : x < y;
-    });
+    std::sort(b, e);
     for(auto it = b; it != e;) {
       auto run = it;
-      const std::uint32_t w = other(*it);
-      while(run != e && other(*run) == w)
+      const std::uint32_t w = static_cast<std::uint32_t>(*it >> 32);
+      while(run != e && static_cast<std::uint32_t>(*run >> 32) == w)
         ++run;
       const auto edge = static_cast<std::uint32_t>(m_edge_vertices.size());
       m_edge_vertices.emplace_back(static_cast<std::uint32_t>(v), w);
-      for(auto s = it; s != run; ++s) {
-        m_side_edge[*s] = edge;
-        m_edge_sides.push_back(*s);
+      for(auto x = it; x != run; ++x) {
+        const auto side = static_cast<std::uint32_t>(*x & 0xffffffffu);
+        m_side_edge[side] = edge;
+        m_edge_sides.push_back(side);
       }
       m_edge_offsets.push_back(static_cast<std::uint32_t>(m_edge_sides.size()));
       it = run;

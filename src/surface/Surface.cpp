@@ -26,10 +26,18 @@ void Surface::normalize_geometry()
   if(!(extent > 0.) || !std::isfinite(extent))
     extent = std::max({std::abs(b[0]), std::abs(b[1]), std::abs(b[2]), std::abs(b[3]), std::abs(b[4]), std::abs(b[5])});
   m_scale_exponent = extent > 0. && std::isfinite(extent) ? std::ilogb(extent) : 0;
-  m_normalized_points.resize(m_soup.points.size());
-  for(std::size_t v = 0; v < m_soup.points.size(); ++v)
-    for(int i = 0; i < 3; ++i)
-      m_normalized_points[v][i] = std::ldexp(m_soup.points[v][i], -m_scale_exponent);
+}
+
+const std::vector<Point_3d>& Surface::normalized_points() const
+{
+  std::call_once(m_normalized_once, [this] {
+    const double factor = std::ldexp(1., -m_scale_exponent); // a power of two: the products are exact
+    m_normalized_points.resize(m_soup.points.size());
+    for(std::size_t v = 0; v < m_soup.points.size(); ++v)
+      for(int i = 0; i < 3; ++i)
+        m_normalized_points[v][i] = m_soup.points[v][i] * factor;
+  });
+  return m_normalized_points;
 }
 
 void Surface::build_lifts()
@@ -45,12 +53,6 @@ void Surface::build_lifts()
   std::vector<std::uint32_t> fill(m_lift_offsets.begin(), m_lift_offsets.end() - 1);
   for(std::uint32_t w = 0; w < CV; ++w)
     m_lifts[fill[c.base_vertex(w)]++] = w;
-  m_vertex_halfedge.assign(CV, invalid);
-  for(std::uint32_t h = 0; h < c.number_of_halfedges(); ++h) {
-    const std::uint32_t w = c.target(h);
-    if(w != invalid && m_vertex_halfedge[w] == invalid)
-      m_vertex_halfedge[w] = h;
-  }
   m_used_vertices = 0;
   for(std::size_t v = 0; v < V; ++v) {
     const std::uint32_t lifts = m_lift_offsets[v + 1] - m_lift_offsets[v];
@@ -70,7 +72,7 @@ void Surface::oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan
   const auto base_side = cover.base_side_map();
   fan.clear();
   closed = false;
-  const std::uint32_t h0 = start == invalid ? m_vertex_halfedge[lift] : start;
+  const std::uint32_t h0 = start == invalid ? m_cover->incoming_halfedge(lift) : start;
   if(h0 == invalid)
     return;
   const halfedge_descriptor first_try = cover.halfedge(h0 / 6, Cover_connectivity::is_reversed(h0), h0 % 3);
@@ -137,8 +139,10 @@ Error_code make_surface(Triangle_soup soup,
   const std::size_t V = soup.points.size(), F = soup.triangles.size();
   if(V >= Surface::invalid || F >= Surface::invalid / 6)
     return fail(Error_code::ERROR_SIZE_LIMIT, detail, "the mesh is too large for 32-bit indices");
+  std::shared_ptr<Surface> surface(new Surface());
+  Surface& s = *surface;
   std::vector<std::uint8_t> used(V, 0);
-  for(std::size_t f = 0; f < F; ++f) {
+  for(std::uint32_t f = 0; f < F; ++f) {
     const auto& t = soup.triangles[f];
     for(int k = 0; k < 3; ++k) {
       if(t[k] >= V)
@@ -147,9 +151,9 @@ Error_code make_surface(Triangle_soup soup,
                       std::to_string(V) + " points");
       used[t[k]] = 1;
     }
+    if((t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) && s.m_repeated_vertex_faces++ == 0)
+      s.m_first_repeated_vertex_face = f;
   }
-  std::shared_ptr<Surface> surface(new Surface());
-  Surface& s = *surface;
   std::array<double, 6> box{{HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
   for(std::size_t v = 0; v < V; ++v) {
     if(!used[v])
@@ -166,11 +170,6 @@ Error_code make_surface(Triangle_soup soup,
   s.m_bounding_box = box[0] <= box[3] ? box : std::array<double, 6>{{0., 0., 0., 0., 0., 0.}};
   s.m_soup = std::move(soup);
   s.normalize_geometry();
-  for(std::uint32_t f = 0; f < F; ++f) {
-    const auto& t = s.m_soup.triangles[f];
-    if((t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) && s.m_repeated_vertex_faces++ == 0)
-      s.m_first_repeated_vertex_face = f;
-  }
   s.m_connectivity = std::make_unique<Soup_connectivity>(s.m_soup);
   for(std::uint32_t e = 0; e < s.m_connectivity->number_of_edges(); ++e)
     if(!s.m_connectivity->is_manifold_edge(e) && s.m_nonmanifold_edges++ == 0)

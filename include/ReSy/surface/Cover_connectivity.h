@@ -49,6 +49,8 @@ public:
   /// the cover vertex at the head (target) of `h`
   std::uint32_t target(std::uint32_t h) const { return m_head_vertex[h]; }
   std::uint32_t source(std::uint32_t h) const { return m_head_vertex[prev(h)]; }
+  /// the first cover halfedge (in index order) whose head is cover vertex `v`
+  std::uint32_t incoming_halfedge(std::uint32_t v) const { return m_vertex_halfedge[v]; }
   /// the base vertex under cover vertex `v`
   std::uint32_t base_vertex(std::uint32_t v) const { return m_vertex_base[v]; }
   /// the deck involution on cover vertices (the same base vertex and fan, the other copy)
@@ -72,6 +74,7 @@ private:
   std::vector<std::uint32_t> m_opposite;
   std::vector<std::uint32_t> m_head_vertex;
   std::vector<std::uint32_t> m_vertex_base;
+  std::vector<std::uint32_t> m_vertex_halfedge;
   std::vector<std::uint32_t> m_vertex_deck;
   std::vector<std::uint32_t> m_face_component;
   std::vector<std::uint32_t> m_boundary_loop;

@@ -143,7 +143,7 @@ public:
    */
   void oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan, bool& closed, std::uint32_t start = invalid) const;
   /// an incoming cover halfedge of cover vertex `lift` (the first in halfedge order)
-  std::uint32_t incoming_halfedge_of(std::uint32_t lift) const { return m_vertex_halfedge[lift]; }
+  std::uint32_t incoming_halfedge_of(std::uint32_t lift) const { return m_cover->incoming_halfedge(lift); }
 
   // ---- what the soup has (found once by make_surface) ----------------------------------------
   std::size_t number_of_repeated_vertex_faces() const { return m_repeated_vertex_faces; }
@@ -170,7 +170,7 @@ public:
    * the scaling is a power of two it is exact, so angles, unit vectors and ratios are bit for bit those
    * of the stored points and lengths convert back exactly (`to_stored_length()`).
    */
-  const std::vector<Point_3d>& normalized_points() const { return m_normalized_points; }
+  const std::vector<Point_3d>& normalized_points() const;
   int scale_exponent() const { return m_scale_exponent; }
   /// a length (or, with `power` 2, an area) of the normalized frame in the units of the stored points
   double to_stored_length(double length, int power = 1) const { return std::ldexp(length, power * m_scale_exponent); }
@@ -187,7 +187,6 @@ private:
   std::unique_ptr<Cover_connectivity> m_cover;
   std::vector<std::uint32_t> m_lift_offsets{0};
   std::vector<std::uint32_t> m_lifts;
-  std::vector<std::uint32_t> m_vertex_halfedge;
   std::size_t m_used_vertices = 0;
   std::size_t m_repeated_vertex_faces = 0;
   std::size_t m_nonmanifold_edges = 0;
@@ -197,7 +196,8 @@ private:
   std::uint32_t m_first_nonmanifold_vertex = invalid;
   std::array<double, 6> m_bounding_box{{0., 0., 0., 0., 0., 0.}};
   int m_scale_exponent = 0;
-  std::vector<Point_3d> m_normalized_points;
+  mutable std::once_flag m_normalized_once;
+  mutable std::vector<Point_3d> m_normalized_points;
   mutable std::once_flag m_double_cover_once;
   mutable std::unique_ptr<Orientation_double_cover> m_double_cover;
 };
