@@ -8,11 +8,14 @@ option(RESY_BUILD_BENCHMARKS "Build the benchmarks in bench/" OFF)
 option(RESY_BUILD_DOCS "Add the `doc` target (Doxygen manual)" OFF)
 option(RESY_STRICT "Treat warnings as errors" OFF)
 option(RESY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RESY_BUILD_PYTHON "Build the resy Python module when pybind11 is found" ON)
 option(RESY_BUILD_FUZZERS "Build the libFuzzer targets in test/fuzz (clang; see test/fuzz/run_fuzzers.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The static layers are linked into the Python module and into users' shared libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -37,6 +40,13 @@ endif()
 
 if(RESY_BUILD_TESTS)
   enable_testing()
+endif()
+
+if(RESY_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(RESY_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
