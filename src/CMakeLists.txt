@@ -40,6 +40,7 @@ endforeach()
 # Layers that stand on other layers besides the core.
 set(RESY_LAYER_DEPENDS_render resy_field)
 set(RESY_LAYER_DEPENDS_topology resy_field)
+set(RESY_LAYER_DEPENDS_param resy_field)
 foreach(layer ${RESY_LAYER_DIRS})
   if(TARGET resy_${layer} AND DEFINED RESY_LAYER_DEPENDS_${layer})
     foreach(dependency ${RESY_LAYER_DEPENDS_${layer}})
