@@ -253,4 +253,31 @@ ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const st
   return ReSy::Reflection_field(surface, n, std::move(values));
 }
 
+ReSy::Dihedral_element relabelling(const ReSy::Corner_geometry& a, const ReSy::Face_matchings& ma, std::uint32_t f,
+                                   const ReSy::Corner_geometry& b, const ReSy::Face_matchings& mb, std::uint32_t g)
+{
+  const int n = ma.n;
+  auto label = [&](int j) {
+    const auto d = ReSy::face_frame_direction(a, f, ma.face_angle[f] + 2 * pi * j / n);
+    int best = -1;
+    double best_dot = -2.;
+    for(int i = 0; i < n; ++i) {
+      const auto e = ReSy::face_frame_direction(b, g, mb.face_angle[g] + 2 * pi * i / n);
+      const double dot = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
+      if(dot > best_dot) {
+        best_dot = dot;
+        best = i;
+      }
+    }
+    CHECK(best_dot > std::cos(1e-6));
+    return best;
+  };
+  const int g0 = label(0), g1 = label(1);
+  const ReSy::Dihedral_element rotation{g0, 0}, reflection{g0, 1};
+  if(ReSy::apply(rotation, 1, n) == g1)
+    return rotation;
+  CHECK(ReSy::apply(reflection, 1, n) == g1);
+  return reflection;
+}
+
 } // namespace param_test

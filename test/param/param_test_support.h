@@ -7,6 +7,7 @@
 #include <ReSy/field/Field_surface.h>
 #include <ReSy/field/Reflection_field.h>
 #include <ReSy/param/Corner_geometry.h>
+#include <ReSy/param/face_matchings.h>
 #include <ReSy/surface/Surface.h>
 
 #include <complex>
@@ -57,6 +58,11 @@ Scrambled scrambled(const ReSy::Triangle_soup& soup, double reversed_fraction, s
 /// the field `field` carried to `surface` (the scrambled soup of `s`) with the same 3D directions
 ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface,
                                    const Scrambled& s);
+
+/// the relabelling of face f between two copies of the same face field: label j of the first copy
+/// is label g(j) of the second (found from the 3D directions)
+ReSy::Dihedral_element relabelling(const ReSy::Corner_geometry& a, const ReSy::Face_matchings& ma, std::uint32_t f,
+                                   const ReSy::Corner_geometry& b, const ReSy::Face_matchings& mb, std::uint32_t g);
 
 } // namespace param_test
 

@@ -149,35 +149,6 @@ void check_matchings(const ReSy::Surface& surface, const ReSy::Face_matchings& m
   check_monodromy(surface, m);
 }
 
-// the relabelling of face f between two copies of the same face field: label j of the first copy
-// is label g(j) of the second (found from the 3D directions)
-ReSy::Dihedral_element relabelling(const ReSy::Corner_geometry& a, const ReSy::Face_matchings& ma, std::uint32_t f,
-                                   const ReSy::Corner_geometry& b, const ReSy::Face_matchings& mb, std::uint32_t g)
-{
-  const int n = ma.n;
-  auto label = [&](int j) {
-    const auto d = ReSy::face_frame_direction(a, f, ma.face_angle[f] + 2 * pi * j / n);
-    int best = -1;
-    double best_dot = -2.;
-    for(int i = 0; i < n; ++i) {
-      const auto e = ReSy::face_frame_direction(b, g, mb.face_angle[g] + 2 * pi * i / n);
-      const double dot = d[0] * e[0] + d[1] * e[1] + d[2] * e[2];
-      if(dot > best_dot) {
-        best_dot = dot;
-        best = i;
-      }
-    }
-    CHECK(best_dot > std::cos(1e-6));
-    return best;
-  };
-  const int g0 = label(0), g1 = label(1);
-  const ReSy::Dihedral_element rotation{g0, 0}, reflection{g0, 1};
-  if(ReSy::apply(rotation, 1, n) == g1)
-    return rotation;
-  CHECK(ReSy::apply(reflection, 1, n) == g1);
-  return reflection;
-}
-
 } // namespace
 
 TEST_CASE("Dihedral_element: the group law is that of the matrices R^m D^l and z -> w^m conj^l(z)", "[unit][param]")
@@ -280,7 +251,7 @@ TEST_CASE("compute_face_matchings: reversing and renumbering the stored triangle
       const ReSy::Corner_geometry gb = ReSy::corner_geometry(other->surface());
       std::vector<ReSy::Dihedral_element> relabel(soup.triangles.size());
       for(std::uint32_t f = 0; f < soup.triangles.size(); ++f)
-        relabel[f] = relabelling(ga, m, f, gb, mo, s.face_map[f]);
+        relabel[f] = param_test::relabelling(ga, m, f, gb, mo, s.face_map[f]);
       for(std::uint32_t e = 0; e < surface->number_of_edges(); ++e) {
         if(m.edge_from[e] == ReSy::Face_matchings::invalid)
           continue;
