@@ -238,6 +238,29 @@ void triangle_quality(const Surface& surface, const Param_charts& charts, Seamle
   r.max_area_ratio = mean > 0. ? *std::max_element(area.begin(), area.end()) / mean : 0.;
 }
 
+// vertices whose uv angle sum (signed corner angles in the section orientation) is not 2π(1 − k/N):
+// there the map folds or winds around the vertex more than once, even without flipped triangles
+std::size_t winding_vertices(const Surface& surface, const Face_matchings& m, const Seamless_map& map)
+{
+  std::vector<double> sum(surface.number_of_vertices(), 0.);
+  for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
+    const auto c = section_corners(map, f);
+    for(int k = 0; k < 3; ++k) {
+      const auto& p = map.corner_uv[c[k]];
+      const auto& a = map.corner_uv[c[(k + 1) % 3]];
+      const auto& b = map.corner_uv[c[(k + 2) % 3]];
+      const double ax = a[0] - p[0], ay = a[1] - p[1], bx = b[0] - p[0], by = b[1] - p[1];
+      sum[surface.corner_vertex(c[k])] += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
+  }
+  constexpr double two_pi = 6.283185307179586;
+  std::size_t count = 0;
+  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
+    if(surface.number_of_fans(v) > 0)
+      count += std::abs(sum[v] - two_pi * (1. - static_cast<double>(m.vertex_numerator[v]) / m.n)) > 1e-6 ? 1 : 0;
+  return count;
+}
+
 } // namespace
 
 void finish_exact_map(const Surface& surface, const Param_charts& charts, const Face_matchings& matchings,
@@ -246,6 +269,7 @@ void finish_exact_map(const Surface& surface, const Param_charts& charts, const 
   corners_and_transitions(surface, matchings, system, z, map);
   triangle_quality(surface, charts, map);
   map.report.grid_points = count_grid_points(surface, map);
+  map.report.winding_vertices = winding_vertices(surface, matchings, map);
 }
 
 } // namespace internal

@@ -61,6 +61,9 @@ struct Param_report
   double max_translation_fraction = 0.;      ///< largest distance to an integer of an integer variable in the relaxed solution
   std::size_t flipped_triangles = 0;         ///< uv triangles of negative orientation in the section order (exact)
   std::size_t degenerate_triangles = 0;      ///< uv triangles of zero area (exact)
+  /// vertices whose uv corner angles (signed, section orientation) do not sum to 2π(1 − k/N): the map
+  /// folds or winds there although no triangle need be flipped; 0 for a valid integer-grid map
+  std::size_t winding_vertices = 0;
   double uv_area = 0.;                       ///< Σ signed uv area in lattice units (quads for N = 4, half the triangles for N = 6)
   std::string uv_area_exact;                 ///< the same as an exact rational "p/q" (or "p")
   long grid_cells = 0;                       ///< quads (N = 4) or triangles (N = 6) if the area is an integer, else −1
