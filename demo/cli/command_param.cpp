@@ -89,6 +89,7 @@ Json report_json(const std::string& mesh, const std::string& method, const ReSy:
   j["rounding_steps"] = r.rounding_steps;
   j["rounding_retries"] = r.rounding_retries;
   j["rounding_failures"] = r.rounding_failures;
+  j["lattice_rounding"] = r.lattice_rounding;
   j["constraint_residual"] = r.constraint_residual;
   j["seamless_error"] = r.seamless_error;
   j["seamless"] = map.is_seamless();

@@ -143,3 +143,56 @@ void Greedy_rounding::round(const std::vector<std::uint8_t>& is_cone, const Roun
 
 } // namespace internal
 } // namespace ReSy
+
+namespace ReSy {
+namespace internal {
+
+bool integer_kernel(const std::vector<std::vector<std::pair<Eigen::Index, int>>>& rows, Eigen::Index p,
+                    std::vector<std::vector<long long>>& basis)
+{
+  constexpr long long limit = 1ll << 40;
+  const std::size_t m = rows.size(), n = static_cast<std::size_t>(p);
+  // columns of [C; U], U = identity at the start; C U stays the reduced matrix
+  std::vector<std::vector<long long>> column(n, std::vector<long long>(m + n, 0));
+  for(std::size_t i = 0; i < m; ++i)
+    for(const auto& [j, c] : rows[i])
+      column[static_cast<std::size_t>(j)][i] += c;
+  for(std::size_t j = 0; j < n; ++j)
+    column[j][m + j] = 1;
+  std::size_t pivots = 0;
+  for(std::size_t i = 0; i < m && pivots < n; ++i) {
+    while(true) {
+      // the column (from `pivots` on) with the smallest nonzero entry in row i goes to `pivots`
+      std::size_t best = n;
+      for(std::size_t j = pivots; j < n; ++j)
+        if(column[j][i] != 0 && (best == n || std::llabs(column[j][i]) < std::llabs(column[best][i])))
+          best = j;
+      if(best == n)
+        break; // row i depends on the rows before
+      std::swap(column[pivots], column[best]);
+      bool done = true;
+      for(std::size_t j = pivots + 1; j < n; ++j) {
+        if(column[j][i] == 0)
+          continue;
+        const long long q = column[j][i] / column[pivots][i];
+        for(std::size_t k = 0; k < m + n; ++k) {
+          column[j][k] -= q * column[pivots][k];
+          if(std::llabs(column[j][k]) > limit)
+            return false;
+        }
+        done = done && column[j][i] == 0;
+      }
+      if(done) {
+        ++pivots;
+        break;
+      }
+    }
+  }
+  basis.clear();
+  for(std::size_t j = pivots; j < n; ++j)
+    basis.emplace_back(column[j].begin() + static_cast<std::ptrdiff_t>(m), column[j].end());
+  return true;
+}
+
+} // namespace internal
+} // namespace ReSy

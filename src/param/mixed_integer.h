@@ -64,3 +64,18 @@ private:
 } // namespace ReSy
 
 #endif // RESY_SRC_PARAM_MIXED_INTEGER_H
+
+namespace ReSy {
+namespace internal {
+
+/*!
+ * An integer basis of the lattice `{s ∈ Z^p : C s = 0}`: the columns of the returned p × d matrix
+ * (column-style Hermite reduction of C with the unimodular transform kept). `rows` are sparse
+ * integer rows (index, coefficient) over the p unknowns. Returns false when an entry grows beyond
+ * 2^40 (then the basis is not used).
+ */
+bool integer_kernel(const std::vector<std::vector<std::pair<Eigen::Index, int>>>& rows, Eigen::Index p,
+                    std::vector<std::vector<long long>>& basis);
+
+} // namespace internal
+} // namespace ReSy

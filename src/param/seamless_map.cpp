@@ -319,6 +319,70 @@ bool quantize(const Partition& p, const Eigen::VectorXd& y, const std::vector<lo
   return true;
 }
 
+// the largest |row · s| over the closure rows, exact
+long closure_residual(const std::vector<std::vector<std::pair<Eigen::Index, int>>>& integer_rows, const std::vector<long>& s)
+{
+  long residual = 0;
+  for(const auto& row : integer_rows) {
+    long sum = 0;
+    for(const auto& [index, coefficient] : row)
+      sum += coefficient * s[static_cast<std::size_t>(index)];
+    residual = std::max(residual, std::abs(sum));
+  }
+  return residual;
+}
+
+// Greedy rounding in the integer unknowns (cones first, retry); if it ends infeasible, greedy
+// rounding again in the coordinates of an integer basis of the solution lattice of the closure
+// rows, where every rounding is feasible.
+void round_integers(const Eigen::MatrixXd& Q, const Eigen::VectorXd& q, const std::vector<Eigen::VectorXd>& rows,
+                    const std::vector<std::vector<std::pair<Eigen::Index, int>>>& integer_rows,
+                    const std::vector<std::uint8_t>& is_cone, const Param_options& options, std::vector<long>& s,
+                    Eigen::VectorXd& relaxed, internal::Rounding_result& rounded, Param_report& report)
+{
+  const Eigen::Index p = Q.rows();
+  internal::Greedy_rounding rounding(Q, q);
+  for(const auto& row : rows)
+    rounding.add_constraint(row, rounded);
+  relaxed = rounding.solution();
+  internal::Rounding_options rounding_options;
+  rounding_options.batch = options.rounding == Param_rounding::GREEDY_BATCH;
+  rounding_options.batch_threshold = options.batch_threshold;
+  rounding_options.cones_first = options.cones_first;
+  rounding_options.retry = options.retry;
+  rounding.round(is_cone, rounding_options, rounded);
+  s.assign(static_cast<std::size_t>(p), 0);
+  for(Eigen::Index i = 0; i < p; ++i)
+    s[static_cast<std::size_t>(i)] = std::lround(rounding.solution()(i));
+  report.constraint_residual = closure_residual(integer_rows, s);
+  report.rounding_failures = rounded.failures + rounded.inconsistent_rows;
+  std::vector<std::vector<long long>> basis;
+  if(report.constraint_residual == 0 || !options.lattice_fallback || !internal::integer_kernel(integer_rows, p, basis))
+    return;
+  const Eigen::Index d = static_cast<Eigen::Index>(basis.size());
+  Eigen::MatrixXd K(p, d);
+  for(Eigen::Index j = 0; j < d; ++j)
+    for(Eigen::Index i = 0; i < p; ++i)
+      K(i, j) = static_cast<double>(basis[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
+  internal::Greedy_rounding lattice(K.transpose() * Q * K, K.transpose() * q);
+  internal::Rounding_result second;
+  rounding_options.cones_first = false;
+  lattice.round(std::vector<std::uint8_t>(static_cast<std::size_t>(d), 0), rounding_options, second);
+  std::vector<long> t(static_cast<std::size_t>(p), 0);
+  for(Eigen::Index j = 0; j < d; ++j) {
+    const long w = std::lround(lattice.solution()(j));
+    for(Eigen::Index i = 0; i < p; ++i)
+      t[static_cast<std::size_t>(i)] += w * static_cast<long>(basis[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
+  }
+  const long residual = closure_residual(integer_rows, t);
+  if(residual != 0)
+    return;
+  s = t;
+  report.constraint_residual = 0;
+  report.lattice_rounding = true;
+  rounded.steps += second.steps;
+}
+
 } // namespace
 
 Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& geometry, const Face_matchings& m,
@@ -365,33 +429,17 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   report.seconds_solve = seconds_since(clock);
 
   clock = Clock::now();
-  internal::Greedy_rounding rounding(Q, q);
-  internal::Rounding_result rounded;
-  for(const auto& row : rows)
-    rounding.add_constraint(row, rounded);
-  const Eigen::VectorXd relaxed = rounding.solution();
   std::vector<std::uint8_t> is_cone(static_cast<std::size_t>(partition.integers), 0);
   for(std::size_t i = 0; i < kind.size(); ++i)
     if(kind[i] == INTEGER)
       is_cone[static_cast<std::size_t>(partition.index[i])] = is_cone_unknown[i];
-  internal::Rounding_options rounding_options;
-  rounding_options.batch = options.rounding == Param_rounding::GREEDY_BATCH;
-  rounding_options.batch_threshold = options.batch_threshold;
-  rounding_options.cones_first = options.cones_first;
-  rounding_options.retry = options.retry;
-  rounding.round(is_cone, rounding_options, rounded);
-  std::vector<long> s(static_cast<std::size_t>(partition.integers));
+  std::vector<long> s;
+  Eigen::VectorXd relaxed;
+  internal::Rounding_result rounded;
+  round_integers(Q, q, rows, integer_rows, is_cone, options, s, relaxed, rounded, report);
   Eigen::VectorXd s_double(partition.integers);
-  for(Eigen::Index i = 0; i < partition.integers; ++i) {
-    s[static_cast<std::size_t>(i)] = std::lround(rounding.solution()(i));
+  for(Eigen::Index i = 0; i < partition.integers; ++i)
     s_double(i) = static_cast<double>(s[static_cast<std::size_t>(i)]);
-  }
-  for(const auto& row : integer_rows) {
-    long sum = 0;
-    for(const auto& [index, coefficient] : row)
-      sum += coefficient * s[static_cast<std::size_t>(index)];
-    report.constraint_residual = std::max(report.constraint_residual, std::abs(sum));
-  }
   report.seconds_rounding = seconds_since(clock);
 
   clock = Clock::now();
@@ -441,7 +489,6 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   report.constraint_rows = rows.size();
   report.rounding_steps = rounded.steps;
   report.rounding_retries = rounded.retries;
-  report.rounding_failures = rounded.failures + rounded.inconsistent_rows;
   report.max_translation_fraction = rounded.max_fraction;
   report.seconds = seconds_since(start);
   return Error_code::OK;

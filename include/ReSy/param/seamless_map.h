@@ -37,6 +37,9 @@ struct Param_options
   double batch_threshold = 0.1;  ///< GREEDY_BATCH: fix at once every variable this close to an integer
   bool cones_first = true;       ///< round the cone coordinates before the translations (false reproduces the failing order)
   bool retry = true;             ///< when a fix makes the constraints infeasible, try the other neighbouring integer
+  /// when the greedy rounding ends infeasible, round again in an integer basis of the lattice of
+  /// solutions of the closure rows (always feasible)
+  bool lattice_fallback = true;
   int stiffening_iterations = 0; ///< re-solves with the integers kept, flipped triangles stiffened (MIQ's c = 1, d = 5)
 };
 
@@ -56,6 +59,7 @@ struct Param_report
   std::size_t rounding_steps = 0;            ///< variables fixed by the rounding (the others were implied)
   std::size_t rounding_retries = 0;          ///< fixes undone because they made the constraints infeasible
   std::size_t rounding_failures = 0;         ///< fixes for which neither neighbouring integer was feasible
+  bool lattice_rounding = false;             ///< the greedy rounding ended infeasible; the lattice-basis rounding was used
   long constraint_residual = 0;              ///< max |closure row| after rounding, exact (integers): 0 on success
   double seamless_error = 0.;                ///< max |uv_to − (M uv_from + t)| over cut-edge endpoints, exact: 0 on success
   double max_translation_fraction = 0.;      ///< largest distance to an integer of an integer variable in the relaxed solution
