@@ -112,3 +112,150 @@ TEST_CASE("compute_seamless_map: flat Klein bottle 5.3 x 3.7 gives the 5 x 4 gri
     CHECK(map.report.max_area_ratio == Approx(1.).epsilon(1e-4));
   }
 }
+
+TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding ends infeasible, cones first does not", "[unit][param][nonorientable]")
+{
+  for(std::uint32_t seed : {0u, 1u, 2u}) {
+    const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, seed);
+    ReSy::Param_options naive;
+    naive.cones_first = false;
+    naive.retry = false;
+    naive.lattice_fallback = false;
+    const ReSy::Seamless_map bad = solve_quotient(q, 3.4 / 4, naive);
+    // a +-1/4 cone needs tau in (I - R) Z^2 = {a + b even}: translations rounded alone miss it
+    CHECK(bad.report.constraint_residual > 0);
+    CHECK(!bad.is_seamless());
+    const ReSy::Seamless_map good = solve_quotient(q, 3.4 / 4);
+    CHECK(good.is_seamless());
+    CHECK(good.report.rounding_retries == 0);
+    CHECK(!good.report.lattice_rounding);
+  }
+}
+
+namespace {
+
+ReSy::Triangle_soup shape(const std::string& name, int resolution)
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Shape_info info;
+  ReSy::Shape_options options;
+  options.resolution = resolution;
+  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
+  return soup;
+}
+
+struct Solved
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  ReSy::Reflection_field field;
+  ReSy::Face_matchings matchings;
+  ReSy::Seamless_map map;
+};
+
+Solved solve_field(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field,
+                   const ReSy::Param_options& options = ReSy::Param_options())
+{
+  Solved out;
+  out.surface = surface;
+  out.field = field;
+  ReSy::Error_detail detail;
+  REQUIRE(ReSy::compute_face_matchings(*surface, field, out.matchings, &detail) == ReSy::Error_code::OK);
+  const ReSy::Error_code code =
+    ReSy::compute_seamless_map(surface->surface(), ReSy::corner_geometry(surface->surface()), out.matchings, options, out.map, &detail);
+  INFO(detail.message);
+  REQUIRE(code == ReSy::Error_code::OK);
+  return out;
+}
+
+Solved solve_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_options& options = ReSy::Param_options())
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  REQUIRE(ReSy::make_field_surface(soup, surface) == ReSy::Error_code::OK);
+  ReSy::Field_options field_options;
+  field_options.n = n;
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  REQUIRE(ReSy::compute_smoothest_field(surface, field_options, field, report) == ReSy::Error_code::OK);
+  return solve_field(surface, field, options);
+}
+
+} // namespace
+
+TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps; flip-free ones are valid grids", "[unit][param][nonorientable]")
+{
+  struct Shape_case
+  {
+    const char* name;
+    int n;
+    bool flip_free; // at this resolution and the default cell size (measured; the others are reported)
+  };
+  for(const Shape_case& c : {Shape_case{"klein-figure8", 4, true}, Shape_case{"torus", 4, true}, Shape_case{"genus", 4, true},
+                             Shape_case{"klein-bottle", 4, false}, Shape_case{"boy", 4, false}, Shape_case{"cross-cap", 4, false},
+                             Shape_case{"klein-figure8", 6, false}, Shape_case{"torus", 6, false}}) {
+    INFO(c.name << ", N = " << c.n);
+    const Solved s = solve_shape(ReSy_test::randomly_reversed(shape(c.name, 20), 0.45, 5), c.n);
+    const ReSy::Param_report& r = s.map.report;
+    print(std::string(c.name) + " N=" + std::to_string(c.n), r);
+    CHECK(s.map.is_seamless());
+    CHECK(r.reflection_transitions == r.seam_edges);
+    CHECK(s.matchings.numerator_sum == c.n * s.surface->euler_characteristic());
+    if(c.flip_free)
+      check_valid_map(s.map, s.surface->euler_characteristic());
+    else if(r.flipped_triangles > 0)
+      WARN(c.name << " N = " << c.n << ": " << r.flipped_triangles << " flipped triangles, " << r.winding_vertices << " winding vertices");
+  }
+}
+
+TEST_CASE("compute_seamless_map: reversing stored triangles changes no count", "[unit][param][nonorientable]")
+{
+  const ReSy::Triangle_soup soup = shape("klein-figure8", 20);
+  const Solved a = solve_shape(soup, 4);
+  for(std::uint32_t seed : {1u, 2u, 3u}) {
+    param_test::Scrambled s;
+    s.soup = ReSy_test::randomly_reversed(soup, 0.45, seed);
+    s.vertex_map.resize(soup.points.size());
+    for(std::uint32_t v = 0; v < soup.points.size(); ++v)
+      s.vertex_map[v] = v;
+    std::shared_ptr<const ReSy::Field_surface> surface;
+    REQUIRE(ReSy::make_field_surface(s.soup, surface) == ReSy::Error_code::OK);
+    const Solved b = solve_field(surface, param_test::transferred(a.field, surface, s));
+    CHECK(b.map.is_seamless());
+    CHECK(b.map.report.cones == a.map.report.cones);
+    CHECK(b.map.report.cut_edges == a.map.report.cut_edges);
+    CHECK(b.map.report.reflection_transitions == a.map.report.reflection_transitions);
+    CHECK(b.map.report.grid_cells == a.map.report.grid_cells);
+    CHECK(b.map.report.grid_points == a.map.report.grid_points);
+    CHECK(b.map.report.flipped_triangles == a.map.report.flipped_triangles);
+    CHECK(b.map.report.uv_area_exact == a.map.report.uv_area_exact);
+    CHECK(b.map.report.energy == Approx(a.map.report.energy).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
+{
+  const Solved torus = solve_shape(shape("torus", 8), 4);
+  ReSy::Seamless_map map;
+  ReSy::Error_detail detail;
+  const ReSy::Surface& surface = torus.surface->surface();
+  const ReSy::Corner_geometry geometry = ReSy::corner_geometry(surface);
+  ReSy::Param_options options;
+  options.scale = -1.;
+  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  options = ReSy::Param_options();
+  options.batch_threshold = 0.7;
+  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  ReSy::Face_matchings three = torus.matchings;
+  three.n = 3;
+  CHECK(ReSy::compute_seamless_map(surface, geometry, three, ReSy::Param_options(), map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(detail.message.find("N = 4") != std::string::npos);
+  // a Moebius band: refused with a message, not cut open silently
+  std::shared_ptr<const ReSy::Field_surface> band;
+  REQUIRE(ReSy::make_field_surface(shape("mobius", 8), band) == ReSy::Error_code::OK);
+  ReSy::Field_options field_options;
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  REQUIRE(ReSy::compute_smoothest_field(band, field_options, field, report) == ReSy::Error_code::OK);
+  CHECK(ReSy::compute_seamless_map(*band, field, ReSy::Param_options(), map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(detail.message.find("boundary") != std::string::npos);
+  CHECK(map.corner_uv.empty());
+}
