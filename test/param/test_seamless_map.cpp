@@ -259,3 +259,137 @@ TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
   CHECK(detail.message.find("boundary") != std::string::npos);
   CHECK(map.corner_uv.empty());
 }
+
+namespace {
+
+struct Cover_case
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Corner_geometry geometry;
+  std::vector<std::complex<double>> face_values;
+};
+
+// the orientation double cover as a consistently ordered soup: face 2f is f as stored, face 2f+1 is
+// f reversed (corners 0, 2, 1); the face field is the lift (the same 3D directions)
+Cover_case cover_of(const ReSy::Surface& base, const ReSy::Corner_geometry& geometry, const ReSy::Face_matchings& m)
+{
+  Cover_case c;
+  const auto& cover = base.cover_connectivity();
+  c.soup.points.resize(cover.number_of_vertices());
+  for(std::uint32_t v = 0; v < cover.number_of_vertices(); ++v)
+    c.soup.points[v] = base.points()[cover.base_vertex(v)];
+  const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
+  for(std::uint32_t f = 0; f < base.number_of_faces(); ++f)
+    for(int s = 0; s < 2; ++s) {
+      ReSy::Triangle_indices t{};
+      std::array<ReSy::Point_3d, 3> corners{};
+      for(int k = 0; k < 3; ++k) {
+        t[k] = base.corner_lift(3 * f + order[s][k], s == 1);
+        corners[k] = geometry.corners[f][order[s][k]];
+      }
+      c.soup.triangles.push_back(t);
+      c.geometry.corners.push_back(corners);
+    }
+  for(std::uint32_t cf = 0; cf < c.soup.triangles.size(); ++cf) {
+    const auto d = ReSy::face_frame_direction(geometry, cf / 2, m.face_angle[cf / 2]);
+    const auto e1 = ReSy::face_frame_direction(c.geometry, cf, 0.), e2 = ReSy::face_frame_direction(c.geometry, cf, param_test::pi / 2);
+    const double angle = std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
+    c.face_values.push_back(std::polar(1., m.n * angle));
+  }
+  return c;
+}
+
+// the base map lifted to the cover (copy of the section as is, the other copy reflected by D) must be
+// an ordinary seamless map: across every cover edge a rotation and an integer translation, exactly
+void check_lifted_map(const ReSy::Surface& cover, const ReSy::Seamless_map& map)
+{
+  const int order[2][3] = {{0, 1, 2}, {0, 2, 1}};
+  const auto D = ReSy::transition_matrix({0, 1}, map.n);
+  auto lifted = [&](std::uint32_t cover_corner) {
+    const std::uint32_t cf = cover_corner / 3, f = cf / 2, s = cf % 2;
+    std::array<std::int64_t, 2> x = map.corner_numerator[3 * f + order[s][cover_corner % 3]];
+    if((s == 1) != map.cut.section.is_reversed(f))
+      x = {D[0] * x[0] + D[1] * x[1], D[2] * x[0] + D[3] * x[1]};
+    return x;
+  };
+  const std::int64_t unit = std::int64_t(1) << ReSy::Seamless_map::quantization_bits;
+  const auto& connectivity = cover.connectivity();
+  std::size_t checked = 0;
+  for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
+    REQUIRE(connectivity.edge_degree(e) == 2);
+    CHECK(!connectivity.is_seam_as_stored(e));
+    const std::uint32_t a = connectivity.sides_begin(e)[0], b = connectivity.sides_begin(e)[1];
+    const std::uint32_t v1 = connectivity.side_tail(a), v2 = connectivity.side_head(a);
+    auto corner_of = [&](std::uint32_t side, std::uint32_t v) {
+      const auto& t = cover.triangles()[side / 3];
+      return 3 * (side / 3) + static_cast<std::uint32_t>(t[0] == v ? 0 : (t[1] == v ? 1 : 2));
+    };
+    const auto pa1 = lifted(corner_of(a, v1)), pa2 = lifted(corner_of(a, v2));
+    const auto pb1 = lifted(corner_of(b, v1)), pb2 = lifted(corner_of(b, v2));
+    bool found = false;
+    for(int m = 0; m < map.n && !found; ++m) {
+      const auto R = ReSy::transition_matrix({m, 0}, map.n);
+      auto rot = [&](const std::array<std::int64_t, 2>& x) {
+        return std::array<std::int64_t, 2>{R[0] * x[0] + R[1] * x[1], R[2] * x[0] + R[3] * x[1]};
+      };
+      const auto r1 = rot(pa1), r2 = rot(pa2);
+      const std::int64_t t0 = pb1[0] - r1[0], t1 = pb1[1] - r1[1];
+      found = t0 % unit == 0 && t1 % unit == 0 && pb2[0] - r2[0] == t0 && pb2[1] - r2[1] == t1;
+    }
+    CHECK(found);
+    ++checked;
+  }
+  CHECK(checked == connectivity.number_of_edges());
+}
+
+} // namespace
+
+TEST_CASE("compute_seamless_map: the double cover is an ordinary rotation-only seamless map (oracle)", "[unit][param][nonorientable]")
+{
+  struct Base
+  {
+    std::string name;
+    std::shared_ptr<const ReSy::Surface> surface;
+    ReSy::Corner_geometry geometry;
+    ReSy::Face_matchings matchings;
+    double scale;
+  };
+  std::vector<Base> bases;
+  {
+    const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, 1);
+    Base b{"hemicube", param_test::surface_of(q), q.geometry, {}, 3.4 / 4};
+    REQUIRE(ReSy::compute_face_matchings(*b.surface, q.geometry, 4, q.face_values, b.matchings) == ReSy::Error_code::OK);
+    bases.push_back(b);
+  }
+  for(const char* name : {"klein-figure8", "boy"}) {
+    const Solved s = solve_shape(ReSy_test::randomly_reversed(shape(name, 14), 0.45, 2), 4);
+    bases.push_back({name, s.surface->surface_pointer(), ReSy::corner_geometry(s.surface->surface()), s.matchings, s.map.scale});
+  }
+  for(const Base& base : bases) {
+    INFO(base.name);
+    ReSy::Param_options options;
+    options.scale = base.scale;
+    ReSy::Seamless_map map;
+    REQUIRE(ReSy::compute_seamless_map(*base.surface, base.geometry, base.matchings, options, map) == ReSy::Error_code::OK);
+    REQUIRE(map.is_seamless());
+    const Cover_case c = cover_of(*base.surface, base.geometry, base.matchings);
+    std::shared_ptr<const ReSy::Surface> cover;
+    REQUIRE(ReSy::make_surface(c.soup, cover, ReSy::Surface_requirements::manifold()) == ReSy::Error_code::OK);
+    check_lifted_map(*cover, map);
+    // the cover's own field: rotations only, every cone twice, index sum 2 N chi
+    ReSy::Face_matchings cm;
+    REQUIRE(ReSy::compute_face_matchings(*cover, c.geometry, 4, c.face_values, cm) == ReSy::Error_code::OK);
+    CHECK(cm.reflection_edges == 0);
+    CHECK(cm.cones.size() == 2 * base.matchings.cones.size());
+    CHECK(cm.numerator_sum == 2 * base.matchings.numerator_sum);
+    // an independent solve on the cover (its own cut graph, no reflections): seamless, and its relaxed
+    // minimum is twice the base's (the deck-invariant maps are exactly the lifts)
+    ReSy::Seamless_map cover_map;
+    REQUIRE(ReSy::compute_seamless_map(*cover, c.geometry, cm, options, cover_map) == ReSy::Error_code::OK);
+    CHECK(cover_map.is_seamless());
+    CHECK(cover_map.report.reflection_transitions == 0);
+    CHECK(cover_map.report.relaxed_energy == Approx(2 * map.report.relaxed_energy).epsilon(1e-5).margin(1e-9));
+    print(base.name + " base ", map.report);
+    print(base.name + " cover", cover_map.report);
+  }
+}
