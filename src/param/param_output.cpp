@@ -56,6 +56,19 @@ Error_code compute_grid_lines(const Surface& surface, const Corner_geometry& geo
         }
         if(count != 2)
           continue; // a single vertex touched, or the whole triangle on the line (degenerate)
+        // a line along a side: reported by the triangle of smaller index only
+        int on_level = -1, vertices_on_level = 0;
+        for(int k = 0; k < 3; ++k)
+          if(phi[k] == level) {
+            ++vertices_on_level;
+            if(phi[(k + 1) % 3] == level)
+              on_level = k;
+          }
+        if(vertices_on_level == 2 && on_level >= 0) {
+          const std::uint32_t other = surface.connectivity().opposite_side(3 * f + static_cast<std::uint32_t>(on_level));
+          if(other != Soup_connectivity::invalid && other / 3 < f)
+            continue;
+        }
         Grid_line_segment s;
         s.face = f;
         s.family = family;

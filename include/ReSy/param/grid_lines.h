@@ -29,7 +29,7 @@ struct Grid_line_segment
  * lines (see `Grid_line_segment::family`) and every integer value strictly between, or equal to, the
  * values at its corners, the segment where the line crosses the triangle (crossings found from the
  * exact corner values; the ends are interpolated in `geometry`). A line along a triangle side is
- * reported by both triangles of that side. Because the transitions map lattice lines to lattice
+ * reported once, by the triangle of smaller index. Because the transitions map lattice lines to lattice
  * lines, the segments join across every cut edge: they draw the grid across the seam.
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` if `map` or `geometry` does not fit `surface`
  */
