@@ -109,7 +109,9 @@ Json report_json(const std::string& mesh, const std::string& method, const ReSy:
   j["stiffening_iterations"] = r.stiffening_iterations;
   j["seconds_setup"] = r.seconds_setup;
   j["seconds_solve"] = r.seconds_solve;
+  j["seconds_factorization"] = r.seconds_factorization;
   j["seconds_rounding"] = r.seconds_rounding;
+  j["seconds_validity"] = r.seconds_validity;
   return j;
 }
 
@@ -124,7 +126,7 @@ int run_param(const std::vector<std::string>& args)
     "faces", po::value<std::size_t>(), "wanted number of grid cells (default: one per 8 triangles)")(
     "rounding", po::value<std::string>()->default_value("greedy"), "greedy or batch")(
     "batch-threshold", po::value<double>()->default_value(0.1), "batch: round at once what is this close to an integer")(
-    "stiffening", po::value<int>()->default_value(0), "re-solves stiffening flipped triangles")(
+    "stiffening", po::value<int>()->default_value(5), "at most K re-solves stiffening flipped triangles (integers kept)")(
     "output,o", po::value<std::string>(), "write the mesh with one vt per corner (.obj)")(
     "picture", po::value<std::string>(), "draw the grid lines on the surface (.png)")(
     "size", po::value<int>()->default_value(800), "picture size in pixels")("json", "print one JSON object on stdout");

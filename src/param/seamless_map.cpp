@@ -423,10 +423,12 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   internal::Param_spd_solver solver;
   if(!solver.factorize(split.yy))
     return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the factorization of the reduced energy failed");
+  const double factorization_seconds = seconds_since(clock);
   Eigen::MatrixXd Q;
   Eigen::VectorXd q;
   reduce(split, solver, Q, q);
   report.seconds_solve = seconds_since(clock);
+  report.seconds_factorization = factorization_seconds;
 
   clock = Clock::now();
   std::vector<std::uint8_t> is_cone(static_cast<std::size_t>(partition.integers), 0);
@@ -449,7 +451,9 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   std::vector<std::int64_t> z;
   if(!quantize(partition, y, s, z))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map is too large to quantize (|uv| > 2^20): lower the scale");
+  const auto validity_clock = Clock::now();
   internal::finish_exact_map(surface, charts, m, system, z, map);
+  report.seconds_validity = seconds_since(validity_clock);
   for(int iteration = 0; iteration < options.stiffening_iterations && report.flipped_triangles > 0; ++iteration) {
     for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
       const bool reversed = map.cut.section.is_reversed(f);
@@ -475,7 +479,7 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   std::fill(stiffness.begin(), stiffness.end(), 1.);
   assemble_energy(surface, charts, map.cut, system, map.scale, stiffness, G, r);
   report.energy = energy_of(G, r, partition, y, s_double);
-  report.seconds_solve += seconds_since(clock);
+  report.seconds_solve += seconds_since(clock) - report.seconds_validity;
 
   report.n = m.n;
   report.scale = map.scale;

@@ -40,7 +40,7 @@ struct Param_options
   /// when the greedy rounding ends infeasible, round again in an integer basis of the lattice of
   /// solutions of the closure rows (always feasible)
   bool lattice_fallback = true;
-  int stiffening_iterations = 0; ///< re-solves with the integers kept, flipped triangles stiffened (MIQ's c = 1, d = 5)
+  int stiffening_iterations = 5; ///< at most this many re-solves with the integers kept while triangles are flipped (their weight + 5 each time, MIQ's d = 5)
 };
 
 /// What `compute_seamless_map()` did and what the map is like (the JSON keys of `resy param`).
@@ -79,8 +79,10 @@ struct Param_report
   double relaxed_energy = 0.;                ///< the energy before rounding
   int stiffening_iterations = 0;             ///< re-solves done
   double seconds_setup = 0.;                 ///< matchings excluded: cut graph, reduction, assembly
-  double seconds_solve = 0.;                 ///< factorization, Schur complement, final solve
+  double seconds_solve = 0.;                 ///< factorization, Schur complement, final solves (and stiffening)
+  double seconds_factorization = 0.;         ///< the sparse factorization (part of `seconds_solve`)
   double seconds_rounding = 0.;
+  double seconds_validity = 0.;              ///< exact corner values, seamless check, flips, grid points, distortion
   double seconds = 0.;                       ///< everything in `compute_seamless_map()`
 };
 
