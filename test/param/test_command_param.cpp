@@ -52,7 +52,7 @@ int exit_code_of(ReSy::Error_code code) { return 10 + static_cast<int>(code); }
 
 } // namespace
 
-TEST_CASE("resy param: the built-in Klein bottle gives an exactly seamless map, as JSON, OBJ and picture", "[param][tool][nonorientable]")
+TEST_CASE("resy param: the built-in Klein bottle gives an exactly seamless map - as JSON - OBJ and picture", "[param][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {

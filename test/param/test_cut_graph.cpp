@@ -104,7 +104,7 @@ void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, cons
 
 } // namespace
 
-TEST_CASE("compute_cut_graph: a disk per component, reflections exactly on the section's seam, monodromy = index", "[unit][param][nonorientable]")
+TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the section's seam - monodromy = index", "[unit][param][nonorientable]")
 {
   for(const char* name : {"sphere", "torus", "genus", "klein-figure8", "klein-bottle", "cross-cap", "boy", "boy-bryant-kusner",
                           "torus-knot"})
@@ -121,7 +121,7 @@ TEST_CASE("compute_cut_graph: a disk per component, reflections exactly on the s
     }
 }
 
-TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut, the seam and the transitions", "[unit][param][nonorientable]")
+TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the seam and the transitions", "[unit][param][nonorientable]")
 {
   const ReSy::Triangle_soup soup = shape("klein-figure8", 12);
   const Case a = make_case(soup, 4);

@@ -50,7 +50,7 @@ TEST_CASE("compute_grid_lines: on the flat Klein bottle 5.3 x 3.7 the grid lines
   }
 }
 
-TEST_CASE("write_param_obj: one vt per corner, equal to the map, written through a temporary file", "[unit][param]")
+TEST_CASE("write_param_obj: one vt per corner - equal to the map - written through a temporary file", "[unit][param]")
 {
   std::shared_ptr<const ReSy::Surface> surface;
   const param_test::Quotient_surface q = param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10);

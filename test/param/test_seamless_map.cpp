@@ -113,7 +113,7 @@ TEST_CASE("compute_seamless_map: flat Klein bottle 5.3 x 3.7 gives the 5 x 4 gri
   }
 }
 
-TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding ends infeasible, cones first does not", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding ends infeasible - cones first does not", "[unit][param][nonorientable]")
 {
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, seed);
@@ -181,7 +181,7 @@ Solved solve_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_opt
 
 } // namespace
 
-TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps; flip-free ones are valid grids", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - flip-free ones are valid grids", "[unit][param][nonorientable]")
 {
   struct Shape_case
   {
