@@ -2,6 +2,10 @@
 // SPDX-License-Identifier: MIT
 #include "param_test_support.h"
 
+#include <ReSy/shapes/generate_shape.h>
+
+#include "test_data.h"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -208,6 +212,29 @@ std::shared_ptr<const ReSy::Surface> surface_of(const Quotient_surface& q)
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return surface;
+}
+
+ReSy::Triangle_soup shape(const std::string& name, int resolution)
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Shape_info info;
+  ReSy::Shape_options options;
+  options.resolution = resolution;
+  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
+  return soup;
+}
+
+Scrambled reversed_only(const ReSy::Triangle_soup& soup, double reversed_fraction, std::uint32_t seed)
+{
+  Scrambled s;
+  s.soup = ReSy_test::randomly_reversed(soup, reversed_fraction, seed);
+  s.vertex_map.resize(soup.points.size());
+  std::iota(s.vertex_map.begin(), s.vertex_map.end(), 0u);
+  s.face_map.resize(soup.triangles.size());
+  std::iota(s.face_map.begin(), s.face_map.end(), 0u);
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+    s.reversed.push_back(s.soup.triangles[f] != soup.triangles[f] ? 1 : 0);
+  return s;
 }
 
 Scrambled scrambled(const ReSy::Triangle_soup& soup, double reversed_fraction, std::uint32_t seed)

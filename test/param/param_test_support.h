@@ -41,6 +41,9 @@ Quotient_surface hemicube_rp2(int k, double jitter, double reversed, std::uint32
 /// `reversed` of the triangles reversed; the field is the constant x direction (common.py `flat_klein`)
 Quotient_surface flat_klein(int nx, int ny, double a, double b, double jitter, double reversed, std::uint32_t seed);
 
+/// a phase-1 shape (`generate_shape`) at `resolution` (the test fails if it cannot be made)
+ReSy::Triangle_soup shape(const std::string& name, int resolution);
+
 /// the surface of a quotient model (the test fails if it cannot be built)
 std::shared_ptr<const ReSy::Surface> surface_of(const Quotient_surface& q);
 
@@ -54,6 +57,8 @@ struct Scrambled
   std::vector<std::uint8_t> reversed;
 };
 Scrambled scrambled(const ReSy::Triangle_soup& soup, double reversed_fraction, std::uint32_t seed);
+/// the soup with a fraction of its triangles reversed (`ReSy_test::randomly_reversed`), numbering kept
+Scrambled reversed_only(const ReSy::Triangle_soup& soup, double reversed_fraction, std::uint32_t seed);
 
 /// the field `field` carried to `surface` (the scrambled soup of `s`) with the same 3D directions
 ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface,

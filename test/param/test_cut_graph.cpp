@@ -35,15 +35,6 @@ Case make_case(const ReSy::Triangle_soup& soup, int n)
   return c;
 }
 
-ReSy::Triangle_soup shape(const std::string& name, int resolution)
-{
-  ReSy::Triangle_soup soup;
-  ReSy::Shape_info info;
-  ReSy::Shape_options options;
-  options.resolution = resolution;
-  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
-  return soup;
-}
 
 void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, const ReSy::Cut_graph& cut)
 {
@@ -110,7 +101,7 @@ TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the 
                           "torus-knot"})
     for(int n : {4, 6}) {
       INFO(name << ", N = " << n);
-      const Case c = make_case(ReSy_test::randomly_reversed(shape(name, 10), 0.45, 3), n);
+      const Case c = make_case(ReSy_test::randomly_reversed(param_test::shape(name, 10), 0.45, 3), n);
       ReSy::Cut_graph cut;
       ReSy::Error_detail detail;
       const ReSy::Error_code code = ReSy::compute_cut_graph(c.surface->surface(), c.matchings, cut, &detail);
@@ -123,17 +114,13 @@ TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the 
 
 TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the seam and the transitions", "[unit][param][nonorientable]")
 {
-  const ReSy::Triangle_soup soup = shape("klein-figure8", 12);
+  const ReSy::Triangle_soup soup = param_test::shape("klein-figure8", 12);
   const Case a = make_case(soup, 4);
   ReSy::Cut_graph cut_a;
   REQUIRE(ReSy::compute_cut_graph(a.surface->surface(), a.matchings, cut_a) == ReSy::Error_code::OK);
   for(std::uint32_t seed : {1u, 2u, 3u}) {
     // reversal only (same numbering), with the field carried over so that it is the same field
-    param_test::Scrambled s;
-    s.soup = ReSy_test::randomly_reversed(soup, 0.45, seed);
-    s.vertex_map.resize(soup.points.size());
-    for(std::uint32_t v = 0; v < soup.points.size(); ++v)
-      s.vertex_map[v] = v;
+    const param_test::Scrambled s = param_test::reversed_only(soup, 0.45, seed);
     std::shared_ptr<const ReSy::Field_surface> surface;
     REQUIRE(ReSy::make_field_surface(s.soup, surface) == ReSy::Error_code::OK);
     const ReSy::Reflection_field field = param_test::transferred(a.field, surface, s);
@@ -165,14 +152,14 @@ TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the sea
 TEST_CASE("compute_cut_graph: surfaces with boundary are refused with a message", "[unit][param]")
 {
   for(const char* name : {"mobius", "cylinder", "disk"}) {
-    const Case c = make_case(shape(name, 8), 4);
+    const Case c = make_case(param_test::shape(name, 8), 4);
     ReSy::Cut_graph cut;
     ReSy::Error_detail detail;
     CHECK(ReSy::compute_cut_graph(c.surface->surface(), c.matchings, cut, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
     CHECK(detail.message.find("boundary") != std::string::npos);
   }
-  const Case c = make_case(shape("torus", 8), 4);
-  const Case other = make_case(shape("torus", 6), 4);
+  const Case c = make_case(param_test::shape("torus", 8), 4);
+  const Case other = make_case(param_test::shape("torus", 6), 4);
   ReSy::Cut_graph cut;
   CHECK(ReSy::compute_cut_graph(c.surface->surface(), other.matchings, cut) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -29,15 +29,6 @@ std::shared_ptr<const ReSy::Field_surface> field_surface_of(const ReSy::Triangle
   return surface;
 }
 
-ReSy::Triangle_soup shape(const std::string& name, int resolution)
-{
-  ReSy::Triangle_soup soup;
-  ReSy::Shape_info info;
-  ReSy::Shape_options options;
-  options.resolution = resolution;
-  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
-  return soup;
-}
 
 ReSy::Reflection_field smoothest(const std::shared_ptr<const ReSy::Field_surface>& surface, int n)
 {
@@ -209,7 +200,7 @@ TEST_CASE("compute_face_matchings: Poincare-Hopf and reflections exactly on the 
 {
   for(const char* name : {"disk", "sphere", "torus", "genus", "cylinder", "mobius", "klein-figure8", "klein-bottle", "cross-cap",
                           "roman", "boy", "boy-bryant-kusner", "cross-handle", "torus-knot", "mobius-knot"}) {
-    const auto surface = field_surface_of(ReSy_test::randomly_reversed(shape(name, 10), 0.4, 7));
+    const auto surface = field_surface_of(ReSy_test::randomly_reversed(param_test::shape(name, 10), 0.4, 7));
     for(int n : {1, 2, 3, 4, 6}) {
       INFO(name << ", N = " << n);
       const auto field = smoothest(surface, n);
@@ -229,7 +220,7 @@ TEST_CASE("compute_face_matchings: reversing and renumbering the stored triangle
   for(const char* name : {"klein-figure8", "boy", "torus", "mobius"})
     for(std::uint32_t seed : {1u, 2u, 3u}) {
       INFO(name << ", seed " << seed);
-      const ReSy::Triangle_soup soup = shape(name, 12);
+      const ReSy::Triangle_soup soup = param_test::shape(name, 12);
       const auto surface = field_surface_of(soup);
       const auto field = smoothest(surface, 4);
       ReSy::Face_matchings m;

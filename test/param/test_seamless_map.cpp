@@ -134,15 +134,6 @@ TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding end
 
 namespace {
 
-ReSy::Triangle_soup shape(const std::string& name, int resolution)
-{
-  ReSy::Triangle_soup soup;
-  ReSy::Shape_info info;
-  ReSy::Shape_options options;
-  options.resolution = resolution;
-  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
-  return soup;
-}
 
 struct Solved
 {
@@ -193,7 +184,7 @@ TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - fli
                              Shape_case{"klein-bottle", 4, false}, Shape_case{"boy", 4, false}, Shape_case{"cross-cap", 4, false},
                              Shape_case{"klein-figure8", 6, false}, Shape_case{"torus", 6, false}}) {
     INFO(c.name << ", N = " << c.n);
-    const Solved s = solve_shape(ReSy_test::randomly_reversed(shape(c.name, 20), 0.45, 5), c.n);
+    const Solved s = solve_shape(ReSy_test::randomly_reversed(param_test::shape(c.name, 20), 0.45, 5), c.n);
     const ReSy::Param_report& r = s.map.report;
     print(std::string(c.name) + " N=" + std::to_string(c.n), r);
     CHECK(s.map.is_seamless());
@@ -208,14 +199,10 @@ TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - fli
 
 TEST_CASE("compute_seamless_map: reversing stored triangles changes no count", "[unit][param][nonorientable]")
 {
-  const ReSy::Triangle_soup soup = shape("klein-figure8", 20);
+  const ReSy::Triangle_soup soup = param_test::shape("klein-figure8", 20);
   const Solved a = solve_shape(soup, 4);
   for(std::uint32_t seed : {1u, 2u, 3u}) {
-    param_test::Scrambled s;
-    s.soup = ReSy_test::randomly_reversed(soup, 0.45, seed);
-    s.vertex_map.resize(soup.points.size());
-    for(std::uint32_t v = 0; v < soup.points.size(); ++v)
-      s.vertex_map[v] = v;
+    const param_test::Scrambled s = param_test::reversed_only(soup, 0.45, seed);
     std::shared_ptr<const ReSy::Field_surface> surface;
     REQUIRE(ReSy::make_field_surface(s.soup, surface) == ReSy::Error_code::OK);
     const Solved b = solve_field(surface, param_test::transferred(a.field, surface, s));
@@ -233,7 +220,7 @@ TEST_CASE("compute_seamless_map: reversing stored triangles changes no count", "
 
 TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
 {
-  const Solved torus = solve_shape(shape("torus", 8), 4);
+  const Solved torus = solve_shape(param_test::shape("torus", 8), 4);
   ReSy::Seamless_map map;
   ReSy::Error_detail detail;
   const ReSy::Surface& surface = torus.surface->surface();
@@ -250,7 +237,7 @@ TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
   CHECK(detail.message.find("N = 4") != std::string::npos);
   // a Moebius band: refused with a message, not cut open silently
   std::shared_ptr<const ReSy::Field_surface> band;
-  REQUIRE(ReSy::make_field_surface(shape("mobius", 8), band) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::make_field_surface(param_test::shape("mobius", 8), band) == ReSy::Error_code::OK);
   ReSy::Field_options field_options;
   ReSy::Reflection_field field;
   ReSy::Field_report report;
@@ -362,7 +349,7 @@ TEST_CASE("compute_seamless_map: the double cover is an ordinary rotation-only s
     bases.push_back(b);
   }
   for(const char* name : {"klein-figure8", "boy"}) {
-    const Solved s = solve_shape(ReSy_test::randomly_reversed(shape(name, 14), 0.45, 2), 4);
+    const Solved s = solve_shape(ReSy_test::randomly_reversed(param_test::shape(name, 14), 0.45, 2), 4);
     bases.push_back({name, s.surface->surface_pointer(), ReSy::corner_geometry(s.surface->surface()), s.matchings, s.map.scale});
   }
   for(const Base& base : bases) {
