@@ -1,14 +1,18 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
 // Render benchmark: a figure-8 Klein bottle with about 1,000,000 triangles at 1024 x 1024, seams
-// drawn, timed stage by stage, with the peak resident memory.
+// drawn, timed stage by stage, with the peak resident memory; then evenly spaced streamlines of an
+// analytic cross field (the x axis projected into each triangle and its quarter turns), which
+// times the surface tracer.
 //   bench_render [resolution=500] [size=1024] [threads=0] [supersampling=2] [out.png]
+#include <ReSy/render/field_drawing.h>
 #include <ReSy/render/render_surface.h>
 #include <ReSy/shapes/generate_shape.h>
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -26,6 +30,39 @@ double peak_megabytes()
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.;
 }
+
+/// the x axis projected into each triangle's plane, and its quarter turns (N = 4)
+class Projected_axis : public ReSy::Tangent_directions
+{
+public:
+  explicit Projected_axis(const ReSy::Surface& surface) : m_surface(&surface) {}
+  int symmetry() const override { return 4; }
+  bool directions(std::uint32_t face, const std::array<double, 3>&, std::vector<ReSy::Point_3d>& out) const override
+  {
+    const auto& t = m_surface->triangles()[face];
+    const auto& p = m_surface->points();
+    const ReSy::Point_3d u{p[t[1]][0] - p[t[0]][0], p[t[1]][1] - p[t[0]][1], p[t[1]][2] - p[t[0]][2]};
+    const ReSy::Point_3d w{p[t[2]][0] - p[t[0]][0], p[t[2]][1] - p[t[0]][1], p[t[2]][2] - p[t[0]][2]};
+    ReSy::Point_3d n{u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+    const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if(!(length > 0.))
+      return false;
+    for(double& x : n)
+      x /= length;
+    ReSy::Point_3d d{1. - n[0] * n[0], -n[0] * n[1], -n[0] * n[2]};
+    const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if(!(l > 0.1))
+      return false;
+    for(double& x : d)
+      x /= l;
+    const ReSy::Point_3d e{n[1] * d[2] - n[2] * d[1], n[2] * d[0] - n[0] * d[2], n[0] * d[1] - n[1] * d[0]};
+    out = {d, e, {-d[0], -d[1], -d[2]}, {-e[0], -e[1], -e[2]}};
+    return true;
+  }
+
+private:
+  const ReSy::Surface* m_surface;
+};
 
 } // namespace
 
@@ -81,8 +118,18 @@ int main(int argc, char** argv)
     png = seconds_since(t);
     std::printf("write PNG         %7.3f s\n", png);
   }
-  std::printf("total             %7.3f s  (%dx%d, supersampling %d, %zu visible triangles, %zu seam edges, surface on %.1f%%)\n",
-              seconds_since(total), report.width, report.height, report.supersampling, report.visible_triangles,
+  const double drawing = seconds_since(total);
+  t = std::chrono::steady_clock::now();
+  const Projected_axis field(*surface);
+  ReSy::Streamline_options placement;
+  placement.separation = 8.;
+  const auto lines = ReSy::place_streamlines(renderer, field, placement);
+  std::size_t points = 0;
+  for(const auto& line : lines)
+    points += line.points.size();
+  std::printf("streamlines       %7.3f s  (%zu lines, %zu points, separation 8 px)\n", seconds_since(t), lines.size(), points);
+  std::printf("picture total     %7.3f s  (%dx%d, supersampling %d, %zu visible triangles, %zu seam edges, surface on %.1f%%)\n",
+              drawing, report.width, report.height, report.supersampling, report.visible_triangles,
               report.seam_edges, 100. * report.covered_fraction);
   std::printf("peak memory       %7.0f MB\n", peak_megabytes());
   return 0;
