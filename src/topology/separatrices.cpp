@@ -2,19 +2,17 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/topology/separatrices.h>
 
-#include "topology/face_charts.h"
+#include "field/face_charts.h"
+#include "internal/geometry.h"
+#include "topology/polyline_obj.h"
 
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <fstream>
-#include <iomanip>
 
 namespace ReSy {
 
-namespace {
-constexpr double pi = 3.14159265358979323846;
-}
+using internal::pi;
 
 std::vector<Radial_direction> radial_directions(const Reflection_field& field, std::uint32_t face,
                                                 const std::array<double, 3>& barycentric, int samples)
@@ -24,29 +22,14 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
     return out;
   const int n = field.symmetry();
   const Field_surface& surface = field.surface();
-  // The chart of this one triangle (as internal::Face_charts builds it): its frame, origin at v0.
-  std::array<std::array<double, 2>, 3> corner{};
-  {
-    const auto& t = surface.soup().triangles[face];
-    const Point_3d& p0 = surface.soup().points[t[0]];
-    for(int k = 1; k < 3; ++k) {
-      const Point_3d& p = surface.soup().points[t[k]];
-      const Vector_3d d{p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]};
-      const Vector_3d& e1 = surface.face_e1(face);
-      const Vector_3d& e2 = surface.face_e2(face);
-      corner[k] = {d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2], d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2]};
-    }
-  }
-  const double area2 = (corner[1][0] - corner[0][0]) * (corner[2][1] - corner[0][1]) -
-                       (corner[1][1] - corner[0][1]) * (corner[2][0] - corner[0][0]);
-  if(!(std::abs(area2) > 0.))
+  // The chart of this one triangle, as the tracer's charts have it: its frame, origin at v0.
+  const auto& t = surface.soup().triangles[face];
+  const auto& points = surface.soup().points;
+  const std::array<internal::Point_2d, 3> corner =
+    internal::chart_corners(points[t[0]], points[t[1]], points[t[2]], surface.face_e1(face), surface.face_e2(face));
+  if(!(std::abs(internal::twice_signed_area(corner)) > 0.))
     return out;
-  std::array<std::array<double, 2>, 3> gradient{};
-  for(int k = 0; k < 3; ++k) {
-    const auto& a = corner[(k + 1) % 3];
-    const auto& c = corner[(k + 2) % 3];
-    gradient[k] = {(a[1] - c[1]) / area2, (c[0] - a[0]) / area2};
-  }
+  const std::array<internal::Point_2d, 3> gradient = internal::barycentric_gradients(corner);
   std::complex<double> g_x = 0., g_y = 0.;
   for(int k = 0; k < 3; ++k) {
     const std::complex<double> r = field.vertex_value_in_face(face, k);
@@ -110,7 +93,7 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
       x.index_numerator = s.index_numerator;
       x.radial = r;
       x.line.seed_face = s.face;
-      x.line.points.push_back(tracer.charts().point(s.face, s.barycentric));
+      x.line.points.push_back(tracer.point(s.face, s.barycentric));
       const std::array<double, 2> out_direction{std::cos(r.angle), std::sin(r.angle)};
       // An incoming separatrix follows the member −e^{iφ} backwards, away from the zero.
       const std::array<double, 2> member =
@@ -123,35 +106,23 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
   return Error_code::OK;
 }
 
-Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n)
+Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n, bool segments)
 {
-  std::ofstream out(path);
-  if(!out)
-    return Error_code::ERROR_CANNOT_WRITE_FILE;
-  out << "# ReSy separatrices: " << separatrices.size() << " polylines, grouped by singularity\n" << std::setprecision(10);
-  for(const Separatrix& x : separatrices)
-    for(const Point_3d& p : x.line.points)
-      out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  std::size_t base = 1;
   std::size_t group = static_cast<std::size_t>(-1);
-  for(const Separatrix& x : separatrices) {
-    if(x.singularity != group) {
-      group = x.singularity;
-      out << "g singularity_" << group << '\n';
-    }
-    out << "# singularity " << x.singularity << " face " << x.face << " index " << x.index_numerator << '/' << n
-        << (x.radial.outgoing ? " outgoing" : " incoming") << " length " << x.line.length << " stop "
-        << streamline_stop_name(x.line.stop_forward) << '\n';
-    if(x.line.points.size() >= 2) {
-      out << 'l';
-      for(std::size_t k = 0; k < x.line.points.size(); ++k)
-        out << ' ' << base + k;
-      out << '\n';
-    }
-    base += x.line.points.size();
-  }
-  out.close();
-  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+  return internal::write_polylines_obj(
+    path, "ReSy separatrices: " + std::to_string(separatrices.size()) + " polylines, grouped by singularity",
+    separatrices.size(), [&](std::size_t i) -> const std::vector<Point_3d>& { return separatrices[i].line.points; },
+    [&](std::size_t i, std::ostream& out) {
+      const Separatrix& x = separatrices[i];
+      if(x.singularity != group) {
+        group = x.singularity;
+        out << "g singularity_" << group << '\n';
+      }
+      out << "# singularity " << x.singularity << " face " << x.face << " index " << x.index_numerator << '/' << n
+          << (x.radial.outgoing ? " outgoing" : " incoming") << " length " << x.line.length << " stop "
+          << streamline_stop_name(x.line.stop_forward) << '\n';
+    },
+    segments);
 }
 
 } // namespace ReSy

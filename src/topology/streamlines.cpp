@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/topology/streamlines.h>
 
-#include "topology/face_charts.h"
+#include "field/surface_walker.h"
+#include "internal/geometry.h"
+#include "topology/polyline_obj.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <numeric>
 #include <random>
 #include <unordered_map>
@@ -16,27 +16,18 @@ namespace ReSy {
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using internal::pi;
 using internal::Point_2d;
-using internal::orientation_2;
+using internal::Walk_event;
+using internal::Walk_exit;
+using internal::Walker_position;
 
-/// parameters along an edge stay this far from its ends, so a tracer never sits on a vertex
-constexpr double vertex_margin = 1e-7;
 /// consecutive crossings without progress before a trace counts as stuck
 constexpr int max_idle_crossings = 8;
 
 double dot_2(const Point_2d& a, const Point_2d& b) { return a[0] * b[0] + a[1] * b[1]; }
 Point_2d sub_2(const Point_2d& a, const Point_2d& b) { return {a[0] - b[0], a[1] - b[1]}; }
 Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v) { return {a[0] + t * v[0], a[1] + t * v[1]}; }
-
-bool unit_2(Point_2d& a)
-{
-  const double n = std::hypot(a[0], a[1]);
-  if(!(n > 0.) || !std::isfinite(n))
-    return false;
-  a = {a[0] / n, a[1] / n};
-  return true;
-}
 
 std::array<double, 3> clamp_barycentric(std::array<double, 3> b)
 {
@@ -53,98 +44,183 @@ std::array<double, 3> clamp_barycentric(std::array<double, 3> b)
   return b;
 }
 
-/// How a straight move `x -> y` leaves the chart triangle.
-struct Exit
+} // namespace
+
+struct Streamline_tracer::Walk
 {
-  int side = -1;   ///< local side k (edge v_k -> v_{k+1}), -1 if y is inside
-  double s = 0.;   ///< parameter of the crossing along the side
-  double t = 0.;   ///< distance from x to the crossing
+  internal::Face_charts charts;
+  internal::Surface_walker walker;
+  explicit Walk(const Field_surface& surface) : charts(surface), walker(charts) {}
 };
 
-/*
- * The exit of the ray x -> y = x + remaining·v from the counter-clockwise chart triangle q. The
- * decisions are exact orientation tests on the chart coordinates: y is inside when it is left of
- * (or on) every side, and the ray leaves through the side whose tail is strictly right of the ray
- * and whose head is left of or on it (the one right-to-left side of the counter-clockwise cycle;
- * a vertex on the ray counts as left, which breaks ties consistently). The entry side (where x
- * lies) is skipped when the motion enters the triangle there, and is the exit when the motion
- * points back out. Where the crossing lies is then computed from the barycentric coordinate that
- * vanishes on the exit side (well conditioned even for a ray along the side, where intersecting
- * the two lines is not).
- */
-Exit find_exit(const std::array<Point_2d, 3>& q, const std::array<Point_2d, 3>& gradient, const std::array<double, 3>& b,
-               const Point_2d& x, const Point_2d& v, double remaining, int entry)
+/// One trace from a seed (`trace_from()`): the walker and what the stop tests need.
+struct Streamline_tracer::Trace
 {
-  Exit exit;
-  const Point_2d y = add_scaled(x, remaining, v);
-  // The distance to side k along the ray, from the barycentric coordinate that vanishes there.
-  auto distance_to = [&](int k) {
-    const int j = (k + 2) % 3;
-    const double rate = dot_2(gradient[j], v);
-    if(!(b[j] > 0.))
-      return 0.;
-    return rate < 0. ? -b[j] / rate : std::numeric_limits<double>::infinity();
-  };
-  auto place = [&](int k) {
-    exit.side = k;
-    exit.t = std::clamp(distance_to(k), 0., remaining);
-    const double bk = std::max(0., b[k] + exit.t * dot_2(gradient[k], v));
-    const double bk1 = std::max(0., b[(k + 1) % 3] + exit.t * dot_2(gradient[(k + 1) % 3], v));
-    exit.s = bk + bk1 > 0. ? bk1 / (bk + bk1) : 0.5;
-    exit.s = std::clamp(exit.s, vertex_margin, 1. - vertex_margin);
-  };
-  if(entry >= 0) {
-    const Point_2d& a = q[entry];
-    const Point_2d& c = q[(entry + 1) % 3];
-    if(orientation_2(a, c, add_scaled(a, 1., v)) < 0) {
-      // The field points back across the edge just crossed: leave through it where x is.
-      place(entry);
-      exit.t = 0.;
-      return exit;
-    }
-  }
-  bool inside = true;
-  for(int k = 0; k < 3 && inside; ++k)
-    if(k != entry && orientation_2(q[k], q[(k + 1) % 3], y) < 0)
-      inside = false;
-  if(inside)
-    return exit;
-  int o[3];
-  for(int k = 0; k < 3; ++k)
-    o[k] = orientation_2(x, y, q[k]);
-  int chosen = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for(int k = 0; k < 3; ++k)
-    if(k != entry && o[k] < 0 && o[(k + 1) % 3] >= 0) {
-      // Only rounding of x off its side can make two sides qualify: take the nearer crossing.
-      place(k);
-      if(exit.t < best) {
-        best = exit.t;
-        chosen = k;
-      }
-    }
-  if(chosen < 0 || distance_to(chosen) >= remaining) {
-    // The ray runs along a side line (its distance to that side is ill-conditioned, and no side
-    // or only that one qualified): leave where a barycentric coordinate vanishes first, or stay.
-    chosen = -1;
-    best = remaining;
-    for(int k = 0; k < 3; ++k) {
-      if(k == entry)
-        continue;
-      const double t = distance_to(k);
-      if(t < best) {
-        best = t;
-        chosen = k;
-      }
-    }
-    if(chosen < 0)
-      return Exit();
-  }
-  place(chosen);
-  return exit;
-}
+  const Streamline_tracer& tracer;
+  const internal::Face_charts& charts;
+  const internal::Surface_walker& walker;
+  const Streamline_options& options;
+  Streamline& line;
+  const int sign;
+  Walker_position at;
+  Point_2d d;            ///< the member followed (its chart vector in `at.face`)
+  Point_2d seed_x{}, seed_motion{};
+  std::uint32_t seed_face = 0;
+  double length = 0.;
+  int idle = 0;
+  int crossings = 0;
+  std::unordered_map<std::uint32_t, int> visits;
+  double cos_turn = 0., close_tolerance = 0.;
 
-} // namespace
+  Trace(const Streamline_tracer& t, std::uint32_t face, const std::array<double, 3>& b, const Point_2d& direction, int s,
+        Streamline& out)
+    : tracer(t), charts(t.m_walk->charts), walker(t.m_walk->walker), options(t.m_options), line(out), sign(s),
+      at(walker.position(face, b)), d(direction)
+  {
+  }
+
+  void push(std::uint32_t face, const std::array<double, 3>& b)
+  {
+    line.points.push_back(charts.point(face, b));
+    line.faces.push_back(face);
+  }
+
+  /// Closing test on a straight piece x -> y of the seed face: passes within the tolerance of the
+  /// seed, in the seed's direction, after a real excursion. Returns the fraction of the piece up
+  /// to the point nearest to the seed, or a negative number.
+  double closes(const Point_2d& from, const Point_2d& to, const Point_2d& motion, double travelled) const
+  {
+    if(!options.detect_closed || at.face != seed_face || travelled < 4. * tracer.m_step)
+      return -1.;
+    if(dot_2(motion, seed_motion) < std::cos(pi / 6))
+      return -1.;
+    const Point_2d segment = sub_2(to, from);
+    const double length2 = dot_2(segment, segment);
+    const double t = length2 > 0. ? std::clamp(dot_2(sub_2(seed_x, from), segment) / length2, 0., 1.) : 0.;
+    const Point_2d nearest = add_scaled(from, t, segment);
+    return std::hypot(nearest[0] - seed_x[0], nearest[1] - seed_x[1]) <= close_tolerance ? t : -1.;
+  }
+
+  Streamline_stop close_line(double piece)
+  {
+    line.length += piece;
+    line.points.push_back(charts.point(seed_face, charts.to_barycentric(seed_face, seed_x)));
+    line.faces.push_back(at.face);
+    return Streamline_stop::CLOSED;
+  }
+
+  /// the direction of step `steps` of length `h` (midpoint rule), or false with `stop` set
+  bool next_direction(int steps, bool leave_straight, double h, Point_2d& direction, Streamline_stop& stop) const
+  {
+    if(steps == 0 && leave_straight) {
+      direction = d;
+      return true;
+    }
+    Point_2d d1;
+    if(!tracer.closest_member(at.face, at.barycentric, d, d1)) {
+      stop = Streamline_stop::WEAK_FIELD;
+      return false;
+    }
+    const Point_2d xm = add_scaled(at.x, 0.5 * h * sign, d1);
+    Point_2d d2;
+    if(!tracer.closest_member(at.face, charts.to_barycentric(at.face, xm), d1, d2))
+      d2 = d1;
+    if(steps > 0 && dot_2(d, d2) < cos_turn) {
+      stop = Streamline_stop::SHARP_TURN;
+      return false;
+    }
+    direction = d2;
+    return true;
+  }
+
+  /// the checks after crossing `side` (of the face left) by `travelled`; false with `stop` set
+  bool entered(std::uint32_t side, double travelled, Streamline_stop& stop)
+  {
+    if(++crossings > options.max_crossings)
+      stop = Streamline_stop::STEP_LIMIT;
+    else if((idle = travelled > 1e-9 * tracer.m_step ? 0 : idle + 1) > max_idle_crossings)
+      stop = Streamline_stop::STUCK;
+    else {
+      ++line.edge_crossings;
+      line.seam_crossings += charts.is_seam_side(side) ? 1 : 0;
+      if(++visits[at.face] > options.max_face_visits)
+        stop = Streamline_stop::REVISITS;
+      else if(!charts.is_proper(at.face))
+        stop = Streamline_stop::DEGENERATE_FACE;
+      else if(options.stop_at_singular_faces && tracer.m_singularities.face_numerators[at.face] != 0)
+        stop = Streamline_stop::SINGULAR_FACE;
+      else
+        return true;
+    }
+    return false;
+  }
+
+  /// moves by `h` along the member; true when the step is done, false with `stop` set
+  bool walk(double h, Streamline_stop& stop)
+  {
+    double remaining = h;
+    while(true) {
+      const Point_2d v{sign * d[0], sign * d[1]};
+      const Walk_exit exit = walker.exit(at, v, remaining);
+      if(exit.side < 0) {
+        const Point_2d y = add_scaled(at.x, remaining, v);
+        if(const double closed = closes(at.x, y, v, length + remaining); closed >= 0.) {
+          stop = close_line(closed * remaining);
+          return false;
+        }
+        length += remaining;
+        line.length += remaining;
+        walker.advance(at, v, remaining);
+        push(at.face, at.barycentric);
+        return true;
+      }
+      if(const double closed = closes(at.x, exit.crossing, v, length + exit.travelled); closed >= 0.) {
+        stop = close_line(closed * exit.travelled);
+        return false;
+      }
+      remaining -= exit.travelled;
+      length += exit.travelled;
+      line.length += exit.travelled;
+      push(at.face, exit.on_edge);
+      const std::uint32_t side = 3 * at.face + static_cast<std::uint32_t>(exit.side);
+      const Walk_event event = walker.cross(at, exit, d);
+      if(event != Walk_event::MOVED) {
+        stop = event == Walk_event::BOUNDARY ? Streamline_stop::BOUNDARY : Streamline_stop::STUCK;
+        return false;
+      }
+      if(!entered(side, exit.travelled, stop))
+        return false;
+      if(remaining <= 0.)
+        return true;
+    }
+  }
+
+  Streamline_stop run(bool leave_straight)
+  {
+    if(!internal::normalize_2(d))
+      return Streamline_stop::WEAK_FIELD;
+    seed_x = at.x;
+    seed_motion = {sign * d[0], sign * d[1]};
+    seed_face = at.face;
+    visits[at.face] = 1;
+    cos_turn = std::cos(options.max_turn_degrees * pi / 180.);
+    close_tolerance = 0.3 * tracer.m_step;
+    if(!charts.is_proper(at.face))
+      return Streamline_stop::DEGENERATE_FACE;
+    for(int steps = 0;; ++steps) {
+      if(steps >= options.max_steps)
+        return Streamline_stop::STEP_LIMIT;
+      if(length >= tracer.m_max_length * (1. - 1e-12))
+        return Streamline_stop::LENGTH_LIMIT;
+      const double h = std::min(tracer.m_step, tracer.m_max_length - length);
+      Streamline_stop stop = Streamline_stop::LENGTH_LIMIT;
+      if(!next_direction(steps, leave_straight, h, d, stop) || !walk(h, stop))
+        return stop;
+      // The entry side stays known until the tracer moves into the interior.
+      internal::Surface_walker::settle(at);
+    }
+  }
+};
 
 const char* streamline_stop_name(Streamline_stop stop)
 {
@@ -169,7 +245,7 @@ Streamline_tracer::Streamline_tracer(const Reflection_field& field, const Stream
   if(field.is_empty())
     return;
   const Field_surface& surface = field.surface();
-  m_charts = std::make_unique<internal::Face_charts>(surface);
+  m_walk = std::make_unique<const Walk>(surface);
   compute_singularities(field, m_singularities);
   m_step = options.step > 0. ? options.step : 0.25 * surface.mean_edge_length();
   double area = 0.;
@@ -207,137 +283,20 @@ bool Streamline_tracer::closest_member(std::uint32_t face, const std::array<doub
 Streamline_stop Streamline_tracer::trace_from(std::uint32_t face, const std::array<double, 3>& barycentric,
                                               std::array<double, 2> d, int sign, bool leave_straight, Streamline& line) const
 {
-  if(!m_charts || face >= m_charts->number_of_faces())
+  if(!m_walk || face >= m_walk->charts.number_of_faces())
     return Streamline_stop::DEGENERATE_FACE;
-  const internal::Face_charts& charts = *m_charts;
-  const auto& numerators = m_singularities.face_numerators;
-  std::uint32_t f = face;
-  std::array<double, 3> b = barycentric;
-  Point_2d x = charts.to_chart(f, b);
-  if(!unit_2(d))
-    return Streamline_stop::WEAK_FIELD;
-  const Point_2d seed_x = x;
-  const Point_2d seed_motion{sign * d[0], sign * d[1]};
-  const std::uint32_t seed_face = face;
-  int entry = -1;
-  double length = 0.;
-  int idle = 0;
-  int crossings = 0;
-  std::unordered_map<std::uint32_t, int> visits;
-  visits[f] = 1;
-  const double cos_turn = std::cos(m_options.max_turn_degrees * pi / 180.);
-  const double close_tolerance = 0.3 * m_step;
-  auto push = [&](std::uint32_t in_face, const std::array<double, 3>& at) {
-    line.points.push_back(charts.point(in_face, at));
-    line.faces.push_back(in_face);
-  };
-  // Closing test on a straight piece x -> y of the seed face: passes within the tolerance of the
-  // seed, in the seed's direction, after a real excursion. Returns the fraction of the piece up to
-  // the point nearest to the seed, or a negative number.
-  auto closes = [&](const Point_2d& from, const Point_2d& to, const Point_2d& motion, double travelled) {
-    if(!m_options.detect_closed || f != seed_face || travelled < 4. * m_step)
-      return -1.;
-    if(dot_2(motion, seed_motion) < std::cos(pi / 6))
-      return -1.;
-    const Point_2d segment = sub_2(to, from);
-    const double length2 = dot_2(segment, segment);
-    const double t = length2 > 0. ? std::clamp(dot_2(sub_2(seed_x, from), segment) / length2, 0., 1.) : 0.;
-    const Point_2d nearest = add_scaled(from, t, segment);
-    return std::hypot(nearest[0] - seed_x[0], nearest[1] - seed_x[1]) <= close_tolerance ? t : -1.;
-  };
-  auto close_line = [&](double piece) {
-    line.length += piece;
-    line.points.push_back(charts.point(seed_face, charts.to_barycentric(seed_face, seed_x)));
-    line.faces.push_back(f);
-    return Streamline_stop::CLOSED;
-  };
+  Trace trace(*this, face, barycentric, d, sign, line);
+  return trace.run(leave_straight);
+}
 
-  if(!charts.is_proper(f))
-    return Streamline_stop::DEGENERATE_FACE;
-  for(int steps = 0;; ++steps) {
-    if(steps >= m_options.max_steps)
-      return Streamline_stop::STEP_LIMIT;
-    if(length >= m_max_length * (1. - 1e-12))
-      return Streamline_stop::LENGTH_LIMIT;
-    const double h = std::min(m_step, m_max_length - length);
-    Point_2d direction;
-    if(steps == 0 && leave_straight)
-      direction = d;
-    else {
-      Point_2d d1;
-      if(!closest_member(f, b, d, d1))
-        return Streamline_stop::WEAK_FIELD;
-      const Point_2d xm = add_scaled(x, 0.5 * h * sign, d1);
-      Point_2d d2;
-      if(!closest_member(f, charts.to_barycentric(f, xm), d1, d2))
-        d2 = d1;
-      if(steps > 0 && dot_2(d, d2) < cos_turn)
-        return Streamline_stop::SHARP_TURN;
-      direction = d2;
-    }
-    d = direction;
-    double remaining = h;
-    while(true) {
-      const Point_2d v{sign * d[0], sign * d[1]};
-      const std::array<Point_2d, 3> q{{charts.corner(f, 0), charts.corner(f, 1), charts.corner(f, 2)}};
-      const Exit exit = find_exit(q, charts.barycentric_gradients(f), charts.to_barycentric(f, x), x, v, remaining, entry);
-      if(exit.side < 0) {
-        const Point_2d y = add_scaled(x, remaining, v);
-        if(const double closed = closes(x, y, v, length + remaining); closed >= 0.)
-          return close_line(closed * remaining);
-        length += remaining;
-        line.length += remaining;
-        x = y;
-        b = clamp_barycentric(charts.to_barycentric(f, y));
-        push(f, b);
-        break;
-      }
-      // Cross side exit.side of f at parameter s.
-      const int k = exit.side;
-      std::array<double, 3> on_edge{0., 0., 0.};
-      on_edge[k] = 1. - exit.s;
-      on_edge[(k + 1) % 3] = exit.s;
-      const Point_2d crossing = charts.to_chart(f, on_edge);
-      // The arc length is what the polyline really covers (the crossing is clamped off the vertices).
-      const double travelled = std::min(remaining, std::hypot(crossing[0] - x[0], crossing[1] - x[1]));
-      if(const double closed = closes(x, crossing, v, length + travelled); closed >= 0.)
-        return close_line(closed * travelled);
-      remaining -= travelled;
-      length += travelled;
-      line.length += travelled;
-      push(f, on_edge);
-      const std::uint32_t side = 3 * f + static_cast<std::uint32_t>(k);
-      const std::uint32_t other = charts.opposite_side(side);
-      if(other == internal::Face_charts::invalid)
-        return Streamline_stop::BOUNDARY;
-      if(++crossings > m_options.max_crossings)
-        return Streamline_stop::STEP_LIMIT;
-      idle = travelled > 1e-9 * m_step ? 0 : idle + 1;
-      if(idle > max_idle_crossings)
-        return Streamline_stop::STUCK;
-      ++line.edge_crossings;
-      line.seam_crossings += charts.is_seam_side(side) ? 1 : 0;
-      Point_2d carried = charts.hinge(side, d);
-      if(!unit_2(carried))
-        return Streamline_stop::STUCK;
-      d = carried;
-      b = charts.across(side, exit.s);
-      f = other / 3;
-      entry = static_cast<int>(other % 3);
-      x = charts.to_chart(f, b);
-      if(++visits[f] > m_options.max_face_visits)
-        return Streamline_stop::REVISITS;
-      if(!charts.is_proper(f))
-        return Streamline_stop::DEGENERATE_FACE;
-      if(m_options.stop_at_singular_faces && numerators[f] != 0)
-        return Streamline_stop::SINGULAR_FACE;
-      if(remaining <= 0.)
-        break;
-    }
-    // The entry side stays known until the tracer moves into the interior.
-    if(entry >= 0 && b[(entry + 2) % 3] > 0.)
-      entry = -1;
-  }
+Point_3d Streamline_tracer::point(std::uint32_t face, const std::array<double, 3>& b) const
+{
+  return m_walk->charts.point(face, b);
+}
+
+bool Streamline_tracer::is_degenerate(std::uint32_t face) const
+{
+  return !m_walk || face >= m_walk->charts.number_of_faces() || !m_walk->charts.is_proper(face);
 }
 
 Error_code Streamline_tracer::trace(const Streamline_seed& seed, Streamline& line) const
@@ -353,7 +312,7 @@ Error_code Streamline_tracer::trace(const Streamline_seed& seed, Streamline& lin
   line.seed_face = seed.face;
   line.member = ((seed.member % n) + n) % n;
   line.family = line.member % streamline_families(n);
-  line.points.push_back(m_charts->point(seed.face, b));
+  line.points.push_back(point(seed.face, b));
   const std::complex<double> u = m_field->face_representative(seed.face, b);
   if(!(std::abs(u) > m_weak)) {
     line.stop_backward = line.stop_forward = Streamline_stop::WEAK_FIELD;
@@ -389,7 +348,6 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
     return Error_code::ERROR_INVALID_ARGUMENT;
   const Streamline_tracer tracer(field, options);
   const Field_surface& surface = field.surface();
-  const internal::Face_charts& charts = tracer.charts();
   const int n = field.symmetry();
   const int families = streamline_families(n);
   const std::uint32_t F = static_cast<std::uint32_t>(surface.number_of_faces());
@@ -423,7 +381,7 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
   for(std::uint32_t f : order) {
     if(lines.size() >= placement.lines)
       break;
-    if(numerators[f] != 0 || !charts.is_proper(f))
+    if(numerators[f] != 0 || tracer.is_degenerate(f))
       continue;
     for(int family = 0; family < families && lines.size() < placement.lines; ++family) {
       if(family < 64 && (occupied[f] >> family & 1u))
@@ -436,10 +394,10 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
         continue;
       for(std::size_t i = 0; i + 1 < line.points.size(); ++i) {
         const std::uint32_t g = line.faces[i];
-        Vector_3d delta{line.points[i + 1][0] - line.points[i][0], line.points[i + 1][1] - line.points[i][1],
-                        line.points[i + 1][2] - line.points[i][2]};
-        Point_2d motion = charts.to_2d(g, delta);
-        if(!unit_2(motion))
+        const Vector_3d delta = internal::sub(line.points[i + 1], line.points[i]);
+        // The chart vector of the segment (the face frame of the field surface).
+        Point_2d motion{internal::dot(delta, surface.face_e1(g)), internal::dot(delta, surface.face_e2(g))};
+        if(!internal::normalize_2(motion))
           continue;
         const int fam = family_in_face(g, motion);
         if(fam < 64)
@@ -453,30 +411,17 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
   return Error_code::OK;
 }
 
-Error_code write_streamlines_obj(const std::string& path, const std::vector<Streamline>& lines)
+Error_code write_streamlines_obj(const std::string& path, const std::vector<Streamline>& lines, bool segments)
 {
-  std::ofstream out(path);
-  if(!out)
-    return Error_code::ERROR_CANNOT_WRITE_FILE;
-  out << "# ReSy streamlines: " << lines.size() << " polylines\n" << std::setprecision(10);
-  for(const Streamline& line : lines)
-    for(const Point_3d& p : line.points)
-      out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  std::size_t base = 1;
-  for(std::size_t i = 0; i < lines.size(); ++i) {
-    const Streamline& line = lines[i];
-    out << "# line " << i << " family " << line.family << " member " << line.member << " length " << line.length
-        << " stops " << streamline_stop_name(line.stop_backward) << ' ' << streamline_stop_name(line.stop_forward) << '\n';
-    if(line.points.size() >= 2) {
-      out << 'l';
-      for(std::size_t k = 0; k < line.points.size(); ++k)
-        out << ' ' << base + k;
-      out << '\n';
-    }
-    base += line.points.size();
-  }
-  out.close();
-  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+  return internal::write_polylines_obj(
+    path, "ReSy streamlines: " + std::to_string(lines.size()) + " polylines", lines.size(),
+    [&](std::size_t i) -> const std::vector<Point_3d>& { return lines[i].points; },
+    [&](std::size_t i, std::ostream& out) {
+      const Streamline& line = lines[i];
+      out << "# line " << i << " family " << line.family << " member " << line.member << " length " << line.length
+          << " stops " << streamline_stop_name(line.stop_backward) << ' ' << streamline_stop_name(line.stop_forward) << '\n';
+    },
+    segments);
 }
 
 } // namespace ReSy

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include "topology/face_charts.h"
+#include "field/face_charts.h"
 #include <ReSy/topology/streamlines.h>
 
 #include "topology_test_support.h"
@@ -66,17 +66,18 @@ TEST_CASE("Streamline_tracer: a constant field on a flat square gives a straight
   for(int n : {1, 2, 4, 6}) {
     const auto field = field_from_directions(surface, n, [&](const ReSy::Point_3d&) { return direction; });
     const ReSy::Streamline_tracer tracer(field);
+    const ReSy::internal::Face_charts charts(*surface);
     // The only singular triangles are at the four corners, whose quarter-disk stars the field
     // layer flattens to half-disks.
     for(const auto& s : tracer.singularities().singularities) {
-      const auto c = tracer.charts().point(s.face, {{1. / 3, 1. / 3, 1. / 3}});
+      const auto c = tracer.point(s.face, {{1. / 3, 1. / 3, 1. / 3}});
       CHECK(std::min(c[0], 1. - c[0]) + std::min(c[1], 1. - c[1]) < 0.11);
     }
     // The centroid of a face near (0.5, 0.5).
     std::uint32_t seed_face = 0;
     double best = 1e9;
     for(std::uint32_t f = 0; f < surface->number_of_faces(); ++f) {
-      const auto p = tracer.charts().point(f, {{1. / 3, 1. / 3, 1. / 3}});
+      const auto p = tracer.point(f, {{1. / 3, 1. / 3, 1. / 3}});
       const double d = std::hypot(p[0] - 0.5, p[1] - 0.5);
       if(d < best) {
         best = d;
@@ -101,10 +102,10 @@ TEST_CASE("Streamline_tracer: a constant field on a flat square gives a straight
     for(std::size_t i = 0; i < line.faces.size(); ++i) {
       // Both ends of every segment lie in its triangle (barycentric coordinates ≥ -1e-9).
       for(const auto& p : {line.points[i], line.points[i + 1]}) {
-        const auto x = tracer.charts().to_2d(line.faces[i], {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
+        const auto x = charts.to_2d(line.faces[i], {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
                                                              p[1] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][1],
                                                              p[2] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][2]});
-        const auto b = tracer.charts().to_barycentric(line.faces[i], x);
+        const auto b = charts.to_barycentric(line.faces[i], x);
         CHECK(*std::min_element(b.begin(), b.end()) > -1e-9);
       }
     }
@@ -159,7 +160,7 @@ TEST_CASE("Streamline_tracer: a field along the circles of a prism closes exactl
   const ReSy::Streamline_tracer tracer(field);
   CHECK(tracer.singularities().singularities.empty());
   for(std::uint32_t f = 0; f < surface->number_of_faces(); f += 13) {
-    const auto c = tracer.charts().point(f, {{1. / 3, 1. / 3, 1. / 3}});
+    const auto c = tracer.point(f, {{1. / 3, 1. / 3, 1. / 3}});
     ReSy::Streamline_seed seed;
     seed.face = f;
     seed.member = member_towards(field, f, {-c[1], c[0], 0.});
@@ -285,7 +286,7 @@ TEST_CASE("Streamline_tracer: streamlines do not depend on the stored vertex ord
       if(tracer.singularities().face_numerators[f] != 0)
         continue;
       const std::array<double, 3> w{{0.2, 0.3, 0.5}};
-      const auto c = tracer.charts().point(f, w);
+      const auto c = tracer.point(f, w);
       const auto members = field.member_directions_in_face(f, w);
       ReSy::Streamline_seed seed;
       seed.face = f;

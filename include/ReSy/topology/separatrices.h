@@ -59,10 +59,12 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
 /*!
  * \ingroup PkgReSyFunctions
  * writes separatrices as an OBJ file: one group `g singularity_<i>` per singularity, one `l`
- * record per separatrix, each preceded by a comment with its singularity, index and stop reason.
+ * record per separatrix (with `segments` one 2-point `l` per segment, which MeshLab and meshio
+ * read), each preceded by a comment with its singularity, index and stop reason.
  * \returns `OK` or `ERROR_CANNOT_WRITE_FILE`
  */
-Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n);
+Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n,
+                                  bool segments = false);
 
 } // namespace ReSy
 

@@ -15,10 +15,6 @@
 
 namespace ReSy {
 
-namespace internal {
-class Face_charts;
-}
-
 /// Why one end of a streamline stopped.
 enum class Streamline_stop
 {
@@ -91,7 +87,9 @@ inline int streamline_families(int n) { return n % 2 == 0 ? n / 2 : n; }
  * brought into the face frame, with directions `arg(U)/N + 2πj/N`. At each step the tracer takes
  * the member closest to the incoming direction (midpoint rule), moves straight in the triangle
  * chart, and crosses edges with exact orientation tests; across an edge the direction is carried
- * by the hinge map (`internal::Face_charts`), so orientation seams need no special case.
+ * by the hinge map (the unfolding of the two triangles into one plane), so orientation seams need
+ * no special case. The walk is the one of the render layer's `Surface_tracer` (one core in the
+ * field layer).
  * Every trace ends: by the length, step and crossing caps, by the per-triangle visit cap, at a
  * boundary, a singular or degenerate triangle, a weak field, a sharp turn, no progress, or when it
  * closes on its seed.
@@ -110,7 +108,11 @@ public:
   double step() const { return m_step; }
   double max_length() const { return m_max_length; }
   const Singularity_report& singularities() const { return m_singularities; }
-  const internal::Face_charts& charts() const { return *m_charts; }
+  /// the point at barycentric coordinates `b` (weights of the stored vertices) of `face`
+  Point_3d point(std::uint32_t face, const std::array<double, 3>& b) const;
+  /// true for a triangle the tracer cannot enter: its chart (the triangle in its face frame) has
+  /// no positive area (exact test)
+  bool is_degenerate(std::uint32_t face) const;
 
   /// \returns `OK`, or `ERROR_INVALID_ARGUMENT` for a seed outside the mesh or a negative coordinate
   Error_code trace(const Streamline_seed& seed, Streamline& line) const;
@@ -130,9 +132,11 @@ public:
                       std::array<double, 2>& member) const;
 
 private:
+  struct Walk;           // the charts and the walker of the field's surface
+  struct Trace;          // one trace from a seed
   const Reflection_field* m_field;
   Streamline_options m_options;
-  std::unique_ptr<internal::Face_charts> m_charts;
+  std::unique_ptr<const Walk> m_walk;
   Singularity_report m_singularities;
   double m_step = 0.;
   double m_max_length = 0.;
@@ -157,11 +161,12 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
 
 /*!
  * \ingroup PkgReSyFunctions
- * writes polylines as an OBJ file of `v` and `l` records (one `l` per line), with a comment line
- * per line naming its family and stop reasons.
+ * writes polylines as an OBJ file of `v` and `l` records (one `l` per line, or with `segments` one
+ * 2-point `l` per segment, which MeshLab and meshio read), with a comment line per line naming its
+ * family and stop reasons.
  * \returns `OK` or `ERROR_CANNOT_WRITE_FILE`
  */
-Error_code write_streamlines_obj(const std::string& path, const std::vector<Streamline>& lines);
+Error_code write_streamlines_obj(const std::string& path, const std::vector<Streamline>& lines, bool segments = false);
 
 } // namespace ReSy
 

@@ -1,6 +1,10 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include "topology/face_charts.h"
+#include "field/face_charts.h"
+
+#include "internal/geometry.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <cmath>
 
@@ -8,9 +12,6 @@ namespace ReSy {
 namespace internal {
 
 namespace {
-
-double dot3(const Vector_3d& a, const Vector_3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vector_3d sub3(const Point_3d& a, const Point_3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 
 Point_2d unit_2(const Point_2d& a)
 {
@@ -20,38 +21,90 @@ Point_2d unit_2(const Point_2d& a)
 
 } // namespace
 
-Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface)
+int orientation_2(const Point_2d& p, const Point_2d& q, const Point_2d& r)
 {
-  const auto& soup = surface.soup();
-  const std::uint32_t F = static_cast<std::uint32_t>(surface.number_of_faces());
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  const CGAL::Orientation o = CGAL::orientation(K::Point_2(p[0], p[1]), K::Point_2(q[0], q[1]), K::Point_2(r[0], r[1]));
+  return o == CGAL::LEFT_TURN ? 1 : (o == CGAL::RIGHT_TURN ? -1 : 0);
+}
+
+void face_frame(const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, Vector_3d& e1, Vector_3d& e2)
+{
+  const Vector_3d u = sub(p1, p0), w = sub(p2, p0);
+  Vector_3d n = cross(u, w);
+  e1 = u;
+  if(!normalize(e1)) {
+    e1 = w;
+    if(!normalize(e1))
+      e1 = {1., 0., 0.};
+  }
+  if(!normalize(n)) {
+    // A collinear triangle has no plane: take any normal perpendicular to e1.
+    n = cross(e1, std::abs(e1[0]) < 0.9 ? Vector_3d{1., 0., 0.} : Vector_3d{0., 1., 0.});
+    normalize(n);
+  }
+  e2 = cross(n, e1);
+}
+
+std::array<Point_2d, 3> chart_corners(const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, const Vector_3d& e1,
+                                      const Vector_3d& e2)
+{
+  const Vector_3d d1 = sub(p1, p0), d2 = sub(p2, p0);
+  return {{Point_2d{0., 0.}, Point_2d{dot(d1, e1), dot(d1, e2)}, Point_2d{dot(d2, e1), dot(d2, e2)}}};
+}
+
+std::array<Point_2d, 3> barycentric_gradients(const std::array<Point_2d, 3>& q)
+{
+  const double total = twice_signed_area(q);
+  std::array<Point_2d, 3> g{};
+  if(!(std::abs(total) > 0.))
+    return g;
+  for(int k = 0; k < 3; ++k) {
+    const Point_2d& a = q[(k + 1) % 3];
+    const Point_2d& c = q[(k + 2) % 3];
+    g[k] = {(a[1] - c[1]) / total, (c[0] - a[0]) / total};
+  }
+  return g;
+}
+
+template <typename Frame>
+void Face_charts::build(const Frame& frame)
+{
+  const Triangle_soup& soup = m_surface->soup();
+  const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
   m_corner.resize(3 * F);
+  m_frame.resize(2 * F);
   m_proper.resize(F);
   for(std::uint32_t f = 0; f < F; ++f) {
     const auto& t = soup.triangles[f];
-    const Point_3d& p0 = soup.points[t[0]];
-    for(int k = 0; k < 3; ++k) {
-      const Vector_3d d = sub3(soup.points[t[k]], p0);
-      m_corner[3 * f + k] = k == 0 ? Point_2d{0., 0.} : Point_2d{dot3(d, surface.face_e1(f)), dot3(d, surface.face_e2(f))};
-    }
-    m_proper[f] = orientation_2(m_corner[3 * f], m_corner[3 * f + 1], m_corner[3 * f + 2]) > 0 ? 1 : 0;
+    const Point_3d &p0 = soup.points[t[0]], &p1 = soup.points[t[1]], &p2 = soup.points[t[2]];
+    frame(f, p0, p1, p2, m_frame[2 * f], m_frame[2 * f + 1]);
+    const auto q = chart_corners(p0, p1, p2, m_frame[2 * f], m_frame[2 * f + 1]);
+    for(int k = 0; k < 3; ++k)
+      m_corner[3 * f + k] = q[k];
+    m_proper[f] = orientation_2(q[0], q[1], q[2]) > 0 ? 1 : 0;
   }
-  // Pair the (at most two) sides of every edge.
-  const std::size_t E = surface.number_of_edges();
-  std::vector<std::uint32_t> first(E, invalid);
-  m_opposite.assign(3 * F, invalid);
-  m_seam.assign(3 * F, 0);
-  for(std::uint32_t side = 0; side < 3 * F; ++side) {
-    const std::uint32_t e = surface.edge_of_side(side);
-    if(first[e] == invalid) {
-      first[e] = side;
-      continue;
-    }
-    const std::uint32_t other = first[e];
-    m_opposite[side] = other;
-    m_opposite[other] = side;
-    const bool same = soup.triangles[side / 3][side % 3] == soup.triangles[other / 3][other % 3];
-    m_seam[side] = m_seam[other] = same ? 1 : 0;
-  }
+}
+
+Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
+{
+  build([](std::uint32_t, const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, Vector_3d& e1, Vector_3d& e2) {
+    face_frame(p0, p1, p2, e1, e2);
+  });
+}
+
+Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surface())
+{
+  build([&surface](std::uint32_t f, const Point_3d&, const Point_3d&, const Point_3d&, Vector_3d& e1, Vector_3d& e2) {
+    e1 = surface.face_e1(f);
+    e2 = surface.face_e2(f);
+  });
+}
+
+bool Face_charts::is_seam_side(std::uint32_t side) const
+{
+  const Soup_connectivity& connectivity = m_surface->connectivity();
+  return connectivity.opposite_side(side) != invalid && connectivity.is_seam_as_stored(connectivity.edge_of_side(side));
 }
 
 Point_2d Face_charts::to_chart(std::uint32_t f, const std::array<double, 3>& b) const
@@ -79,25 +132,9 @@ std::array<double, 3> Face_charts::to_barycentric(std::uint32_t f, const Point_2
   return b;
 }
 
-std::array<Point_2d, 3> Face_charts::barycentric_gradients(std::uint32_t f) const
-{
-  const Point_2d* q[3] = {&corner(f, 0), &corner(f, 1), &corner(f, 2)};
-  const double total = (q[1]->at(0) - q[0]->at(0)) * (q[2]->at(1) - q[0]->at(1)) -
-                       (q[1]->at(1) - q[0]->at(1)) * (q[2]->at(0) - q[0]->at(0));
-  std::array<Point_2d, 3> g{};
-  if(!(std::abs(total) > 0.))
-    return g;
-  for(int k = 0; k < 3; ++k) {
-    const Point_2d& a = *q[(k + 1) % 3];
-    const Point_2d& c = *q[(k + 2) % 3];
-    g[k] = {(a[1] - c[1]) / total, (c[0] - a[0]) / total};
-  }
-  return g;
-}
-
 Point_3d Face_charts::point(std::uint32_t f, const std::array<double, 3>& b) const
 {
-  const auto& soup = m_surface->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const auto& t = soup.triangles[f];
   Point_3d p{0., 0., 0.};
   for(int k = 0; k < 3; ++k)
@@ -108,22 +145,22 @@ Point_3d Face_charts::point(std::uint32_t f, const std::array<double, 3>& b) con
 
 Vector_3d Face_charts::to_3d(std::uint32_t f, const Point_2d& d) const
 {
-  const Vector_3d& e1 = m_surface->face_e1(f);
-  const Vector_3d& e2 = m_surface->face_e2(f);
+  const Vector_3d& e1 = m_frame[2 * f];
+  const Vector_3d& e2 = m_frame[2 * f + 1];
   return {d[0] * e1[0] + d[1] * e2[0], d[0] * e1[1] + d[1] * e2[1], d[0] * e1[2] + d[1] * e2[2]};
 }
 
 Point_2d Face_charts::to_2d(std::uint32_t f, const Vector_3d& d) const
 {
-  return {dot3(d, m_surface->face_e1(f)), dot3(d, m_surface->face_e2(f))};
+  return {dot(d, m_frame[2 * f]), dot(d, m_frame[2 * f + 1])};
 }
 
 Point_2d Face_charts::hinge(std::uint32_t side, const Point_2d& d) const
 {
   const std::uint32_t f = side / 3, k = side % 3;
-  const std::uint32_t other = m_opposite[side];
+  const std::uint32_t other = opposite_side(side);
   const std::uint32_t g = other / 3, kk = other % 3;
-  const auto& soup = m_surface->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const std::uint32_t a = soup.triangles[f][k];
   // In g, the edge runs a -> b either along its side (same direction: a seam) or against it.
   const bool same = soup.triangles[g][kk] == a;
@@ -146,9 +183,9 @@ Point_2d Face_charts::hinge(std::uint32_t side, const Point_2d& d) const
 std::array<double, 3> Face_charts::across(std::uint32_t side, double s) const
 {
   const std::uint32_t f = side / 3, k = side % 3;
-  const std::uint32_t other = m_opposite[side];
+  const std::uint32_t other = opposite_side(side);
   const std::uint32_t g = other / 3, kk = other % 3;
-  const auto& soup = m_surface->soup();
+  const Triangle_soup& soup = m_surface->soup();
   const bool same = soup.triangles[g][kk] == soup.triangles[f][k];
   std::array<double, 3> b{0., 0., 0.};
   b[same ? kk : (kk + 1) % 3] = 1. - s;
