@@ -121,7 +121,7 @@ int main(int argc, char** argv)
   const double drawing = seconds_since(total);
   t = std::chrono::steady_clock::now();
   const Projected_axis field(*surface);
-  ReSy::Streamline_options placement;
+  ReSy::Screen_streamline_options placement;
   placement.separation = 8.;
   const auto lines = ReSy::place_streamlines(renderer, field, placement);
   std::size_t points = 0;

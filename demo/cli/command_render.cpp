@@ -119,7 +119,7 @@ int run_render(const std::vector<std::string>& args)
       renderer.set_sample_intensity(std::move(intensity));
     }
     if(vm.count("streamlines")) {
-      ReSy::Streamline_options placement;
+      ReSy::Screen_streamline_options placement;
       placement.separation = separation;
       for(auto& line : ReSy::place_streamlines(renderer, directions, placement)) {
         ReSy::Render_polyline polyline;

@@ -132,17 +132,6 @@ std::array<double, 3> Face_charts::to_barycentric(std::uint32_t f, const Point_2
   return b;
 }
 
-Point_3d Face_charts::point(std::uint32_t f, const std::array<double, 3>& b) const
-{
-  const Triangle_soup& soup = m_surface->soup();
-  const auto& t = soup.triangles[f];
-  Point_3d p{0., 0., 0.};
-  for(int k = 0; k < 3; ++k)
-    for(int d = 0; d < 3; ++d)
-      p[d] += b[k] * soup.points[t[k]][d];
-  return p;
-}
-
 Vector_3d Face_charts::to_3d(std::uint32_t f, const Point_2d& d) const
 {
   const Vector_3d& e1 = m_frame[2 * f];

@@ -33,6 +33,17 @@ void face_frame(const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, Vect
 std::array<Point_2d, 3> chart_corners(const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, const Vector_3d& e1,
                                       const Vector_3d& e2);
 
+/// the point at barycentric coordinates `b` (weights of the stored vertices) of triangle `f`
+inline Point_3d point_on(const Triangle_soup& soup, std::uint32_t f, const std::array<double, 3>& b)
+{
+  const auto& t = soup.triangles[f];
+  Point_3d p{0., 0., 0.};
+  for(int k = 0; k < 3; ++k)
+    for(int d = 0; d < 3; ++d)
+      p[d] += b[k] * soup.points[t[k]][d];
+  return p;
+}
+
 /// twice the signed area of a chart triangle (rounded; decisions use `orientation_2`)
 inline double twice_signed_area(const std::array<Point_2d, 3>& q)
 {
@@ -83,7 +94,7 @@ public:
   std::array<double, 3> to_barycentric(std::uint32_t f, const Point_2d& x) const;
   /// the gradients of the three barycentric coordinates in the chart
   std::array<Point_2d, 3> barycentric_gradients(std::uint32_t f) const { return internal::barycentric_gradients(corners(f)); }
-  Point_3d point(std::uint32_t f, const std::array<double, 3>& b) const;
+  Point_3d point(std::uint32_t f, const std::array<double, 3>& b) const { return point_on(m_surface->soup(), f, b); }
   /// the 3D vector of a chart vector of `f`
   Vector_3d to_3d(std::uint32_t f, const Point_2d& d) const;
   /// the chart vector of the projection of a 3D vector into the plane of `f`

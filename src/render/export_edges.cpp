@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/render/export_edges.h>
 
+#include "render/render_support.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -24,38 +26,30 @@ std::vector<std::uint32_t> select_edges(const Surface& surface, const Section& s
   return edges;
 }
 
-std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<std::uint32_t>& edges)
+namespace internal {
+
+std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes, const std::vector<std::array<std::uint32_t, 2>>& segments)
 {
-  const Soup_connectivity& connectivity = surface.connectivity();
-  // Incidence of the selected edges, as CSR over the vertices they touch.
-  const std::size_t n = connectivity.soup().points.size(), m = edges.size();
-  std::vector<std::uint32_t> offset(n + 1, 0), incident(2 * m);
-  for(const std::uint32_t e : edges) {
-    const auto [a, b] = connectivity.edge_vertices(e);
-    ++offset[a + 1];
-    ++offset[b + 1];
+  std::vector<std::uint32_t> offset(nodes + 1, 0), incident(2 * segments.size());
+  for(const auto& s : segments) {
+    ++offset[s[0] + 1];
+    ++offset[s[1] + 1];
   }
-  for(std::size_t v = 0; v < n; ++v)
+  for(std::size_t v = 0; v < nodes; ++v)
     offset[v + 1] += offset[v];
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-  for(std::uint32_t k = 0; k < m; ++k) {
-    const auto [a, b] = connectivity.edge_vertices(edges[k]);
-    incident[fill[a]++] = k;
-    incident[fill[b]++] = k;
+  for(std::uint32_t k = 0; k < segments.size(); ++k) {
+    incident[fill[segments[k][0]]++] = k;
+    incident[fill[segments[k][1]]++] = k;
   }
-  std::vector<std::uint8_t> used(m, 0);
+  std::vector<std::uint8_t> used(segments.size(), 0);
   const auto degree = [&](std::uint32_t v) { return offset[v + 1] - offset[v]; };
-  const auto other = [&](std::uint32_t k, std::uint32_t v) {
-    const auto [a, b] = connectivity.edge_vertices(edges[k]);
-    return a == v ? b : a;
-  };
-  // Follows unused edges from `start` through vertices of degree two.
-  const auto walk = [&](std::uint32_t start, std::uint32_t first_edge) {
-    Vertex_chain chain{start};
-    std::uint32_t v = start, k = first_edge;
+  const auto walk = [&](std::uint32_t start, std::uint32_t k) {
+    std::vector<std::uint32_t> chain{start};
+    std::uint32_t v = start;
     while(true) {
       used[k] = 1;
-      v = other(k, v);
+      v = segments[k][0] == v ? segments[k][1] : segments[k][0];
       chain.push_back(v);
       if(degree(v) != 2)
         break;
@@ -64,24 +58,37 @@ std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<
         if(!used[incident[i]])
           next = incident[i];
       if(next == Soup_connectivity::invalid)
-        break; // the loop closed
+        break;
       k = next;
     }
     return chain;
   };
-  std::vector<Vertex_chain> chains;
-  for(std::uint32_t v = 0; v < n; ++v)
+  std::vector<std::vector<std::uint32_t>> chains;
+  for(std::uint32_t v = 0; v < nodes; ++v)
     if(degree(v) != 0 && degree(v) != 2)
       for(std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
         if(!used[incident[i]])
           chains.push_back(walk(v, incident[i]));
-  for(std::uint32_t k = 0; k < m; ++k)
+  for(std::uint32_t k = 0; k < segments.size(); ++k)
     if(!used[k])
-      chains.push_back(walk(std::min(connectivity.edge_vertices(edges[k]).first, connectivity.edge_vertices(edges[k]).second), k));
+      chains.push_back(walk(segments[k][0], k));
   return chains;
 }
 
-Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups)
+} // namespace internal
+
+std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<std::uint32_t>& edges)
+{
+  const Soup_connectivity& connectivity = surface.connectivity();
+  std::vector<std::array<std::uint32_t, 2>> segments(edges.size());
+  for(std::size_t k = 0; k < edges.size(); ++k) {
+    const auto [a, b] = connectivity.edge_vertices(edges[k]);
+    segments[k] = {std::min(a, b), std::max(a, b)};
+  }
+  return internal::chain_segments(connectivity.soup().points.size(), segments);
+}
+
+Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups, bool segments)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   for(const auto& g : groups)
@@ -112,6 +119,11 @@ Error_code write_edges_obj(const std::string& path, const Surface& surface, cons
     const auto chains = chain_edges(surface, g.edges);
     ok = std::fprintf(file, "g %s\n# %zu edges in %zu polylines\n", g.name.c_str(), g.edges.size(), chains.size()) > 0;
     for(const auto& chain : chains) {
+      if(segments) {
+        for(std::size_t k = 0; k + 1 < chain.size(); ++k)
+          ok = ok && std::fprintf(file, "l %u %u\n", number[chain[k]], number[chain[k + 1]]) > 0;
+        continue;
+      }
       ok = ok && std::fputc('l', file) != EOF;
       for(const std::uint32_t v : chain)
         ok = ok && std::fprintf(file, " %u", number[v]) > 0;

@@ -2,6 +2,9 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/render/field_drawing.h>
 
+#include "field/surface_walker.h"
+#include "render/render_support.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -12,39 +15,18 @@ namespace ReSy {
 namespace {
 
 using Vec = Point_3d;
+using internal::add;
+using internal::cross;
+using internal::dot;
+using internal::footprint;
+using internal::pi;
+using internal::sub;
+using internal::unit;
 
-Vec add(const Vec& a, const Vec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec mul(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-double norm(const Vec& a) { return std::sqrt(dot(a, a)); }
-Vec unit(const Vec& a)
-{
-  const double n = norm(a);
-  return n > 0. ? mul(a, 1. / n) : a;
-}
+Vec mul(const Vec& a, double s) { return internal::scale(a, s); }
 
-constexpr double pi = 3.14159265358979323846;
-
-/// world length of one output pixel at `p` (the pixel footprint)
-double footprint(const Camera& camera, int supersampling, const Point_3d& p)
-{
-  const double depth = camera.orthographic ? 1. : std::max(dot(sub(p, camera.eye), camera.forward), 1e-300);
-  return depth * supersampling / camera.scale;
-}
-
-std::uint32_t hash3(std::int64_t x, std::int64_t y, std::int64_t z, std::uint32_t seed)
-{
-  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4full ^
-                    static_cast<std::uint64_t>(z) * 0x165667b19e3779f9ull ^ (static_cast<std::uint64_t>(seed) << 17);
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdull;
-  h ^= h >> 33;
-  h *= 0xc4ceb9fe1a85ec53ull;
-  h ^= h >> 33;
-  return static_cast<std::uint32_t>(h);
-}
+/// edge crossings of one `Surface_tracer::move()` before it gives up (a path circling a vertex)
+constexpr int max_crossings = 256;
 
 } // namespace
 
@@ -68,106 +50,40 @@ std::vector<Render_marker> singularity_markers(const std::vector<Marked_singular
 
 // ---- tracing on the surface ----------------------------------------------------------------
 
-Point_3d Surface_tracer::position(const Surface_point& p) const
+struct Surface_tracer::Walk
 {
-  const Triangle_soup& soup = m_surface->soup();
-  const auto& t = soup.triangles[p.face];
-  Vec q{0., 0., 0.};
-  for(int k = 0; k < 3; ++k)
-    q = add(q, mul(soup.points[t[k]], p.barycentric[k]));
-  return q;
-}
+  internal::Face_charts charts;
+  internal::Surface_walker walker;
+  explicit Walk(const Surface& surface) : charts(surface), walker(charts) {}
+};
+
+Surface_tracer::Surface_tracer(const Surface& surface) : m_surface(&surface), m_walk(std::make_unique<const Walk>(surface)) {}
+Surface_tracer::~Surface_tracer() = default;
+Surface_tracer::Surface_tracer(Surface_tracer&&) noexcept = default;
+Surface_tracer& Surface_tracer::operator=(Surface_tracer&&) noexcept = default;
+
+Point_3d Surface_tracer::position(const Surface_point& p) const { return internal::point_on(m_surface->soup(), p.face, p.barycentric); }
 
 Point_3d Surface_tracer::tangential(std::uint32_t face, const Point_3d& d) const
 {
-  const Triangle_soup& soup = m_surface->soup();
-  const auto& t = soup.triangles[face];
-  const Vec n = unit(cross(sub(soup.points[t[1]], soup.points[t[0]]), sub(soup.points[t[2]], soup.points[t[0]])));
-  return sub(d, mul(n, dot(d, n)));
+  const internal::Face_charts& charts = m_walk->charts;
+  return charts.to_3d(face, charts.to_2d(face, d));
 }
 
 bool Surface_tracer::move(Surface_point& p, Point_3d& direction, double distance) const
 {
-  const Triangle_soup& soup = m_surface->soup();
-  double remaining = distance;
-  for(int crossing = 0; crossing < 256; ++crossing) {
-    const auto& t = soup.triangles[p.face];
-    if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      return false;
-    const Vec& p0 = soup.points[t[0]];
-    const Vec e1 = sub(soup.points[t[1]], p0), e2 = sub(soup.points[t[2]], p0);
-    const double g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2), det = g11 * g22 - g12 * g12;
-    if(!(det > 1e-24 * g11 * g22))
-      return false;
-    // The in-plane part of the direction in barycentric rates, at unit speed.
-    const double r1 = dot(direction, e1), r2 = dot(direction, e2);
-    double b1 = (g22 * r1 - g12 * r2) / det, b2 = (g11 * r2 - g12 * r1) / det;
-    const Vec in_plane = add(mul(e1, b1), mul(e2, b2));
-    const double speed = norm(in_plane);
-    if(!(speed > 0.))
-      return false;
-    b1 /= speed;
-    b2 /= speed;
-    direction = mul(in_plane, 1. / speed);
-    const double rate[3] = {-b1 - b2, b1, b2};
-    double exit = std::numeric_limits<double>::infinity();
-    int k_exit = -1;
-    for(int k = 0; k < 3; ++k)
-      if(rate[k] < 0.) {
-        const double s = std::max(0., -p.barycentric[k] / rate[k]);
-        if(s < exit) {
-          exit = s;
-          k_exit = k;
-        }
-      }
-    if(remaining <= exit) {
-      for(int k = 0; k < 3; ++k)
-        p.barycentric[k] = std::max(0., p.barycentric[k] + remaining * rate[k]);
-      const double sum = p.barycentric[0] + p.barycentric[1] + p.barycentric[2];
-      for(double& b : p.barycentric)
-        b /= sum;
-      return true;
-    }
-    // Walk to the edge opposite vertex k_exit, then into the neighbour across it.
-    std::array<double, 3> b;
-    for(int k = 0; k < 3; ++k)
-      b[k] = std::max(0., p.barycentric[k] + exit * rate[k]);
-    b[k_exit] = 0.;
-    remaining -= exit;
-    const int ka = (k_exit + 1) % 3, kb = (k_exit + 2) % 3;
-    const std::uint32_t side = 3 * p.face + static_cast<std::uint32_t>(ka); // side v_ka -> v_kb
-    const std::uint32_t other = m_surface->connectivity().opposite_side(side);
-    if(other == Soup_connectivity::invalid) {
-      p.barycentric = b;
-      return false;
-    }
-    const std::uint32_t g = other / 3;
-    const auto& u = soup.triangles[g];
-    const std::uint32_t A = t[ka], B = t[kb];
-    std::array<double, 3> bg{0., 0., 0.};
-    int kg = -1;
-    for(int k = 0; k < 3; ++k) {
-      if(u[k] == A)
-        bg[k] = b[ka];
-      else if(u[k] == B)
-        bg[k] = b[kb];
-      else
-        kg = k;
-    }
-    const double sum = bg[0] + bg[1] + bg[2];
-    if(kg < 0 || !(sum > 0.))
-      return false;
-    for(double& x : bg)
-      x /= sum;
-    const Vec& pa = soup.points[A];
-    const Vec e = unit(sub(soup.points[B], pa));
-    const Vec to_edge = sub(pa, soup.points[t[k_exit]]), to_apex = sub(soup.points[u[kg]], pa);
-    const Vec out_f = unit(sub(to_edge, mul(e, dot(to_edge, e)))), in_g = unit(sub(to_apex, mul(e, dot(to_apex, e))));
-    direction = add(mul(e, dot(direction, e)), mul(in_g, std::max(dot(direction, out_f), 1e-9)));
-    p.face = g;
-    p.barycentric = bg;
-  }
-  return false;
+  const internal::Face_charts& charts = m_walk->charts;
+  if(p.face >= charts.number_of_faces())
+    return false;
+  internal::Point_2d d = charts.to_2d(p.face, direction);
+  if(!internal::normalize_2(d))
+    return false;
+  internal::Walker_position at = m_walk->walker.position(p.face, p.barycentric);
+  const internal::Walk_event event = m_walk->walker.move(at, d, distance, max_crossings);
+  p.face = at.face;
+  p.barycentric = at.barycentric;
+  direction = charts.to_3d(at.face, d);
+  return event == internal::Walk_event::MOVED;
 }
 
 // ---- evenly spaced streamlines ------------------------------------------------------------
@@ -185,7 +101,7 @@ struct Line_sample
 class Streamline_placer
 {
 public:
-  Streamline_placer(const Surface_renderer& renderer, const Tangent_directions& field, const Streamline_options& options)
+  Streamline_placer(const Surface_renderer& renderer, const Tangent_directions& field, const Screen_streamline_options& options)
     : m_renderer(renderer), m_field(field), m_tracer(renderer.surface()), m_options(options),
       m_camera(renderer.frame().camera), m_s(renderer.supersampling())
   {
@@ -206,8 +122,6 @@ public:
   std::vector<Screen_streamline> run()
   {
     std::deque<std::uint32_t> queue;
-    std::vector<Surface_point> seeds;
-    std::vector<Vec> seed_directions;
     int scan = 0;
     const int scan_columns = std::max(1, static_cast<int>(m_width / m_separation));
     const int scan_rows = std::max(1, static_cast<int>(m_height / m_separation));
@@ -275,9 +189,9 @@ private:
 
   double tone(const Surface_point& p) const
   {
-    const Triangle_soup& soup = m_renderer.connectivity().soup();
+    const Triangle_soup& soup = m_renderer.surface().soup();
     const auto& t = soup.triangles[p.face];
-    const Vec n = unit(cross(sub(soup.points[t[1]], soup.points[t[0]]), sub(soup.points[t[2]], soup.points[t[0]])));
+    const Vec n = unit(internal::triangle_normal(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]));
     const Vec q = m_tracer.position(p);
     const Vec to_eye = m_camera.orthographic ? mul(m_camera.forward, -1.) : sub(m_camera.eye, q);
     const double side = dot(n, to_eye) >= 0. ? 1. : -1.;
@@ -454,7 +368,7 @@ private:
   const Surface_renderer& m_renderer;
   const Tangent_directions& m_field;
   Surface_tracer m_tracer;
-  Streamline_options m_options;
+  Screen_streamline_options m_options;
   const Camera& m_camera;
   int m_s;
   double m_separation = 10., m_step = 2., m_min_length = 20., m_family_cos = 0.;
@@ -471,128 +385,12 @@ private:
 } // namespace
 
 std::vector<Screen_streamline> place_streamlines(const Surface_renderer& renderer, const Tangent_directions& field,
-                                                 const Streamline_options& options)
+                                                 const Screen_streamline_options& options)
 {
   if(renderer.frame().keys.empty() || field.symmetry() < 1)
     return {};
   Streamline_placer placer(renderer, field, options);
   return placer.run();
-}
-
-// ---- line integral convolution ------------------------------------------------------------
-
-Error_code compute_lic(const Surface_renderer& renderer, const Tangent_directions& field, const Lic_options& options,
-                       std::vector<float>& intensity)
-{
-  const Surface_frame& frame = renderer.frame();
-  if(frame.keys.empty() || field.symmetry() < 1 || !(options.kernel_length >= 1. && options.kernel_length <= 200.) ||
-     !(options.noise_scale >= 0.25 && options.noise_scale <= 20.) || !(options.contrast >= 0. && options.contrast <= 1.))
-    return Error_code::ERROR_INVALID_ARGUMENT;
-  const Camera& camera = frame.camera;
-  // The convolution runs on output pixels (the centre sample of each), one pixel per step; the
-  // samples of a pixel share its value. The noise has pixel scale, so finer steps add nothing.
-  const int s = renderer.supersampling(), W = frame.width() / s, H = frame.height() / s;
-  const std::size_t n = static_cast<std::size_t>(W) * H;
-  const int F = std::max(1, line_families(field.symmetry()));
-  const Surface_tracer tracer(renderer.surface());
-  const int workers = internal::render_thread_count(renderer.options().threads);
-  const auto sample_of = [&](int i, int j) { return frame.index(i * s + s / 2, j * s + s / 2); };
-
-  // Noise cells of about `noise_scale` output pixels at the depth of the picture's centre.
-  const Vec centre = add(camera.eye, mul(camera.forward, 4. * renderer.bounding_radius()));
-  const double cell = options.noise_scale * footprint(camera, s, centre);
-  std::vector<float> noise(n, 0.5f), vx(n * F, 0.f), vy(n * F, 0.f), depth(n, 0.f);
-  std::vector<std::uint8_t> valid(n, 0);
-  internal::parallel_chunks(static_cast<std::size_t>(H), workers, [&](std::size_t row_begin, std::size_t row_end) {
-    std::vector<Vec> dirs;
-    for(std::size_t j = row_begin; j < row_end; ++j)
-      for(int i = 0; i < W; ++i) {
-        const std::size_t k = static_cast<std::size_t>(j) * W + i;
-        Surface_point p;
-        if(!renderer.surface_point_at(i * s + s / 2 + 0.5, static_cast<double>(j * s + s / 2) + 0.5, p.face, p.barycentric))
-          continue;
-        const Vec q = tracer.position(p);
-        depth[k] = static_cast<float>(frame.depth(sample_of(i, static_cast<int>(j))));
-        noise[k] = static_cast<float>(hash3(static_cast<std::int64_t>(std::floor(q[0] / cell)), static_cast<std::int64_t>(std::floor(q[1] / cell)),
-                                            static_cast<std::int64_t>(std::floor(q[2] / cell)), options.seed) /
-                                      4294967296.0);
-        if(!field.directions(p.face, p.barycentric, dirs) || static_cast<int>(dirs.size()) < F)
-          continue;
-        const Camera::Projection q0 = camera.project(q);
-        const double h = footprint(camera, s, q);
-        bool any = false;
-        for(int f = 0; f < F; ++f) {
-          const Camera::Projection q1 = camera.project(add(q, mul(unit(dirs[f]), h)));
-          const double dx = q1.x - q0.x, dy = q1.y - q0.y, l = std::hypot(dx, dy);
-          if(l > 1e-6) {
-            vx[k * F + f] = static_cast<float>(dx / l);
-            vy[k * F + f] = static_cast<float>(dy / l);
-            any = true;
-          }
-        }
-        valid[k] = any ? 1 : 0;
-      }
-  });
-
-  std::vector<float> pixel_intensity(n, 1.f);
-  const int steps = static_cast<int>(std::lround(options.kernel_length));
-  const double jump = 0.02 * renderer.bounding_radius();
-  internal::parallel_chunks(static_cast<std::size_t>(H), workers, [&](std::size_t row_begin, std::size_t row_end) {
-    for(std::size_t j = row_begin; j < row_end; ++j)
-      for(int i = 0; i < W; ++i) {
-        const std::size_t k0 = static_cast<std::size_t>(j) * W + i;
-        if(!valid[k0])
-          continue;
-        double blend = 0.;
-        for(int f = 0; f < F; ++f) {
-          if(vx[k0 * F + f] == 0.f && vy[k0 * F + f] == 0.f)
-            continue;
-          double sum = noise[k0];
-          int count = 1;
-          for(const double sign : {1., -1.}) {
-            double x = i + 0.5, y = static_cast<double>(j) + 0.5;
-            double dx = sign * vx[k0 * F + f], dy = sign * vy[k0 * F + f];
-            double d = depth[k0];
-            for(int step = 0; step < steps; ++step) {
-              x += dx;
-              y += dy;
-              if(!(x >= 0. && y >= 0. && x < W && y < H))
-                break;
-              const std::size_t k = static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x);
-              if(!valid[k] || std::abs(depth[k] - d) > jump)
-                break; // a silhouette, the background or a point without direction
-              // The line through this pixel closest to the way we came (either sign): no combing.
-              double best = 0., bx = 0., by = 0.;
-              for(int g = 0; g < F; ++g) {
-                const double a = vx[k * F + g] * dx + vy[k * F + g] * dy;
-                if(std::abs(a) > std::abs(best)) {
-                  best = a;
-                  bx = vx[k * F + g];
-                  by = vy[k * F + g];
-                }
-              }
-              if(std::abs(best) < 0.5)
-                break;
-              dx = best > 0. ? bx : -bx;
-              dy = best > 0. ? by : -by;
-              d = depth[k];
-              sum += noise[k];
-              ++count;
-            }
-          }
-          // Normalized: the mean of `count` uniform values has standard deviation 0.2887 / sqrt(count).
-          blend += (sum / count - 0.5) * std::sqrt(static_cast<double>(count)) / 0.28867513;
-        }
-        const double v = blend / std::sqrt(static_cast<double>(F)); // the contrast fix of the blend
-        pixel_intensity[k0] = static_cast<float>(1. + options.contrast * std::clamp(v / 2.5, -1., 1.));
-      }
-  });
-  intensity.assign(frame.keys.size(), 1.f);
-  for(int y = 0; y < frame.height(); ++y)
-    for(int x = 0; x < frame.width(); ++x)
-      if(x / s < W && y / s < H)
-        intensity[frame.index(x, y)] = pixel_intensity[static_cast<std::size_t>(y / s) * W + x / s];
-  return Error_code::OK;
 }
 
 } // namespace ReSy

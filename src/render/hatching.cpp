@@ -4,6 +4,8 @@
 
 #include <ReSy/render/export_edges.h>
 
+#include "render/render_support.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,60 +16,10 @@ namespace ReSy {
 namespace {
 
 using Vec = Point_3d;
-
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec lerp(const Vec& a, const Vec& b, double t) { return {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])}; }
-
-bool distinct(const Triangle_indices& t) { return t[0] != t[1] && t[1] != t[2] && t[0] != t[2]; }
-
-/// joins segments between integer nodes into maximal chains (open ones first, then loops)
-std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes, const std::vector<std::array<std::uint32_t, 2>>& segments)
-{
-  std::vector<std::uint32_t> offset(nodes + 1, 0), incident(2 * segments.size());
-  for(const auto& s : segments) {
-    ++offset[s[0] + 1];
-    ++offset[s[1] + 1];
-  }
-  for(std::size_t v = 0; v < nodes; ++v)
-    offset[v + 1] += offset[v];
-  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-  for(std::uint32_t k = 0; k < segments.size(); ++k) {
-    incident[fill[segments[k][0]]++] = k;
-    incident[fill[segments[k][1]]++] = k;
-  }
-  std::vector<std::uint8_t> used(segments.size(), 0);
-  const auto degree = [&](std::uint32_t v) { return offset[v + 1] - offset[v]; };
-  const auto walk = [&](std::uint32_t start, std::uint32_t k) {
-    std::vector<std::uint32_t> chain{start};
-    std::uint32_t v = start;
-    while(true) {
-      used[k] = 1;
-      v = segments[k][0] == v ? segments[k][1] : segments[k][0];
-      chain.push_back(v);
-      if(degree(v) != 2)
-        break;
-      std::uint32_t next = Soup_connectivity::invalid;
-      for(std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
-        if(!used[incident[i]])
-          next = incident[i];
-      if(next == Soup_connectivity::invalid)
-        break;
-      k = next;
-    }
-    return chain;
-  };
-  std::vector<std::vector<std::uint32_t>> chains;
-  for(std::uint32_t v = 0; v < nodes; ++v)
-    if(degree(v) != 0 && degree(v) != 2)
-      for(std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
-        if(!used[incident[i]])
-          chains.push_back(walk(v, incident[i]));
-  for(std::uint32_t k = 0; k < segments.size(); ++k)
-    if(!used[k])
-      chains.push_back(walk(segments[k][0], k));
-  return chains;
-}
+using internal::chain_segments;
+using internal::dot;
+using internal::lerp;
+using internal::sub;
 
 /// Douglas-Peucker: the points of `p` needed to stay within `tolerance` of it
 std::vector<std::array<double, 2>> simplified(const std::vector<std::array<double, 2>>& p, double tolerance)
@@ -226,7 +178,7 @@ std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer)
   std::vector<std::array<std::uint32_t, 2>> segments;
   for(std::uint32_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle_indices& t = soup.triangles[f];
-    if(!distinct(t))
+    if(!internal::has_distinct_vertices(t))
       continue;
     double g[3];
     for(int k = 0; k < 3; ++k)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/render/render_surface.h>
 
+#include "render/render_support.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,27 +12,19 @@ namespace ReSy {
 
 namespace {
 
-using Vec = std::array<double, 3>;
+using Vec = Point_3d;
+using internal::cross;
+using internal::dot;
+using internal::has_distinct_vertices;
+using internal::sub;
 
-Vec sub(const Vec& a, const Vec& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec cross(const Vec& a, const Vec& b)
-{
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-Vec scaled(const Vec& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-Vec normalized(const Vec& a)
-{
-  const double n = std::sqrt(dot(a, a));
-  return n > 0. ? scaled(a, 1. / n) : a;
-}
+Vec scaled(const Vec& a, double s) { return internal::scale(a, s); }
+Vec normalized(const Vec& a) { return internal::unit(a); }
 
 double now_seconds()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-bool distinct(const Triangle_indices& t) { return t[0] != t[1] && t[1] != t[2] && t[0] != t[2]; }
 
 /// the vertices in increasing order and the parity of the permutation from `t` to it (+1 even)
 std::array<std::uint32_t, 3> sorted_vertices(const Triangle_indices& t, int& parity)
@@ -243,185 +236,186 @@ bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face,
   return true;
 }
 
-Error_code Surface_renderer::finish(Image& image, Render_report* report)
-{
-  if(!m_rasterized)
-    return Error_code::ERROR_INVALID_ARGUMENT;
-  const Render_options& o = m_options;
-  const Triangle_soup& soup = m_surface->soup();
-  const Soup_connectivity& connectivity = m_surface->connectivity();
-  const Section& section = *m_section;
-  const Surface_frame& frame = m_frame;
-  const Camera& camera = frame.camera;
-  const std::size_t F = soup.triangles.size();
-  const int workers = internal::render_thread_count(o.threads);
+namespace {
 
+/// What shading needs per triangle: which side of its chosen copy faces the eye, its unit normal,
+/// and (smooth shading) the cover vertices of its chosen copy with their normals.
+struct Shading_data
+{
+  std::vector<std::int8_t> front;
+  std::vector<Vec> face_normal;
+  std::vector<Vec> cover_normal;
+  std::vector<std::array<std::uint32_t, 3>> corner_vertex; ///< per face, in increasing base-vertex order
+};
+
+Shading_data shading_data(const Surface& surface, const Section& section, const Camera& camera, bool smooth, int workers)
+{
+  const Triangle_soup& soup = surface.soup();
+  const std::size_t F = soup.triangles.size();
+  Shading_data data;
   // Side of every triangle's chosen copy as seen from the eye, from the chosen vertex order.
-  std::vector<std::int8_t> front(F, 0);
-  std::vector<Vec> face_normal(F, Vec{0., 0., 0.}); // unit normal of the chosen copy
+  data.front.assign(F, 0);
+  data.face_normal.assign(F, Vec{0., 0., 0.});
   internal::parallel_chunks(F, workers, [&](std::size_t begin, std::size_t end) {
     for(std::size_t f = begin; f < end; ++f) {
       const Triangle_indices& t = soup.triangles[f];
-      if(!distinct(t))
+      if(!has_distinct_vertices(t))
         continue;
       int parity;
       const auto s = sorted_vertices(t, parity);
       const int chosen = section.is_reversed(static_cast<std::uint32_t>(f)) ? -parity : parity;
       const Vec n = scaled(canonical_normal(soup, s), chosen);
       const Vec to_eye = camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, soup.points[s[0]]);
-      front[f] = dot(n, to_eye) > 0. ? 1 : 0;
-      face_normal[f] = normalized(n);
+      data.front[f] = dot(n, to_eye) > 0. ? 1 : 0;
+      data.face_normal[f] = normalized(n);
     }
   });
-
+  if(!smooth)
+    return data;
   // Oriented vertex normals: one per cover vertex, accumulated over the cover's consistently
   // oriented one-ring. The two lifts of a base vertex get opposite normals, and a chosen copy
   // reads the lift it contains, so nothing is ever averaged across the seam.
-  std::vector<Vec> cover_normal;
-  std::vector<std::array<std::uint32_t, 3>> corner_vertex; // per face, in increasing base-vertex order
-  if(o.smooth_shading) {
-    cover_normal = internal::cover_vertex_normals(*m_surface);
-    corner_vertex.assign(F, {Surface::invalid, Surface::invalid, Surface::invalid});
-    for(std::uint32_t f = 0; f < F; ++f) {
-      const Triangle_indices& t = soup.triangles[f];
-      if(!distinct(t))
-        continue;
-      int parity;
-      const auto s = sorted_vertices(t, parity);
-      for(std::uint32_t k = 0; k < 3; ++k) {
-        const std::uint32_t j = t[0] == s[k] ? 0 : t[1] == s[k] ? 1 : 2;
-        corner_vertex[f][k] = m_surface->corner_lift(3 * f + j, section.is_reversed(f));
-      }
+  data.cover_normal = internal::cover_vertex_normals(surface);
+  data.corner_vertex.assign(F, {Surface::invalid, Surface::invalid, Surface::invalid});
+  for(std::uint32_t f = 0; f < F; ++f) {
+    const Triangle_indices& t = soup.triangles[f];
+    if(!has_distinct_vertices(t))
+      continue;
+    int parity;
+    const auto s = sorted_vertices(t, parity);
+    for(std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t j = t[0] == s[k] ? 0 : t[1] == s[k] ? 1 : 2;
+      data.corner_vertex[f][k] = surface.corner_lift(3 * f + j, section.is_reversed(f));
     }
   }
+  return data;
+}
 
-  const Vec back = scaled(camera.forward, -1.);
-  const Vec light = light_direction();
-  const Vec half = normalized({light[0] + back[0], light[1] + back[1], light[2] + back[2]});
-  const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
-                                                          : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
-  const bool modulated = m_intensity.size() == frame.keys.size();
+/// Shades the samples of a frame into RGBA bytes (two-sided colours, Lambert, ambient, highlight).
+class Sample_shader
+{
+public:
+  Sample_shader(const Surface_frame& frame, const Triangle_soup& soup, const Render_options& options, const Shading_data& data,
+                const Vec& light, const std::vector<float>& intensity, const Color_rgba8& background)
+    : m_frame(frame), m_soup(soup), m_options(options), m_data(data), m_light(light),
+      m_half(normalized(internal::add(light, scaled(frame.camera.forward, -1.)))), m_intensity(intensity),
+      m_modulated(intensity.size() == frame.keys.size()), m_background(background)
+  {
+  }
 
-  const int W = frame.width(), H = frame.height();
-  std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(W) * H);
-  std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
-  const auto shade_rows = [&](std::size_t row_begin, std::size_t row_end, std::size_t& covered, std::size_t& fronts) {
+  /// shades rows [row_begin, row_end) into `samples`, counting covered and front samples
+  void shade_rows(std::size_t row_begin, std::size_t row_end, std::uint8_t* samples, std::size_t& covered, std::size_t& fronts) const
+  {
     for(std::size_t j = row_begin; j < row_end; ++j)
-      for(int i = 0; i < W; ++i) {
-        const std::size_t sample = frame.index(i, static_cast<int>(j));
-        std::uint8_t* out = samples.data() + 4 * sample;
-        const std::uint32_t f = frame.face(sample);
+      for(int i = 0; i < m_frame.width(); ++i) {
+        const std::size_t sample = m_frame.index(i, static_cast<int>(j));
+        std::uint8_t* out = samples + 4 * sample;
+        const std::uint32_t f = m_frame.face(sample);
         if(f == Surface_frame::no_face) {
           for(int k = 0; k < 4; ++k)
-            out[k] = background[k];
+            out[k] = m_background[k];
           continue;
         }
         ++covered;
-        fronts += front[f];
-        Vec n = face_normal[f];
-        if(o.smooth_shading) {
-          int parity;
-          const auto s = sorted_vertices(soup.triangles[f], parity);
-          const double px = i + 0.5, py = static_cast<double>(j) + 0.5;
-          const Camera::Projection& a = frame.projected[s[0]];
-          const Camera::Projection& b = frame.projected[s[1]];
-          const Camera::Projection& c = frame.projected[s[2]];
-          const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-          if(area != 0.) {
-            double l[3] = {((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area,
-                           ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area, 0.};
-            l[2] = 1. - l[0] - l[1];
-            if(!camera.orthographic) {
-              l[0] /= a.depth;
-              l[1] /= b.depth;
-              l[2] /= c.depth;
-            }
-            for(double& x : l)
-              x = std::max(x, 0.);
-            const double sum = l[0] + l[1] + l[2];
-            if(sum > 0.) {
-              Vec m{0., 0., 0.};
-              for(int k = 0; k < 3; ++k)
-                for(int d = 0; d < 3; ++d)
-                  m[d] += l[k] / sum * cover_normal[corner_vertex[f][k]][d];
-              if(dot(m, m) > 1e-12)
-                n = normalized(m);
-            }
-          }
-        }
-        if(!front[f])
-          n = scaled(n, -1.);
-        const double diffuse = std::max(0., dot(n, light));
-        const double h1 = std::max(0., dot(n, half)), h2 = h1 * h1, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
-        const double highlight = o.specular * h32 * h8; // exponent 40
-        double factor = o.ambient + (1. - o.ambient) * diffuse;
-        if(modulated)
-          factor *= std::clamp(static_cast<double>(m_intensity[sample]), 0., 2.);
-        const Color_rgba8& base = front[f] ? o.front_color : o.back_color;
-        for(int k = 0; k < 3; ++k)
-          out[k] = to_byte(base[k] * factor + 255. * highlight);
-        out[3] = 255;
+        fronts += m_data.front[f];
+        shade(sample, f, i + 0.5, static_cast<double>(j) + 0.5, out);
       }
-  };
+  }
+
+private:
+  /// the smooth normal at sample coordinates (px, py) of face `f`, or the face normal
+  Vec normal_at(std::uint32_t f, double px, double py) const
   {
-    std::vector<std::thread> threads;
-    const std::size_t rows = static_cast<std::size_t>(H);
-    for(int t = 0; t < workers; ++t) {
-      const std::size_t begin = rows * t / workers, end = rows * (t + 1) / workers;
-      auto job = [&, begin, end, t] { shade_rows(begin, end, covered_count[t], front_count[t]); };
-      if(t + 1 == workers) {
-        job();
-        continue;
-      }
-      try {
-        threads.emplace_back(job);
-      } catch(const std::system_error&) {
-        job();
-      }
+    Vec n = m_data.face_normal[f];
+    if(!m_options.smooth_shading)
+      return n;
+    int parity;
+    const auto s = sorted_vertices(m_soup.triangles[f], parity);
+    const Camera::Projection& a = m_frame.projected[s[0]];
+    const Camera::Projection& b = m_frame.projected[s[1]];
+    const Camera::Projection& c = m_frame.projected[s[2]];
+    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+    if(area == 0.)
+      return n;
+    double l[3] = {((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area,
+                   ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area, 0.};
+    l[2] = 1. - l[0] - l[1];
+    if(!m_frame.camera.orthographic) {
+      l[0] /= a.depth;
+      l[1] /= b.depth;
+      l[2] /= c.depth;
     }
-    for(auto& t : threads)
-      t.join();
+    for(double& x : l)
+      x = std::max(x, 0.);
+    const double sum = l[0] + l[1] + l[2];
+    if(sum > 0.) {
+      Vec m{0., 0., 0.};
+      for(int k = 0; k < 3; ++k)
+        for(int d = 0; d < 3; ++d)
+          m[d] += l[k] / sum * m_data.cover_normal[m_data.corner_vertex[f][k]][d];
+      if(dot(m, m) > 1e-12)
+        n = normalized(m);
+    }
+    return n;
   }
 
-  // Edges of the mesh, then caller overlays, each in sample units.
-  Overlay_painter painter(frame, samples, o.line_depth_tolerance * m_radius);
-  std::size_t seams = 0, boundary = 0, nonmanifold = 0;
-  const double radius = 0.5 * o.line_width * m_supersampling;
-  const auto draw_edges = [&](int kind, const Color_rgba8& color, bool draw) {
-    std::size_t count = 0;
-    for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
-      const std::uint32_t degree = connectivity.edge_degree(e);
-      const bool selected = kind == 0 ? degree == 1 : kind == 1 ? degree >= 3 : section.is_seam_edge(connectivity, e);
-      if(!selected)
-        continue;
-      ++count;
-      if(draw) {
-        const auto [u, v] = connectivity.edge_vertices(e);
-        painter.segment(frame.projected[u], frame.projected[v], radius, color);
-      }
-    }
-    return count;
-  };
-  boundary = draw_edges(0, o.boundary_color, o.draw_boundary);
-  nonmanifold = draw_edges(1, o.nonmanifold_color, o.draw_nonmanifold);
-  seams = draw_edges(2, o.seam_color, o.draw_seams);
-  for(const Render_polyline& line : m_polylines) {
-    const std::size_t n = line.points.size();
-    const std::size_t segments = line.closed ? n : (n > 0 ? n - 1 : 0);
-    for(std::size_t k = 0; k < segments && n >= 2; ++k)
-      painter.segment(camera.project(line.points[k]), camera.project(line.points[(k + 1) % n]),
-                      0.5 * std::clamp(line.width, 0.1, 64.) * m_supersampling, line.color);
+  void shade(std::size_t sample, std::uint32_t f, double px, double py, std::uint8_t* out) const
+  {
+    Vec n = normal_at(f, px, py);
+    if(!m_data.front[f])
+      n = scaled(n, -1.);
+    const double diffuse = std::max(0., dot(n, m_light));
+    const double h1 = std::max(0., dot(n, m_half)), h2 = h1 * h1, h4 = h2 * h2, h8 = h4 * h4, h32 = h8 * h8 * h8 * h8;
+    const double highlight = m_options.specular * h32 * h8; // exponent 40
+    double factor = m_options.ambient + (1. - m_options.ambient) * diffuse;
+    if(m_modulated)
+      factor *= std::clamp(static_cast<double>(m_intensity[sample]), 0., 2.);
+    const Color_rgba8& base = m_data.front[f] ? m_options.front_color : m_options.back_color;
+    for(int k = 0; k < 3; ++k)
+      out[k] = to_byte(base[k] * factor + 255. * highlight);
+    out[3] = 255;
   }
-  for(const Render_marker& marker : m_markers)
-    painter.disk(camera.project(marker.position), std::clamp(marker.radius, 0., 256.) * m_supersampling,
-                 std::clamp(marker.outline_width, 0., 64.) * m_supersampling, marker.color, marker.outline);
 
-  // Box filter down to the output size, averaging premultiplied colour.
-  const int s = m_supersampling;
-  Image result(o.width, o.height);
-  internal::parallel_chunks(static_cast<std::size_t>(o.height), workers, [&](std::size_t row_begin, std::size_t row_end) {
+  const Surface_frame& m_frame;
+  const Triangle_soup& m_soup;
+  const Render_options& m_options;
+  const Shading_data& m_data;
+  Vec m_light, m_half;
+  const std::vector<float>& m_intensity;
+  bool m_modulated;
+  Color_rgba8 m_background;
+};
+
+/// runs `job(t, begin, end)` for `workers` bands of `rows` rows, the last one on this thread
+template <typename Job>
+void run_row_bands(std::size_t rows, int workers, const Job& job)
+{
+  std::vector<std::thread> threads;
+  for(int t = 0; t < workers; ++t) {
+    const std::size_t begin = rows * t / workers, end = rows * (t + 1) / workers;
+    auto band = [&job, t, begin, end] { job(t, begin, end); };
+    if(t + 1 == workers) {
+      band();
+      continue;
+    }
+    try {
+      threads.emplace_back(band);
+    } catch(const std::system_error&) {
+      band();
+    }
+  }
+  for(auto& t : threads)
+    t.join();
+}
+
+/// Box filter of the samples down to the output size, averaging premultiplied colour.
+Image downsample(const Surface_frame& frame, const std::vector<std::uint8_t>& samples, int width, int height, int s,
+                 const Color_rgba8& background, int workers)
+{
+  Image result(width, height);
+  internal::parallel_chunks(static_cast<std::size_t>(height), workers, [&](std::size_t row_begin, std::size_t row_end) {
     for(std::size_t y = row_begin; y < row_end; ++y)
-      for(int x = 0; x < o.width; ++x) {
+      for(int x = 0; x < width; ++x) {
         double acc[4] = {0., 0., 0., 0.};
         for(int dy = 0; dy < s; ++dy)
           for(int dx = 0; dx < s; ++dx) {
@@ -438,7 +432,86 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
         result.set(x, static_cast<int>(y), c);
       }
   });
-  image = std::move(result);
+  return result;
+}
+
+struct Edge_counts
+{
+  std::size_t seams = 0, boundary = 0, nonmanifold = 0;
+};
+
+/// What `draw_overlays()` draws over the shaded samples.
+struct Overlays
+{
+  const std::vector<Render_polyline>& polylines;
+  const std::vector<Render_marker>& markers;
+  int supersampling;
+  double depth_tolerance;
+};
+
+/// draws the selected edge classes, then the polylines and markers, into the samples (in sample
+/// units); returns how many edges each class has
+Edge_counts draw_overlays(const Surface& surface, const Section& section, const Surface_frame& frame, const Render_options& o,
+                          const Overlays& overlays, std::vector<std::uint8_t>& samples)
+{
+  const Soup_connectivity& connectivity = surface.connectivity();
+  const Camera& camera = frame.camera;
+  const int supersampling = overlays.supersampling;
+  Overlay_painter painter(frame, samples, overlays.depth_tolerance);
+  const double radius = 0.5 * o.line_width * supersampling;
+  const auto draw_edges = [&](int kind, const Color_rgba8& color, bool draw) {
+    std::size_t count = 0;
+    for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
+      const std::uint32_t degree = connectivity.edge_degree(e);
+      const bool selected = kind == 0 ? degree == 1 : kind == 1 ? degree >= 3 : section.is_seam_edge(connectivity, e);
+      if(!selected)
+        continue;
+      ++count;
+      if(draw) {
+        const auto [u, v] = connectivity.edge_vertices(e);
+        painter.segment(frame.projected[u], frame.projected[v], radius, color);
+      }
+    }
+    return count;
+  };
+  Edge_counts counts;
+  counts.boundary = draw_edges(0, o.boundary_color, o.draw_boundary);
+  counts.nonmanifold = draw_edges(1, o.nonmanifold_color, o.draw_nonmanifold);
+  counts.seams = draw_edges(2, o.seam_color, o.draw_seams);
+  for(const Render_polyline& line : overlays.polylines) {
+    const std::size_t n = line.points.size();
+    const std::size_t segments = line.closed ? n : (n > 0 ? n - 1 : 0);
+    for(std::size_t k = 0; k < segments && n >= 2; ++k)
+      painter.segment(camera.project(line.points[k]), camera.project(line.points[(k + 1) % n]),
+                      0.5 * std::clamp(line.width, 0.1, 64.) * supersampling, line.color);
+  }
+  for(const Render_marker& marker : overlays.markers)
+    painter.disk(camera.project(marker.position), std::clamp(marker.radius, 0., 256.) * supersampling,
+                 std::clamp(marker.outline_width, 0., 64.) * supersampling, marker.color, marker.outline);
+  return counts;
+}
+
+} // namespace
+
+Error_code Surface_renderer::finish(Image& image, Render_report* report)
+{
+  if(!m_rasterized)
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  const Render_options& o = m_options;
+  const Surface_frame& frame = m_frame;
+  const int workers = internal::render_thread_count(o.threads);
+  const Shading_data data = shading_data(*m_surface, *m_section, frame.camera, o.smooth_shading, workers);
+  const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
+                                                          : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
+  const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, background);
+  std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(frame.width()) * frame.height());
+  std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
+  run_row_bands(static_cast<std::size_t>(frame.height()), workers, [&](int t, std::size_t begin, std::size_t end) {
+    shader.shade_rows(begin, end, samples.data(), covered_count[t], front_count[t]);
+  });
+  const Edge_counts edges =
+    draw_overlays(*m_surface, *m_section, frame, o, {m_polylines, m_markers, m_supersampling, depth_tolerance()}, samples);
+  image = downsample(frame, samples, o.width, o.height, m_supersampling, background, workers);
 
   if(report != nullptr) {
     std::size_t covered = 0, fronts = 0;
@@ -449,13 +522,11 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
     report->width = o.width;
     report->height = o.height;
     report->supersampling = m_supersampling;
-    report->triangles = 0;
-    for(const auto& t : soup.triangles)
-      report->triangles += distinct(t);
+    report->triangles = m_surface->number_of_faces() - m_surface->number_of_repeated_vertex_faces();
     report->visible_triangles = frame.visible_faces;
-    report->seam_edges = seams;
-    report->boundary_edges = boundary;
-    report->nonmanifold_edges = nonmanifold;
+    report->seam_edges = edges.seams;
+    report->boundary_edges = edges.boundary;
+    report->nonmanifold_edges = edges.nonmanifold;
     report->covered_fraction = static_cast<double>(covered) / static_cast<double>(frame.keys.size());
     report->front_fraction = covered > 0 ? static_cast<double>(fronts) / static_cast<double>(covered) : 0.;
     report->seconds = now_seconds() - m_start_seconds;
@@ -484,7 +555,7 @@ std::vector<Point_3d> cover_vertex_normals(const Surface& surface)
   std::vector<Vec> cover_normal(surface.cover_connectivity().number_of_vertices(), Vec{0., 0., 0.});
   for(std::uint32_t f = 0; f < soup.triangles.size(); ++f) {
     const Triangle_indices& t = soup.triangles[f];
-    if(!distinct(t))
+    if(!has_distinct_vertices(t))
       continue;
     int parity;
     const auto sorted = sorted_vertices(t, parity);
@@ -507,7 +578,7 @@ std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Surface& surf
   const std::vector<Vec> cover_normal = cover_vertex_normals(surface);
   std::vector<std::array<Point_3d, 3>> out(F, {Vec{0., 0., 0.}, Vec{0., 0., 0.}, Vec{0., 0., 0.}});
   for(std::uint32_t f = 0; f < F; ++f) {
-    if(!distinct(soup.triangles[f]))
+    if(!has_distinct_vertices(soup.triangles[f]))
       continue;
     for(std::uint32_t j = 0; j < 3; ++j)
       out[f][j] = cover_normal[surface.corner_lift(3 * f + j, section.is_reversed(f))];

@@ -129,7 +129,7 @@ TEST_CASE("place_streamlines: a constant cross field gives evenly spaced straigh
   ReSy::Surface_renderer renderer(c, section, o);
   REQUIRE(renderer.rasterize() == ReSy::Error_code::OK);
   const Constant_directions cross(4, 0.);
-  ReSy::Streamline_options placement;
+  ReSy::Screen_streamline_options placement;
   placement.separation = 10.;
   const auto lines = ReSy::place_streamlines(renderer, cross, placement);
   // The square spans 184 pixels: about 18 lines per family, two families.

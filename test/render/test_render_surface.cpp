@@ -203,8 +203,6 @@ TEST_CASE("render_surface: a closed oriented sphere seen from outside shows only
 {
   const auto soup = outward_sphere(40, 20);
   REQUIRE(signed_volume(soup) > 0.); // outward as stored
-  const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
   auto o = small_options();
   for(const auto& [az, el] : {std::pair<double, double>{30., 25.}, {200., -60.}, {0., 90.}}) {
     INFO("view " << az << "," << el);
@@ -216,8 +214,7 @@ TEST_CASE("render_surface: a closed oriented sphere seen from outside shows only
     // Stored inside out: the display section turns it outside out again, the stored one does not.
     const auto inverted = all_reversed(soup);
     const auto ci_surface = ReSy_test::surface_of(inverted);
-  const ReSy::Surface& ci = *ci_surface;
-    const Census shown = census(render(inverted, ReSy::display_section(ci), o), o);
+    const Census shown = census(render(inverted, ReSy::display_section(*ci_surface), o), o);
     CHECK(shown.cool == 0);
     CHECK(shown.warm == stored.warm);
     const Census inside_out = census(render(inverted, ReSy::Section(inverted.triangles.size()), o), o);

@@ -61,41 +61,6 @@ struct Surface_frame
  */
 Error_code rasterize_surface(const Surface& surface, const Camera& camera, Surface_frame& frame, int threads = 0);
 
-namespace internal {
-/// the worker count used for `threads` (0 = hardware concurrency, capped at 8)
-int render_thread_count(int threads);
-/// runs `body(begin, end)` on `count` contiguous chunks of [0, n) in parallel; deterministic work split
-template <typename Body>
-void parallel_chunks(std::size_t n, int count, const Body& body);
-} // namespace internal
-
-} // namespace ReSy
-
-#include <system_error>
-#include <thread>
-
-namespace ReSy {
-namespace internal {
-template <typename Body>
-void parallel_chunks(std::size_t n, int count, const Body& body)
-{
-  if(count <= 1 || n < 2) {
-    body(std::size_t(0), n);
-    return;
-  }
-  std::vector<std::thread> workers;
-  for(int t = 0; t < count; ++t) {
-    const std::size_t begin = n * t / count, end = n * (t + 1) / count;
-    try {
-      workers.emplace_back([&body, begin, end] { body(begin, end); });
-    } catch(const std::system_error&) {
-      body(begin, end); // no thread available: do this chunk here
-    }
-  }
-  for(auto& w : workers)
-    w.join();
-}
-} // namespace internal
 } // namespace ReSy
 
 #endif // RESY_RENDER_SURFACE_FRAME_H

@@ -46,11 +46,13 @@ std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<
 /*!
  * \ingroup PkgReSyFunctions
  * writes the groups as OBJ polylines: the used vertices (`v`), then per group `g NAME` and one
- * `l` line per chain of `chain_edges()`. Coordinates round-trip (17 digits).
+ * `l` line per chain of `chain_edges()`, or with `segments` one 2-point `l` line per edge of the
+ * chain (what MeshLab and meshio read; they drop longer `l` lines). Coordinates round-trip (17 digits).
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` for an edge index out of range, or
  * `ERROR_CANNOT_WRITE_FILE` (a partly written file is removed)
  */
-Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups);
+Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups,
+                           bool segments = false);
 
 /// Colours of `edge_class_vertex_colors()`.
 struct Vertex_color_options

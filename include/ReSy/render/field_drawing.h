@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ReSy {
@@ -16,7 +17,7 @@ namespace ReSy {
 /*!
  * \ingroup PkgReSyConcepts
  * What the render layer needs to know about an N-direction field: its directions at a point of
- * a triangle. The render layer does not depend on the field layer; `Reflection_field_directions`
+ * a triangle, so that pictures can draw any field: `Reflection_field_directions`
  * (render/reflection_field_directions.h) adapts a `Reflection_field`, tests use analytic fields.
  * Directions are 3D unit vectors in the triangle's plane, a set with no preferred member or sign
  * convention, so a one-sided surface poses no problem.
@@ -67,14 +68,24 @@ struct Surface_point
 /*!
  * \ingroup PkgReSyClasses
  * Moves points along the surface: straight in a triangle, and across an edge into the
- * neighbouring triangle with the direction turned by the hinge rotation about the edge (the
- * in-plane perpendicular pointing out of the first triangle becomes the one pointing into the
- * second). That needs no normals, so it is the same on a one-sided surface and across seams.
+ * neighbouring triangle with the direction turned by the hinge map (the two triangles unfolded
+ * into one plane: the in-plane perpendicular pointing out of the first triangle becomes the one
+ * pointing into the second). That needs no normals, so it is the same on a one-sided surface and
+ * across seams. It is the walk of `Streamline_tracer` (topology/streamlines.h): one core in the
+ * field layer, with exact orientation tests in per-triangle charts deciding where a path leaves a
+ * triangle. It works on any soup: a path stops at boundary and non-manifold edges and in
+ * triangles with a repeated vertex or without area.
  */
 class Surface_tracer
 {
 public:
-  explicit Surface_tracer(const Surface& surface) : m_surface(&surface) {}
+  /// `surface` must outlive the tracer; builds the charts of its triangles
+  explicit Surface_tracer(const Surface& surface);
+  ~Surface_tracer();
+  Surface_tracer(Surface_tracer&&) noexcept;
+  Surface_tracer& operator=(Surface_tracer&&) noexcept;
+  Surface_tracer(const Surface_tracer&) = delete;
+  Surface_tracer& operator=(const Surface_tracer&) = delete;
 
   Point_3d position(const Surface_point& p) const;
   /// projects `d` into the plane of `face` (unnormalized)
@@ -87,11 +98,13 @@ public:
   bool move(Surface_point& p, Point_3d& direction, double distance) const;
 
 private:
+  struct Walk; // the charts and the walker of the surface
   const Surface* m_surface;
+  std::unique_ptr<const Walk> m_walk;
 };
 
 /// Knobs of `place_streamlines()`, in output pixels.
-struct Streamline_options
+struct Screen_streamline_options
 {
   double separation = 10.;      ///< Jobard–Lefer d_sep between neighbouring lines of one family
   double test_ratio = 0.5;      ///< d_test / d_sep: a line stops when it comes this close to another
@@ -124,7 +137,7 @@ struct Screen_streamline
  */
 std::vector<Screen_streamline> place_streamlines(const Surface_renderer& renderer,
                                                  const Tangent_directions& field,
-                                                 const Streamline_options& options = Streamline_options());
+                                                 const Screen_streamline_options& options = Screen_streamline_options());
 
 /// Knobs of `compute_lic()`.
 struct Lic_options

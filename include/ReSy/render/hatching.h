@@ -70,8 +70,8 @@ struct Hatching_options
 {
   /// hatch placement; by default dense in shadow (d_sep = 6 px), sparser with brightness and
   /// none in highlights
-  Streamline_options lines = [] {
-    Streamline_options o;
+  Screen_streamline_options lines = [] {
+    Screen_streamline_options o;
     o.separation = 6.;
     o.tone_spread = 1.5;
     o.highlight = 0.93;

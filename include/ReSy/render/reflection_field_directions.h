@@ -3,8 +3,9 @@
 #ifndef RESY_RENDER_REFLECTION_FIELD_DIRECTIONS_H
 #define RESY_RENDER_REFLECTION_FIELD_DIRECTIONS_H
 
-// Header-only bridge from the field layer to the render layer, so that the render library does
-// not link the field library (programs that include this link both).
+// Header-only bridge from the field layer to the render layer: the render library links the
+// field library (its surface tracer walks on the field layer's face charts), and pictures of a
+// `Reflection_field` read it through `Tangent_directions`.
 #include <ReSy/field/Reflection_field.h>
 #include <ReSy/field/singularities.h>
 #include <ReSy/render/field_drawing.h>

@@ -173,15 +173,6 @@ Error_code render_surface(const Surface& surface,
  */
 Section display_section(const Surface& surface);
 
-namespace internal {
-/// one unit normal per cover vertex: the area-weighted normals of the copies around it in the
-/// cover's consistent orientation (the two lifts of a base vertex get opposite normals)
-std::vector<Point_3d> cover_vertex_normals(const Surface& surface);
-/// per triangle, the unit normals at its three stored corners, oriented like its chosen copy:
-/// the normals of the cover vertices that copy contains (zero for a triangle with a repeated vertex)
-std::vector<std::array<Point_3d, 3>> oriented_corner_normals(const Surface& surface, const Section& section);
-} // namespace internal
-
 } // namespace ReSy
 
 #endif // RESY_RENDER_RENDER_SURFACE_H
