@@ -23,7 +23,9 @@ int run_export(const std::vector<std::string>& args)
   options.add_options()("seams", po::value<std::string>(), "write the seam edges to this .obj")(
     "boundary", po::value<std::string>(), "write the boundary edges to this .obj")(
     "nonmanifold", po::value<std::string>(), "write the non-manifold edges to this .obj")(
-    "colored", po::value<std::string>(), "write a vertex-coloured .ply")("json", "print one JSON object on stdout");
+    "colored", po::value<std::string>(), "write a vertex-coloured .ply")(
+    "segments", "write every polyline as 2-point 'l' lines, one per edge (MeshLab and meshio drop longer ones)")(
+    "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -33,13 +35,12 @@ int run_export(const std::vector<std::string>& args)
   if(!vm.count("seams") && !vm.count("boundary") && !vm.count("nonmanifold") && !vm.count("colored"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "export", "nothing to write: give --seams, --boundary, --nonmanifold or --colored");
 
-  std::shared_ptr<const ReSy::Surface> surface;
-  std::string name;
-  if(!load_surface(vm, surface, name, code))
+  Shown_surface shown;
+  if(!load_shown_surface(vm, shown, code))
     return code;
-  ReSy::Section section;
-  if(!choose_section(vm, *surface, section, code))
-    return code;
+  const std::string& name = shown.name;
+  const std::shared_ptr<const ReSy::Surface>& surface = shown.surface;
+  const ReSy::Section& section = shown.section;
 
   Json j;
   j["mesh"] = name;
@@ -57,7 +58,7 @@ int run_export(const std::vector<std::string>& args)
     files[vm[flag].as<std::string>()].push_back(std::move(group));
   }
   for(const auto& [path, groups] : files)
-    if(const auto error = ReSy::write_edges_obj(path, *surface, groups); error != ReSy::Error_code::OK)
+    if(const auto error = ReSy::write_edges_obj(path, *surface, groups, vm.count("segments") > 0); error != ReSy::Error_code::OK)
       return fail(error, path);
   if(vm.count("colored")) {
     const std::string path = vm["colored"].as<std::string>();

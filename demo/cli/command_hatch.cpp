@@ -13,11 +13,6 @@
 namespace resy_cli {
 namespace {
 
-bool ends_with(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int run_hatch(const std::vector<std::string>& args)
 {
   po::options_description options(
@@ -29,11 +24,10 @@ int run_hatch(const std::vector<std::string>& args)
     "preview", po::value<std::string>()->default_value(""), "also write the drawing rasterized to this .png");
   add_surface_options(options);
   add_field_options(options);
-  options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
-    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
-    "separation", po::value<double>()->default_value(6.), "hatch spacing in shadow, pixels, in [2, 200]")(
+  add_picture_options(options);
+  options.add_options()("separation", po::value<double>()->default_value(6.), "hatch spacing in shadow, pixels, in [2, 200]")(
     "hatch-width", po::value<double>()->default_value(0.6), "hatch pen width in pixels")(
-    "seams", "draw the seam in green")("orthographic", "parallel projection")("json", "print one JSON object on stdout");
+    "seams", "draw the seam in green")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -45,20 +39,16 @@ int run_hatch(const std::vector<std::string>& args)
     std::cerr << "resy hatch: give the output drawing with -o OUT.svg (see resy hatch --help)\n";
     return usage_exit_code;
   }
-  if(!ends_with(output, ".svg"))
+  if(!has_suffix(output, {".svg"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the drawing is written as SVG: name it *.svg");
-  if(!preview.empty() && !ends_with(preview, ".png"))
+  if(!preview.empty() && !has_suffix(preview, {".png"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, preview, "the preview is a PNG: name it *.png");
   if(vm["field"].as<std::string>().empty())
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "hatch", "give the field with --field FILE|smooth");
-  double w = 0., h = 0., az = 0., el = 0.;
-  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 ||
-     w > 16384 || h > 16384)
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size " + vm["size"].as<std::string>(),
-                "expected WIDTHxHEIGHT, integers in [1, 16384]");
-  if(!parse_pair(vm["view"].as<std::string>(), ',', az, el) || !std::isfinite(az) || !(el >= -90. && el <= 90.))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--view " + vm["view"].as<std::string>(),
-                "expected AZIMUTH,ELEVATION in degrees, elevation in [-90, 90]");
+  ReSy::Render_options render;
+  if(!read_picture_options(vm, render, code))
+    return code;
+  render.supersampling = 2;
   ReSy::Hatching_options hatching;
   hatching.lines.separation = vm["separation"].as<double>();
   hatching.hatch_width = vm["hatch-width"].as<double>();
@@ -69,24 +59,14 @@ int run_hatch(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--hatch-width", "must be in [0.05, 20]");
 
   const auto start = std::chrono::steady_clock::now();
-  std::shared_ptr<const ReSy::Surface> surface;
-  std::string name;
-  if(!load_surface(vm, surface, name, code))
+  Shown_surface shown;
+  if(!load_shown_surface(vm, shown, code))
     return code;
-  ReSy::Section section;
-  if(!choose_section(vm, *surface, section, code))
-    return code;
+  const std::string& name = shown.name;
   Loaded_field loaded;
-  if(!load_field(vm, surface, loaded, code))
+  if(!load_field(vm, shown.surface, loaded, code))
     return code;
-  ReSy::Render_options render;
-  render.width = static_cast<int>(w);
-  render.height = static_cast<int>(h);
-  render.view.azimuth_degrees = az;
-  render.view.elevation_degrees = el;
-  render.view.orthographic = vm.count("orthographic") > 0;
-  render.supersampling = 2;
-  ReSy::Surface_renderer renderer(*surface, section, render);
+  ReSy::Surface_renderer renderer(*shown.surface, shown.section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
   const ReSy::Reflection_field_directions directions(loaded.field);

@@ -14,11 +14,6 @@
 namespace resy_cli {
 namespace {
 
-bool ends_with(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 int run_render(const std::vector<std::string>& args)
 {
   po::options_description options(
@@ -33,11 +28,10 @@ int run_render(const std::vector<std::string>& args)
     "lic", "line integral convolution texture of the field")(
     "separation", po::value<double>()->default_value(12.), "streamline spacing in pixels, in [2, 200]")(
     "lic-length", po::value<double>()->default_value(10.), "LIC kernel half-length in pixels, in [1, 200]");
-  options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
-    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
-    "seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
+  add_picture_options(options);
+  options.add_options()("seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
     "nonmanifold", "draw edges with three or more triangles (red)")("flat", "one normal per triangle")(
-    "orthographic", "parallel projection")("transparent", "transparent background instead of white")(
+    "transparent", "transparent background instead of white")(
     "line-width", po::value<double>()->default_value(3.), "seam/boundary width in pixels, in [0.5, 64]")(
     "supersampling", po::value<int>()->default_value(2), "samples per pixel along each axis, in [1, 8]")(
     "threads", po::value<int>()->default_value(0), "worker threads (0: all cores)")("json", "print one JSON object on stdout");
@@ -53,22 +47,11 @@ int run_render(const std::vector<std::string>& args)
     std::cerr << "resy render: give the output picture with -o OUT.png (see resy render --help)\n";
     return usage_exit_code;
   }
-  if(!ends_with(output, ".png") && !ends_with(output, ".PNG"))
+  if(!has_suffix(output, {".png", ".PNG"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the picture is written as PNG: name it *.png");
   ReSy::Render_options render;
-  double w = 0., h = 0., az = 0., el = 0.;
-  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 ||
-     w > 16384 || h > 16384)
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size " + vm["size"].as<std::string>(),
-                "expected WIDTHxHEIGHT, integers in [1, 16384]");
-  if(!parse_pair(vm["view"].as<std::string>(), ',', az, el) || !std::isfinite(az) || !(el >= -90. && el <= 90.))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--view " + vm["view"].as<std::string>(),
-                "expected AZIMUTH,ELEVATION in degrees, elevation in [-90, 90]");
-  render.width = static_cast<int>(w);
-  render.height = static_cast<int>(h);
-  render.view.azimuth_degrees = az;
-  render.view.elevation_degrees = el;
-  render.view.orthographic = vm.count("orthographic") > 0;
+  if(!read_picture_options(vm, render, code))
+    return code;
   render.draw_seams = vm.count("seams") > 0;
   render.draw_boundary = vm.count("boundary") > 0;
   render.draw_nonmanifold = vm.count("nonmanifold") > 0;
@@ -94,17 +77,14 @@ int run_render(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--lic-length", "must be in [1, 200]");
 
   const auto start = std::chrono::steady_clock::now();
-  std::shared_ptr<const ReSy::Surface> surface;
-  std::string name;
-  if(!load_surface(vm, surface, name, code))
+  Shown_surface shown;
+  if(!load_shown_surface(vm, shown, code))
     return code;
-  ReSy::Section section;
-  if(!choose_section(vm, *surface, section, code))
-    return code;
+  const std::string& name = shown.name;
   Loaded_field loaded;
-  if(!vm["field"].as<std::string>().empty() && !load_field(vm, surface, loaded, code))
+  if(!vm["field"].as<std::string>().empty() && !load_field(vm, shown.surface, loaded, code))
     return code;
-  ReSy::Surface_renderer renderer(*surface, section, render);
+  ReSy::Surface_renderer renderer(*shown.surface, shown.section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
   std::size_t streamlines = 0;

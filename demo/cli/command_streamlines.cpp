@@ -32,7 +32,9 @@ int run_streamlines(const std::vector<std::string>& args)
     "max-length", po::value<double>()->default_value(0.), "length limit per direction (0: 10 sqrt(area))")(
     "through-singular", "do not stop at singular triangles")(
     "separatrices", po::value<std::string>(), "also write the separatrices of every singularity (.obj)")(
-    "output,o", po::value<std::string>(), "write the streamlines (.obj polylines)")("json", "print one JSON object on stdout");
+    "output,o", po::value<std::string>(), "write the streamlines (.obj polylines)")(
+    "segments", "write every polyline as 2-point 'l' lines, one per segment (MeshLab and meshio drop longer ones)")(
+    "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -77,12 +79,12 @@ int run_streamlines(const std::vector<std::string>& args)
 
   if(vm.count("output")) {
     const std::string out = vm["output"].as<std::string>();
-    if(const auto e = ReSy::write_streamlines_obj(out, lines); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_streamlines_obj(out, lines, vm.count("segments") > 0); e != ReSy::Error_code::OK)
       return fail(e, out);
   }
   if(vm.count("separatrices")) {
     const std::string out = vm["separatrices"].as<std::string>();
-    if(const auto e = ReSy::write_separatrices_obj(out, separatrices, field.symmetry()); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_separatrices_obj(out, separatrices, field.symmetry(), vm.count("segments") > 0); e != ReSy::Error_code::OK)
       return fail(e, out);
   }
   std::map<std::string, std::size_t> stops;

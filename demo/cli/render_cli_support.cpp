@@ -9,6 +9,7 @@
 #include <ReSy/render/render_surface.h>
 #include <ReSy/shapes/generate_shape.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -61,6 +62,48 @@ bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, R
     return false;
   }
   return true;
+}
+
+bool load_shown_surface(const po::variables_map& vm, Shown_surface& shown, int& exit_code)
+{
+  return load_surface(vm, shown.surface, shown.name, exit_code) && choose_section(vm, *shown.surface, shown.section, exit_code);
+}
+
+void add_picture_options(po::options_description& options)
+{
+  options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
+    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
+    "orthographic", "parallel projection");
+}
+
+bool read_picture_options(const po::variables_map& vm, ReSy::Render_options& render, int& exit_code)
+{
+  double w = 0., h = 0., az = 0., el = 0.;
+  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 ||
+     w > 16384 || h > 16384) {
+    exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size " + vm["size"].as<std::string>(),
+                     "expected WIDTHxHEIGHT, integers in [1, 16384]");
+    return false;
+  }
+  if(!parse_pair(vm["view"].as<std::string>(), ',', az, el) || !std::isfinite(az) || !(el >= -90. && el <= 90.)) {
+    exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--view " + vm["view"].as<std::string>(),
+                     "expected AZIMUTH,ELEVATION in degrees, elevation in [-90, 90]");
+    return false;
+  }
+  render.width = static_cast<int>(w);
+  render.height = static_cast<int>(h);
+  render.view.azimuth_degrees = az;
+  render.view.elevation_degrees = el;
+  render.view.orthographic = vm.count("orthographic") > 0;
+  return true;
+}
+
+bool has_suffix(const std::string& path, std::initializer_list<const char*> suffixes)
+{
+  for(const std::string suffix : suffixes)
+    if(path.size() >= suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return true;
+  return false;
 }
 
 void add_field_options(po::options_description& options)

@@ -7,9 +7,12 @@
 
 #include <ReSy/field/Reflection_field.h>
 #include <ReSy/field/singularities.h>
+#include <ReSy/render/render_surface.h>
 #include <ReSy/surface/Section.h>
 #include <ReSy/surface/Surface.h>
 
+#include <initializer_list>
+#include <memory>
 #include <string>
 
 namespace resy_cli {
@@ -25,6 +28,27 @@ bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surfa
 /// the section named by `--section` (`display`: short seam, closed orientable parts outside-out;
 /// `stored`: every triangle as stored); returns false after printing an error for an unknown name
 bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, ReSy::Section& section, int& exit_code);
+
+/// A surface loaded for a picture or an export, with the section to show.
+struct Shown_surface
+{
+  std::shared_ptr<const ReSy::Surface> surface;
+  std::string name;
+  ReSy::Section section;
+};
+
+/// `load_surface()` followed by `choose_section()`; prints the error and returns false on failure
+bool load_shown_surface(const po::variables_map& vm, Shown_surface& shown, int& exit_code);
+
+/// the picture options shared by `render` and `hatch`: `--size`, `--view`, `--orthographic`
+void add_picture_options(po::options_description& options);
+
+/// reads the options of `add_picture_options()` into `render` (size, view); prints the error and
+/// returns false for a malformed or out-of-range value
+bool read_picture_options(const po::variables_map& vm, ReSy::Render_options& render, int& exit_code);
+
+/// true if `path` ends with one of `suffixes`
+bool has_suffix(const std::string& path, std::initializer_list<const char*> suffixes);
 
 /// the field options shared by `render` and `hatch`: `--field FILE|smooth`, `--symmetry N`
 void add_field_options(po::options_description& options);

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
 #include <ReSy/render/field_drawing.h>
+#include <ReSy/shapes/generate_shape.h>
 
 #include "test_data.h"
 
@@ -9,6 +10,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 
 namespace {
 
@@ -117,6 +119,80 @@ TEST_CASE("Surface_tracer: a geodesic around a polygonal cylinder closes after o
   const ReSy::Point_3d half = tracer.position(q);
   CHECK(half[0] == Approx(-start[0]).margin(1e-9));
   CHECK(half[1] == Approx(-start[1]).margin(1e-9));
+}
+
+TEST_CASE("Surface_tracer: a path crosses manifold edges of a soup and stops at non-manifold ones", "[render]")
+{
+  // Three flat pages bound at the spine x = z = 0 (an edge of three triangles), one of them
+  // split by a diagonal, and a triangle with a repeated vertex glued to the outer side x = 1.
+  ReSy::Triangle_soup soup;
+  soup.points = {{0., 0., 0.}, {0., 1., 0.}, {1., 0., 0.}, {1., 1., 0.}, {-1., 0., 0.}, {0., 0., 1.}};
+  soup.triangles = {{0, 2, 3}, {0, 3, 1}, {0, 1, 4}, {0, 5, 1}, {2, 3, 3}};
+  const auto surface = ReSy_test::surface_of(soup);
+  REQUIRE(surface->number_of_nonmanifold_edges() == 1);
+  const ReSy::Surface_tracer tracer(*surface);
+  // From (0.8, 0.3) in the lower triangle towards -x: across the diagonal at (0.3, 0.3), then on
+  // to the spine, where it stops.
+  ReSy::Surface_point p{0, {0.2, 0.5, 0.3}};
+  REQUIRE(distance(tracer.position(p), {0.8, 0.3, 0.}) < 1e-15);
+  ReSy::Point_3d d{-1., 0., 0.};
+  ReSy::Surface_point q = p;
+  REQUIRE(tracer.move(q, d, 0.6));
+  CHECK(q.face == 1);
+  CHECK(distance(tracer.position(q), {0.2, 0.3, 0.}) < 1e-12);
+  CHECK_FALSE(tracer.move(q, d, 1.));
+  CHECK(q.face == 1);
+  CHECK(distance(tracer.position(q), {0., 0.3, 0.}) < 1e-12);
+  // Towards +x the path stops at the side x = 1: its neighbour there has a repeated vertex.
+  ReSy::Point_3d e{1., 0., 0.};
+  ReSy::Surface_point r = p;
+  CHECK_FALSE(tracer.move(r, e, 1.));
+  CHECK(distance(tracer.position(r), {1., 0.3, 0.}) < 1e-12);
+}
+
+TEST_CASE("Surface_tracer: paths do not depend on the stored vertex orders, across seams too", "[render][nonorientable]")
+{
+  for(const std::string name : {"klein-figure8", "boy", "torus"}) {
+    ReSy::Triangle_soup soup;
+    ReSy::Shape_info info;
+    ReSy::Shape_options shape;
+    shape.resolution = 24;
+    REQUIRE(ReSy::generate_shape(name, soup, info, shape) == ReSy::Error_code::OK);
+    const auto reversed_soup = ReSy_test::randomly_reversed(soup, 0.5, 5);
+    const auto a_surface = ReSy_test::surface_of(soup), b_surface = ReSy_test::surface_of(reversed_soup);
+    const ReSy::Surface_tracer a(*a_surface), b(*b_surface);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uniform(0., 1.);
+    int compared = 0, moved = 0;
+    for(int i = 0; i < 200; ++i) {
+      const std::uint32_t f = static_cast<std::uint32_t>(rng() % soup.triangles.size());
+      double x = uniform(rng), y = uniform(rng);
+      if(x + y > 1.) {
+        x = 1. - x;
+        y = 1. - y;
+      }
+      ReSy::Surface_point p{f, {1. - x - y, x, y}};
+      // The same point of the reversed copy: its barycentric coordinates follow the stored order.
+      ReSy::Surface_point q{f, {0., 0., 0.}};
+      for(int k = 0; k < 3; ++k)
+        for(int m = 0; m < 3; ++m)
+          if(reversed_soup.triangles[f][m] == soup.triangles[f][k])
+            q.barycentric[m] = p.barycentric[k];
+      REQUIRE(distance(a.position(p), b.position(q)) < 1e-14);
+      ReSy::Point_3d d = a.tangential(f, {uniform(rng) - 0.5, uniform(rng) - 0.5, uniform(rng) - 0.5});
+      ReSy::Point_3d e = d;
+      const double length = 0.5 + 2. * uniform(rng);
+      const bool ok_a = a.move(p, d, length), ok_b = b.move(q, e, length);
+      INFO(name << " start " << i);
+      CHECK(ok_a == ok_b);
+      CHECK(distance(a.position(p), b.position(q)) < 1e-9);
+      CHECK(distance(d, e) < 1e-9);
+      ++compared;
+      moved += ok_a ? 1 : 0;
+    }
+    CHECK(compared == 200);
+    CHECK(moved > 150); // closed surfaces: only degenerate triangles or a crossing budget stop a path
+  }
 }
 
 TEST_CASE("place_streamlines: a constant cross field gives evenly spaced straight lines", "[render]")

@@ -9,9 +9,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace {
@@ -42,6 +46,36 @@ bool run(const std::string& arguments, Run& r)
   std::remove(out.c_str());
   std::remove(err.c_str());
   return true;
+}
+
+/// the `v` lines and, per group, the index lists of the `l` records of an OBJ file
+struct Obj_polylines
+{
+  std::vector<std::string> vertices;
+  std::map<std::string, std::vector<std::vector<std::size_t>>> lines;
+};
+
+Obj_polylines read_obj_polylines(const std::string& path)
+{
+  Obj_polylines obj;
+  std::ifstream in(path);
+  std::string group;
+  for(std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string record;
+    words >> record;
+    if(record == "v")
+      obj.vertices.push_back(line);
+    else if(record == "g")
+      words >> group;
+    else if(record == "l") {
+      std::vector<std::size_t> indices;
+      for(std::size_t i; words >> i;)
+        indices.push_back(i);
+      obj.lines[group].push_back(indices);
+    }
+  }
+  return obj;
 }
 
 } // namespace
@@ -118,6 +152,48 @@ TEST_CASE("resy export: the Moebius band has one boundary polyline", "[render][t
   CHECK(first == "ply");
   REQUIRE(run("export --shape mobius", r));
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT)); // nothing to write
+}
+
+TEST_CASE("resy export --segments: every edge once as a 2-point line, the same vertices", "[render][tool][nonorientable]")
+{
+  // The boundary of a Moebius band is one circle: as segments, every boundary vertex is on exactly
+  // two records, there are as many records as boundary edges, and they are the edges of the chain.
+  const std::string chains = ReSy_test::temporary_path(".obj"), segments = ReSy_test::temporary_path(".obj");
+  Run r;
+  if(!run("export --shape mobius --resolution 16 --boundary " + chains + " --seams " + chains + " --json", r))
+    return;
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(run("export --shape mobius --resolution 16 --boundary " + segments + " --seams " + segments + " --segments", r));
+  REQUIRE(r.exit_code == 0);
+  const Obj_polylines a = read_obj_polylines(chains), b = read_obj_polylines(segments);
+  CHECK(a.vertices == b.vertices);
+  for(const char* group : {"boundary", "seams"}) {
+    INFO(group);
+    std::set<std::pair<std::size_t, std::size_t>> from_chains, from_segments;
+    std::size_t chain_edges = 0;
+    for(const auto& chain : a.lines.at(group))
+      for(std::size_t k = 0; k + 1 < chain.size(); ++k, ++chain_edges)
+        from_chains.insert(std::minmax(chain[k], chain[k + 1]));
+    std::map<std::size_t, int> degree;
+    for(const auto& record : b.lines.at(group)) {
+      REQUIRE(record.size() == 2);
+      from_segments.insert(std::minmax(record[0], record[1]));
+      ++degree[record[0]];
+      ++degree[record[1]];
+    }
+    CHECK(b.lines.at(group).size() == j[std::string(group) + "_edges"].get<std::size_t>());
+    CHECK(b.lines.at(group).size() == chain_edges);
+    CHECK(from_segments.size() == b.lines.at(group).size()); // no edge twice
+    CHECK(from_segments == from_chains);
+    if(std::string(group) == "boundary") {
+      CHECK(a.lines.at(group).size() == 1);
+      for(const auto& [vertex, d] : degree)
+        CHECK(d == 2);
+    }
+  }
+  std::remove(chains.c_str());
+  std::remove(segments.c_str());
 }
 
 TEST_CASE("resy hatch: an SVG drawing", "[render][tool]")

@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
@@ -64,6 +66,24 @@ std::size_t count_records(const std::string& text, const std::string& record)
   return count;
 }
 
+/// the `v` lines and the index lists of the `l` records of an OBJ file
+void read_obj_polylines(const std::string& path, std::vector<std::string>& vertices, std::vector<std::vector<std::size_t>>& lines)
+{
+  std::ifstream in(path);
+  for(std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string record;
+    words >> record;
+    if(record == "v")
+      vertices.push_back(line);
+    else if(record == "l") {
+      lines.emplace_back();
+      for(std::size_t i; words >> i;)
+        lines.back().push_back(i);
+    }
+  }
+}
+
 } // namespace
 
 #define RESY_REQUIRE_BINARY()                                                                  \
@@ -96,6 +116,41 @@ TEST_CASE("resy streamlines: polylines and separatrices of the smoothest field o
   CHECK(count_records(slurp(separatrices), "l") == j["separatrices"].size());
   std::remove(lines.c_str());
   std::remove(separatrices.c_str());
+}
+
+TEST_CASE("resy streamlines --segments: the same polylines as 2-point lines", "[tool]")
+{
+  RESY_REQUIRE_BINARY();
+  const std::string path[2] = {ReSy_test::temporary_path(".obj"), ReSy_test::temporary_path(".obj")};
+  const std::string separatrices[2] = {ReSy_test::temporary_path(".obj"), ReSy_test::temporary_path(".obj")};
+  for(int k = 0; k < 2; ++k) {
+    const Run r = run(std::string("streamlines --lines 20 -o ") + path[k] + " --separatrices " + separatrices[k] +
+                      (k == 1 ? " --segments" : ""));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  for(const auto* files : {path, separatrices}) {
+    std::vector<std::string> v[2];
+    std::vector<std::vector<std::size_t>> l[2];
+    for(int k = 0; k < 2; ++k)
+      read_obj_polylines(files[k], v[k], l[k]);
+    CHECK(v[0] == v[1]);
+    // Every polyline p_1 ... p_m becomes the records (p_1, p_2), ..., (p_{m-1}, p_m), in order.
+    std::vector<std::vector<std::size_t>> expected;
+    for(const auto& polyline : l[0])
+      for(std::size_t i = 0; i + 1 < polyline.size(); ++i)
+        expected.push_back({polyline[i], polyline[i + 1]});
+    REQUIRE(l[0].size() > 0);
+    CHECK(l[1] == expected);
+    CHECK(l[1].size() + l[0].size() == [&] {
+      std::size_t points = 0;
+      for(const auto& polyline : l[0])
+        points += polyline.size();
+      return points;
+    }());
+    for(int k = 0; k < 2; ++k)
+      std::remove(files[k].c_str());
+  }
 }
 
 TEST_CASE("resy streamlines: bad input gives the documented exit codes", "[tool]")
