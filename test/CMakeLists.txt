@@ -37,3 +37,6 @@ foreach(layer ${RESY_TEST_LAYERS})
     endif()
   endif()
 endforeach()
+
+# Every public header alone and all of them together (a compile check run by ctest).
+add_subdirectory(headers)
