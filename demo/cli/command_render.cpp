@@ -14,7 +14,7 @@
 namespace resy_cli {
 namespace {
 
-int run_render(const std::vector<std::string>& args)
+po::options_description render_options()
 {
   po::options_description options(
     "resy render [MESH] -o OUT.png [options]\n"
@@ -35,6 +35,84 @@ int run_render(const std::vector<std::string>& args)
     "line-width", po::value<double>()->default_value(3.), "seam/boundary width in pixels, in [0.5, 64]")(
     "supersampling", po::value<int>()->default_value(2), "samples per pixel along each axis, in [1, 8]")(
     "threads", po::value<int>()->default_value(0), "worker threads (0: all cores)")("json", "print one JSON object on stdout");
+  return options;
+}
+
+/// adds the LIC texture, streamlines and singularity markers the options ask for; returns the
+/// number of streamlines drawn, or false with `exit_code` set
+bool draw_field(const po::variables_map& vm, const Loaded_field& loaded, ReSy::Surface_renderer& renderer,
+                std::size_t& streamlines, int& exit_code)
+{
+  const ReSy::Reflection_field_directions directions(loaded.field);
+  if(vm.count("lic")) {
+    ReSy::Lic_options lic;
+    lic.kernel_length = vm["lic-length"].as<double>();
+    std::vector<float> intensity;
+    if(const auto error = ReSy::compute_lic(renderer, directions, lic, intensity); error != ReSy::Error_code::OK) {
+      exit_code = fail(error, "--lic");
+      return false;
+    }
+    renderer.set_sample_intensity(std::move(intensity));
+  }
+  if(vm.count("streamlines")) {
+    ReSy::Screen_streamline_options placement;
+    placement.separation = vm["separation"].as<double>();
+    for(auto& line : ReSy::place_streamlines(renderer, directions, placement)) {
+      ReSy::Render_polyline polyline;
+      polyline.points = std::move(line.points);
+      polyline.color = {25, 25, 25, 255};
+      polyline.width = 1.2;
+      renderer.add_polyline(std::move(polyline));
+      ++streamlines;
+    }
+  }
+  if(vm.count("singularities"))
+    for(const auto& marker : ReSy::singularity_markers(ReSy::marked_singularities(loaded.singularities)))
+      renderer.add_marker(marker);
+  return true;
+}
+
+void print_report(const po::variables_map& vm, const std::string& name, const ReSy::Render_options& render,
+                  const ReSy::Render_report& report, const Loaded_field& loaded, std::size_t streamlines, double seconds)
+{
+  const std::string output = vm["output"].as<std::string>();
+  if(vm.count("json")) {
+    Json j;
+    j["mesh"] = name;
+    j["output"] = output;
+    j["width"] = report.width;
+    j["height"] = report.height;
+    j["supersampling"] = report.supersampling;
+    j["section"] = vm["section"].as<std::string>();
+    j["triangles"] = report.triangles;
+    j["visible_triangles"] = report.visible_triangles;
+    j["seam_edges"] = report.seam_edges;
+    j["boundary_edges"] = report.boundary_edges;
+    j["nonmanifold_edges"] = report.nonmanifold_edges;
+    if(!loaded.field.is_empty()) {
+      j["field"] = loaded.source;
+      j["n"] = loaded.field.symmetry();
+      j["singularities"] = loaded.singularities.singularities.size();
+      j["index_numerator_sum"] = loaded.singularities.numerator_sum;
+      j["streamlines"] = streamlines;
+    }
+    j["covered_fraction"] = report.covered_fraction;
+    j["front_fraction"] = report.front_fraction;
+    j["render_seconds"] = report.seconds;
+    j["seconds"] = seconds;
+    print_json(j);
+  } else {
+    std::cout << "wrote " << output << " (" << report.width << "x" << report.height << ", " << report.visible_triangles << " of "
+              << report.triangles << " triangles visible, " << report.seam_edges << " seam edges"
+              << (render.draw_seams ? " drawn" : "") << ", " << report.boundary_edges << " boundary edges"
+              << (render.draw_boundary ? " drawn" : "") << ", surface on " << std::lround(100. * report.covered_fraction)
+              << "% of the picture, " << std::lround(100. * report.front_fraction) << "% of it front side)\n";
+  }
+}
+
+int run_render(const std::vector<std::string>& args)
+{
+  const po::options_description options = render_options();
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -88,32 +166,8 @@ int run_render(const std::vector<std::string>& args)
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);
   std::size_t streamlines = 0;
-  if(!loaded.field.is_empty()) {
-    const ReSy::Reflection_field_directions directions(loaded.field);
-    if(vm.count("lic")) {
-      ReSy::Lic_options lic;
-      lic.kernel_length = lic_length;
-      std::vector<float> intensity;
-      if(const auto error = ReSy::compute_lic(renderer, directions, lic, intensity); error != ReSy::Error_code::OK)
-        return fail(error, "--lic");
-      renderer.set_sample_intensity(std::move(intensity));
-    }
-    if(vm.count("streamlines")) {
-      ReSy::Screen_streamline_options placement;
-      placement.separation = separation;
-      for(auto& line : ReSy::place_streamlines(renderer, directions, placement)) {
-        ReSy::Render_polyline polyline;
-        polyline.points = std::move(line.points);
-        polyline.color = {25, 25, 25, 255};
-        polyline.width = 1.2;
-        renderer.add_polyline(std::move(polyline));
-        ++streamlines;
-      }
-    }
-    if(vm.count("singularities"))
-      for(const auto& marker : ReSy::singularity_markers(ReSy::marked_singularities(loaded.singularities)))
-        renderer.add_marker(marker);
-  }
+  if(!loaded.field.is_empty() && !draw_field(vm, loaded, renderer, streamlines, code))
+    return code;
   ReSy::Image image;
   ReSy::Render_report report;
   if(const auto error = renderer.finish(image, &report); error != ReSy::Error_code::OK)
@@ -121,39 +175,7 @@ int run_render(const std::vector<std::string>& args)
   if(const auto error = ReSy::write_png(output, image); error != ReSy::Error_code::OK)
     return fail(error, output, "cannot write the picture (missing directory or no permission?)");
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  if(vm.count("json")) {
-    Json j;
-    j["mesh"] = name;
-    j["output"] = output;
-    j["width"] = report.width;
-    j["height"] = report.height;
-    j["supersampling"] = report.supersampling;
-    j["section"] = vm["section"].as<std::string>();
-    j["triangles"] = report.triangles;
-    j["visible_triangles"] = report.visible_triangles;
-    j["seam_edges"] = report.seam_edges;
-    j["boundary_edges"] = report.boundary_edges;
-    j["nonmanifold_edges"] = report.nonmanifold_edges;
-    if(!loaded.field.is_empty()) {
-      j["field"] = loaded.source;
-      j["n"] = loaded.field.symmetry();
-      j["singularities"] = loaded.singularities.singularities.size();
-      j["index_numerator_sum"] = loaded.singularities.numerator_sum;
-      j["streamlines"] = streamlines;
-    }
-    j["covered_fraction"] = report.covered_fraction;
-    j["front_fraction"] = report.front_fraction;
-    j["render_seconds"] = report.seconds;
-    j["seconds"] = seconds;
-    print_json(j);
-  } else {
-    std::cout << "wrote " << output << " (" << report.width << "x" << report.height << ", " << report.visible_triangles << " of "
-              << report.triangles << " triangles visible, " << report.seam_edges << " seam edges"
-              << (render.draw_seams ? " drawn" : "") << ", " << report.boundary_edges << " boundary edges"
-              << (render.draw_boundary ? " drawn" : "") << ", surface on " << std::lround(100. * report.covered_fraction)
-              << "% of the picture, " << std::lround(100. * report.front_fraction) << "% of it front side)\n";
-  }
+  print_report(vm, name, render, report, loaded, streamlines, seconds);
   return 0;
 }
 

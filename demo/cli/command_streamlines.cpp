@@ -19,6 +19,84 @@
 namespace resy_cli {
 namespace {
 
+struct Timings
+{
+  double field, trace, total;
+};
+
+void print_report(const po::variables_map& vm, const std::string& mesh_name, const ReSy::Field_surface& surface,
+                  const ReSy::Reflection_field& field, const std::string& source, const std::vector<ReSy::Streamline>& lines,
+                  const ReSy::Singularity_report& singularities, const std::vector<ReSy::Separatrix>& separatrices,
+                  const Timings& seconds)
+{
+  std::map<std::string, std::size_t> stops;
+  double total_length = 0.;
+  std::size_t points = 0, seam_crossings = 0, closed = 0;
+  for(const auto& line : lines) {
+    ++stops[ReSy::streamline_stop_name(line.stop_forward)];
+    if(line.stop_forward != ReSy::Streamline_stop::CLOSED)
+      ++stops[ReSy::streamline_stop_name(line.stop_backward)];
+    closed += line.stop_forward == ReSy::Streamline_stop::CLOSED;
+    total_length += line.length;
+    points += line.points.size();
+    seam_crossings += line.seam_crossings;
+  }
+  if(vm.count("json")) {
+    Json j;
+    j["mesh"] = mesh_name;
+    j["vertices"] = surface.number_of_used_vertices();
+    j["faces"] = surface.number_of_faces();
+    j["field"] = source;
+    j["n"] = field.symmetry();
+    j["families"] = ReSy::streamline_families(field.symmetry());
+    j["lines"] = lines.size();
+    j["closed_lines"] = closed;
+    j["points"] = points;
+    j["total_length"] = total_length;
+    j["seam_crossings"] = seam_crossings;
+    Json stop_counts = Json::object();
+    for(const auto& [name, count] : stops)
+      stop_counts[name] = count;
+    j["line_ends"] = stop_counts;
+    j["singularities"] = singularities.singularities.size();
+    if(vm.count("separatrices")) {
+      Json list = Json::array();
+      for(const auto& x : separatrices) {
+        Json s;
+        s["singularity"] = x.singularity;
+        s["face"] = x.face;
+        s["index_numerator"] = x.index_numerator;
+        s["direction"] = {x.radial.direction[0], x.radial.direction[1], x.radial.direction[2]};
+        s["outgoing"] = x.radial.outgoing;
+        s["points"] = x.line.points.size();
+        s["length"] = x.line.length;
+        s["stop"] = ReSy::streamline_stop_name(x.line.stop_forward);
+        list.push_back(s);
+      }
+      j["separatrices"] = list;
+    }
+    j["output"] = vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
+    j["separatrices_output"] = vm.count("separatrices") ? Json(vm["separatrices"].as<std::string>()) : Json(nullptr);
+    j["seconds_field"] = seconds.field;
+    j["seconds_trace"] = seconds.trace;
+    j["seconds"] = seconds.total;
+    print_json(j);
+  } else {
+    std::cout << "mesh:                 " << mesh_name << " (" << surface.number_of_used_vertices() << " vertices, "
+              << surface.number_of_faces() << " faces)\n"
+              << "field:                " << source << ", N = " << field.symmetry() << ", "
+              << singularities.singularities.size() << " singular triangles\n"
+              << "streamlines:          " << lines.size() << " (" << closed << " closed), total length " << total_length
+              << ", " << seam_crossings << " seam crossings\n";
+    if(vm.count("separatrices"))
+      std::cout << "separatrices:         " << separatrices.size() << "\n";
+    if(vm.count("output"))
+      std::cout << "wrote " << vm["output"].as<std::string>() << "\n";
+    if(vm.count("separatrices"))
+      std::cout << "wrote " << vm["separatrices"].as<std::string>() << "\n";
+  }
+}
+
 /// the field of `--field FILE`, or the smoothest field with `-N` (default 4)
 int run_streamlines(const std::vector<std::string>& args)
 {
@@ -87,73 +165,9 @@ int run_streamlines(const std::vector<std::string>& args)
     if(const auto e = ReSy::write_separatrices_obj(out, separatrices, field.symmetry(), vm.count("segments") > 0); e != ReSy::Error_code::OK)
       return fail(e, out);
   }
-  std::map<std::string, std::size_t> stops;
-  double total_length = 0.;
-  std::size_t points = 0, seam_crossings = 0, closed = 0;
-  for(const auto& line : lines) {
-    ++stops[ReSy::streamline_stop_name(line.stop_forward)];
-    if(line.stop_forward != ReSy::Streamline_stop::CLOSED)
-      ++stops[ReSy::streamline_stop_name(line.stop_backward)];
-    closed += line.stop_forward == ReSy::Streamline_stop::CLOSED;
-    total_length += line.length;
-    points += line.points.size();
-    seam_crossings += line.seam_crossings;
-  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if(vm.count("json")) {
-    Json j;
-    j["mesh"] = mesh_name;
-    j["vertices"] = surface->number_of_used_vertices();
-    j["faces"] = surface->number_of_faces();
-    j["field"] = source;
-    j["n"] = field.symmetry();
-    j["families"] = ReSy::streamline_families(field.symmetry());
-    j["lines"] = lines.size();
-    j["closed_lines"] = closed;
-    j["points"] = points;
-    j["total_length"] = total_length;
-    j["seam_crossings"] = seam_crossings;
-    Json stop_counts = Json::object();
-    for(const auto& [name, count] : stops)
-      stop_counts[name] = count;
-    j["line_ends"] = stop_counts;
-    j["singularities"] = singularities.singularities.size();
-    if(vm.count("separatrices")) {
-      Json list = Json::array();
-      for(const auto& x : separatrices) {
-        Json s;
-        s["singularity"] = x.singularity;
-        s["face"] = x.face;
-        s["index_numerator"] = x.index_numerator;
-        s["direction"] = {x.radial.direction[0], x.radial.direction[1], x.radial.direction[2]};
-        s["outgoing"] = x.radial.outgoing;
-        s["points"] = x.line.points.size();
-        s["length"] = x.line.length;
-        s["stop"] = ReSy::streamline_stop_name(x.line.stop_forward);
-        list.push_back(s);
-      }
-      j["separatrices"] = list;
-    }
-    j["output"] = vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
-    j["separatrices_output"] = vm.count("separatrices") ? Json(vm["separatrices"].as<std::string>()) : Json(nullptr);
-    j["seconds_field"] = seconds_field;
-    j["seconds_trace"] = seconds_trace;
-    j["seconds"] = seconds;
-    print_json(j);
-  } else {
-    std::cout << "mesh:                 " << mesh_name << " (" << surface->number_of_used_vertices() << " vertices, "
-              << surface->number_of_faces() << " faces)\n"
-              << "field:                " << source << ", N = " << field.symmetry() << ", "
-              << singularities.singularities.size() << " singular triangles\n"
-              << "streamlines:          " << lines.size() << " (" << closed << " closed), total length " << total_length
-              << ", " << seam_crossings << " seam crossings\n";
-    if(vm.count("separatrices"))
-      std::cout << "separatrices:         " << separatrices.size() << "\n";
-    if(vm.count("output"))
-      std::cout << "wrote " << vm["output"].as<std::string>() << "\n";
-    if(vm.count("separatrices"))
-      std::cout << "wrote " << vm["separatrices"].as<std::string>() << "\n";
-  }
+  print_report(vm, mesh_name, *surface, field, source, lines, singularities, separatrices,
+               {seconds_field, seconds_trace, seconds});
   return 0;
 }
 
