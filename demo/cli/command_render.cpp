@@ -156,12 +156,10 @@ int run_render(const std::vector<std::string>& args)
 
   const auto start = std::chrono::steady_clock::now();
   Shown_surface shown;
-  if(!load_shown_surface(vm, shown, code))
+  Loaded_field loaded;
+  if(!load_shown_surface_and_field(vm, shown, loaded, code))
     return code;
   const std::string& name = shown.name;
-  Loaded_field loaded;
-  if(!vm["field"].as<std::string>().empty() && !load_field(vm, shown.surface, loaded, code))
-    return code;
   ReSy::Surface_renderer renderer(*shown.surface, shown.section, render);
   if(const auto error = renderer.rasterize(); error != ReSy::Error_code::OK)
     return fail(error, name);

@@ -145,6 +145,12 @@ bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::S
   return true;
 }
 
+bool load_shown_surface_and_field(const po::variables_map& vm, Shown_surface& shown, Loaded_field& loaded, int& exit_code)
+{
+  return load_shown_surface(vm, shown, exit_code) &&
+         (vm["field"].as<std::string>().empty() || load_field(vm, shown.surface, loaded, exit_code));
+}
+
 bool parse_pair(const std::string& text, char separator, double& a, double& b)
 {
   const auto at = text.find(separator);

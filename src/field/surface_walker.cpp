@@ -11,23 +11,6 @@ namespace internal {
 
 namespace {
 
-double dot_2(const Point_2d& a, const Point_2d& b) { return a[0] * b[0] + a[1] * b[1]; }
-Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v) { return {a[0] + t * v[0], a[1] + t * v[1]}; }
-
-std::array<double, 3> clamp_barycentric(std::array<double, 3> b)
-{
-  double sum = 0.;
-  for(double& x : b) {
-    x = std::max(0., x);
-    sum += x;
-  }
-  if(sum > 0.)
-    for(double& x : b)
-      x /= sum;
-  else
-    b = {{1. / 3, 1. / 3, 1. / 3}};
-  return b;
-}
 
 /*
  * The exit of the ray x -> y = x + remaining·v from the counter-clockwise chart triangle q. The
@@ -113,6 +96,21 @@ Walk_exit find_exit(const std::array<Point_2d, 3>& q, const std::array<Point_2d,
 }
 
 } // namespace
+
+std::array<double, 3> clamp_barycentric(std::array<double, 3> b)
+{
+  double sum = 0.;
+  for(double& x : b) {
+    x = std::max(0., x);
+    sum += x;
+  }
+  if(sum > 0.)
+    for(double& x : b)
+      x /= sum;
+  else
+    b = {{1. / 3, 1. / 3, 1. / 3}};
+  return b;
+}
 
 bool normalize_2(Point_2d& a)
 {

@@ -97,6 +97,14 @@ private:
   const Face_charts* m_charts;
 };
 
+inline double dot_2(const Point_2d& a, const Point_2d& b) { return a[0] * b[0] + a[1] * b[1]; }
+/// `a + t v`
+inline Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v) { return {a[0] + t * v[0], a[1] + t * v[1]}; }
+
+/// barycentric coordinates with negative entries set to zero and rescaled to sum 1 (the centroid
+/// when nothing is left)
+std::array<double, 3> clamp_barycentric(std::array<double, 3> b);
+
 /// `a` scaled to unit length, or false (and `a` unchanged) when its length is zero or not finite
 bool normalize_2(Point_2d& a);
 

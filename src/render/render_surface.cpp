@@ -59,6 +59,32 @@ double soup_bounding_radius(const Triangle_soup& soup)
   return r > 0. && std::isfinite(r) ? r : 1.;
 }
 
+/// the perspective-correct barycentric coordinates of the sample point (x, y) in the projected
+/// triangle (a, b, c), clamped into it; false for a triangle seen edge-on or when all vanish
+bool projected_barycentric(const Camera::Projection& a, const Camera::Projection& b, const Camera::Projection& c, double x,
+                           double y, bool orthographic, std::array<double, 3>& l)
+{
+  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if(area == 0.)
+    return false;
+  l[0] = ((b.x - x) * (c.y - y) - (b.y - y) * (c.x - x)) / area;
+  l[1] = ((c.x - x) * (a.y - y) - (c.y - y) * (a.x - x)) / area;
+  l[2] = 1. - l[0] - l[1];
+  if(!orthographic) {
+    l[0] /= a.depth;
+    l[1] /= b.depth;
+    l[2] /= c.depth;
+  }
+  for(double& v : l)
+    v = std::max(v, 0.);
+  const double sum = l[0] + l[1] + l[2];
+  if(!(sum > 0.))
+    return false;
+  for(double& v : l)
+    v /= sum;
+  return true;
+}
+
 std::uint8_t to_byte(double v) { return static_cast<std::uint8_t>(std::clamp(std::floor(v + 0.5), 0., 255.)); }
 
 /// draws into the sample buffer; shared by edges, polylines and markers
@@ -208,29 +234,10 @@ bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face,
   if(f == Surface_frame::no_face)
     return false;
   const Triangle_indices& t = m_surface->triangles()[f];
-  const Camera::Projection& a = m_frame.projected[t[0]];
-  const Camera::Projection& b = m_frame.projected[t[1]];
-  const Camera::Projection& c = m_frame.projected[t[2]];
-  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  std::array<double, 3> l{1. / 3, 1. / 3, 1. / 3};
-  if(area != 0.) {
-    l[0] = ((b.x - x) * (c.y - y) - (b.y - y) * (c.x - x)) / area;
-    l[1] = ((c.x - x) * (a.y - y) - (c.y - y) * (a.x - x)) / area;
-    l[2] = 1. - l[0] - l[1];
-    if(!m_frame.camera.orthographic) {
-      l[0] /= a.depth;
-      l[1] /= b.depth;
-      l[2] /= c.depth;
-    }
-    for(double& v : l)
-      v = std::max(v, 0.);
-    const double sum = l[0] + l[1] + l[2];
-    if(sum > 0.)
-      for(double& v : l)
-        v /= sum;
-    else
-      l = {1. / 3, 1. / 3, 1. / 3};
-  }
+  std::array<double, 3> l;
+  if(!projected_barycentric(m_frame.projected[t[0]], m_frame.projected[t[1]], m_frame.projected[t[2]], x, y,
+                            m_frame.camera.orthographic, l))
+    l = {1. / 3, 1. / 3, 1. / 3};
   face = f;
   barycentric = l;
   return true;
@@ -331,31 +338,16 @@ private:
       return n;
     int parity;
     const auto s = sorted_vertices(m_soup.triangles[f], parity);
-    const Camera::Projection& a = m_frame.projected[s[0]];
-    const Camera::Projection& b = m_frame.projected[s[1]];
-    const Camera::Projection& c = m_frame.projected[s[2]];
-    const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    if(area == 0.)
+    std::array<double, 3> l;
+    if(!projected_barycentric(m_frame.projected[s[0]], m_frame.projected[s[1]], m_frame.projected[s[2]], px, py,
+                              m_frame.camera.orthographic, l))
       return n;
-    double l[3] = {((b.x - px) * (c.y - py) - (b.y - py) * (c.x - px)) / area,
-                   ((c.x - px) * (a.y - py) - (c.y - py) * (a.x - px)) / area, 0.};
-    l[2] = 1. - l[0] - l[1];
-    if(!m_frame.camera.orthographic) {
-      l[0] /= a.depth;
-      l[1] /= b.depth;
-      l[2] /= c.depth;
-    }
-    for(double& x : l)
-      x = std::max(x, 0.);
-    const double sum = l[0] + l[1] + l[2];
-    if(sum > 0.) {
-      Vec m{0., 0., 0.};
-      for(int k = 0; k < 3; ++k)
-        for(int d = 0; d < 3; ++d)
-          m[d] += l[k] / sum * m_data.cover_normal[m_data.corner_vertex[f][k]][d];
-      if(dot(m, m) > 1e-12)
-        n = normalized(m);
-    }
+    Vec m{0., 0., 0.};
+    for(int k = 0; k < 3; ++k)
+      for(int d = 0; d < 3; ++d)
+        m[d] += l[k] * m_data.cover_normal[m_data.corner_vertex[f][k]][d];
+    if(dot(m, m) > 1e-12)
+      n = normalized(m);
     return n;
   }
 

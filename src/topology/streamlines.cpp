@@ -17,6 +17,7 @@ namespace ReSy {
 namespace {
 
 using internal::pi;
+using internal::clamp_barycentric;
 using internal::Point_2d;
 using internal::Walk_event;
 using internal::Walk_exit;
@@ -25,24 +26,10 @@ using internal::Walker_position;
 /// consecutive crossings without progress before a trace counts as stuck
 constexpr int max_idle_crossings = 8;
 
-double dot_2(const Point_2d& a, const Point_2d& b) { return a[0] * b[0] + a[1] * b[1]; }
-Point_2d sub_2(const Point_2d& a, const Point_2d& b) { return {a[0] - b[0], a[1] - b[1]}; }
-Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v) { return {a[0] + t * v[0], a[1] + t * v[1]}; }
+using internal::add_scaled;
+using internal::dot_2;
 
-std::array<double, 3> clamp_barycentric(std::array<double, 3> b)
-{
-  double sum = 0.;
-  for(double& x : b) {
-    x = std::max(0., x);
-    sum += x;
-  }
-  if(sum > 0.)
-    for(double& x : b)
-      x /= sum;
-  else
-    b = {{1. / 3, 1. / 3, 1. / 3}};
-  return b;
-}
+Point_2d sub_2(const Point_2d& a, const Point_2d& b) { return {a[0] - b[0], a[1] - b[1]}; }
 
 } // namespace
 
