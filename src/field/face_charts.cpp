@@ -67,38 +67,49 @@ std::array<Point_2d, 3> barycentric_gradients(const std::array<Point_2d, 3>& q)
   return g;
 }
 
-template <typename Frame>
-void Face_charts::build(const Frame& frame)
+Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
 {
-  const Triangle_soup& soup = m_surface->soup();
+  const Triangle_soup& soup = surface.soup();
   const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
-  m_corner.resize(3 * F);
-  m_frame.resize(2 * F);
+  m_corner.resize(2 * F);
   m_proper.resize(F);
   for(std::uint32_t f = 0; f < F; ++f) {
     const auto& t = soup.triangles[f];
     const Point_3d &p0 = soup.points[t[0]], &p1 = soup.points[t[1]], &p2 = soup.points[t[2]];
-    frame(f, p0, p1, p2, m_frame[2 * f], m_frame[2 * f + 1]);
-    const auto q = chart_corners(p0, p1, p2, m_frame[2 * f], m_frame[2 * f + 1]);
-    for(int k = 0; k < 3; ++k)
-      m_corner[3 * f + k] = q[k];
+    Vector_3d e1, e2;
+    face_frame(p0, p1, p2, e1, e2);
+    const auto q = chart_corners(p0, p1, p2, e1, e2);
+    m_corner[2 * f] = q[1];
+    m_corner[2 * f + 1] = q[2];
     m_proper[f] = orientation_2(q[0], q[1], q[2]) > 0 ? 1 : 0;
   }
 }
 
-Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
+Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surface()), m_field_surface(&surface)
 {
-  build([](std::uint32_t, const Point_3d& p0, const Point_3d& p1, const Point_3d& p2, Vector_3d& e1, Vector_3d& e2) {
-    face_frame(p0, p1, p2, e1, e2);
-  });
+  const Triangle_soup& soup = surface.soup();
+  const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
+  m_corner.resize(2 * F);
+  m_proper.resize(F);
+  for(std::uint32_t f = 0; f < F; ++f) {
+    const auto& t = soup.triangles[f];
+    const auto q = chart_corners(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]], surface.face_e1(f), surface.face_e2(f));
+    m_corner[2 * f] = q[1];
+    m_corner[2 * f + 1] = q[2];
+    m_proper[f] = orientation_2(q[0], q[1], q[2]) > 0 ? 1 : 0;
+  }
 }
 
-Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surface())
+void Face_charts::frame(std::uint32_t f, Vector_3d& e1, Vector_3d& e2) const
 {
-  build([&surface](std::uint32_t f, const Point_3d&, const Point_3d&, const Point_3d&, Vector_3d& e1, Vector_3d& e2) {
-    e1 = surface.face_e1(f);
-    e2 = surface.face_e2(f);
-  });
+  if(m_field_surface != nullptr) {
+    e1 = m_field_surface->face_e1(f);
+    e2 = m_field_surface->face_e2(f);
+    return;
+  }
+  const Triangle_soup& soup = m_surface->soup();
+  const auto& t = soup.triangles[f];
+  face_frame(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]], e1, e2);
 }
 
 bool Face_charts::is_seam_side(std::uint32_t side) const
@@ -109,15 +120,14 @@ bool Face_charts::is_seam_side(std::uint32_t side) const
 
 Point_2d Face_charts::to_chart(std::uint32_t f, const std::array<double, 3>& b) const
 {
-  const Point_2d& a = corner(f, 0);
-  const Point_2d& c1 = corner(f, 1);
-  const Point_2d& c2 = corner(f, 2);
+  const Point_2d a = corner(f, 0), c1 = corner(f, 1), c2 = corner(f, 2);
   return {b[0] * a[0] + b[1] * c1[0] + b[2] * c2[0], b[0] * a[1] + b[1] * c1[1] + b[2] * c2[1]};
 }
 
 std::array<double, 3> Face_charts::to_barycentric(std::uint32_t f, const Point_2d& x) const
 {
-  const Point_2d* q[3] = {&corner(f, 0), &corner(f, 1), &corner(f, 2)};
+  const std::array<Point_2d, 3> chart = corners(f);
+  const Point_2d* q[3] = {&chart[0], &chart[1], &chart[2]};
   auto area = [](const Point_2d& a, const Point_2d& b, const Point_2d& c) {
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
   };
@@ -134,30 +144,31 @@ std::array<double, 3> Face_charts::to_barycentric(std::uint32_t f, const Point_2
 
 Vector_3d Face_charts::to_3d(std::uint32_t f, const Point_2d& d) const
 {
-  const Vector_3d& e1 = m_frame[2 * f];
-  const Vector_3d& e2 = m_frame[2 * f + 1];
+  Vector_3d e1, e2;
+  frame(f, e1, e2);
   return {d[0] * e1[0] + d[1] * e2[0], d[0] * e1[1] + d[1] * e2[1], d[0] * e1[2] + d[1] * e2[2]};
 }
 
 Point_2d Face_charts::to_2d(std::uint32_t f, const Vector_3d& d) const
 {
-  return {dot(d, m_frame[2 * f]), dot(d, m_frame[2 * f + 1])};
+  Vector_3d e1, e2;
+  frame(f, e1, e2);
+  return {dot(d, e1), dot(d, e2)};
 }
 
-Point_2d Face_charts::hinge(std::uint32_t side, const Point_2d& d) const
+Point_2d Face_charts::hinge(std::uint32_t side, std::uint32_t other, const Point_2d& d) const
 {
   const std::uint32_t f = side / 3, k = side % 3;
-  const std::uint32_t other = opposite_side(side);
   const std::uint32_t g = other / 3, kk = other % 3;
   const Triangle_soup& soup = m_surface->soup();
   const std::uint32_t a = soup.triangles[f][k];
   // In g, the edge runs a -> b either along its side (same direction: a seam) or against it.
   const bool same = soup.triangles[g][kk] == a;
-  const Point_2d& ga = corner(g, static_cast<int>(same ? kk : (kk + 1) % 3));
-  const Point_2d& gb = corner(g, static_cast<int>(same ? (kk + 1) % 3 : kk));
-  const Point_2d& gc = corner(g, static_cast<int>((kk + 2) % 3));
-  const Point_2d ef = unit_2({corner(f, static_cast<int>((k + 1) % 3))[0] - corner(f, static_cast<int>(k))[0],
-                              corner(f, static_cast<int>((k + 1) % 3))[1] - corner(f, static_cast<int>(k))[1]});
+  const Point_2d ga = corner(g, static_cast<int>(same ? kk : (kk + 1) % 3));
+  const Point_2d gb = corner(g, static_cast<int>(same ? (kk + 1) % 3 : kk));
+  const Point_2d gc = corner(g, static_cast<int>((kk + 2) % 3));
+  const Point_2d fa = corner(f, static_cast<int>(k)), fb = corner(f, static_cast<int>((k + 1) % 3));
+  const Point_2d ef = unit_2({fb[0] - fa[0], fb[1] - fa[1]});
   // f's chart is counter-clockwise, so the right-hand perpendicular of v_k -> v_{k+1} leaves f.
   const Point_2d out_f{ef[1], -ef[0]};
   const Point_2d eg = unit_2({gb[0] - ga[0], gb[1] - ga[1]});
@@ -169,10 +180,9 @@ Point_2d Face_charts::hinge(std::uint32_t side, const Point_2d& d) const
   return {along * eg[0] + across_edge * in_g[0], along * eg[1] + across_edge * in_g[1]};
 }
 
-std::array<double, 3> Face_charts::across(std::uint32_t side, double s) const
+std::array<double, 3> Face_charts::across(std::uint32_t side, std::uint32_t other, double s) const
 {
   const std::uint32_t f = side / 3, k = side % 3;
-  const std::uint32_t other = opposite_side(side);
   const std::uint32_t g = other / 3, kk = other % 3;
   const Triangle_soup& soup = m_surface->soup();
   const bool same = soup.triangles[g][kk] == soup.triangles[f][k];

@@ -76,9 +76,12 @@ public:
   explicit Face_charts(const Field_surface& surface);
 
   const Surface& surface() const { return *m_surface; }
-  std::size_t number_of_faces() const { return m_corner.size() / 3; }
-  /// vertex `k` of face `f` in the chart of `f`
-  const Point_2d& corner(std::uint32_t f, int k) const { return m_corner[3 * f + static_cast<std::uint32_t>(k)]; }
+  std::size_t number_of_faces() const { return m_proper.size(); }
+  /// vertex `k` of face `f` in the chart of `f` (vertex 0 is the origin)
+  Point_2d corner(std::uint32_t f, int k) const
+  {
+    return k == 0 ? Point_2d{0., 0.} : m_corner[2 * f + static_cast<std::uint32_t>(k) - 1];
+  }
   /// the three corners of the chart of `f`
   std::array<Point_2d, 3> corners(std::uint32_t f) const { return {{corner(f, 0), corner(f, 1), corner(f, 2)}}; }
   /// true if the chart triangle of `f` has a positive orientation (exact test)
@@ -88,6 +91,12 @@ public:
   std::uint32_t opposite_side(std::uint32_t side) const { return m_surface->connectivity().opposite_side(side); }
   /// true if both triangles of the side's edge traverse it in the same direction (an orientation seam as stored)
   bool is_seam_side(std::uint32_t side) const;
+  /// the same for an interior side whose opposite side `other` is known
+  bool is_seam_side(std::uint32_t side, std::uint32_t other) const
+  {
+    const auto& t = m_surface->triangles();
+    return t[side / 3][side % 3] == t[other / 3][other % 3];
+  }
 
   Point_2d to_chart(std::uint32_t f, const std::array<double, 3>& b) const;
   /// barycentric coordinates of a chart point (not clamped; they sum to 1)
@@ -101,18 +110,20 @@ public:
   Point_2d to_2d(std::uint32_t f, const Vector_3d& d) const;
   /// the hinge map across `side` (see the class comment): a chart vector of the side's face in
   /// the chart of the opposite face; `side` must be interior
-  Point_2d hinge(std::uint32_t side, const Point_2d& d) const;
-  /// barycentric coordinates in the opposite face of the point at parameter `s` along `side`
-  /// (from `v_k` towards `v_{k+1}` of the side's face)
-  std::array<double, 3> across(std::uint32_t side, double s) const;
+  Point_2d hinge(std::uint32_t side, const Point_2d& d) const { return hinge(side, opposite_side(side), d); }
+  /// the same with `other = opposite_side(side)` known
+  Point_2d hinge(std::uint32_t side, std::uint32_t other, const Point_2d& d) const;
+  /// barycentric coordinates in the opposite face `other / 3` (`other = opposite_side(side)`) of
+  /// the point at parameter `s` along `side` (from `v_k` towards `v_{k+1}` of the side's face)
+  std::array<double, 3> across(std::uint32_t side, std::uint32_t other, double s) const;
+
+  /// the frame `(e1, e2)` of the chart of `f`
+  void frame(std::uint32_t f, Vector_3d& e1, Vector_3d& e2) const;
 
 private:
-  template <typename Frame>
-  void build(const Frame& frame);
-
   const Surface* m_surface;
-  std::vector<Point_2d> m_corner;
-  std::vector<Vector_3d> m_frame; // e1, e2 per face
+  const Field_surface* m_field_surface = nullptr; ///< whose frames the charts use, if any
+  std::vector<Point_2d> m_corner;                 ///< corners 1 and 2 of every chart (frames are not stored)
   std::vector<std::uint8_t> m_proper;
 };
 

@@ -162,11 +162,11 @@ Walk_event Surface_walker::cross(Walker_position& p, const Walk_exit& exit, Poin
     p.x = exit.crossing;
     return Walk_event::BOUNDARY;
   }
-  Point_2d carried = charts.hinge(side, d);
+  Point_2d carried = charts.hinge(side, other, d);
   if(!normalize_2(carried))
     return Walk_event::STUCK;
   d = carried;
-  p.barycentric = charts.across(side, exit.s);
+  p.barycentric = charts.across(side, other, exit.s);
   p.face = other / 3;
   p.entry = static_cast<int>(other % 3);
   p.x = charts.to_chart(p.face, p.barycentric);

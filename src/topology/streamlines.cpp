@@ -129,7 +129,7 @@ struct Streamline_tracer::Trace
       stop = Streamline_stop::STUCK;
     else {
       ++line.edge_crossings;
-      line.seam_crossings += charts.is_seam_side(side) ? 1 : 0;
+      line.seam_crossings += charts.is_seam_side(side, 3 * at.face + static_cast<std::uint32_t>(at.entry)) ? 1 : 0;
       if(++visits[at.face] > options.max_face_visits)
         stop = Streamline_stop::REVISITS;
       else if(!charts.is_proper(at.face))
