@@ -148,6 +148,52 @@ TEST_CASE("Streamline_tracer: a tracer running along mesh edges and through vert
   CHECK(traced > 20);
 }
 
+TEST_CASE("Streamline_tracer: a triangle without area is degenerate, and lines stop where they reach it")
+{
+  // A flat square with a triangle of zero area glued to a side of the boundary y = 0 (its third
+  // vertex is the midpoint of that side): an exact orientation test tells it from the others.
+  auto soup = ReSy_test::grid_surface("disk", 8, 8);
+  std::uint32_t glued = ReSy::Field_surface::invalid;
+  for(std::uint32_t f = 0; f < soup.triangles.size() && glued == ReSy::Field_surface::invalid; ++f)
+    for(int k = 0; k < 3; ++k) {
+      const auto a = soup.triangles[f][k], b = soup.triangles[f][(k + 1) % 3];
+      const auto &p = soup.points[a], &q = soup.points[b];
+      if(p[1] == 0. && q[1] == 0. && std::min(p[0], q[0]) > 0.3 && std::max(p[0], q[0]) < 0.7) {
+        soup.points.push_back({0.5 * (p[0] + q[0]), 0., 0.});
+        glued = static_cast<std::uint32_t>(soup.triangles.size());
+        soup.triangles.push_back({b, a, static_cast<std::uint32_t>(soup.points.size() - 1)});
+        break;
+      }
+    }
+  REQUIRE(glued != ReSy::Field_surface::invalid);
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  REQUIRE(ReSy::make_field_surface(soup, surface) == ReSy::Error_code::OK);
+  const auto field = field_from_directions(surface, 4, [](const ReSy::Point_3d&) { return ReSy::Vector_3d{1., 0., 0.}; });
+  const ReSy::Streamline_tracer tracer(field);
+  for(std::uint32_t f = 0; f < glued; ++f)
+    CHECK_FALSE(tracer.is_degenerate(f));
+  CHECK(tracer.is_degenerate(glued));
+  CHECK(tracer.is_degenerate(glued + 1)); // not a face
+  std::vector<ReSy::Streamline> lines;
+  ReSy::Streamline_placement placement;
+  placement.lines = 400;
+  REQUIRE(ReSy::trace_streamlines(field, placement, ReSy::Streamline_options(), lines) == ReSy::Error_code::OK);
+  int stopped = 0;
+  for(const auto& l : lines) {
+    CHECK(l.seed_face != glued);
+    for(const std::uint32_t f : l.faces)
+      CHECK(f != glued);
+    const std::pair<ReSy::Streamline_stop, ReSy::Point_3d> ends[2] = {{l.stop_forward, l.points.back()},
+                                                                     {l.stop_backward, l.points.front()}};
+    for(const auto& [stop, end] : ends)
+      if(stop == ReSy::Streamline_stop::DEGENERATE_FACE) {
+        ++stopped;
+        CHECK(std::abs(end[1]) < 1e-12); // it stops on the glued side
+      }
+  }
+  CHECK(stopped > 0);
+}
+
 TEST_CASE("Streamline_tracer: a field along the circles of a prism closes exactly")
 {
   // The prism is developable (every cone angle is 2π or π), so the interpolated field is exactly
