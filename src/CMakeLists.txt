@@ -37,7 +37,9 @@ foreach(layer ${RESY_LAYER_DIRS})
     endif()
   endif()
 endforeach()
-# Layers that stand on other layers besides the core.
+# Layers that stand on other layers besides the core. Both render and topology trace on the
+# field layer's one tracer core (src/field/face_charts.h, surface_walker.h, private headers);
+# topology also takes fields. tools/include_graph.py checks the #include lines against this list.
 set(RESY_LAYER_DEPENDS_render resy_field)
 set(RESY_LAYER_DEPENDS_topology resy_field)
 foreach(layer ${RESY_LAYER_DIRS})
