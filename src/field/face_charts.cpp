@@ -67,10 +67,23 @@ std::array<Point_2d, 3> barycentric_gradients(const std::array<Point_2d, 3>& q)
   return g;
 }
 
+namespace {
+
+std::vector<std::uint32_t> opposite_sides(const Soup_connectivity& connectivity, std::uint32_t F)
+{
+  std::vector<std::uint32_t> opposite(3 * static_cast<std::size_t>(F));
+  for(std::uint32_t side = 0; side < 3 * F; ++side)
+    opposite[side] = connectivity.opposite_side(side);
+  return opposite;
+}
+
+} // namespace
+
 Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
 {
   const Triangle_soup& soup = surface.soup();
   const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
+  m_opposite = opposite_sides(surface.connectivity(), F);
   m_corner.resize(2 * F);
   m_proper.resize(F);
   for(std::uint32_t f = 0; f < F; ++f) {
@@ -89,6 +102,7 @@ Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surf
 {
   const Triangle_soup& soup = surface.soup();
   const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
+  m_opposite = opposite_sides(surface.surface().connectivity(), F);
   m_corner.resize(2 * F);
   m_proper.resize(F);
   for(std::uint32_t f = 0; f < F; ++f) {
@@ -115,7 +129,7 @@ void Face_charts::frame(std::uint32_t f, Vector_3d& e1, Vector_3d& e2) const
 bool Face_charts::is_seam_side(std::uint32_t side) const
 {
   const Soup_connectivity& connectivity = m_surface->connectivity();
-  return connectivity.opposite_side(side) != invalid && connectivity.is_seam_as_stored(connectivity.edge_of_side(side));
+  return m_opposite[side] != invalid && connectivity.is_seam_as_stored(connectivity.edge_of_side(side));
 }
 
 Point_2d Face_charts::to_chart(std::uint32_t f, const std::array<double, 3>& b) const

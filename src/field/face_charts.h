@@ -88,7 +88,7 @@ public:
   bool is_proper(std::uint32_t f) const { return m_proper[f] != 0; }
   /// the side of the other triangle on the (manifold, interior) edge under side `3f+k`, or
   /// `invalid` on a boundary or non-manifold edge
-  std::uint32_t opposite_side(std::uint32_t side) const { return m_surface->connectivity().opposite_side(side); }
+  std::uint32_t opposite_side(std::uint32_t side) const { return m_opposite[side]; }
   /// true if both triangles of the side's edge traverse it in the same direction (an orientation seam as stored)
   bool is_seam_side(std::uint32_t side) const;
   /// the same for an interior side whose opposite side `other` is known
@@ -124,6 +124,7 @@ private:
   const Surface* m_surface;
   const Field_surface* m_field_surface = nullptr; ///< whose frames the charts use, if any
   std::vector<Point_2d> m_corner;                 ///< corners 1 and 2 of every chart (frames are not stored)
+  std::vector<std::uint32_t> m_opposite;          ///< `Soup_connectivity::opposite_side()` of every side
   std::vector<std::uint8_t> m_proper;
 };
 
