@@ -62,7 +62,10 @@ Surface_tracer::~Surface_tracer() = default;
 Surface_tracer::Surface_tracer(Surface_tracer&&) noexcept = default;
 Surface_tracer& Surface_tracer::operator=(Surface_tracer&&) noexcept = default;
 
-Point_3d Surface_tracer::position(const Surface_point& p) const { return internal::point_on(m_surface->soup(), p.face, p.barycentric); }
+Point_3d Surface_tracer::position(const Surface_point& p) const
+{
+  return internal::point_on(m_surface->soup(), p.face, p.barycentric);
+}
 
 Point_3d Surface_tracer::tangential(std::uint32_t face, const Point_3d& d) const
 {

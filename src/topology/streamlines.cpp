@@ -278,6 +278,8 @@ Streamline_stop Streamline_tracer::trace_from(std::uint32_t face, const std::arr
 
 Point_3d Streamline_tracer::point(std::uint32_t face, const std::array<double, 3>& b) const
 {
+  if(!m_walk || face >= m_walk->charts.number_of_faces())
+    return {0., 0., 0.};
   return m_walk->charts.point(face, b);
 }
 

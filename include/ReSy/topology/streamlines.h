@@ -108,7 +108,8 @@ public:
   double step() const { return m_step; }
   double max_length() const { return m_max_length; }
   const Singularity_report& singularities() const { return m_singularities; }
-  /// the point at barycentric coordinates `b` (weights of the stored vertices) of `face`
+  /// the point at barycentric coordinates `b` (weights of the stored vertices) of `face` (the
+  /// origin for a face that is not one of the surface, or an empty field)
   Point_3d point(std::uint32_t face, const std::array<double, 3>& b) const;
   /// true for a triangle the tracer cannot enter: its chart (the triangle in its face frame) has
   /// no positive area (exact test)
