@@ -9,6 +9,7 @@
 #include <ReSy/field/field_io.h>
 #include <ReSy/field/solve_reflection_field.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -92,6 +93,11 @@ int run_view(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length/--line-length", "must be positive");
   const std::string path = vm["mesh"].as<std::string>(), dir = vm["output"].as<std::string>();
   const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
+
+  std::error_code ec; // fail before the field is computed, not after
+  std::filesystem::create_directories(dir, ec);
+  if(ec || !std::filesystem::is_directory(dir))
+    return fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, dir, "cannot create the folder" + (ec ? ": " + ec.message() : std::string()));
 
   std::shared_ptr<const ReSy::Surface> surface;
   if(!load_surface(path, surface, code))

@@ -472,6 +472,123 @@ bool read_viewer_soup(const std::string& path, const std::string& name, const st
   return true;
 }
 
+namespace {
+
+/// Writes the data scripts of one page and collects the manifest's lists.
+struct Page_writer
+{
+  fs::path out;
+  ReSy::Error_detail* detail;
+  Json files = Json::array(), layers = Json::array(), soups = Json::array(), sequences = Json::array();
+  Json field_summary = nullptr;
+
+  ReSy::Error_code write(const std::string& name, const std::string& content) const
+  {
+    if(write_file_atomically((out / name).string(), content) != ReSy::Error_code::OK)
+      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot write " + (out / name).string());
+    return ReSy::Error_code::OK;
+  }
+  /// a data script loaded at start
+  ReSy::Error_code data(const std::string& file, const Json& object)
+  {
+    files.push_back(file);
+    return write(file, data_script(object));
+  }
+  void layer(const std::string& name, const std::string& label, bool visible, std::size_t count = std::size_t(-1))
+  {
+    Json l = {{"name", name}, {"label", label}, {"visible", visible}};
+    if(count != std::size_t(-1))
+      l["count"] = count;
+    layers.push_back(l);
+  }
+
+  ReSy::Error_code surface_layers(const Surface_buffers& b)
+  {
+    Json object;
+    object["name"] = "surface";
+    object["buffers"] = {{"positions", packed("f32", b.positions, 3)},   {"normals", packed("i8", b.normals, 3)},
+                         {"index", packed("u32", b.index, 1)},           {"base_vertex", packed("u32", b.base_vertex, 1)},
+                         {"reversed_bits", packed("u8", b.reversed_bits, 1)}, {"seam", packed("u32", b.seam, 1)},
+                         {"boundary", packed("u32", b.boundary, 1)},     {"nonmanifold", packed("u32", b.nonmanifold, 1)}};
+    layer("surface", "surface (orange: front of the shown copy, blue: back)", true);
+    layer("seam", "seam (green)", true, b.seam.size() / 2);
+    layer("boundary", "boundary (black)", true, b.boundary.size() / 2);
+    if(!b.nonmanifold.empty())
+      layer("nonmanifold", "non-manifold edges (red)", true, b.nonmanifold.size() / 2);
+    return data("data/surface.js", object);
+  }
+
+  ReSy::Error_code field_layers(const ReSy::Reflection_field& field, const Viewer_field_options& options)
+  {
+    Json object;
+    if(const auto e = viewer_field_layers(field, options, object); e != ReSy::Error_code::OK)
+      return ReSy::internal::fail(e, detail, "cannot trace the streamlines of the field");
+    object["name"] = "field";
+    field_summary = {{"n", object["n"]}, {"singularities", object["singularities"].size()},
+                     {"index_sum_numerator", object["index_sum_numerator"]}, {"streamlines", object["streamlines"]},
+                     {"glyph_vertices", object["glyph_vertices"]}};
+    layer("streamlines", "streamlines", true);
+    layer("glyphs", "glyphs (N directions per vertex)", false);
+    layer("singularities", "singularities (red +, blue -)", true);
+    return data("data/field.js", object);
+  }
+
+  ReSy::Error_code soup_layer(const Viewer_soup_layer& soup)
+  {
+    layer(soup.name, soup.label, true);
+    soups.push_back({{"name", soup.name}, {"source", soup.source}, {"vertices", soup.soup.points.size()},
+                     {"faces", soup.soup.triangles.size()}, {"edges", soup.edges.size()}});
+    return data("data/soup_" + soup.name + ".js", {{"name", soup.name}, {"buffers", soup_buffers(soup.soup, soup.edges)}});
+  }
+
+  Json manifest(const ReSy::Surface& surface, const Surface_buffers& b, const Viewer_options& options) const
+  {
+    const auto& connectivity = surface.connectivity();
+    const auto& box = surface.bounding_box();
+    Json m;
+    m["format"] = "resy-view";
+    m["version"] = 1;
+    m["title"] = options.title.empty() ? options.mesh_name : options.title;
+    m["mesh_name"] = options.mesh_name;
+    m["mesh"] = "mesh.ply";
+    m["vertices"] = surface.number_of_vertices();
+    m["used_vertices"] = surface.number_of_used_vertices();
+    m["faces"] = surface.number_of_faces();
+    m["edges"] = connectivity.number_of_edges();
+    m["euler_characteristic"] = static_cast<long>(surface.number_of_used_vertices()) - static_cast<long>(connectivity.number_of_edges()) +
+                                static_cast<long>(surface.number_of_faces());
+    m["buffer_vertices"] = b.base_vertex.size();
+    m["seam_edges"] = b.seam.size() / 2;
+    m["boundary_edges"] = b.boundary.size() / 2;
+    m["nonmanifold_edges"] = b.nonmanifold.size() / 2;
+    m["bounding_box"] = {box[0], box[1], box[2], box[3], box[4], box[5]};
+    m["n"] = field_summary.is_null() ? Json(0) : field_summary["n"];
+    m["field"] = field_summary;
+    m["field_options"] = {{"streamlines", options.field.streamlines}, {"streamline_length", options.field.streamline_length},
+                          {"max_glyph_vertices", options.field.max_glyph_vertices}, {"glyph_length", options.field.glyph_length}};
+    m["colors"] = {{"front", "#ec9646"},       {"back", "#508cd4"},        {"seam", "#00a03c"},
+                   {"boundary", "#141414"},    {"nonmanifold", "#dc143c"}, {"streamlines", "#202020"},
+                   {"glyphs", "#303030"},      {"positive", "#c81e1e"},    {"negative", "#1e50c8"}};
+    m["layers"] = layers;
+    m["soups"] = soups;
+    m["sequences"] = sequences;
+    m["files"] = files;
+    return m;
+  }
+};
+
+std::uintmax_t folder_bytes(const fs::path& dir)
+{
+  std::error_code ec;
+  std::uintmax_t bytes = 0;
+  for(auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if(it->is_regular_file(ec))
+      bytes += it->file_size(ec);
+  return bytes;
+}
+
+} // namespace
+
 ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<const ReSy::Surface>& surface,
                               const ReSy::Reflection_field* field, const Viewer_options& options, Json& report,
                               ReSy::Error_detail* detail)
@@ -487,138 +604,48 @@ ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<cons
     return ReSy::internal::fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, detail, "the field belongs to another mesh");
   if(const auto e = check_inputs(dir, web, options, detail); e != ReSy::Error_code::OK)
     return e;
-  const fs::path out(dir);
+  Page_writer page{fs::path(dir), detail};
   std::error_code ec;
-  fs::create_directories(out / "data", ec);
+  fs::create_directories(page.out / "data", ec);
   if(ec)
-    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot create " + (out / "data").string() + ": " + ec.message());
-  const auto write = [&](const std::string& name, const std::string& content) {
-    if(write_file_atomically((out / name).string(), content) != ReSy::Error_code::OK)
-      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot write " + (out / name).string());
-    return ReSy::Error_code::OK;
-  };
+    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot create " + (page.out / "data").string() + ": " + ec.message());
 
-  const ReSy::Section section = ReSy::display_section(*surface);
-  const Surface_buffers b = surface_buffers(*surface, section);
-  Json files = Json::array(), layers = Json::array();
-  {
-    Json data;
-    data["name"] = "surface";
-    data["buffers"]["positions"] = packed("f32", b.positions, 3);
-    data["buffers"]["normals"] = packed("i8", b.normals, 3);
-    data["buffers"]["index"] = packed("u32", b.index, 1);
-    data["buffers"]["base_vertex"] = packed("u32", b.base_vertex, 1);
-    data["buffers"]["reversed_bits"] = packed("u8", b.reversed_bits, 1);
-    data["buffers"]["seam"] = packed("u32", b.seam, 1);
-    data["buffers"]["boundary"] = packed("u32", b.boundary, 1);
-    data["buffers"]["nonmanifold"] = packed("u32", b.nonmanifold, 1);
-    if(const auto e = write("data/surface.js", data_script(data)); e != ReSy::Error_code::OK)
+  const Surface_buffers b = surface_buffers(*surface, ReSy::display_section(*surface));
+  if(const auto e = page.surface_layers(b); e != ReSy::Error_code::OK)
+    return e;
+  if(field && !field->is_empty())
+    if(const auto e = page.field_layers(*field, options.field); e != ReSy::Error_code::OK)
       return e;
-    files.push_back("data/surface.js");
-  }
-  layers.push_back({{"name", "surface"}, {"label", "surface (orange: front of the shown copy, blue: back)"}, {"visible", true}});
-  layers.push_back({{"name", "seam"}, {"label", "seam (green)"}, {"visible", true}, {"count", b.seam.size() / 2}});
-  layers.push_back({{"name", "boundary"}, {"label", "boundary (black)"}, {"visible", true}, {"count", b.boundary.size() / 2}});
-  if(!b.nonmanifold.empty())
-    layers.push_back({{"name", "nonmanifold"}, {"label", "non-manifold edges (red)"}, {"visible", true}, {"count", b.nonmanifold.size() / 2}});
-
-  Json field_summary = nullptr;
-  if(field && !field->is_empty()) {
-    Json data;
-    if(const auto e = viewer_field_layers(*field, options.field, data); e != ReSy::Error_code::OK)
-      return ReSy::internal::fail(e, detail, "cannot trace the streamlines of the field");
-    data["name"] = "field";
-    if(const auto e = write("data/field.js", data_script(data)); e != ReSy::Error_code::OK)
+  for(const auto& soup : options.soups)
+    if(const auto e = page.soup_layer(soup); e != ReSy::Error_code::OK)
       return e;
-    files.push_back("data/field.js");
-    field_summary = {{"n", data["n"]},
-                     {"singularities", data["singularities"].size()},
-                     {"index_sum_numerator", data["index_sum_numerator"]},
-                     {"streamlines", data["streamlines"]},
-                     {"glyph_vertices", data["glyph_vertices"]}};
-    layers.push_back({{"name", "streamlines"}, {"label", "streamlines"}, {"visible", true}});
-    layers.push_back({{"name", "glyphs"}, {"label", "glyphs (N directions per vertex)"}, {"visible", false}});
-    layers.push_back({{"name", "singularities"}, {"label", "singularities (red +, blue -)"}, {"visible", true}});
-  }
-  Json soups = Json::array();
-  for(const auto& soup : options.soups) {
-    Json data;
-    data["name"] = soup.name;
-    data["buffers"] = soup_buffers(soup.soup, soup.edges);
-    const std::string file = "data/soup_" + soup.name + ".js";
-    if(const auto e = write(file, data_script(data)); e != ReSy::Error_code::OK)
-      return e;
-    files.push_back(file);
-    layers.push_back({{"name", soup.name}, {"label", soup.label}, {"visible", true}, {"kind", "soup"}});
-    soups.push_back({{"name", soup.name}, {"source", soup.source}, {"vertices", soup.soup.points.size()},
-                     {"faces", soup.soup.triangles.size()}, {"edges", soup.edges.size()}});
-  }
-  Json sequences = Json::array();
-  const fs::path frames_folder = options.frames_folder.empty() ? out : fs::path(options.frames_folder);
+  const fs::path frames_folder = options.frames_folder.empty() ? page.out : fs::path(options.frames_folder);
   for(const auto& [prefix, label] : {std::pair<std::string, std::string>{"frame", "frames"}, {"layout", "cover layouts"}}) {
     Json entry;
-    if(const auto e = write_sequence(out, frames_folder, prefix, label, *surface, b, options.max_frames, entry, detail); e != ReSy::Error_code::OK)
+    if(const auto e = write_sequence(page.out, frames_folder, prefix, label, *surface, b, options.max_frames, entry, detail); e != ReSy::Error_code::OK)
       return e;
     if(!entry.is_null())
-      sequences.push_back(entry);
+      page.sequences.push_back(entry);
   }
-  if(const auto e = ReSy::write_triangle_soup((out / "mesh.ply").string(), surface->soup(), {true, 17}); e != ReSy::Error_code::OK)
-    return ReSy::internal::fail(e, detail, "cannot write " + (out / "mesh.ply").string());
-
-  const auto& connectivity = surface->connectivity();
-  Json manifest;
-  manifest["format"] = "resy-view";
-  manifest["version"] = 1;
-  manifest["title"] = options.title.empty() ? options.mesh_name : options.title;
-  manifest["mesh_name"] = options.mesh_name;
-  manifest["mesh"] = "mesh.ply";
-  manifest["vertices"] = surface->number_of_vertices();
-  manifest["used_vertices"] = surface->number_of_used_vertices();
-  manifest["faces"] = surface->number_of_faces();
-  manifest["edges"] = connectivity.number_of_edges();
-  manifest["euler_characteristic"] = static_cast<long>(surface->number_of_used_vertices()) - static_cast<long>(connectivity.number_of_edges()) +
-                                     static_cast<long>(surface->number_of_faces());
-  manifest["buffer_vertices"] = b.base_vertex.size();
-  manifest["seam_edges"] = b.seam.size() / 2;
-  manifest["boundary_edges"] = b.boundary.size() / 2;
-  manifest["nonmanifold_edges"] = b.nonmanifold.size() / 2;
-  const auto& box = surface->bounding_box();
-  manifest["bounding_box"] = {box[0], box[1], box[2], box[3], box[4], box[5]};
-  manifest["n"] = field_summary.is_null() ? Json(0) : field_summary["n"];
-  manifest["field"] = field_summary;
-  manifest["field_options"] = {{"streamlines", options.field.streamlines},
-                               {"streamline_length", options.field.streamline_length},
-                               {"max_glyph_vertices", options.field.max_glyph_vertices},
-                               {"glyph_length", options.field.glyph_length}};
-  manifest["colors"] = {{"front", "#ec9646"}, {"back", "#508cd4"}, {"seam", "#00a03c"}, {"boundary", "#141414"},
-                        {"nonmanifold", "#dc143c"}, {"streamlines", "#202020"}, {"glyphs", "#303030"},
-                        {"positive", "#c81e1e"}, {"negative", "#1e50c8"}};
-  manifest["layers"] = layers;
-  manifest["soups"] = soups;
-  manifest["sequences"] = sequences;
-  manifest["files"] = files;
-  if(const auto e = write("scene.js", "RESY_VIEW.scene(" + manifest.dump() + ");\n"); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::write_triangle_soup((page.out / "mesh.ply").string(), surface->soup(), {true, 17}); e != ReSy::Error_code::OK)
+    return ReSy::internal::fail(e, detail, "cannot write " + (page.out / "mesh.ply").string());
+  const Json manifest = page.manifest(*surface, b, options);
+  if(const auto e = page.write("scene.js", "RESY_VIEW.scene(" + manifest.dump() + ");\n"); e != ReSy::Error_code::OK)
     return e;
-  if(const auto e = write("view.json", manifest.dump(2) + "\n"); e != ReSy::Error_code::OK)
+  if(const auto e = page.write("view.json", manifest.dump(2) + "\n"); e != ReSy::Error_code::OK)
     return e;
-  if(const auto e = copy_web_assets(web, out, detail); e != ReSy::Error_code::OK)
+  if(const auto e = copy_web_assets(web, page.out, detail); e != ReSy::Error_code::OK)
     return e;
 
   report = Json::object();
   report["output"] = dir;
-  report["index"] = (out / "index.html").string();
-  for(const char* key : {"vertices", "faces", "euler_characteristic", "buffer_vertices", "seam_edges", "boundary_edges", "nonmanifold_edges", "n"})
+  report["index"] = (page.out / "index.html").string();
+  for(const char* key : {"vertices", "faces", "euler_characteristic", "buffer_vertices", "seam_edges", "boundary_edges", "nonmanifold_edges", "n", "field", "soups"})
     report[key] = manifest[key];
-  report["field"] = field_summary;
-  report["soups"] = soups;
   report["sequences"] = Json::array();
-  for(const auto& s : sequences)
+  for(const auto& s : page.sequences)
     report["sequences"].push_back({{"name", s["name"]}, {"count", s["count"]}});
-  std::uintmax_t bytes = 0;
-  for(auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if(it->is_regular_file(ec))
-      bytes += it->file_size(ec);
-  report["bytes"] = bytes;
+  report["bytes"] = folder_bytes(page.out);
   report["web_assets"] = web;
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return ReSy::Error_code::OK;

@@ -39,7 +39,7 @@ struct Viewer_field_options
 {
   std::size_t streamlines = 400;            ///< lines traced with `ReSy::trace_streamlines`
   double streamline_length = 0.15;          ///< length limit per direction, as a fraction of sqrt(surface area)
-  std::size_t max_glyph_vertices = 200000;  ///< glyphs at every k-th vertex so that at most this many carry them
+  std::size_t max_glyph_vertices = 50000;   ///< glyphs at every k-th vertex so that at most this many carry them
   double glyph_length = 0.4;                ///< glyph length as a fraction of the mean edge length
 };
 

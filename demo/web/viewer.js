@@ -215,6 +215,14 @@
     resize();
     window.addEventListener('resize', resize);
     buildPanel();
+    if (params.get('clip')) { // clip=AXIS,OFFSET[,flip]
+      const c = params.get('clip').split(',');
+      document.getElementById('clip-on').checked = true;
+      document.getElementById('clip-axis').value = c[0];
+      document.getElementById('clip-offset').value = c[1] || 0;
+      document.getElementById('clip-flip').checked = c[2] === 'flip';
+      document.getElementById('clip-on').dispatchEvent(new Event('input'));
+    }
     bindPointer();
     state.builtMs = performance.now();
     state.ready = true;
@@ -708,6 +716,17 @@
     fitCamera();
     return { clicked: clicked, loop: loopText() };
   }
+  function hoverTest() { // the tooltip of every singularity, hovered at its projected position
+    renderer.render(scene, camera);
+    const tip = document.getElementById('tooltip');
+    return { tooltips: (state.singularities || []).map(s => {
+      const p = new THREE.Vector3().fromArray(s.position);
+      lookAt(p, p.clone().sub(center).normalize());
+      const q = toScreen(p);
+      hover(q.x, q.y);
+      return tip.style.display === 'block' ? tip.textContent : null;
+    }) };
+  }
   function benchTest() {
     const seconds = Number(params.get('seconds') || 5);
     return new Promise(resolve => {
@@ -763,6 +782,7 @@
       if (test === 'render') requestAnimationFrame(() => requestAnimationFrame(() => done(Object.assign(timings(), { layers: Object.keys(state.layers) }))));
       else if (test === 'place-element') done(placeTest());
       else if (test === 'draw-loop') done(loopTest());
+      else if (test === 'hover') requestAnimationFrame(() => done(hoverTest()));
       else if (test === 'frame') V.showFrame(params.get('sequence') || 'frame', Number(params.get('index') || 1)).then(ok => done({ shown: ok }));
       else if (test === 'recompute') { const placed = placeTest(); V.recompute().then(r => { const j = Object.assign({}, r.json); delete j.buffers; done({ placed: placed, status: r.status, response: j }); }); }
       else if (test === 'bench') {

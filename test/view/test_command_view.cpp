@@ -429,3 +429,32 @@ TEST_CASE("resy view: refusals", "[view][tool]")
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(resy("view --help").exit_code == 0);
 }
+
+TEST_CASE("resy view page: hovering a singularity shows its index k/N, the clipping plane cuts the surface", "[view][chromium][field]")
+{
+  RESY_REQUIRE_CHROMIUM();
+  const fs::path& dir = klein_folder();
+  const Page_result page = page_result(page_url(dir, "test=hover"));
+  REQUIRE(page.title == "RESY_TEST_DONE");
+  // The same singular triangles and indices as resy field computes for the smoothest 4-ReSy field.
+  const Run r = resy("field " + (dir / "mesh.ply").string() + " -N 4 --json");
+  REQUIRE(r.exit_code == 0);
+  std::set<std::string> expected, shown;
+  const Json field = Json::parse(r.out);
+  for(const auto& s : field["singularities"])
+    expected.insert("index " + s["index_fraction"].get<std::string>() + "  (triangle " + std::to_string(s["face"].get<int>()) + ")");
+  for(const auto& t : page.output["tooltips"])
+    if(t.is_string())
+      shown.insert(t.get<std::string>());
+  CHECK(page.output["tooltips"].size() == expected.size());
+  CHECK(shown == expected);
+  CHECK(expected.size() > 0);
+
+  const std::string whole = ReSy_test::temporary_path("-whole.png"), clipped = ReSy_test::temporary_path("-clipped.png");
+  run_chromium(page_url(dir, "test=render&bare=1"), "--screenshot=" + whole);
+  run_chromium(page_url(dir, "test=render&bare=1&clip=z,0.1"), "--screenshot=" + clipped);
+  const Pixel_counts a = count_pixels(whole), b = count_pixels(clipped);
+  INFO("covered " << a.covered << " whole, " << b.covered << " clipped above z = centre + 0.1 r");
+  CHECK(b.covered < a.covered * 3 / 4);
+  CHECK(b.covered > a.total / 50);
+}
