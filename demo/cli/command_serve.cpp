@@ -339,7 +339,11 @@ void handle_connection(int fd, Server& server)
   if(read_request(fd, server, request, response))
     response = route(server, request);
   ++server.requests;
-  std::cerr << "resy serve: " << (request.method.empty() ? "-" : request.method) << " " << (request.target.empty() ? "-" : request.target)
+  std::string target = request.target.substr(0, 200);
+  for(auto& c : target) // the log shows what was asked, not control characters
+    if(!std::isprint(static_cast<unsigned char>(c)))
+      c = '?';
+  std::cerr << "resy serve: " << (request.method.empty() ? "-" : request.method.substr(0, 16)) << " " << (target.empty() ? "-" : target)
             << " -> " << response.status << "\n";
   send_response(fd, response);
   // Let the client read the reply before the socket closes: closing with unread input (a refused

@@ -29,7 +29,7 @@ bool view_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::S
   ReSy::Error_detail detail;
   if(const auto e = ReSy::make_field_surface(surface, field_surface, &detail); e != ReSy::Error_code::OK) {
     if(mode == "auto") {
-      std::cerr << "resy view: note: no field is drawn: " << detail.message << " (fields need a manifold surface; run 'resy repair')\n";
+      std::cerr << "resy view: note: no field is drawn: " << detail.message << " (fields need a manifold surface)\n";
       source = "none";
       return true;
     }
