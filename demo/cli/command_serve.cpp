@@ -98,6 +98,7 @@ struct Server
   Viewer_field_options field_options;
   std::size_t max_body = 1 << 20;
   std::size_t requests = 0;
+  int port = 0;
 };
 
 bool send_all(int fd, const char* data, std::size_t size)
@@ -319,6 +320,14 @@ Response compute_field(const Server& server, const Request& request)
 
 Response route(const Server& server, const Request& request)
 {
+  // Only pages of this server talk to it: a Host other than the loopback address (DNS rebinding)
+  // is refused, and a POST must carry a header that cross-origin pages cannot send unasked.
+  const auto host = request.headers.find("host");
+  const std::string port = ":" + std::to_string(server.port);
+  if(host != request.headers.end() && host->second != "127.0.0.1" + port && host->second != "localhost" + port)
+    return error_response(403, "unexpected Host '" + host->second.substr(0, 100) + "'; use http://127.0.0.1" + port + "/");
+  if(request.method == "POST" && request.headers.count("x-resy-request") == 0)
+    return error_response(403, "POST needs the header X-ReSy-Request (sent by the viewer page)");
   if(request.method == "POST")
     return request.path == "/api/field" ? compute_field(server, request)
                                         : error_response(404, "unknown route: POST " + request.path + " (the one POST route is /api/field)");
@@ -457,6 +466,7 @@ int run_serve(const std::vector<std::string>& args)
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &old_pipe);
 
+  server.port = bound;
   const std::string url = "http://127.0.0.1:" + std::to_string(bound) + "/";
   if(vm.count("json")) {
     Json j;

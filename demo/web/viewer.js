@@ -597,7 +597,7 @@
   V.recompute = function () {
     const message = document.getElementById('server-message');
     message.textContent = 'computing…';
-    return fetch('api/field', { method: 'POST', headers: { 'Content-Type': 'text/plain' }, body: constraintText() })
+    return fetch('api/field', { method: 'POST', headers: { 'Content-Type': 'text/plain', 'X-ReSy-Request': '1' }, body: constraintText() })
       .then(r => r.json().then(j => ({ status: r.status, json: j })))
       .then(r => {
         if (!r.json.ok) { message.textContent = 'server: ' + r.status + ' ' + r.json.message; return r; }

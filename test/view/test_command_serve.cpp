@@ -144,11 +144,15 @@ Http_reply http(int port, const std::string& raw)
   return r;
 }
 
-Http_reply get(int port, const std::string& target) { return http(port, "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"); }
+Http_reply get(int port, const std::string& target)
+{
+  return http(port, "GET " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n\r\n");
+}
 
 Http_reply post(int port, const std::string& target, const std::string& body)
 {
-  return http(port, "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: text/plain\r\nContent-Length: " +
+  return http(port, "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                      "\r\nX-ReSy-Request: 1\r\nContent-Type: text/plain\r\nContent-Length: " +
                       std::to_string(body.size()) + "\r\n\r\n" + body);
 }
 
@@ -202,7 +206,11 @@ TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing writte
   CHECK(r.status == 404);
   CHECK(r.json["message"].get<std::string>().find("unknown route") != std::string::npos);
   CHECK(get(port, "/api/field").status == 404);
-  CHECK(http(port, "POST /api/field HTTP/1.1\r\n\r\n").status == 411);
+  CHECK(http(port, "POST /api/field HTTP/1.1\r\nX-ReSy-Request: 1\r\n\r\n").status == 411);
+  // Requests that a page of another origin could make: another Host (DNS rebinding), a POST
+  // without the viewer's header.
+  CHECK(http(port, "GET / HTTP/1.1\r\nHost: evil.example:" + std::to_string(port) + "\r\n\r\n").status == 403);
+  CHECK(http(port, "POST /api/field HTTP/1.1\r\nContent-Length: 11\r\n\r\nsymmetry 4\n").status == 403);
   r = post(port, "/api/field", std::string(5000, '#'));
   CHECK(r.status == 413);
   CHECK(r.json["message"].get<std::string>().find("limit") != std::string::npos);
