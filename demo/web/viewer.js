@@ -65,8 +65,9 @@
     if (index) g.setIndex(new THREE.BufferAttribute(index, 1));
     return new THREE.LineSegments(g, new THREE.LineBasicMaterial({ color: color(colorName) }));
   }
-  function twoSidedMaterial(front, back) {
+  function twoSidedMaterial(front, back, flat) {
     const m = new THREE.MeshPhongMaterial({ color: front, side: THREE.DoubleSide, shininess: 40, specular: new THREE.Color(0.15, 0.15, 0.15),
+      flatShading: !!flat,
       polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 });
     m.onBeforeCompile = shader => {
       shader.uniforms.resyBackColor = { value: back };
@@ -146,17 +147,24 @@
     const positions = new THREE.BufferAttribute(b.positions, 3);
     g.setAttribute('position', positions);
     g.setIndex(new THREE.BufferAttribute(b.index, 1));
-    g.computeVertexNormals();
-    const group = new THREE.Group();
-    const hue = { cover: ['#9c7bd0', '#5f4a86'], remesh: ['#8fbf8f', '#4f7a4f'] }[name] || ['#c0c0c0', '#808080'];
-    group.add(new THREE.Mesh(g, twoSidedMaterial(new THREE.Color(hue[0]), new THREE.Color(hue[1]))));
+    const group = new THREE.Group(); // flat shading: vertex normals of a misoriented soup would cancel
+    // One colour on both sides: the triangles of a soup need not be oriented alike.
+    const hue = new THREE.Color({ cover: '#9c7bd0', remesh: '#8fbf8f' }[name] || '#b0b0b0');
+    group.add(new THREE.Mesh(g, twoSidedMaterial(hue, hue, true)));
+    g.computeBoundingBox();
+    state.extraBox = (state.extraBox || g.boundingBox.clone()).union(g.boundingBox);
     if (b.edges && b.edges.length) group.add(lineLayer(positions, b.edges, 'glyphs'));
     group.geometry = null;
     setLayer(name, group);
   }
 
   function fitCamera() {
-    const box = state.manifest.bounding_box;
+    let box = state.manifest.bounding_box;
+    if (state.extraBox) { // the extra soups too (a cover layout may lie beside the surface)
+      const b = state.extraBox;
+      box = [Math.min(box[0], b.min.x), Math.min(box[1], b.min.y), Math.min(box[2], b.min.z),
+        Math.max(box[3], b.max.x), Math.max(box[4], b.max.y), Math.max(box[5], b.max.z)];
+    }
     center = new THREE.Vector3((box[0] + box[3]) / 2, (box[1] + box[4]) / 2, (box[2] + box[5]) / 2);
     radius = Math.max(1e-9, 0.5 * Math.hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]));
     const view = (params.get('view') || '30,25').split(',').map(Number);
