@@ -120,6 +120,11 @@
     const test = params.get('test');
     if (!test) return;
     ({ renderer, scene, camera, controls, center, radius } = V.three());
+    // toggle=a,b: click the layer checkboxes, as a user does
+    (params.get('toggle') || '').split(',').filter(x => x).forEach(name => {
+      const box = document.getElementById('layer-' + name);
+      if (box) box.click();
+    });
     const done = result => {
       renderer.render(scene, camera);
       state.dirty = true;

@@ -187,7 +187,7 @@ TEST_CASE("resy view page: the Klein bottle shows both side colours, and the sea
   const fs::path& dir = klein_folder();
   const std::string with = ReSy_test::temporary_path("-with-seam.png"), without = ReSy_test::temporary_path("-without-seam.png");
   run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities"), "--screenshot=" + with);
-  run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities,seam"), "--screenshot=" + without);
+  run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities&toggle=seam"), "--screenshot=" + without); // its checkbox
   const Pixel_counts a = count_pixels(with), b = count_pixels(without);
   INFO("covered " << a.covered << " orange " << a.orange << " blue " << a.blue << " green " << a.green << " / without seam: green " << b.green);
   CHECK(a.covered > a.total / 10);   // not blank
