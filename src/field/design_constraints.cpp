@@ -224,123 +224,159 @@ struct Element_values
 
 } // namespace
 
+namespace {
+
+/// checks one element; `bary` receives its normalized barycentric coordinates
+Error_code check_element(const Field_surface& surface, const Design_element& element, const std::string& name,
+                         std::array<double, 3>& bary, Error_detail* detail)
+{
+  const Surface_location& location = element.location;
+  bary = location.barycentric;
+  if(location.kind == Surface_location::Kind::FACE) {
+    if(location.index >= surface.number_of_faces())
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": face " + std::to_string(location.index) + " does not exist");
+    double sum = 0.;
+    for(double b : bary) {
+      if(!std::isfinite(b) || b < -1e-9)
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates must be finite and non-negative");
+      sum += b;
+    }
+    if(!(sum > 0.))
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates sum to zero");
+    for(double& b : bary)
+      b = std::max(0., b) / sum;
+  } else if(location.index >= surface.number_of_vertices() || !surface.is_used_vertex(location.index))
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh");
+  for(double d : element.direction)
+    if(!std::isfinite(d))
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the direction is not finite");
+  if(!std::isfinite(element.weight) || element.weight < 0.)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the weight must be finite and non-negative");
+  if(element.rings < -1 || element.rings > 16)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": rings must be between -1 and 16");
+  const bool is_singular = element.kind == Design_element_kind::SINGULAR;
+  if(!is_singular && !(norm(element.direction) > 0.))
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a regular element needs a nonzero direction");
+  if(is_singular && element.index_numerator == 0)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a singular element needs a nonzero index numerator k");
+  return Error_code::OK;
+}
+
+/// the direction's angle in the chart: the face frame, or the vertex frame
+double chart_angle_of_direction(const Field_surface& surface, const Surface_location& at, const Vector_3d& direction)
+{
+  return at.kind == Surface_location::Kind::FACE ? surface.face_angle_of_direction(at.index, direction)
+                                                 : surface.vertex_angle_of_direction(at.index, direction);
+}
+
+/// a regular element: the chart direction carried to every vertex within its rings
+void regular_values(const Field_surface& surface, int n, const Design_element& element, const Surface_location& at,
+                    std::vector<int>& distance_of, Element_values& result)
+{
+  const double theta = chart_angle_of_direction(surface, at, element.direction);
+  Element_chart chart;
+  build_chart(surface, at, std::max(0, element.rings), distance_of, chart);
+  for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+    result.vertices.push_back(chart.vertices[q]);
+    result.values.push_back(chart.map[q].vertex_value(theta, n));
+  }
+}
+
+/// The reference direction in chart angles: given, else towards the lowest-numbered seed (or
+/// neighbour of a vertex location) off the centre: independent of the stored vertex orders.
+double reference_angle(const Field_surface& surface, const Design_element& element, const Surface_location& at,
+                       const Element_chart& chart)
+{
+  if(norm(element.direction) > 0.)
+    return chart_angle_of_direction(surface, at, element.direction);
+  const bool in_face = at.kind == Surface_location::Kind::FACE;
+  const double scale = std::max(surface.mean_edge_length(), 1e-300);
+  std::uint32_t best = Field_surface::invalid;
+  std::size_t best_q = 0;
+  for(std::size_t q = 0; q < chart.vertices.size(); ++q)
+    if(chart.distance[q] <= (in_face ? 0 : 1) && std::abs(chart.position[q]) > 1e-9 * scale && chart.vertices[q] < best) {
+      best = chart.vertices[q];
+      best_q = q;
+    }
+  return best != Field_surface::invalid ? std::arg(chart.position[best_q]) : 0.;
+}
+
+/// Automatic size of a singular element: the fewest rings whose outermost ring resolves the winding.
+int automatic_rings(const Field_surface& surface, int k_index, int max_rings, double theta_ref, const Element_chart& chart,
+                    std::vector<int>& distance_of)
+{
+  auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
+  std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
+  for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+    distance_of[chart.vertices[q]] = chart.distance[q];
+    slot[chart.vertices[q]] = q;
+  }
+  int rings = 1;
+  for(; rings < max_rings; ++rings) {
+    double worst = 0.;
+    bool grew = false;
+    for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+      if(chart.distance[q] != rings)
+        continue;
+      grew = true;
+      const std::uint32_t v = chart.vertices[q];
+      for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
+        const auto& ends = surface.edge_vertices(*it);
+        const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
+        if(distance_of[w] == rings)
+          worst = std::max(worst, std::abs(wrap_to_pi(chart_angle(slot[w]) - chart_angle(q))));
+      }
+    }
+    if(!grew || worst * std::abs(k_index) < singular_ring_resolution)
+      break;
+  }
+  for(std::uint32_t v : chart.vertices)
+    distance_of[v] = -1;
+  return rings;
+}
+
+/// a singular element of index k/N: the winding direction field θ_ref + k·(chart angle)/N
+void singular_values(const Field_surface& surface, int n, const Design_element& element, const Surface_location& at,
+                     std::vector<int>& distance_of, Element_values& result)
+{
+  const int k_index = element.index_numerator;
+  const double scale = std::max(surface.mean_edge_length(), 1e-300);
+  const int max_rings = element.rings >= 0 ? std::max(1, element.rings) : max_singular_rings;
+  Element_chart chart;
+  build_chart(surface, at, max_rings, distance_of, chart);
+  const double theta_ref = reference_angle(surface, element, at, chart);
+  auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
+  const int rings = element.rings < 0 ? automatic_rings(surface, k_index, max_rings, theta_ref, chart, distance_of) : max_rings;
+  for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
+    if(chart.distance[q] > rings || !(std::abs(chart.position[q]) > 1e-9 * scale))
+      continue; // outside the chosen rings, or the centre itself (left free)
+    const double theta = theta_ref + k_index * chart_angle(q) / n;
+    result.vertices.push_back(chart.vertices[q]);
+    result.values.push_back(chart.map[q].vertex_value(theta, n));
+  }
+}
+
+} // namespace
+
 Error_code add_design_elements(const Field_surface& surface, int n, const std::vector<Design_element>& elements,
                                Field_constraints& constraints, std::vector<std::vector<std::uint32_t>>& element_vertices,
                                Error_detail* detail)
 {
   element_vertices.assign(elements.size(), {});
   std::vector<int> distance_of(surface.number_of_vertices(), -1);
-
   for(std::size_t index = 0; index < elements.size(); ++index) {
     const Design_element& element = elements[index];
-    const std::string name = "design element " + std::to_string(index);
-    // ---- validation ----
-    const Surface_location& location = element.location;
-    std::array<double, 3> bary = location.barycentric;
-    if(location.kind == Surface_location::Kind::FACE) {
-      if(location.index >= surface.number_of_faces())
-        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": face " + std::to_string(location.index) + " does not exist");
-      double sum = 0.;
-      for(double b : bary) {
-        if(!std::isfinite(b) || b < -1e-9)
-          return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates must be finite and non-negative");
-        sum += b;
-      }
-      if(!(sum > 0.))
-        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates sum to zero");
-      for(double& b : bary)
-        b = std::max(0., b) / sum;
-    } else if(location.index >= surface.number_of_vertices() || !surface.is_used_vertex(location.index))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh");
-    for(double d : element.direction)
-      if(!std::isfinite(d))
-        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the direction is not finite");
-    if(!std::isfinite(element.weight) || element.weight < 0.)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the weight must be finite and non-negative");
-    if(element.rings < -1 || element.rings > 16)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": rings must be between -1 and 16");
-    const bool is_singular = element.kind == Design_element_kind::SINGULAR;
-    if(!is_singular && !(norm(element.direction) > 0.))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a regular element needs a nonzero direction");
-    if(is_singular && element.index_numerator == 0)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a singular element needs a nonzero index numerator k");
-
-    const bool in_face = location.kind == Surface_location::Kind::FACE;
-    const Surface_location at{location.kind, location.index, bary};
+    std::array<double, 3> bary;
+    if(const Error_code code = check_element(surface, element, "design element " + std::to_string(index), bary, detail);
+       code != Error_code::OK)
+      return code;
+    const Surface_location at{element.location.kind, element.location.index, bary};
     Element_values result;
-    Element_chart chart;
-    if(!is_singular) {
-      // The direction's angle in the chart: the face frame, or the vertex frame.
-      const double theta = in_face ? surface.face_angle_of_direction(location.index, element.direction)
-                                   : surface.vertex_angle_of_direction(location.index, element.direction);
-      build_chart(surface, at, std::max(0, element.rings), distance_of, chart);
-      for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
-        result.vertices.push_back(chart.vertices[q]);
-        result.values.push_back(chart.map[q].vertex_value(theta, n));
-      }
-    } else {
-      const int k_index = element.index_numerator;
-      const double scale = std::max(surface.mean_edge_length(), 1e-300);
-      const int max_rings = element.rings >= 0 ? std::max(1, element.rings) : max_singular_rings;
-      build_chart(surface, at, max_rings, distance_of, chart);
-      // Reference direction in chart angles: given, else towards the lowest-numbered seed (or
-      // neighbour of a vertex location) off the centre: independent of the stored vertex orders.
-      double theta_ref = 0.;
-      if(norm(element.direction) > 0.)
-        theta_ref = in_face ? surface.face_angle_of_direction(location.index, element.direction)
-                            : surface.vertex_angle_of_direction(location.index, element.direction);
-      else {
-        std::uint32_t best = Field_surface::invalid;
-        std::size_t best_q = 0;
-        for(std::size_t q = 0; q < chart.vertices.size(); ++q)
-          if(chart.distance[q] <= (in_face ? 0 : 1) && std::abs(chart.position[q]) > 1e-9 * scale &&
-             chart.vertices[q] < best) {
-            best = chart.vertices[q];
-            best_q = q;
-          }
-        if(best != Field_surface::invalid)
-          theta_ref = std::arg(chart.position[best_q]);
-      }
-      auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
-      // Automatic size: the fewest rings whose outermost ring resolves the winding.
-      int rings = max_rings;
-      if(element.rings < 0) {
-        std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
-        for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
-          distance_of[chart.vertices[q]] = chart.distance[q];
-          slot[chart.vertices[q]] = q;
-        }
-        for(rings = 1; rings < max_rings; ++rings) {
-          double worst = 0.;
-          bool grew = false;
-          for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
-            if(chart.distance[q] != rings)
-              continue;
-            grew = true;
-            const std::uint32_t v = chart.vertices[q];
-            for(auto it = surface.vertex_edges_begin(v); it != surface.vertex_edges_end(v); ++it) {
-              const auto& ends = surface.edge_vertices(*it);
-              const std::uint32_t w = ends[0] == v ? ends[1] : ends[0];
-              if(distance_of[w] == rings)
-                worst = std::max(worst, std::abs(wrap_to_pi(chart_angle(slot[w]) - chart_angle(q))));
-            }
-          }
-          if(!grew || worst * std::abs(k_index) < singular_ring_resolution)
-            break;
-        }
-        for(std::uint32_t v : chart.vertices)
-          distance_of[v] = -1;
-      }
-      for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
-        if(chart.distance[q] > rings || !(std::abs(chart.position[q]) > 1e-9 * scale))
-          continue; // outside the chosen rings, or the centre itself (left free)
-        const double theta = theta_ref + k_index * chart_angle(q) / n;
-        result.vertices.push_back(chart.vertices[q]);
-        result.values.push_back(chart.map[q].vertex_value(theta, n));
-      }
-    }
-
-    // ---- accumulate (overlapping elements add up, as Palacios–Zhang sum their basis fields) ----
+    if(element.kind == Design_element_kind::SINGULAR)
+      singular_values(surface, n, element, at, distance_of, result);
+    else
+      regular_values(surface, n, element, at, distance_of, result);
+    // Overlapping elements add up, as Palacios–Zhang sum their basis fields.
     for(std::size_t q = 0; q < result.vertices.size(); ++q) {
       const std::uint32_t v = result.vertices[q];
       if(element.weight == 0.) {
