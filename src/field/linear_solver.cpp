@@ -176,12 +176,13 @@ bool Sparse_cholesky::factorize(const Sparse_matrix& lower)
   if(d.use_cholmod())
     return d.factored = d.factorize_cholmod(lower);
 #endif
+  // LDLᵀ also factors indefinite matrices: a non-positive pivot means A is not definite.
   if(d.ordering == Cholesky_ordering::VERTEX_BLOCKS) {
     d.block_ldlt.compute(lower);
-    d.factored = d.block_ldlt.info() == Eigen::Success;
+    d.factored = d.block_ldlt.info() == Eigen::Success && (d.block_ldlt.vectorD().array() > 0.).all();
   } else {
     d.scalar_ldlt.compute(lower);
-    d.factored = d.scalar_ldlt.info() == Eigen::Success;
+    d.factored = d.scalar_ldlt.info() == Eigen::Success && (d.scalar_ldlt.vectorD().array() > 0.).all();
   }
   return d.factored;
 }

@@ -5,9 +5,15 @@
 
 #include "field_test_support.h"
 
+#include <ReSy/field/connection_laplacian.h>
+
+#include <Eigen/Dense>
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <complex>
+#include <map>
 #include <limits>
 #include <random>
 
@@ -61,31 +67,159 @@ TEST_CASE("make_field_surface: flattened fans close and face curvatures sum to 2
     }
 }
 
-TEST_CASE("make_field_surface: both triangles of an edge see the same transport", "[field][nonorientable]")
+namespace {
+
+using Vec = Eigen::Vector3d;
+
+Vec point(const ReSy::Triangle_soup& soup, std::uint32_t v) { return Vec(soup.points[v][0], soup.points[v][1], soup.points[v][2]); }
+Vec vec(const ReSy::Vector_3d& d) { return Vec(d[0], d[1], d[2]); }
+
+/// the 3D angle at `apex` between the edges to `a` and `b`
+double corner_angle_3d(const ReSy::Triangle_soup& soup, std::uint32_t apex, std::uint32_t a, std::uint32_t b)
+{
+  const Vec u = point(soup, a) - point(soup, apex), w = point(soup, b) - point(soup, apex);
+  return std::atan2(u.cross(w).norm(), u.dot(w));
+}
+
+/*
+ * The vertex frame of `v` rebuilt from the 3D geometry alone: the one-ring walked through the
+ * soup's triangles, the angles summed from 3D corner angles and scaled so that the fan closes
+ * (2π). Only the frame's choice of reference edge and of positive turning direction is read from
+ * the surface, as 3D vectors (`vertex_direction()` along the reference edge and along the next one).
+ * `angle[w]` is then the angle of the edge v→w in that frame.
+ */
+std::map<std::uint32_t, double> frame_angles_3d(const ReSy::Field_surface& surface, std::uint32_t v)
+{
+  const auto& soup = surface.soup();
+  std::vector<std::array<std::uint32_t, 2>> wedges; // the other two corners of each triangle at v
+  for(const auto& t : soup.triangles)
+    for(int k = 0; k < 3; ++k)
+      if(t[k] == v)
+        wedges.push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  const Vec p = point(soup, v);
+  auto unit_to = [&](std::uint32_t w) { return Vec((point(soup, w) - p).normalized()); };
+  // Reference neighbour: the edge along vertex_direction(v, 0).
+  const Vec reference = vec(surface.vertex_direction(v, 0.));
+  std::uint32_t start = wedges.front()[0];
+  for(const auto& w : wedges)
+    for(std::uint32_t x : w)
+      if(unit_to(x).dot(reference) > unit_to(start).dot(reference))
+        start = x;
+  REQUIRE(unit_to(start).dot(reference) > 1. - 1e-9);
+  // Positive direction: towards the neighbour x of `start` for which the frame angle predicted
+  // by the 3D angles, 2π θ(start, x) / Θ, gives back the direction of x.
+  double cone = 0.;
+  for(const auto& w : wedges)
+    cone += corner_angle_3d(soup, v, w[0], w[1]);
+  std::uint32_t next = ReSy::Field_surface::invalid;
+  double best = std::numeric_limits<double>::infinity();
+  for(const auto& w : wedges)
+    for(int side = 0; side < 2; ++side)
+      if(w[side] == start) {
+        const std::uint32_t other = w[1 - side];
+        const double psi = 2 * pi * corner_angle_3d(soup, v, start, other) / cone;
+        const double miss = (vec(surface.vertex_direction(v, psi)) - unit_to(other)).norm();
+        if(miss < best) {
+          best = miss;
+          next = other;
+        }
+      }
+  REQUIRE(best < 1e-9);
+  std::vector<std::uint32_t> ring{start};
+  std::vector<double> step;
+  for(std::uint32_t previous = ReSy::Field_surface::invalid, current = start; ring.size() <= wedges.size();) {
+    std::uint32_t following = ReSy::Field_surface::invalid;
+    for(const auto& w : wedges)
+      for(int side = 0; side < 2; ++side)
+        if(w[side] == current && w[1 - side] != previous && following == ReSy::Field_surface::invalid &&
+           (previous != ReSy::Field_surface::invalid || w[1 - side] == next))
+          following = w[1 - side];
+    REQUIRE(following != ReSy::Field_surface::invalid);
+    step.push_back(corner_angle_3d(soup, v, current, following));
+    previous = current;
+    current = following;
+    ring.push_back(current);
+  }
+  REQUIRE(ring.back() == start); // the fan closed after visiting every triangle
+  double total = 0.;
+  for(double x : step)
+    total += x;
+  CHECK(total == Approx(cone).epsilon(1e-12));
+  std::map<std::uint32_t, double> angle;
+  double sum = 0.;
+  for(std::size_t k = 0; k + 1 < ring.size(); ++k) {
+    angle.emplace(ring[k], 2 * pi * sum / total);
+    sum += step[k];
+  }
+  return angle;
+}
+
+/// whether every triangle at `v` has three edges of nonzero length (else its 3D angles are undefined)
+bool well_shaped_star(const ReSy::Triangle_soup& soup, std::uint32_t v)
+{
+  for(const auto& t : soup.triangles)
+    if(t[0] == v || t[1] == v || t[2] == v)
+      for(int k = 0; k < 3; ++k)
+        if(!((point(soup, t[k]) - point(soup, t[(k + 1) % 3])).norm() > 0.))
+          return false;
+  return true;
+}
+
+/// +1 if turning positively in the frame of `v` leads from the edge to `a` into the triangle (v, a, b)
+int turning_into(const std::map<std::uint32_t, double>& angles, std::uint32_t a, std::uint32_t b)
+{
+  const double d = std::remainder(angles.at(b) - angles.at(a), 2 * pi);
+  return d > 0. ? 1 : -1;
+}
+
+} // namespace
+
+TEST_CASE("make_field_surface: the transport is the rotation between vertex frames rebuilt from 3D geometry", "[field][nonorientable]")
 {
   for(const auto& c : field_test::closed_surfaces()) {
     INFO(c.name);
     const auto soup = ReSy_test::randomly_reversed(c.soup, 0.5, 5);
     const auto surface = field_test::surface_of(soup);
-    // Recompute kappa_e from every side of the edge, independently of which side the surface used.
+    // Stars with a zero-length edge (the cross-cap's pinch) have no 3D angles to compare with.
+    std::vector<std::map<std::uint32_t, double>> frames(surface->number_of_vertices());
+    std::size_t skipped = 0;
+    for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
+      if(surface->is_used_vertex(v) && well_shaped_star(soup, v))
+        frames[v] = frame_angles_3d(*surface, v);
     std::vector<int> seen(surface->number_of_edges(), 0);
     for(std::uint32_t f = 0; f < surface->number_of_faces(); ++f)
       for(std::uint32_t k = 0; k < 3; ++k) {
         const std::uint32_t e = surface->edge_of_side(3 * f + k);
-        const auto ends = surface->edge_vertices(e);
-        const std::uint32_t tail = soup.triangles[f][k];
-        const std::uint32_t ct = 3 * f + k, ch = 3 * f + (k + 1) % 3;
-        const std::uint32_t ci = tail == ends[0] ? ct : ch, cj = tail == ends[0] ? ch : ct;
-        const double phi_ij = tail == ends[0] ? surface->edge_angle_next(ci) : surface->edge_angle_previous(ci);
-        const double phi_ji = tail == ends[0] ? surface->edge_angle_previous(cj) : surface->edge_angle_next(cj);
-        const bool flip = surface->corner_orientation(ci) != surface->corner_orientation(cj);
-        CHECK(flip == surface->edge_flips(e));
-        const double kappa = flip ? pi + phi_ji + phi_ij : pi + phi_ji - phi_ij;
-        CHECK(circle_distance(kappa, surface->edge_transport_angle(e)) < 1e-12);
+        const auto [i, j] = surface->edge_vertices(e);
         ++seen[e];
+        if(frames[i].empty() || frames[j].empty()) {
+          ++skipped;
+          continue;
+        }
+        const std::uint32_t third = soup.triangles[f][0] + soup.triangles[f][1] + soup.triangles[f][2] - i - j;
+        // Unfolded, the triangle (i, j, third) turns one way at i (from j to third) and the same
+        // way at j from third to i; the frames have the same handedness iff both turn alike.
+        const int at_i = turning_into(frames[i], j, third), at_j = -turning_into(frames[j], i, third);
+        const bool flip = at_i != at_j;
+        CHECK(flip == surface->edge_flips(e));
+        // The transport keeps the angle to the edge (mirrored across a flip): ψ − φ_ij at i equals
+        // ±(T(ψ) − φ_ji − π) at j, so T(ψ) = κ ± ψ with κ as below.
+        const double phi_ij = frames[i].at(j), phi_ji = frames[j].at(i);
+        const double kappa = flip ? pi + phi_ji + phi_ij : pi + phi_ji - phi_ij;
+        CHECK(circle_distance(kappa, surface->edge_transport_angle(e)) < 1e-9);
+        // transport_along_edge for N = 1 and N = 4 maps a direction ψ at i to κ ± ψ at j, and back.
+        for(double psi : {0.3, 2.1}) {
+          const double image = flip ? kappa - psi : kappa + psi;
+          for(int n : {1, 4}) {
+            const std::complex<double> there = ReSy::transport_along_edge(*surface, e, n, i, std::polar(1., n * psi));
+            CHECK(std::abs(there - std::polar(1., n * image)) < 1e-9);
+            CHECK(std::abs(ReSy::transport_along_edge(*surface, e, n, j, there) - std::polar(1., n * psi)) < 1e-9);
+          }
+        }
       }
     for(int s : seen)
       CHECK(s == 2);
+    CHECK(skipped <= surface->number_of_edges() / 20);
   }
 }
 

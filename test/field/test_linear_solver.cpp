@@ -1,0 +1,131 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+// White-box tests of the sparse SPD solvers (src/field/linear_solver.h) against dense Eigen solves.
+#include "field/connection_system.h"
+#include "field/linear_solver.h"
+
+#include "field_test_support.h"
+
+#include <Eigen/Dense>
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using ReSy::internal::Cholesky_backend;
+using ReSy::internal::Cholesky_ordering;
+using ReSy::internal::Sparse_matrix;
+
+namespace {
+
+/// a random sparse SPD matrix with paired unknowns: B Bᵀ + δI on a random sparse B
+Sparse_matrix random_spd(int vertices, std::uint32_t seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> normal(0., 1.);
+  std::uniform_int_distribution<int> pick(0, 2 * vertices - 1);
+  const int size = 2 * vertices;
+  std::vector<Eigen::Triplet<double>> t;
+  for(int c = 0; c < size; ++c) {
+    t.emplace_back(c, c, 1. + std::abs(normal(rng)));
+    for(int k = 0; k < 3; ++k)
+      t.emplace_back(pick(rng), c, normal(rng));
+  }
+  Sparse_matrix B(size, size);
+  B.setFromTriplets(t.begin(), t.end());
+  Sparse_matrix A = B * Sparse_matrix(B.transpose());
+  for(int c = 0; c < size; ++c)
+    A.coeffRef(c, c) += 1e-3;
+  Sparse_matrix lower = A.triangularView<Eigen::Lower>();
+  lower.makeCompressed();
+  return lower;
+}
+
+/// L + εM of a closed surface, the matrix of the smoothest-field solve
+Sparse_matrix connection_matrix(const ReSy::Field_surface& surface, int n, double epsilon)
+{
+  ReSy::internal::Free_vertices free;
+  std::vector<std::uint8_t> all(surface.number_of_vertices(), 1);
+  free = ReSy::internal::number_free_vertices(all);
+  std::vector<double> diagonal(surface.number_of_vertices());
+  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
+    diagonal[v] = epsilon * surface.vertex_mass(v);
+  ReSy::internal::Split_system system;
+  ReSy::internal::assemble_connection_system(surface, n, ReSy::Laplacian_weights::COTAN, free, {}, diagonal, system);
+  return system.lower;
+}
+
+double relative_error(const Eigen::MatrixXd& x, const Eigen::MatrixXd& reference)
+{
+  return (x - reference).norm() / reference.norm();
+}
+
+void check_against_dense(const Sparse_matrix& lower, double tolerance)
+{
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(lower).selfadjointView<Eigen::Lower>();
+  std::mt19937 rng(3);
+  std::normal_distribution<double> normal(0., 1.);
+  Eigen::MatrixXd B(lower.rows(), 3);
+  for(Eigen::Index i = 0; i < B.size(); ++i)
+    B.data()[i] = normal(rng);
+  const Eigen::MatrixXd reference = dense.ldlt().solve(B);
+  for(const auto backend : {Cholesky_backend::BEST, Cholesky_backend::SIMPLICIAL})
+    for(const auto ordering : {Cholesky_ordering::VERTEX_BLOCKS, Cholesky_ordering::SCALAR}) {
+      ReSy::internal::Sparse_cholesky cholesky(backend, ordering);
+      INFO(cholesky.name() << (ordering == Cholesky_ordering::SCALAR ? ", scalar ordering" : ", vertex ordering"));
+      REQUIRE(cholesky.factorize(lower));
+      CHECK(cholesky.factor_entries() >= lower.nonZeros() - lower.rows()); // fill only adds (Eigen stores no unit diagonal)
+      Eigen::MatrixXd X;
+      REQUIRE(cholesky.solve(B, X));
+      CHECK(relative_error(X, reference) < tolerance);
+    }
+  // Conjugate gradients to a tight tolerance reach the same solution.
+  ReSy::internal::Linear_solver iterative(lower, false);
+  REQUIRE(iterative.prepare());
+  Eigen::MatrixXd X;
+  REQUIRE(iterative.solve(B, X, 1e-13, 20000, 0.));
+  CHECK(relative_error(X, reference) < 1e3 * tolerance);
+  CHECK(iterative.iterations() > 0);
+  CHECK((iterative.apply(reference) - B).norm() < 1e-8 * B.norm());
+}
+
+} // namespace
+
+TEST_CASE("Sparse_cholesky and conjugate gradients: the dense solution of random SPD systems", "[field][numerics]")
+{
+  for(std::uint32_t seed : {1u, 2u, 3u}) {
+    INFO("seed " << seed);
+    check_against_dense(random_spd(60, seed), 1e-9);
+  }
+}
+
+TEST_CASE("Sparse_cholesky and conjugate gradients: the dense solution of connection Laplacians", "[field][numerics][nonorientable]")
+{
+  for(const auto& c : field_test::closed_surfaces()) {
+    INFO(c.name);
+    const auto surface = field_test::surface_of(ReSy_test::randomly_reversed(c.soup, 0.3, 4));
+    // ε = 0.1 keeps the condition number moderate, so that the dense reference is exact enough.
+    check_against_dense(connection_matrix(*surface, 4, 0.1), 1e-9);
+  }
+}
+
+TEST_CASE("Sparse_cholesky: an indefinite or singular matrix is refused", "[field][numerics][robustness]")
+{
+  // A negative pivot makes L + εM indefinite.
+  const auto torus = field_test::surface_of(ReSy_test::grid_surface("torus", 12, 8));
+  Sparse_matrix indefinite = connection_matrix(*torus, 4, 0.1);
+  indefinite.coeffRef(6, 6) = -1.;
+  for(const auto backend : {Cholesky_backend::BEST, Cholesky_backend::SIMPLICIAL}) {
+    ReSy::internal::Sparse_cholesky cholesky(backend);
+    INFO(cholesky.name());
+    CHECK_FALSE(cholesky.factorize(indefinite));
+    Eigen::MatrixXd X;
+    CHECK_FALSE(cholesky.solve(Eigen::MatrixXd::Ones(indefinite.rows(), 1), X));
+    CHECK_FALSE(cholesky.too_large());
+  }
+  // The iterative variant refuses a non-positive diagonal.
+  Sparse_matrix bad = random_spd(10, 1);
+  bad.coeffRef(3, 3) = -1.;
+  ReSy::internal::Linear_solver iterative(bad, false);
+  CHECK_FALSE(iterative.prepare());
+}
