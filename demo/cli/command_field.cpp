@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -92,6 +93,22 @@ int run_field(const std::vector<std::string>& args)
                          : solver == "iterative" ? ReSy::Linear_solver_kind::ITERATIVE
                                                  : ReSy::Linear_solver_kind::AUTOMATIC;
 
+  // Progress on stderr once a solve has run for ~2 s, at most one line a second.
+  const auto progress_start = std::chrono::steady_clock::now();
+  double last_progress = 0.;
+  field_options.progress = [&](const ReSy::Field_progress& p) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - progress_start).count();
+    if(elapsed < 2. || elapsed - last_progress < 1.)
+      return;
+    last_progress = elapsed;
+    if(std::string(p.stage) == "iterations")
+      std::cerr << "resy field: eigensolver iteration " << p.iteration << ", residual " << p.residual << " (" << std::fixed
+                << std::setprecision(1) << elapsed << " s)" << std::defaultfloat << std::setprecision(6) << std::endl;
+    else
+      std::cerr << "resy field: " << p.stage << " done (" << std::fixed << std::setprecision(1) << elapsed << " s)"
+                << std::defaultfloat << std::setprecision(6) << std::endl;
+  };
+
   std::vector<ReSy::Design_element> elements;
   if(method == "design") {
     const std::string file = vm["constraints"].as<std::string>();
@@ -160,6 +177,8 @@ int run_field(const std::vector<std::string>& args)
     j["residual"] = report.residual;
     j["converged"] = report.converged;
     j["solver"] = report.direct_solver ? "direct" : "iterative";
+    j["factorization"] = report.factorization;
+    j["blas"] = ReSy::field_blas_library();
     j["linear_iterations"] = report.linear_iterations;
     j["constrained_vertices"] = report.constrained_vertices;
     j["design_elements"] = elements.size();
@@ -189,6 +208,7 @@ int run_field(const std::vector<std::string>& args)
     j["glyphs"] = vm.count("glyphs") ? Json(vm["glyphs"].as<std::string>()) : Json(nullptr);
     j["seconds_assembly"] = report.seconds_assembly;
     j["seconds_factorization"] = report.seconds_factorization;
+    j["seconds_ordering"] = report.seconds_ordering;
     j["seconds_solve"] = report.seconds_solve;
     j["seconds"] = seconds;
     print_json(j);

@@ -17,12 +17,13 @@ Free_vertices number_free_vertices(const std::vector<std::uint8_t>& is_free)
 
 void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights, const Free_vertices& free,
                                 const std::vector<std::complex<double>>& values, const std::vector<double>& extra_diagonal,
-                                Split_system& system)
+                                Split_system& system, bool with_matrix)
 {
   constexpr std::uint32_t invalid = Field_surface::invalid;
   const Eigen::Index size = 2 * static_cast<Eigen::Index>(free.count);
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(10 * surface.number_of_edges() + 2 * free.count);
+  if(with_matrix)
+    triplets.reserve(10 * surface.number_of_edges() + 2 * free.count);
   system.rhs = Eigen::VectorXd::Zero(size);
   Eigen::VectorXd& b = system.rhs;
   for(std::uint32_t e = 0; e < surface.number_of_edges(); ++e) {
@@ -32,20 +33,22 @@ void assemble_connection_system(const Field_surface& surface, int n, Laplacian_w
       continue;
     const double w = edge_weight(surface, e, weights);
     const auto Q = edge_transport_matrix(surface, e, n);
-    for(const std::uint32_t f : {fi, fj})
-      if(f != invalid) {
-        triplets.emplace_back(2 * f, 2 * f, w);
-        triplets.emplace_back(2 * f + 1, 2 * f + 1, w);
-      }
-    if(fi != invalid && fj != invalid) {
-      for(int r = 0; r < 2; ++r)
-        for(int s = 0; s < 2; ++s) {
-          // L_ji = −wQ (rows of j, columns of i); keep whichever block lies below the diagonal.
-          if(fj > fi)
-            triplets.emplace_back(2 * fj + r, 2 * fi + s, -w * Q[2 * r + s]);
-          else
-            triplets.emplace_back(2 * fi + s, 2 * fj + r, -w * Q[2 * r + s]);
+    if(with_matrix)
+      for(const std::uint32_t f : {fi, fj})
+        if(f != invalid) {
+          triplets.emplace_back(2 * f, 2 * f, w);
+          triplets.emplace_back(2 * f + 1, 2 * f + 1, w);
         }
+    if(fi != invalid && fj != invalid) {
+      if(with_matrix)
+        for(int r = 0; r < 2; ++r)
+          for(int s = 0; s < 2; ++s) {
+            // L_ji = −wQ (rows of j, columns of i); keep whichever block lies below the diagonal.
+            if(fj > fi)
+              triplets.emplace_back(2 * fj + r, 2 * fi + s, -w * Q[2 * r + s]);
+            else
+              triplets.emplace_back(2 * fi + s, 2 * fj + r, -w * Q[2 * r + s]);
+          }
     } else if(fi != invalid) {
       const std::complex<double> x = values[j];
       for(int s = 0; s < 2; ++s)
@@ -56,6 +59,8 @@ void assemble_connection_system(const Field_surface& surface, int n, Laplacian_w
         b[2 * fj + r] += w * (Q[2 * r] * x.real() + Q[2 * r + 1] * x.imag()); // + w Q x_i
     }
   }
+  if(!with_matrix)
+    return;
   if(!extra_diagonal.empty())
     for(std::uint32_t v = 0; v < free.id.size(); ++v) {
       const std::uint32_t f = free.id[v];

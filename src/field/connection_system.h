@@ -43,10 +43,11 @@ struct Split_system
  * and `rhs` = `−L_FC x_C`, x_C the `values` of the constrained vertices (entries at free vertices
  * are not read). `extra_diagonal` is indexed by vertex (empty: none); zeros add no entry. The
  * Dirichlet (harmonic) extension of the constrained values solves `L_FF x_F = −L_FC x_C`.
+ * Without `with_matrix` only `rhs` is computed (`lower` is left alone).
  */
 void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights, const Free_vertices& free,
                                 const std::vector<std::complex<double>>& values, const std::vector<double>& extra_diagonal,
-                                Split_system& system);
+                                Split_system& system, bool with_matrix = true);
 
 /*
  * The scalar Laplacian of `Σ_e w_e (x_j − x_i − g_e)²` over `edges` (e = (i, j) as in

@@ -37,10 +37,15 @@ Error_code add_design_elements(const Field_surface& surface, int n, const std::v
 /// fixes every boundary vertex to its boundary tangent (replacing other hard or soft constraints there)
 void add_aligned_boundary(const Field_surface& surface, int n, Field_constraints& constraints);
 
-/// the shared solver behind `compute_smoothest_field()` and `compute_designed_field()`
+struct Field_solve_cache;
+
+/// the shared solver behind `compute_smoothest_field()`, `compute_designed_field()` and
+/// `Reflection_field_solver`; with a `cache`, what depends only on the matrix (its numbering,
+/// assembly, factorization and the eigen-solved components) is kept and reused while the options
+/// and the constrained vertices and soft weights stay the same
 Error_code solve_field(const std::shared_ptr<const Field_surface>& surface, const Field_options& options,
                        const Field_constraints& constraints, Reflection_field& field, Field_report& report,
-                       Error_detail* detail);
+                       Error_detail* detail, Field_solve_cache* cache = nullptr);
 
 Error_code check_field_options(const Field_options& options, Error_detail* detail);
 

@@ -2,17 +2,26 @@
 // SPDX-License-Identifier: MIT
 #include "field/linear_solver.h"
 
+#include <ReSy/field/solve_reflection_field.h>
+
 #include <Eigen/SparseCholesky>
 #if defined(RESY_HAS_CHOLMOD)
 #include <cholmod.h>
 #endif
 
+#include <chrono>
+#include <climits>
+#include <cstdlib>
+#include <link.h>
 #include <cmath>
 
 namespace ReSy {
 namespace internal {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 #if defined(RESY_HAS_CHOLMOD)
 /// Pattern of the vertex graph (one node per 2×2 block) of the lower triangle `A`, as CSC arrays.
@@ -47,28 +56,84 @@ cholmod_sparse cholmod_view(std::size_t n, int* column_begin, int* rows, double*
   return A;
 }
 
-/// METIS (else AMD, else the identity) on the vertex graph of `lower`, expanded to both unknowns of a vertex
-std::vector<int> vertex_block_order(const Sparse_matrix& lower, cholmod_common& common)
+/// METIS (else AMD, else the identity) on the vertex graph of `lower`
+std::vector<int> vertex_order(const Sparse_matrix& lower, cholmod_common& common)
 {
-  const std::size_t rows = static_cast<std::size_t>(lower.rows());
   std::vector<int> column_begin, vertex_rows;
   vertex_pattern(lower, column_begin, vertex_rows);
-  const std::size_t n = rows / 2;
+  const std::size_t n = static_cast<std::size_t>(lower.rows()) / 2;
   std::vector<double> ones(vertex_rows.size(), 1.);
   cholmod_sparse graph = cholmod_view(n, column_begin.data(), vertex_rows.data(), ones.data(), vertex_rows.size());
-  std::vector<int> vertex_order(n);
-  bool ordered = n > 1 && cholmod_metis(&graph, nullptr, 0, 0, vertex_order.data(), &common) != 0;
+  std::vector<int> order(n);
+  bool ordered = n > 1 && cholmod_metis(&graph, nullptr, 0, 0, order.data(), &common) != 0;
   if(!ordered)
-    ordered = cholmod_amd(&graph, nullptr, 0, vertex_order.data(), &common) != 0;
+    ordered = cholmod_amd(&graph, nullptr, 0, order.data(), &common) != 0;
   if(!ordered)
     for(std::size_t v = 0; v < n; ++v)
-      vertex_order[v] = static_cast<int>(v);
-  std::vector<int> order(rows);
-  for(std::size_t v = 0; v < n; ++v) {
+      order[v] = static_cast<int>(v);
+  return order;
+}
+
+/// the vertex order expanded to both unknowns of a vertex
+std::vector<int> expanded_order(const std::vector<int>& vertex_order)
+{
+  std::vector<int> order(2 * vertex_order.size());
+  for(std::size_t v = 0; v < vertex_order.size(); ++v) {
     order[2 * v] = 2 * vertex_order[v];
     order[2 * v + 1] = 2 * vertex_order[v] + 1;
   }
   return order;
+}
+
+/*
+ * The complex Hermitian V×V form of a real 2V×2V matrix whose 2×2 blocks are all rotation-scalings
+ * [[a, −b], [b, a]] (complex multiplications by a + ib): the connection Laplacian of a component
+ * without handedness flips. It has the same solutions (z = x_{2v} + i x_{2v+1}) for half the factor
+ * memory and about half the flops. Returns false (and leaves the arrays) when some block is not of
+ * that form. Column c of the lower triangle holds (row r ≥ c) a + ib interleaved in `values`.
+ */
+bool complex_form(const Sparse_matrix& lower, std::vector<int>& column_begin, std::vector<int>& rows, std::vector<double>& values)
+{
+  const Eigen::Index n = lower.rows() / 2;
+  column_begin.assign(static_cast<std::size_t>(n) + 1, 0);
+  rows.clear();
+  values.clear();
+  rows.reserve(static_cast<std::size_t>(lower.nonZeros() / 4 + n));
+  values.reserve(2 * rows.capacity());
+  for(Eigen::Index c = 0; c < n; ++c) {
+    // Column 2c holds a (even rows) and b (odd rows) of each block; column 2c+1 must hold −b and a.
+    Sparse_matrix::InnerIterator even(lower, 2 * c), odd(lower, 2 * c + 1);
+    std::vector<std::pair<Eigen::Index, double>> first, second;
+    for(; even; ++even)
+      first.emplace_back(even.row(), even.value());
+    for(; odd; ++odd)
+      second.emplace_back(odd.row(), odd.value());
+    std::size_t k = 0, m = 0;
+    while(k < first.size()) {
+      const Eigen::Index r = first[k].first / 2;
+      double a = 0., b = 0., minus_b = 0., a_again = 0.;
+      for(; k < first.size() && first[k].first / 2 == r; ++k)
+        (first[k].first % 2 == 0 ? a : b) = first[k].second;
+      for(; m < second.size() && second[m].first / 2 < r; ++m)
+        if(second[m].second != 0.)
+          return false;
+      for(; m < second.size() && second[m].first / 2 == r; ++m)
+        (second[m].first % 2 == 0 ? minus_b : a_again) = second[m].second;
+      if(r == c) {
+        if(b != 0. || minus_b != 0. || a != a_again)
+          return false; // the diagonal block must be d·I
+      } else if(a != a_again || b != -minus_b)
+        return false;
+      rows.push_back(static_cast<int>(r));
+      values.push_back(a);
+      values.push_back(b);
+    }
+    for(; m < second.size(); ++m)
+      if(second[m].second != 0.)
+        return false;
+    column_begin[static_cast<std::size_t>(c) + 1] = static_cast<int>(rows.size());
+  }
+  return true;
 }
 #endif
 
@@ -81,9 +146,13 @@ struct Sparse_cholesky::Impl
   Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Block_amd_ordering> block_ldlt;
   Eigen::SimplicialLDLT<Sparse_matrix, Eigen::Lower, Eigen::AMDOrdering<int>> scalar_ldlt;
   bool factored = false;
+  double seconds_ordering = 0.;
 #if defined(RESY_HAS_CHOLMOD)
   cholmod_common common;
   cholmod_factor* factor = nullptr;
+  bool complex = false; // the factor is of the complex Hermitian V×V form
+  std::vector<int> complex_column_begin, complex_rows;
+  std::vector<double> complex_values;
 
   bool use_cholmod() const { return backend == Cholesky_backend::BEST; }
   void free_factor()
@@ -99,23 +168,69 @@ struct Sparse_cholesky::Impl
       return false;
     cholmod_sparse matrix = cholmod_view(rows, const_cast<int*>(lower.outerIndexPtr()), const_cast<int*>(lower.innerIndexPtr()),
                                          const_cast<double*>(lower.valuePtr()), static_cast<std::size_t>(lower.nonZeros()));
+    const auto start = Clock::now();
     std::vector<int> order;
+    complex = false;
     if(ordering == Cholesky_ordering::VERTEX_BLOCKS) {
       if(rows % 2 != 0)
         return false;
-      order = vertex_block_order(lower, common);
+      order = vertex_order(lower, common);
       common.nmethods = 1;
       common.method[0].ordering = CHOLMOD_GIVEN;
+      if(complex_form(lower, complex_column_begin, complex_rows, complex_values))
+        return factorize_complex(order, start);
+      order = expanded_order(order);
     }
     common.postorder = 1;
     common.supernodal = CHOLMOD_SUPERNODAL;
     factor = cholmod_analyze_p(&matrix, order.empty() ? nullptr : order.data(), nullptr, 0, &common);
+    seconds_ordering = seconds_since(start);
     if(!factor)
       return false;
     return cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK && factor->minor == factor->n;
   }
+  /// the factorization of the complex form (arrays filled by complex_form()) in the vertex order
+  bool factorize_complex(std::vector<int>& order, Clock::time_point start)
+  {
+    const std::size_t n = complex_column_begin.size() - 1;
+    cholmod_sparse matrix = cholmod_view(n, complex_column_begin.data(), complex_rows.data(), complex_values.data(),
+                                         complex_rows.size());
+    matrix.xtype = CHOLMOD_COMPLEX;
+    common.postorder = 1;
+    common.supernodal = CHOLMOD_SUPERNODAL;
+    factor = cholmod_analyze_p(&matrix, order.data(), nullptr, 0, &common);
+    seconds_ordering = seconds_since(start);
+    if(!factor)
+      return false;
+    complex = true;
+    const bool ok = cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK && factor->minor == factor->n;
+    std::vector<int>().swap(complex_column_begin);
+    std::vector<int>().swap(complex_rows);
+    std::vector<double>().swap(complex_values);
+    return ok;
+  }
+  bool solve_complex(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
+    // Real unknowns (2v, 2v+1) are the interleaved real and imaginary parts of z_v: the same memory layout.
+    cholmod_dense b{};
+    b.nrow = static_cast<std::size_t>(B.rows() / 2);
+    b.ncol = static_cast<std::size_t>(B.cols());
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(B.data());
+    b.xtype = CHOLMOD_COMPLEX;
+    b.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor, &b, &common);
+    if(!x)
+      return false;
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
+    cholmod_free_dense(&x, &common);
+    return true;
+  }
   bool solve_cholmod(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
   {
+    if(complex)
+      return solve_complex(B, X);
     cholmod_dense b{};
     b.nrow = static_cast<std::size_t>(B.rows());
     b.ncol = static_cast<std::size_t>(B.cols());
@@ -165,6 +280,10 @@ bool Sparse_cholesky::has_cholmod()
 
 std::string Sparse_cholesky::name() const
 {
+#if defined(RESY_HAS_CHOLMOD)
+  if(m_impl->use_cholmod() && m_impl->factored && m_impl->complex)
+    return "CHOLMOD complex Hermitian";
+#endif
   return m_impl->use_cholmod() ? "CHOLMOD" : "Eigen SimplicialLDLT";
 }
 
@@ -177,11 +296,16 @@ bool Sparse_cholesky::factorize(const Sparse_matrix& lower)
     return d.factored = d.factorize_cholmod(lower);
 #endif
   // LDLᵀ also factors indefinite matrices: a non-positive pivot means A is not definite.
+  const auto start = Clock::now();
   if(d.ordering == Cholesky_ordering::VERTEX_BLOCKS) {
-    d.block_ldlt.compute(lower);
+    d.block_ldlt.analyzePattern(lower);
+    d.seconds_ordering = seconds_since(start);
+    d.block_ldlt.factorize(lower);
     d.factored = d.block_ldlt.info() == Eigen::Success && (d.block_ldlt.vectorD().array() > 0.).all();
   } else {
-    d.scalar_ldlt.compute(lower);
+    d.scalar_ldlt.analyzePattern(lower);
+    d.seconds_ordering = seconds_since(start);
+    d.scalar_ldlt.factorize(lower);
     d.factored = d.scalar_ldlt.info() == Eigen::Success && (d.scalar_ldlt.vectorD().array() > 0.).all();
   }
   return d.factored;
@@ -214,6 +338,8 @@ bool Sparse_cholesky::too_large() const
 #endif
 }
 
+double Sparse_cholesky::seconds_ordering() const { return m_impl->seconds_ordering; }
+
 double Sparse_cholesky::factor_entries() const
 {
   const Impl& d = *m_impl;
@@ -221,7 +347,7 @@ double Sparse_cholesky::factor_entries() const
     return 0.;
 #if defined(RESY_HAS_CHOLMOD)
   if(d.use_cholmod())
-    return d.common.lnz;
+    return d.complex ? 2. * d.common.lnz : d.common.lnz;
 #endif
   return d.ordering == Cholesky_ordering::VERTEX_BLOCKS ? static_cast<double>(d.block_ldlt.matrixL().nestedExpression().nonZeros())
                                                         : static_cast<double>(d.scalar_ldlt.matrixL().nestedExpression().nonZeros());
@@ -293,4 +419,35 @@ void Linear_solver::conjugate_gradients(const Eigen::VectorXd& b, Eigen::VectorX
 }
 
 } // namespace internal
+
+std::string field_blas_library()
+{
+#if defined(RESY_HAS_CHOLMOD)
+  std::vector<std::string> found;
+  dl_iterate_phdr(
+    [](dl_phdr_info* info, std::size_t, void* data) {
+      if(info->dlpi_name && *info->dlpi_name) {
+        char resolved[PATH_MAX];
+        const std::string path = realpath(info->dlpi_name, resolved) ? resolved : info->dlpi_name;
+        if(path.find("blas") != std::string::npos || path.find("mkl") != std::string::npos || path.find("blis") != std::string::npos)
+          static_cast<std::vector<std::string>*>(data)->push_back(path);
+      }
+      return 0;
+    },
+    &found);
+  for(const std::string& path : found)
+    if(path.find("openblas") != std::string::npos)
+      return "OpenBLAS (" + path + ")";
+  for(const std::string& path : found)
+    if(path.find("mkl") != std::string::npos || path.find("blis") != std::string::npos)
+      return path;
+  for(const std::string& path : found)
+    if(path.find("/blas/") != std::string::npos || path.find("libblas") != std::string::npos)
+      return "reference BLAS (" + path + ")";
+  return found.empty() ? "unknown" : found.front();
+#else
+  return "none";
+#endif
+}
+
 } // namespace ReSy

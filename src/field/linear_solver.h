@@ -71,7 +71,9 @@ enum class Cholesky_ordering
  * With VERTEX_BLOCKS, CHOLMOD orders by METIS nested dissection (far less fill than AMD on these
  * meshes: 4.0M vs 5.2M entries, 2.4 times fewer flops on the 50k-face torus) of the vertex graph,
  * expanded to the two unknowns of a vertex: the same fill as METIS on the scalar pattern, for a
- * quarter of the ordering work.
+ * quarter of the ordering work. When every 2×2 block is a rotation-scaling (the connection
+ * Laplacian of a component without handedness flips), CHOLMOD factors the equivalent complex
+ * Hermitian V×V matrix instead: the same solutions, half the factor memory, about a third of the time.
  */
 class Sparse_cholesky
 {
@@ -88,9 +90,12 @@ public:
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X);
   /// whether the last failed factorization ran out of memory or of 32-bit indices (rather than meeting an indefinite pivot)
   bool too_large() const;
-  /// entries of the factor (0 before a factorization)
+  /// real numbers stored in the factor (0 before a factorization)
   double factor_entries() const;
-  /// "CHOLMOD" or "Eigen SimplicialLDLT": what `factorize()` uses
+  /// seconds of the last `factorize()` spent on the fill-reducing ordering and symbolic analysis
+  double seconds_ordering() const;
+  /// "CHOLMOD", "CHOLMOD complex Hermitian" (after a factorization of a matrix whose 2×2 blocks are
+  /// all rotation-scalings, which VERTEX_BLOCKS factors as the V×V complex matrix) or "Eigen SimplicialLDLT"
   std::string name() const;
   /// whether the library was built with CHOLMOD
   static bool has_cholmod();
@@ -126,6 +131,8 @@ public:
   bool prepare();
   /// X ≈ (A + σD)⁻¹ B; `tolerance`, `max_iterations` and `sigma` are used by the iterative variant only
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations, double sigma);
+  /// seconds of `prepare()` spent on the ordering (direct only)
+  double seconds_ordering() const { return m_direct ? m_cholesky.seconds_ordering() : 0.; }
   /// conjugate-gradient iterations so far
   long iterations() const { return m_iterations; }
   /// A·Y with the full symmetric matrix (much faster than a product with the self-adjoint view)

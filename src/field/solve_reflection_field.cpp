@@ -2,9 +2,12 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/solve_reflection_field.h>
 
+#include <ReSy/field/Reflection_field_solver.h>
+
 #include "field/connection_system.h"
 #include "field/eigensolver.h"
 #include "field/field_constraints.h"
+#include "field/field_solve_cache.h"
 #include "field/linear_solver.h"
 
 #include <algorithm>
@@ -18,18 +21,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-/// The unknowns of one solve: free vertices numbered component by component (each component is
-/// one block of rows), and which components carry a constraint (they are solved directly, the
-/// others as eigenproblems).
-struct Field_unknowns
-{
-  Free_vertices free;
-  std::vector<std::uint32_t> component_begin;
-  std::vector<std::uint8_t> constrained;
-
-  bool has_rows(std::size_t c) const { return component_begin[c + 1] > component_begin[c]; }
-};
 
 Field_unknowns number_unknowns(const Field_surface& surface, const Field_constraints& constraints, Field_report& report)
 {
@@ -76,14 +67,18 @@ double spectral_shift(const Field_surface& surface, Laplacian_weights weights)
 
 /// A = L_FF + (μ + ε) M_FF (lower triangle) and b = −L_FC x_C + μ M x*; `mass` = diag M_FF
 void assemble_field_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
-                           const Field_unknowns& u, double shift, Split_system& system, Eigen::VectorXd& mass)
+                           const Field_unknowns& u, double shift, Split_system& system, Eigen::VectorXd& mass,
+                           bool with_matrix = true)
 {
   const std::size_t V = surface.number_of_vertices();
-  std::vector<double> diagonal(V, 0.);
-  for(std::uint32_t v = 0; v < V; ++v)
-    if(u.free.id[v] != Field_surface::invalid)
-      diagonal[v] = surface.vertex_mass(v) * (constraints.soft_weight[v] + (u.constrained[surface.vertex_component(v)] ? 0. : shift));
-  assemble_connection_system(surface, options.n, options.weights, u.free, constraints.hard_value, diagonal, system);
+  std::vector<double> diagonal;
+  if(with_matrix) {
+    diagonal.assign(V, 0.);
+    for(std::uint32_t v = 0; v < V; ++v)
+      if(u.free.id[v] != Field_surface::invalid)
+        diagonal[v] = surface.vertex_mass(v) * (constraints.soft_weight[v] + (u.constrained[surface.vertex_component(v)] ? 0. : shift));
+  }
+  assemble_connection_system(surface, options.n, options.weights, u.free, constraints.hard_value, diagonal, system, with_matrix);
   mass.resize(2 * static_cast<Eigen::Index>(u.free.count));
   for(std::uint32_t v = 0; v < V; ++v) {
     const std::uint32_t f = u.free.id[v];
@@ -141,6 +136,12 @@ Error_code solve_eigen_components(Linear_solver& solver, const Eigen::VectorXd& 
   eigen_options.block_size = options.block_size;
   eigen_options.seed = options.seed;
   eigen_options.preconditioner_iterations = options.preconditioner_iterations;
+  if(options.progress) {
+    const auto start = Clock::now();
+    eigen_options.on_iteration = [&options, start](int iteration, double residual) {
+      options.progress(Field_progress{"iterations", iteration, residual, seconds_since(start)});
+    };
+  }
   Eigensolver_result result;
   if(const Error_code code = smallest_eigenvectors(solver, mass, report.shift, ranges, eigen_options, result, detail);
      code != Error_code::OK)
@@ -195,59 +196,134 @@ Error_code check_field_options(const Field_options& options, Error_detail* detai
   return Error_code::OK;
 }
 
-Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_pointer, const Field_options& options,
-                       const Field_constraints& constraints, Reflection_field& field, Field_report& report,
-                       Error_detail* detail)
+/// numbering, assembly and factorization (or the Jacobi set-up) into `c`
+Error_code prepare_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
+                          Field_solve_cache& c, Field_report& report, Error_detail* detail)
 {
   const auto start = Clock::now();
-  const Field_surface& surface = *surface_pointer;
-  const Field_unknowns u = number_unknowns(surface, constraints, report);
-  const std::size_t nf = u.free.count;
-  report.shift = spectral_shift(surface, options.weights);
-  Split_system system;
-  Eigen::VectorXd mass;
-  assemble_field_system(surface, options, constraints, u, report.shift, system, mass);
+  const std::size_t factorizations = c.factorizations;
+  c.solver.reset();
+  c = Field_solve_cache();
+  c.factorizations = factorizations;
+  c.n = options.n;
+  c.weights = options.weights;
+  c.kind = options.solver;
+  c.is_hard = constraints.is_hard;
+  c.soft_weight = constraints.soft_weight;
+  c.unknowns = number_unknowns(surface, constraints, c.counts);
+  const Field_unknowns& u = c.unknowns;
+  c.counts.shift = spectral_shift(surface, options.weights);
+  assemble_field_system(surface, options, constraints, u, c.counts.shift, c.system, c.mass);
   report.seconds_assembly = seconds_since(start);
+  if(options.progress)
+    options.progress(Field_progress{"assembly", 0, 0., report.seconds_assembly});
 
-  // ---- factorization ------------------------------------------------------------------------
   const auto factor_start = Clock::now();
-  Eigen::VectorXd eigen_rows = Eigen::VectorXd::Zero(mass.size());
-  bool has_eigen_rows = false, any_direct = false;
+  c.eigen_rows = Eigen::VectorXd::Zero(c.mass.size());
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
     if(u.free.id[v] != Field_surface::invalid && !u.constrained[surface.vertex_component(v)])
-      eigen_rows[2 * u.free.id[v]] = eigen_rows[2 * u.free.id[v] + 1] = 1.;
-  for(std::size_t c = 0; c < u.constrained.size(); ++c) {
-    has_eigen_rows |= !u.constrained[c] && u.has_rows(c);
-    any_direct |= u.constrained[c] && u.has_rows(c);
+      c.eigen_rows[2 * u.free.id[v]] = c.eigen_rows[2 * u.free.id[v] + 1] = 1.;
+  for(std::size_t k = 0; k < u.constrained.size(); ++k) {
+    c.has_eigen_rows |= !u.constrained[k] && u.has_rows(k);
+    c.any_direct |= u.constrained[k] && u.has_rows(k);
   }
-  const bool direct = use_direct_solver(options, has_eigen_rows, 2 * nf);
-  Linear_solver solver(system.lower, direct);
-  solver.set_shift_diagonal(mass, eigen_rows);
-  bool prepared = nf == 0 || solver.prepare();
+  const bool direct = use_direct_solver(options, c.has_eigen_rows, 2 * static_cast<std::size_t>(u.free.count));
+  c.solver = std::make_unique<Linear_solver>(c.system.lower, direct);
+  c.solver->set_shift_diagonal(c.mass, c.eigen_rows);
+  bool prepared = u.free.count == 0 || c.solver->prepare();
   // A factor too large for memory or 32-bit indices: AUTOMATIC falls back to linear memory.
-  if(!prepared && direct && options.solver == Linear_solver_kind::AUTOMATIC && solver.factor_too_large()) {
-    solver.use_iterative();
-    prepared = solver.prepare();
+  if(!prepared && direct && options.solver == Linear_solver_kind::AUTOMATIC && c.solver->factor_too_large()) {
+    c.solver->use_iterative();
+    prepared = c.solver->prepare();
   }
-  report.direct_solver = solver.is_direct();
   if(!prepared)
-    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, solver.is_direct() ? "the sparse factorization of the connection Laplacian failed"
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, c.solver->is_direct() ? "the sparse factorization of the connection Laplacian failed"
                                    : "the connection Laplacian has a non-positive diagonal");
+  c.factorizations += c.solver->is_direct() && u.free.count > 0;
   report.seconds_factorization = seconds_since(factor_start);
+  report.seconds_ordering = c.solver->seconds_ordering();
+  if(options.progress)
+    options.progress(Field_progress{"factorization", 0, 0., report.seconds_factorization});
+  c.valid = true;
+  return Error_code::OK;
+}
 
-  // ---- solves -------------------------------------------------------------------------------
+/// the same matrix with other constraint values: only the right-hand side is assembled again; a
+/// second right-hand side on a matrix that AUTOMATIC solved iteratively makes the factorization pay off
+Error_code reuse_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
+                        Field_solve_cache& c, Field_report& report, Error_detail* detail)
+{
+  const auto start = Clock::now();
+  Eigen::VectorXd mass;
+  assemble_field_system(surface, options, constraints, c.unknowns, c.counts.shift, c.system, mass, false);
+  report.seconds_assembly = seconds_since(start);
+  if(!c.solver->is_direct() && options.solver == Linear_solver_kind::AUTOMATIC && Sparse_cholesky::has_cholmod()) {
+    const auto factor_start = Clock::now();
+    auto direct = std::make_unique<Linear_solver>(c.system.lower, true);
+    direct->set_shift_diagonal(c.mass, c.eigen_rows);
+    if(direct->prepare()) {
+      c.solver = std::move(direct);
+      ++c.factorizations;
+    } else if(!direct->factor_too_large())
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the sparse factorization of the connection Laplacian failed");
+    report.seconds_factorization = seconds_since(factor_start);
+    report.seconds_ordering = c.solver->seconds_ordering();
+  }
+  return Error_code::OK;
+}
+
+Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_pointer, const Field_options& options,
+                       const Field_constraints& constraints, Reflection_field& field, Field_report& report,
+                       Error_detail* detail, Field_solve_cache* cache)
+{
+  const Field_surface& surface = *surface_pointer;
+  Field_solve_cache local;
+  Field_solve_cache& c = cache ? *cache : local;
+  const Error_code prepared = c.matches(options, constraints) ? reuse_system(surface, options, constraints, c, report, detail)
+                                                              : prepare_system(surface, options, constraints, c, report, detail);
+  if(prepared != Error_code::OK) {
+    c.valid = false;
+    return prepared;
+  }
+  ++c.solves_with_matrix;
+  report.free_vertices = c.counts.free_vertices;
+  report.constrained_vertices = c.counts.constrained_vertices;
+  report.soft_vertices = c.counts.soft_vertices;
+  report.shift = c.counts.shift;
+  report.direct_solver = c.solver->is_direct();
+  report.factorization = c.solver->is_direct() ? c.solver->cholesky().name() : std::string();
+  const std::size_t nf = c.unknowns.free.count;
+  Linear_solver& solver = *c.solver;
+
   const auto solve_start = Clock::now();
+  const long iterations_before = solver.iterations();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * static_cast<Eigen::Index>(nf));
-  if(any_direct) {
+  if(c.any_direct) {
     Eigen::MatrixXd X;
-    if(!solver.solve(system.rhs, X, options.linear_tolerance, std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
+    if(!solver.solve(c.system.rhs, X, options.linear_tolerance, std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
       return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the constrained solve failed");
     x = X.col(0);
+    if(options.progress)
+      options.progress(Field_progress{"solve", 0, 0., seconds_since(solve_start)});
   }
-  if(const Error_code code = solve_eigen_components(solver, mass, u, options, x, report, detail); code != Error_code::OK)
-    return code;
-  report.linear_iterations = solver.iterations();
-  write_field(surface_pointer, options.n, constraints, u.free, x, field);
+  if(!c.eigen_done) {
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(x.size());
+    c.eigen_report.shift = c.counts.shift;
+    if(const Error_code code = solve_eigen_components(solver, c.mass, c.unknowns, options, y, c.eigen_report, detail);
+       code != Error_code::OK)
+      return code;
+    c.eigen_x = y;
+    c.eigen_done = cache != nullptr;
+    report.iterations = c.eigen_report.iterations;
+  } else
+    report.iterations = 0; // the eigen-solved components are those of the last solve
+  x += c.eigen_rows.cwiseProduct(c.eigen_x);
+  report.component_eigenvalues = c.eigen_report.component_eigenvalues;
+  report.eigenvalue = c.eigen_report.eigenvalue;
+  report.residual = c.eigen_report.residual;
+  report.converged = c.eigen_report.converged;
+  report.linear_iterations = solver.iterations() - iterations_before;
+  write_field(surface_pointer, options.n, constraints, c.unknowns.free, x, field);
   const double mass_norm = mass_norm_squared(field);
   report.energy = mass_norm > 0. ? connection_energy(field, options.weights) / mass_norm : 0.;
   report.seconds_solve = seconds_since(solve_start);
@@ -260,14 +336,10 @@ Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& s
                                    Reflection_field& field, Field_report& report, Error_detail* detail)
 {
   report = Field_report();
-  if(!surface)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
-  if(const Error_code code = internal::check_field_options(options, detail); code != Error_code::OK)
+  Reflection_field_solver solver;
+  if(const Error_code code = solver.set_surface(surface, options, detail); code != Error_code::OK)
     return code;
-  internal::Field_constraints constraints(surface->number_of_vertices());
-  if(options.boundary == Boundary_condition::ALIGNED)
-    internal::add_aligned_boundary(*surface, options.n, constraints);
-  return internal::solve_field(surface, options, constraints, field, report, detail);
+  return solver.solve(field, report, detail);
 }
 
 Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& surface,
@@ -275,24 +347,12 @@ Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& su
                                   Reflection_field& field, Field_report& report, Error_detail* detail)
 {
   report = Field_report();
-  if(!surface)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
-  if(const Error_code code = internal::check_field_options(options, detail); code != Error_code::OK)
+  Reflection_field_solver solver;
+  if(const Error_code code = solver.set_surface(surface, options, detail); code != Error_code::OK)
     return code;
-  const auto start = std::chrono::steady_clock::now();
-  internal::Field_constraints constraints(surface->number_of_vertices());
-  if(const Error_code code =
-       internal::add_design_elements(*surface, options.n, elements, constraints, report.element_vertices, detail);
-     code != Error_code::OK)
-    return code;
-  if(options.boundary == Boundary_condition::ALIGNED)
-    internal::add_aligned_boundary(*surface, options.n, constraints);
-  const double seconds_constraints = internal::seconds_since(start);
-  auto element_vertices = std::move(report.element_vertices);
-  const Error_code code = internal::solve_field(surface, options, constraints, field, report, detail);
-  report.element_vertices = std::move(element_vertices);
-  report.seconds_assembly += seconds_constraints;
-  return code;
+  for(const Design_element& element : elements)
+    solver.add_design_element(element);
+  return solver.solve(field, report, detail);
 }
 
 } // namespace ReSy

@@ -10,6 +10,7 @@
 #include <ReSy/field/connection_laplacian.h>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -40,6 +41,15 @@ constexpr std::size_t direct_solver_limit = 20000;
 /// `A` definite when `L` is singular (a parallel field exists) and does not change the eigenvectors.
 constexpr double field_shift_relative = 1e-8;
 
+/// Where a field solve is (for `Field_options::progress`).
+struct Field_progress
+{
+  const char* stage;    ///< "assembly", "factorization", "solve" (constrained components) or "iterations" (eigensolver)
+  int iteration;        ///< "iterations": the eigensolver iteration (0 first)
+  double residual;      ///< "iterations": the largest relative residual of the eigen-solved components
+  double seconds;       ///< seconds since the stage began
+};
+
 /// Knobs of the field solvers.
 struct Field_options
 {
@@ -53,6 +63,9 @@ struct Field_options
   Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
   double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
   int preconditioner_iterations = 20;          ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
+  /// called at the end of each stage and after every eigensolver iteration (empty: not called);
+  /// the CLI prints it on stderr for solves over ~2 s
+  std::function<void(const Field_progress&)> progress;
 
   static constexpr int max_symmetry = 360;
 };
@@ -68,15 +81,22 @@ struct Field_report
   bool converged = true;           ///< false if the iteration cap was reached first
   double shift = 0.;               ///< ε
   bool direct_solver = true;       ///< whether the systems were factorized (else conjugate gradients)
+  std::string factorization;       ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
   long linear_iterations = 0;      ///< conjugate-gradient iterations in total (ITERATIVE)
   std::size_t free_vertices = 0;
   std::size_t constrained_vertices = 0; ///< hard constraints (design elements and aligned boundary)
   std::size_t soft_vertices = 0;
   std::vector<std::vector<std::uint32_t>> element_vertices; ///< per design element: the vertices it constrains
   double seconds_assembly = 0.;
-  double seconds_factorization = 0.;
-  double seconds_solve = 0.;
+  double seconds_factorization = 0.; ///< ordering and numeric factorization (or the Jacobi set-up)
+  double seconds_ordering = 0.;      ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
+  double seconds_solve = 0.;         ///< constrained solve and eigensolver iterations
 };
+
+/// the BLAS that the sparse factorizations run on, as loaded in this process (for example
+/// "OpenBLAS (/usr/lib/x86_64-linux-gnu/openblas-pthread/libblas.so.3)" or "reference BLAS (...)");
+/// "none" when the library was built without CHOLMOD (Eigen's own kernels)
+std::string field_blas_library();
 
 /*!
  * \ingroup PkgReSyFunctions
