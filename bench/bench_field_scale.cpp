@@ -5,7 +5,8 @@
 // surface, assembly, ordering, factorization, iterations, singularities), with the peak memory of
 // each run (one child process per size) and the growth exponent of each stage from the smallest
 // to the largest size; beside it one plain Eigen SimplicialLDLT and one CHOLMOD factorization and
-// solve of the same matrix L + εM. Usage:
+// solve of the same matrix L + εM. Times are CPU seconds of the process (all threads: run with
+// OPENBLAS_NUM_THREADS=1 for one thread), fairer than wall time on a shared machine. Usage:
 //   bench_field_scale [--resolutions 112,224,500] [--shapes torus,klein-figure8] [--no-ldlt-above F]
 //                     [--tolerance T] [--designed]
 #include <ReSy/IO/read_triangle_soup.h>
@@ -37,8 +38,13 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+/// CPU seconds of this process (all threads): on a shared machine a fairer measure than wall time
+double cpu_now()
+{
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 const char* stage_names[] = {"read", "surface", "assembly", "ordering", "factorization", "iterations", "singularities",
                              "total", "designed", "ldlt", "cholmod"};
@@ -53,7 +59,8 @@ struct Options
   bool designed = false;
 };
 
-/// one (shape, resolution) in this process; writes the stage seconds to `out` (negative: skipped)
+/// one (shape, resolution) in this process; writes the stage CPU seconds to `seconds` (negative:
+/// skipped; "ordering" is the wall-time share of the factorization's CPU seconds)
 int run_one(const Options& o, const std::string& shape, int resolution, double* seconds, std::FILE* log)
 {
   for(int s = 0; s < stage_count; ++s)
@@ -68,41 +75,52 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   if(ReSy::write_triangle_soup(path, generated) != ReSy::Error_code::OK)
     return 1;
   generated = ReSy::Triangle_soup();
-  auto t = Clock::now();
+  double c = cpu_now();
   ReSy::Triangle_soup soup;
   ReSy::Read_report read_report;
   const ReSy::Error_code read = ReSy::read_triangle_soup(path, soup, read_report);
-  seconds[0] = since(t);
+  seconds[0] = cpu_now() - c;
   std::remove(path.c_str());
   if(read != ReSy::Error_code::OK)
     return 1;
   const std::size_t faces = soup.triangles.size();
-  t = Clock::now();
+  c = cpu_now();
   std::shared_ptr<const ReSy::Surface> surface;
   std::shared_ptr<const ReSy::Field_surface> field_surface;
   if(ReSy::make_surface(std::move(soup), surface) != ReSy::Error_code::OK ||
      ReSy::make_field_surface(surface, field_surface) != ReSy::Error_code::OK)
     return 1;
-  seconds[1] = since(t);
+  seconds[1] = cpu_now() - c;
   ReSy::Field_options options;
   if(o.tolerance > 0.)
     options.tolerance = o.tolerance;
   options.max_iterations = 5000;
   ReSy::Reflection_field field;
   ReSy::Field_report report;
-  t = Clock::now();
+  // CPU seconds at the end of each stage, from the progress callback
+  double cpu_assembly = 0., cpu_factorization = 0.;
+  options.progress = [&](const ReSy::Field_progress& p) {
+    if(std::string(p.stage) == "assembly")
+      cpu_assembly = cpu_now();
+    else if(std::string(p.stage) == "factorization")
+      cpu_factorization = cpu_now();
+  };
+  c = cpu_now();
   if(ReSy::compute_smoothest_field(field_surface, options, field, report) != ReSy::Error_code::OK)
     return 1;
-  const double smoothest = since(t);
-  seconds[2] = report.seconds_assembly;
-  seconds[3] = report.seconds_ordering;
-  seconds[4] = report.seconds_factorization - report.seconds_ordering;
-  seconds[5] = report.seconds_solve;
-  t = Clock::now();
+  const double cpu_end = cpu_now();
+  options.progress = nullptr;
+  seconds[2] = cpu_assembly - c;
+  const double factorization = cpu_factorization - cpu_assembly;
+  const double ordering_share = report.seconds_factorization > 0. ? report.seconds_ordering / report.seconds_factorization : 0.;
+  seconds[3] = ordering_share * factorization;
+  seconds[4] = (1. - ordering_share) * factorization;
+  seconds[5] = cpu_end - cpu_factorization;
+  c = cpu_now();
   ReSy::Singularity_report singularities;
   ReSy::compute_singularities(field, singularities);
-  seconds[6] = since(t);
-  seconds[7] = seconds[0] + seconds[1] + smoothest + seconds[6];
+  seconds[6] = cpu_now() - c;
+  seconds[7] = seconds[0] + seconds[1] + (cpu_end - (cpu_assembly - seconds[2])) + seconds[6];
   std::fprintf(log, "  %s R=%d: %zu faces, lambda %.10g, %d iterations, residual %.2g%s, %zu singular triangles\n",
                shape.c_str(), resolution, faces, report.eigenvalue, report.iterations, report.residual,
                report.converged ? "" : " NOT converged", singularities.singularities.size());
@@ -112,9 +130,9 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
       ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 7, {0.3, 0.3, 0.4}), 1),
       ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
       ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
-    t = Clock::now();
+    c = cpu_now();
     ReSy::compute_designed_field(field_surface, elements, options, field, report);
-    seconds[8] = since(t);
+    seconds[8] = cpu_now() - c;
   }
   // The same matrix A = L + εM, solved once by a plain SimplicialLDLT and once by CHOLMOD.
   {
@@ -133,20 +151,21 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
     field_surface.reset();
     surface.reset();
     if(faces <= o.ldlt_limit) {
-      t = Clock::now();
+      c = cpu_now();
       Eigen::SimplicialLDLT<ReSy::internal::Sparse_matrix> ldlt(system.lower);
       const Eigen::VectorXd x = ldlt.solve(b);
-      seconds[9] = since(t);
+      seconds[9] = cpu_now() - c;
       if(!x.allFinite())
         std::fprintf(log, "  plain LDLT failed\n");
     }
     if(ReSy::internal::Sparse_cholesky::has_cholmod()) {
-      t = Clock::now();
+      c = cpu_now();
       ReSy::internal::Sparse_cholesky cholesky;
       Eigen::MatrixXd X;
       if(!cholesky.factorize(system.lower) || !cholesky.solve(b, X))
         std::fprintf(log, "  CHOLMOD failed\n");
-      seconds[10] = since(t);
+      seconds[10] = cpu_now() - c;
+      std::fprintf(log, "  %s R=%d: the same matrix once by %s\n", shape.c_str(), resolution, cholesky.name().c_str());
     }
   }
   return 0;
@@ -197,7 +216,7 @@ int main(int argc, char** argv)
       return 2;
     }
   }
-  std::printf("# seconds per stage (wall) and peak MB per run; load average at the start of each run\n");
+  std::printf("# CPU seconds per stage and peak MB per run (one child process each); load average at its start\n");
   std::printf("%-14s %8s %5s", "shape", "faces", "load");
   for(int s = 0; s < stage_count; ++s)
     std::printf(" %9s", stage_names[s]);

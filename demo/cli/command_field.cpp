@@ -178,6 +178,7 @@ int run_field(const std::vector<std::string>& args)
     j["converged"] = report.converged;
     j["solver"] = report.direct_solver ? "direct" : "iterative";
     j["factorization"] = report.factorization;
+    j["near_zero_fraction"] = report.near_zero_fraction;
     j["blas"] = ReSy::field_blas_library();
     j["linear_iterations"] = report.linear_iterations;
     j["constrained_vertices"] = report.constrained_vertices;

@@ -435,9 +435,10 @@ std::string field_blas_library()
       return 0;
     },
     &found);
-  for(const std::string& path : found)
-    if(path.find("openblas") != std::string::npos)
-      return "OpenBLAS (" + path + ")";
+  for(const bool blas_only : {true, false})
+    for(const std::string& path : found)
+      if(path.find("openblas") != std::string::npos && (!blas_only || path.find("lapack") == std::string::npos))
+        return "OpenBLAS (" + path + ")";
   for(const std::string& path : found)
     if(path.find("mkl") != std::string::npos || path.find("blis") != std::string::npos)
       return path;

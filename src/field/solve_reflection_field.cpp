@@ -7,6 +7,7 @@
 #include "field/connection_system.h"
 #include "field/eigensolver.h"
 #include "field/field_constraints.h"
+#include "field/field_gauge.h"
 #include "field/field_solve_cache.h"
 #include "field/linear_solver.h"
 
@@ -91,14 +92,16 @@ void assemble_field_system(const Field_surface& surface, const Field_options& op
   }
 }
 
-/// whether AUTOMATIC factorizes: measured, conjugate gradients win for a single Dirichlet solve at
-/// every size (also against CHOLMOD: 50k faces 0.35 s vs 0.6 s CPU); a factorization pays off for
-/// the eigensolver's many solves, with CHOLMOD at every size measured (up to 1M faces), with
-/// SimplicialLDLT on small meshes only.
+/// whether AUTOMATIC factorizes: a factorization pays off for the eigensolver's many solves (with
+/// CHOLMOD at every size, with SimplicialLDLT on small meshes only). For a single constrained
+/// (Dirichlet) solve, measured with CHOLMOD (complex form where possible, OpenBLAS, CPU seconds):
+/// conjugate gradients 0.36 / 0.29 s against 0.29 / 0.37 s at 50k faces (torus / Klein bottle),
+/// 3.1 / 3.1 s against 1.1 / 1.8 s at 200k, 41 / 40 s against 6.6 / 11.3 s at 1M: factorize from
+/// `direct_constrained_limit` unknowns on.
 bool use_direct_solver(const Field_options& options, bool has_eigen_rows, std::size_t unknowns)
 {
-  const bool automatic_direct =
-    has_eigen_rows && (Sparse_cholesky::has_cholmod() || unknowns <= direct_solver_limit);
+  const bool automatic_direct = Sparse_cholesky::has_cholmod() ? has_eigen_rows || unknowns >= direct_constrained_limit
+                                                               : has_eigen_rows && unknowns <= direct_solver_limit;
   return options.solver == Linear_solver_kind::DIRECT ||
          (options.solver == Linear_solver_kind::AUTOMATIC && automatic_direct);
 }
@@ -118,8 +121,30 @@ std::vector<Block_range> eigen_blocks(const Field_unknowns& u, std::vector<std::
 }
 
 /// the eigen-solved components of `x`, scaled so that the mass-weighted mean of |u|² is 1
-Error_code solve_eigen_components(Linear_solver& solver, const Eigen::VectorXd& mass, const Field_unknowns& u,
-                                  const Field_options& options, Eigen::VectorXd& x, Field_report& report, Error_detail* detail)
+/// the geometric gauge (field_gauge.h) of every eigen-solved component of `x`
+void apply_gauge(const Field_surface& surface, int n, const Field_unknowns& u, const std::vector<std::uint32_t>& components,
+                 Eigen::VectorXd& x)
+{
+  std::vector<std::vector<std::uint32_t>> vertices(u.constrained.size());
+  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
+    if(u.free.id[v] != Field_surface::invalid)
+      vertices[surface.vertex_component(v)].push_back(v); // in vertex order, as numbered
+  for(std::size_t q = 0; q < components.size(); ++q) {
+    const std::vector<std::uint32_t>& list = vertices[components[q]];
+    std::vector<std::complex<double>> values(list.size());
+    for(std::size_t k = 0; k < list.size(); ++k)
+      values[k] = {x[2 * u.free.id[list[k]]], x[2 * u.free.id[list[k]] + 1]};
+    fix_global_gauge(surface, n, list, values);
+    for(std::size_t k = 0; k < list.size(); ++k) {
+      x[2 * u.free.id[list[k]]] = values[k].real();
+      x[2 * u.free.id[list[k]] + 1] = values[k].imag();
+    }
+  }
+}
+
+Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& solver, const Eigen::VectorXd& mass,
+                                  const Field_unknowns& u, const Field_options& options, Eigen::VectorXd& x,
+                                  Field_report& report, Error_detail* detail)
 {
   report.component_eigenvalues.assign(u.constrained.size(), std::numeric_limits<double>::quiet_NaN());
   report.eigenvalue = std::numeric_limits<double>::quiet_NaN();
@@ -147,6 +172,7 @@ Error_code solve_eigen_components(Linear_solver& solver, const Eigen::VectorXd& 
      code != Error_code::OK)
     return code;
   report.iterations = result.iterations;
+  apply_gauge(surface, options.n, u, components, result.first);
   double largest = -std::numeric_limits<double>::infinity();
   for(std::size_t q = 0; q < components.size(); ++q) {
     report.residual = std::max(report.residual, result.residuals[q]);
@@ -174,6 +200,23 @@ void write_field(const std::shared_ptr<const Field_surface>& surface, int n, con
       values[v] = {x[2 * free.id[v]], x[2 * free.id[v] + 1]};
   }
   field = Reflection_field(surface, n, std::move(values));
+}
+
+/// the fraction of used vertices with |u| below near_zero_threshold × the largest |u| of their component
+double near_zero_fraction(const Reflection_field& field)
+{
+  const Field_surface& surface = field.surface();
+  std::vector<double> largest(surface.number_of_components(), 0.);
+  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
+    if(surface.is_used_vertex(v))
+      largest[surface.vertex_component(v)] = std::max(largest[surface.vertex_component(v)], std::abs(field.representative(v)));
+  std::size_t used = 0, small = 0;
+  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
+    if(surface.is_used_vertex(v)) {
+      ++used;
+      small += std::abs(field.representative(v)) < near_zero_threshold * largest[surface.vertex_component(v)];
+    }
+  return used > 0 ? static_cast<double>(small) / static_cast<double>(used) : 0.;
 }
 
 } // namespace
@@ -309,7 +352,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   if(!c.eigen_done) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(x.size());
     c.eigen_report.shift = c.counts.shift;
-    if(const Error_code code = solve_eigen_components(solver, c.mass, c.unknowns, options, y, c.eigen_report, detail);
+    if(const Error_code code = solve_eigen_components(surface, solver, c.mass, c.unknowns, options, y, c.eigen_report, detail);
        code != Error_code::OK)
       return code;
     c.eigen_x = y;
@@ -326,6 +369,7 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   write_field(surface_pointer, options.n, constraints, c.unknowns.free, x, field);
   const double mass_norm = mass_norm_squared(field);
   report.energy = mass_norm > 0. ? connection_energy(field, options.weights) / mass_norm : 0.;
+  report.near_zero_fraction = near_zero_fraction(field);
   report.seconds_solve = seconds_since(solve_start);
   return Error_code::OK;
 }

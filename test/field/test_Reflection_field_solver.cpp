@@ -160,3 +160,28 @@ TEST_CASE("Reflection_field_solver: refuses what it cannot do", "[field][robustn
   solver.clear_design_elements();
   CHECK(solver.solve(field, report) == ReSy::Error_code::OK);
 }
+
+TEST_CASE("Field_report::near_zero_fraction: counts the vertices where the field nearly vanishes", "[field]")
+{
+  for(const auto& c : field_test::closed_surfaces()) {
+    INFO(c.name);
+    const auto surface = field_test::surface_of(c.soup);
+    ReSy::Reflection_field field;
+    ReSy::Field_report report;
+    REQUIRE(ReSy::compute_smoothest_field(surface, ReSy::Field_options(), field, report) == ReSy::Error_code::OK);
+    double largest = 0.;
+    for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
+      largest = std::max(largest, std::abs(field.representative(v)));
+    std::size_t small = 0;
+    for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
+      small += std::abs(field.representative(v)) < ReSy::near_zero_threshold * largest;
+    CHECK(report.near_zero_fraction == Approx(double(small) / surface->number_of_used_vertices()));
+    CHECK(report.near_zero_fraction < 0.5);
+  }
+  const auto soup = ReSy_test::grid_surface("torus", 24, 12);
+  const auto surface = field_test::surface_of(soup);
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  REQUIRE(ReSy::compute_smoothest_field(surface, ReSy::Field_options(), field, report) == ReSy::Error_code::OK);
+  CHECK(report.near_zero_fraction == 0.); // the smoothest field of a torus of revolution lives everywhere
+}

@@ -98,8 +98,12 @@ TEST_CASE("resy field: the built-in Klein bottle, smoothest 4-field, as JSON", "
     sum += s["index_numerator"].get<long>();
   }
   CHECK(sum == 0);
-  for(const char* key : {"seconds", "iterations", "max_rounding_residual"})
+  for(const char* key : {"seconds", "iterations", "max_rounding_residual", "seconds_ordering"})
     CHECK(j.contains(key));
+  // The built-in Klein bottle has handedness flips: the real form is factorized, on some BLAS.
+  CHECK(j["solver"] == "direct");
+  CHECK(j["factorization"].get<std::string>().find("complex") == std::string::npos);
+  CHECK_FALSE(j["blas"].get<std::string>().empty());
   CHECK(std::ifstream(field).good());
   CHECK(std::ifstream(glyphs).good());
 }

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -342,4 +343,98 @@ TEST_CASE("compute_smoothest_field: an aligned boundary makes a Dirichlet proble
   CHECK(boundary_vertices == 40);
   CHECK(std::isnan(report.eigenvalue));
   CHECK(report.iterations == 0);
+}
+
+namespace {
+
+/// `soup` with its vertices and triangles renumbered at random and a third of the triangles reversed;
+/// `old_of_new[v']` is the original index of new vertex v'
+ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed, std::vector<std::uint32_t>& old_of_new)
+{
+  std::mt19937 rng(seed);
+  old_of_new.resize(soup.points.size());
+  for(std::uint32_t v = 0; v < old_of_new.size(); ++v)
+    old_of_new[v] = v;
+  std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
+  std::vector<std::uint32_t> new_of_old(old_of_new.size());
+  ReSy::Triangle_soup out;
+  for(std::uint32_t v = 0; v < old_of_new.size(); ++v) {
+    new_of_old[old_of_new[v]] = v;
+    out.points.push_back(soup.points[old_of_new[v]]);
+  }
+  std::vector<std::uint32_t> faces(soup.triangles.size());
+  for(std::uint32_t f = 0; f < faces.size(); ++f)
+    faces[f] = f;
+  std::shuffle(faces.begin(), faces.end(), rng);
+  std::bernoulli_distribution coin(1. / 3);
+  for(std::uint32_t f : faces) {
+    auto t = soup.triangles[f];
+    if(coin(rng))
+      std::swap(t[1], t[2]);
+    out.triangles.push_back({new_of_old[t[0]], new_of_old[t[1]], new_of_old[t[2]]});
+  }
+  return out;
+}
+
+/// the N directions of the field at v as 3D unit vectors
+std::vector<V3> directions(const ReSy::Reflection_field& field, std::uint32_t v)
+{
+  std::vector<V3> out;
+  const int n = field.symmetry();
+  const double psi = std::arg(field.representative(v)) / n;
+  for(int k = 0; k < n; ++k)
+    out.push_back(field.surface().vertex_direction(v, psi + 2 * pi * k / n));
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("compute_smoothest_field: the same surface stored otherwise gives the same directions (geometric gauge)",
+          "[field][nonorientable]")
+{
+  const std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases{
+    {"torus grid", ReSy_test::grid_surface("torus", 16, 10)}, {"moebius grid", ReSy_test::grid_surface("mobius", 16, 5)},
+    {"boy", field_test::shape("boy", 16)},                     {"genus", field_test::shape("genus", 12)},
+    {"roman", field_test::shape("roman", 16)},                 {"mobius-knot", field_test::shape("mobius-knot", 16)}};
+  for(const auto& [name, soup] : cases)
+    for(int n : {1, 2, 4}) {
+      // The torus of revolution's λ₁ for N = 4 is a double complex eigenvalue (4-fold in the real
+      // form, by its dense spectrum): no global factor can fix a vector of a 2D eigenspace.
+      // On the genus-2 shape for N = 4 the alignment with every axis vanishes by its symmetry (a
+      // tie the gauge leaves alone).
+      if((name == "torus grid" || name == "genus") && n == 4)
+        continue;
+      INFO(name << ", N = " << n);
+      ReSy::Field_options options;
+      options.n = n;
+      options.tolerance = 1e-11; // the eigenvector to ~1e-9, far below the comparison below
+      options.max_iterations = 5000;
+      std::vector<std::uint32_t> old_of_new;
+      const auto a = field_test::surface_of(soup);
+      const auto b = field_test::surface_of(restored(soup, 17, old_of_new));
+      ReSy::Reflection_field fa, fb;
+      ReSy::Field_report ra, rb;
+      REQUIRE(ReSy::compute_smoothest_field(a, options, fa, ra) == ReSy::Error_code::OK);
+      REQUIRE(ReSy::compute_smoothest_field(b, options, fb, rb) == ReSy::Error_code::OK);
+      REQUIRE(ra.converged);
+      REQUIRE(rb.converged);
+      // Directions are compared where the field does not nearly vanish (near a zero they are ill-defined).
+      double largest = 0.;
+      for(std::uint32_t v = 0; v < old_of_new.size(); ++v)
+        largest = std::max(largest, std::abs(fb.representative(v)));
+      double worst = 0.;
+      std::uint32_t worst_v = 0;
+      for(std::uint32_t v = 0; v < old_of_new.size(); ++v) {
+        if(std::abs(fb.representative(v)) < 1e-2 * largest)
+          continue;
+        const V3 first = directions(fb, v).front();
+        const double miss = 1. - best_match(directions(fa, old_of_new[v]), first);
+        if(miss > worst) {
+          worst = miss;
+          worst_v = v;
+        }
+      }
+      INFO("worst vertex " << worst_v << ", |u| " << std::abs(fb.representative(worst_v)) / largest << " of the largest");
+      CHECK(worst < 1e-10); // 1 − cos: directions equal to ~1e-5 rad
+    }
 }

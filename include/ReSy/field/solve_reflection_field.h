@@ -28,18 +28,23 @@ enum class Boundary_condition
 /// How the sparse systems are solved.
 enum class Linear_solver_kind
 {
-  AUTOMATIC = 0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns), ITERATIVE otherwise
+  AUTOMATIC = 0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns) and, with CHOLMOD, for constrained systems from `direct_constrained_limit` unknowns; ITERATIVE otherwise
   DIRECT = 1,    ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
   ITERATIVE = 2  ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
 };
 
 /// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without CHOLMOD
 constexpr std::size_t direct_solver_limit = 20000;
+/// number of real unknowns from which AUTOMATIC also factorizes constrained (designed) systems with CHOLMOD
+constexpr std::size_t direct_constrained_limit = 100000;
 
 /// The shift of the factorized matrix on components solved as eigenproblems, relative to the
 /// spectral scale `tr L / tr M`: `A = L + ε M` with `ε = field_shift_relative · tr L / tr M`. It only makes
 /// `A` definite when `L` is singular (a parallel field exists) and does not change the eigenvectors.
 constexpr double field_shift_relative = 1e-8;
+
+/// the relative modulus below which `Field_report::near_zero_fraction` counts a vertex
+constexpr double near_zero_threshold = 1e-3;
 
 /// Where a field solve is (for `Field_options::progress`).
 struct Field_progress
@@ -83,6 +88,10 @@ struct Field_report
   bool direct_solver = true;       ///< whether the systems were factorized (else conjugate gradients)
   std::string factorization;       ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
   long linear_iterations = 0;      ///< conjugate-gradient iterations in total (ITERATIVE)
+  /// the fraction of used vertices where |u| < `near_zero_threshold` × the largest |u| of their
+  /// component: near 0 for a field that lives everywhere; a large value means a localized
+  /// eigenvector (directions are then unreliable where |u| is tiny)
+  double near_zero_fraction = 0.;
   std::size_t free_vertices = 0;
   std::size_t constrained_vertices = 0; ///< hard constraints (design elements and aligned boundary)
   std::size_t soft_vertices = 0;
@@ -106,7 +115,12 @@ std::string field_blas_library();
  * the relative residual is below `options.tolerance` or after `options.max_iterations`. A nearly
  * degenerate λ₁ is fine: any vector of the eigenspace is returned. With `ALIGNED` boundaries a
  * component with boundary is instead the Dirichlet (harmonic) extension of the boundary values.
- * The result is scaled so that `Σ m_v |u_v|² = Σ m_v` per component.
+ * The result is scaled so that `Σ m_v |u_v|² = Σ m_v` per component, and its global factor (a sign,
+ * or e^{iθ} on an orientable component) is fixed from the geometry: the one that best aligns the
+ * field with a principal axis of the component (then the other axes when that alignment vanishes
+ * by symmetry), so that the same surface gives the same directions however its vertices and
+ * triangles are numbered or oriented; not fixed when λ₁ is degenerate beyond that factor, or when
+ * the alignment with every axis vanishes (then `report.near_zero_fraction` and the eigenvalues tell).
  * \returns `OK` (also when not converged: see `report.converged`), `ERROR_INVALID_ARGUMENT` for bad
  * options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the factorization fails.
  */
