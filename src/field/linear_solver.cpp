@@ -209,35 +209,17 @@ struct Sparse_cholesky::Impl
     std::vector<double>().swap(complex_values);
     return ok;
   }
-  bool solve_complex(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
-  {
-    // Real unknowns (2v, 2v+1) are the interleaved real and imaginary parts of z_v: the same memory layout.
-    cholmod_dense b{};
-    b.nrow = static_cast<std::size_t>(B.rows() / 2);
-    b.ncol = static_cast<std::size_t>(B.cols());
-    b.nzmax = b.nrow * b.ncol;
-    b.d = b.nrow;
-    b.x = const_cast<double*>(B.data());
-    b.xtype = CHOLMOD_COMPLEX;
-    b.dtype = CHOLMOD_DOUBLE;
-    cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor, &b, &common);
-    if(!x)
-      return false;
-    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x->x), B.rows(), B.cols());
-    cholmod_free_dense(&x, &common);
-    return true;
-  }
   bool solve_cholmod(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
   {
-    if(complex)
-      return solve_complex(B, X);
+    // With the complex form, the real unknowns (2v, 2v+1) are the interleaved real and imaginary
+    // parts of z_v: the same memory layout, half the rows.
     cholmod_dense b{};
-    b.nrow = static_cast<std::size_t>(B.rows());
+    b.nrow = static_cast<std::size_t>(complex ? B.rows() / 2 : B.rows());
     b.ncol = static_cast<std::size_t>(B.cols());
     b.nzmax = b.nrow * b.ncol;
     b.d = b.nrow;
     b.x = const_cast<double*>(B.data());
-    b.xtype = CHOLMOD_REAL;
+    b.xtype = complex ? CHOLMOD_COMPLEX : CHOLMOD_REAL;
     b.dtype = CHOLMOD_DOUBLE;
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor, &b, &common);
     if(!x)
