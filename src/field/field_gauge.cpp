@@ -46,17 +46,25 @@ std::vector<int> frame_signs(const Field_surface& surface, const std::vector<std
 void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices, const Eigen::Vector3d& centre,
                     double mass, std::vector<Vector_3d>& axes);
 
+/// the mass of `v` in the normalized frame
+double normalized_vertex_mass(const Field_surface& surface, std::uint32_t v)
+{
+  return std::ldexp(surface.vertex_mass(v), -2 * surface.surface().scale_exponent());
+}
+
 /// the axes to align with, best first: the principal axes of the mass-weighted vertex cloud, the
 /// one whose variance is the most separated from the other two first (none when all three are
 /// equal), then the world axes
 std::vector<Vector_3d> candidate_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices)
 {
-  const auto& points = surface.soup().points;
+  // On the normalized geometry (an exact power-of-two scaling): the moments below are products of
+  // up to five lengths, which overflow or underflow at extreme input scales in stored units.
+  const auto& points = surface.surface().normalized_points();
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double mass = 0.;
   for(std::uint32_t v : vertices) {
-    centre += surface.vertex_mass(v) * Eigen::Vector3d(points[v][0], points[v][1], points[v][2]);
-    mass += surface.vertex_mass(v);
+    centre += normalized_vertex_mass(surface, v) * Eigen::Vector3d(points[v][0], points[v][1], points[v][2]);
+    mass += normalized_vertex_mass(surface, v);
   }
   std::vector<Vector_3d> axes;
   if(mass > 0.) {
@@ -72,11 +80,11 @@ std::vector<Vector_3d> candidate_axes(const Field_surface& surface, const std::v
 void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices, const Eigen::Vector3d& centre,
                     double mass, std::vector<Vector_3d>& axes)
 {
-  const auto& points = surface.soup().points;
+  const auto& points = surface.surface().normalized_points();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for(std::uint32_t v : vertices) {
     const Eigen::Vector3d d = Eigen::Vector3d(points[v][0], points[v][1], points[v][2]) - centre;
-    covariance += surface.vertex_mass(v) * d * d.transpose();
+    covariance += normalized_vertex_mass(surface, v) * d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / mass);
   const Eigen::Vector3d e = solver.eigenvalues();
@@ -90,8 +98,8 @@ void principal_axes(const Field_surface& surface, const std::vector<std::uint32_
       double third = 0., scale = 0.;
       for(std::uint32_t v : vertices) {
         const double t = (Eigen::Vector3d(points[v][0], points[v][1], points[v][2]) - centre).dot(axis);
-        third += surface.vertex_mass(v) * t * t * t;
-        scale += surface.vertex_mass(v) * std::abs(t * t * t);
+        third += normalized_vertex_mass(surface, v) * t * t * t;
+        scale += normalized_vertex_mass(surface, v) * std::abs(t * t * t);
       }
       Eigen::Index largest = 0;
       axis.cwiseAbs().maxCoeff(&largest);

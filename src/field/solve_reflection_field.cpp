@@ -54,7 +54,20 @@ Field_unknowns number_unknowns(const Field_surface& surface, const Field_constra
   return u;
 }
 
-/// ε = field_shift_relative · tr L / tr M
+// The solver works in the normalized frame of the surface (`Surface::normalized_points()`: the
+// stored geometry scaled by 2^-k, k = scale_exponent()), where masses are O(1) whatever the input's
+// scale: masses are multiplied by 4^-k and quantities in 1/length² (soft weights, the shift, λ) by
+// 4^k on the way in and 4^-k on the way out. These are powers of two, so for any mesh whose
+// products stay in range the result is bit for bit the one computed in stored units.
+
+/// a mass (an area) of the stored geometry in the normalized frame
+double normalized_mass(const Field_surface& surface, double mass) { return std::ldexp(mass, -2 * surface.surface().scale_exponent()); }
+/// a quantity in 1/length² (a soft weight, a shift, an eigenvalue) of the normalized frame in stored units
+double stored_inverse_area(const Field_surface& surface, double x) { return std::ldexp(x, -2 * surface.surface().scale_exponent()); }
+/// the same from stored units to the normalized frame
+double normalized_inverse_area(const Field_surface& surface, double x) { return std::ldexp(x, 2 * surface.surface().scale_exponent()); }
+
+/// ε = field_shift_relative · tr L / tr M, in the normalized frame
 double spectral_shift(const Field_surface& surface, Laplacian_weights weights)
 {
   double trace_l = 0., trace_m = 0.;
@@ -62,7 +75,7 @@ double spectral_shift(const Field_surface& surface, Laplacian_weights weights)
     trace_l += 4. * edge_weight(surface, e, weights);
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
     if(surface.is_used_vertex(v))
-      trace_m += 2. * surface.vertex_mass(v);
+      trace_m += 2. * normalized_mass(surface, surface.vertex_mass(v));
   return trace_m > 0. ? field_shift_relative * trace_l / trace_m : field_shift_relative;
 }
 
@@ -77,7 +90,9 @@ void assemble_field_system(const Field_surface& surface, const Field_options& op
     diagonal.assign(V, 0.);
     for(std::uint32_t v = 0; v < V; ++v)
       if(u.free.id[v] != Field_surface::invalid)
-        diagonal[v] = surface.vertex_mass(v) * (constraints.soft_weight[v] + (u.constrained[surface.vertex_component(v)] ? 0. : shift));
+        diagonal[v] = normalized_mass(surface, surface.vertex_mass(v)) *
+                      (normalized_inverse_area(surface, constraints.soft_weight[v]) +
+                       (u.constrained[surface.vertex_component(v)] ? 0. : shift));
   }
   assemble_connection_system(surface, options.n, options.weights, u.free, constraints.hard_value, diagonal, system, with_matrix);
   mass.resize(2 * static_cast<Eigen::Index>(u.free.count));
@@ -85,10 +100,11 @@ void assemble_field_system(const Field_surface& surface, const Field_options& op
     const std::uint32_t f = u.free.id[v];
     if(f == Field_surface::invalid)
       continue;
-    const double m = surface.vertex_mass(v);
+    const double m = normalized_mass(surface, surface.vertex_mass(v));
     mass[2 * f] = mass[2 * f + 1] = m;
-    system.rhs[2 * f] += m * constraints.soft_target[v].real();
-    system.rhs[2 * f + 1] += m * constraints.soft_target[v].imag();
+    // soft_target = weight · x* has the units of a soft weight
+    system.rhs[2 * f] += m * normalized_inverse_area(surface, constraints.soft_target[v].real());
+    system.rhs[2 * f + 1] += m * normalized_inverse_area(surface, constraints.soft_target[v].imag());
   }
 }
 
@@ -332,7 +348,6 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   report.free_vertices = c.counts.free_vertices;
   report.constrained_vertices = c.counts.constrained_vertices;
   report.soft_vertices = c.counts.soft_vertices;
-  report.shift = c.counts.shift;
   report.direct_solver = c.solver->is_direct();
   report.factorization = c.solver->is_direct() ? c.solver->cholesky().name() : std::string();
   const std::size_t nf = c.unknowns.free.count;
@@ -361,8 +376,12 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   } else
     report.iterations = 0; // the eigen-solved components are those of the last solve
   x += c.eigen_rows.cwiseProduct(c.eigen_x);
+  // λ and ε back in the units of the stored geometry
   report.component_eigenvalues = c.eigen_report.component_eigenvalues;
-  report.eigenvalue = c.eigen_report.eigenvalue;
+  for(double& lambda : report.component_eigenvalues)
+    lambda = stored_inverse_area(surface, lambda);
+  report.eigenvalue = stored_inverse_area(surface, c.eigen_report.eigenvalue);
+  report.shift = stored_inverse_area(surface, c.counts.shift);
   report.residual = c.eigen_report.residual;
   report.converged = c.eigen_report.converged;
   report.linear_iterations = solver.iterations() - iterations_before;

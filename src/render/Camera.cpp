@@ -27,7 +27,7 @@ Point_3d normalized(const Point_3d& a)
 
 Camera::Projection Camera::project(const Point_3d& p) const
 {
-  const Point_3d d = sub(p, eye);
+  const Point_3d d = sub(to_camera_units(p), eye);
   const double x = dot(d, right), y = dot(d, up), z = dot(d, forward);
   const double u = orthographic ? x : x / z, v = orthographic ? y : y / z;
   return {0.5 * width + scale * (u - plane_center_u), 0.5 * height - scale * (v - plane_center_v), z};
@@ -44,6 +44,7 @@ void Camera::ray(double x, double y, Point_3d& origin, Point_3d& direction) cons
     direction = normalized({forward[0] + u * right[0] + v * up[0], forward[1] + u * right[1] + v * up[1],
                             forward[2] + u * right[2] + v * up[2]});
   }
+  origin = {to_world_length(origin[0]), to_world_length(origin[1]), to_world_length(origin[2])};
 }
 
 Camera Camera::scaled(int factor) const
@@ -78,6 +79,14 @@ Camera fit_camera(const Triangle_soup& soup, int width, int height, const View_o
       }
   if(!(lo[0] <= hi[0]))
     lo = hi = {0., 0., 0.};
+  // Camera units: the largest extent (or coordinate) brought into [1, 2) by a power of two, as the
+  // surface's normalized points; every computation below is in these units.
+  double largest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if(!(largest > 0.) || !std::isfinite(largest))
+    largest = std::max({std::abs(lo[0]), std::abs(lo[1]), std::abs(lo[2]), std::abs(hi[0]), std::abs(hi[1]), std::abs(hi[2])});
+  camera.unit_exponent = largest > 0. && std::isfinite(largest) ? std::ilogb(largest) : 0;
+  lo = camera.to_camera_units(lo);
+  hi = camera.to_camera_units(hi);
   const Point_3d center{0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
   double radius = 0.5 * std::sqrt(dot(sub(hi, lo), sub(hi, lo)));
   if(!(radius > 0.) || !std::isfinite(radius))
@@ -101,7 +110,7 @@ Camera fit_camera(const Triangle_soup& soup, int width, int height, const View_o
   for(std::size_t i = 0; i < soup.points.size(); ++i) {
     if(!used[i])
       continue;
-    const Point_3d d = sub(soup.points[i], camera.eye);
+    const Point_3d d = sub(camera.to_camera_units(soup.points[i]), camera.eye);
     const double x = dot(d, camera.right), y = dot(d, camera.up), z = dot(d, camera.forward);
     const double u = view.orthographic ? x : x / z, v = view.orthographic ? y : y / z;
     umin = std::min(umin, u);

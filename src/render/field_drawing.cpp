@@ -192,10 +192,11 @@ private:
 
   double tone(const Surface_point& p) const
   {
-    const Triangle_soup& soup = m_renderer.surface().soup();
-    const auto& t = soup.triangles[p.face];
-    const Vec n = unit(internal::triangle_normal(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]]));
-    const Vec q = m_tracer.position(p);
+    const Surface& surface = m_renderer.surface();
+    const auto& t = surface.triangles()[p.face];
+    const auto& points = surface.normalized_points(); // exact scaling: the same normal, no overflow
+    const Vec n = unit(internal::triangle_normal(points[t[0]], points[t[1]], points[t[2]]));
+    const Vec q = m_camera.to_camera_units(m_tracer.position(p));
     const Vec to_eye = m_camera.orthographic ? mul(m_camera.forward, -1.) : sub(m_camera.eye, q);
     const double side = dot(n, to_eye) >= 0. ? 1. : -1.;
     return std::clamp(side * dot(n, m_light), 0., 1.);

@@ -182,7 +182,7 @@ std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer)
       continue;
     double g[3];
     for(int k = 0; k < 3; ++k)
-      g[k] = camera.orthographic ? dot(normals[f][k], camera.forward) : dot(normals[f][k], sub(soup.points[t[k]], camera.eye));
+      g[k] = camera.orthographic ? dot(normals[f][k], camera.forward) : dot(normals[f][k], sub(camera.to_camera_units(soup.points[t[k]]), camera.eye));
     std::uint32_t ends[2];
     int found = 0;
     for(int k = 0; k < 3; ++k) {

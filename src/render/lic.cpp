@@ -56,7 +56,9 @@ Screen_field sample_screen_field(const Surface_renderer& renderer, const Tangent
   out.depth.assign(n, 0.f);
   out.valid.assign(n, 0);
   // Noise cells of about `noise_scale` output pixels at the depth of the picture's centre.
-  const Point_3d centre = add(camera.eye, internal::scale(camera.forward, 4. * renderer.bounding_radius()));
+  const Point_3d centre_in_units = add(camera.eye, internal::scale(camera.forward, 4. * renderer.bounding_radius()));
+  const Point_3d centre{camera.to_world_length(centre_in_units[0]), camera.to_world_length(centre_in_units[1]),
+                        camera.to_world_length(centre_in_units[2])};
   const double cell = options.noise_scale * footprint(camera, s, centre);
   const Triangle_soup& soup = renderer.surface().soup();
   internal::parallel_chunks(static_cast<std::size_t>(out.height), workers, [&](std::size_t row_begin, std::size_t row_end) {

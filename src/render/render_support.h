@@ -51,8 +51,9 @@ void parallel_chunks(std::size_t n, int count, const Body& body)
 /// world length of one output pixel at `p` (the pixel footprint) for a camera scaled by `supersampling`
 inline double footprint(const Camera& camera, int supersampling, const Point_3d& p)
 {
-  const double depth = camera.orthographic ? 1. : std::max(dot(sub(p, camera.eye), camera.forward), 1e-300);
-  return depth * supersampling / camera.scale;
+  const double depth =
+    camera.orthographic ? 1. : std::max(dot(sub(camera.to_camera_units(p), camera.eye), camera.forward), 1e-300);
+  return camera.to_world_length(depth * supersampling / camera.scale);
 }
 
 /// true if the triangle has three distinct vertex indices

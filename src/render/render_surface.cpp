@@ -39,12 +39,13 @@ std::array<std::uint32_t, 3> sorted_vertices(const Triangle_indices& t, int& par
 
 /// twice the area vector of the triangle, computed in increasing vertex order so that any stored
 /// order of the same triangle gives exactly the same numbers up to sign
-Vec canonical_normal(const Triangle_soup& soup, const std::array<std::uint32_t, 3>& s)
+Vec canonical_normal(const std::vector<Point_3d>& points, const std::array<std::uint32_t, 3>& s)
 {
-  const Vec& p0 = soup.points[s[0]];
-  return cross(sub(soup.points[s[1]], p0), sub(soup.points[s[2]], p0));
+  const Vec& p0 = points[s[0]];
+  return cross(sub(points[s[1]], p0), sub(points[s[2]], p0));
 }
 
+/// the bounding radius of the triangles of `soup` (pass the normalized points: squares overflow)
 double soup_bounding_radius(const Triangle_soup& soup)
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -189,8 +190,11 @@ Error_code Surface_renderer::rasterize()
   while(m_supersampling > 1 &&
         static_cast<std::uint64_t>(o.width) * o.height * m_supersampling * m_supersampling > (1ull << 26))
     --m_supersampling;
-  m_radius = soup_bounding_radius(soup);
   const Camera camera = fit_camera(soup, o.width, o.height, o.view).scaled(m_supersampling);
+  // In camera units, like every depth: from the normalized points (both are the geometry scaled by a
+  // power of two, so this is exact).
+  m_radius = std::ldexp(soup_bounding_radius(Triangle_soup{m_surface->normalized_points(), soup.triangles}),
+                        m_surface->scale_exponent() - camera.unit_exponent);
   const Error_code code = rasterize_surface(*m_surface, camera, m_frame, o.threads);
   if(code != Error_code::OK)
     return code;
@@ -271,8 +275,10 @@ Shading_data shading_data(const Surface& surface, const Section& section, const 
       int parity;
       const auto s = sorted_vertices(t, parity);
       const int chosen = section.is_reversed(static_cast<std::uint32_t>(f)) ? -parity : parity;
-      const Vec n = scaled(canonical_normal(soup, s), chosen);
-      const Vec to_eye = camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, soup.points[s[0]]);
+      // Normals from the normalized points (exact scaling: the same directions, no overflow).
+      const Vec n = scaled(canonical_normal(surface.normalized_points(), s), chosen);
+      const Vec to_eye =
+        camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, camera.to_camera_units(soup.points[s[0]]));
       data.front[f] = dot(n, to_eye) > 0. ? 1 : 0;
       data.face_normal[f] = normalized(n);
     }
@@ -551,7 +557,7 @@ std::vector<Point_3d> cover_vertex_normals(const Surface& surface)
       continue;
     int parity;
     const auto sorted = sorted_vertices(t, parity);
-    const Vec n = scaled(canonical_normal(soup, sorted), parity); // normal of the stored order
+    const Vec n = scaled(canonical_normal(surface.normalized_points(), sorted), parity); // normal of the stored order
     for(std::uint32_t j = 0; j < 3; ++j)
       for(int c = 0; c < 3; ++c) {
         cover_normal[surface.corner_lift(3 * f + j, false)][c] += n[c];
@@ -602,7 +608,8 @@ Section display_section(const Surface& surface)
     Triangle_indices t = soup.triangles[f];
     if(section.is_reversed(f))
       std::swap(t[1], t[2]);
-    volume[c] += dot(soup.points[t[0]], cross(soup.points[t[1]], soup.points[t[2]]));
+    const auto& q = surface.normalized_points(); // a product of three coordinates: keep it in range
+    volume[c] += dot(q[t[0]], cross(q[t[1]], q[t[2]]));
   }
   for(std::uint32_t f = 0; f < F; ++f) {
     const std::uint32_t c = connectivity.face_component(f);

@@ -381,3 +381,31 @@ TEST_CASE("render_surface: degenerate geometry still gives a picture", "[render]
   point.triangles = {{0, 1, 2}};
   CHECK(ReSy::render_surface(*ReSy_test::surface_of(point), ReSy::Section(1), small_options(), image) == ReSy::Error_code::OK);
 }
+
+TEST_CASE("render_surface: the same picture at every scale from 1e-200 to 1e200", "[render][robustness][scale]")
+{
+  // Depth keys are floats and products of coordinates overflow in stored units: the camera works in
+  // camera units (the scene scaled by a power of two), so scaling a mesh changes nothing. Before, a
+  // closed outward sphere showed back-side patches near 1e39, nothing at 1e-200 and a false NaN error
+  // at 1e200.
+  const auto sphere = outward_sphere(24, 12);
+  const auto o = small_options();
+  ReSy::Render_report reference;
+  const Image expected = render(sphere, ReSy::display_section(*ReSy_test::surface_of(sphere)), o, &reference);
+  CHECK(reference.front_fraction == 1.);
+  for(double factor : {1e-200, 1e-150, 1e-60, 1e39, 1e60, 1e150, 1e200}) {
+    INFO("scaled by " << factor);
+    auto soup = sphere;
+    for(auto& p : soup.points)
+      for(double& x : p)
+        x *= factor;
+    ReSy::Render_report report;
+    const Image image = render(soup, ReSy::display_section(*ReSy_test::surface_of(soup)), o, &report);
+    CHECK(report.front_fraction == 1.);
+    CHECK(std::abs(report.covered_fraction - reference.covered_fraction) < 1e-3);
+    std::size_t different = 0;
+    for(std::size_t i = 0; i < image.pixels.size(); ++i)
+      different += image.pixels[i] != expected.pixels[i];
+    CHECK(different <= image.pixels.size() / 1000); // rounding of the scaled coordinates may move an edge pixel
+  }
+}

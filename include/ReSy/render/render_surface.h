@@ -110,7 +110,7 @@ public:
   const Surface_frame& frame() const { return m_frame; }
   int supersampling() const { return m_supersampling; }
 
-  /// the bounding radius of the soup (the unit of `line_depth_tolerance`)
+  /// the bounding radius of the soup in camera units (`Camera`; the unit of `line_depth_tolerance`)
   double bounding_radius() const { return m_radius; }
   /// the depth slack of overlays (`line_depth_tolerance` times the bounding radius)
   double depth_tolerance() const { return m_options.line_depth_tolerance * m_radius; }
