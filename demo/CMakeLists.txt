@@ -1,3 +1,4 @@
+include(GNUInstallDirs)
 # The `resy` command-line tool (thin: parse, call the library, print) and the examples.
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
@@ -26,9 +27,12 @@ if(RESY_CLI_SOURCES)
       configure_file(${RESY_THREE_COPYRIGHT} ${RESY_WEB_BUILD_DIR}/lib/three-copyright.txt COPYONLY)
     endif()
     target_compile_definitions(resy_cli PRIVATE RESY_WEB_BUILD_DIR="${RESY_WEB_BUILD_DIR}")
+    # The installed tool finds them beside itself, in ../share/resy/web (see find_web_assets()).
+    install(DIRECTORY ${RESY_WEB_BUILD_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/resy/web)
   else()
     message(WARNING "three.js not found (Debian package libjs-three): 'resy view' will not find its page assets")
   endif()
+  install(TARGETS resy_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 file(GLOB RESY_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/examples/*.cpp)

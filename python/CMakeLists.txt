@@ -4,6 +4,7 @@
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
+include(GNUInstallDirs)
 find_package(Python3 COMPONENTS Interpreter Development)
 if(NOT Python3_FOUND)
   message(STATUS "ReSy: Python 3 development files not found, the resy Python module is not built")
@@ -29,4 +30,7 @@ if(NOT RESY_SANITIZE)
                          PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
   endif()
 endif()
+# Installed where Debian's interpreter looks for local modules of a prefix: <prefix>/lib/python3/dist-packages
+# (for a prefix other than /usr/local, add that folder to PYTHONPATH).
+install(TARGETS resy_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 set(RESY_PYTHON_MODULE_DIR ${CMAKE_CURRENT_BINARY_DIR} PARENT_SCOPE)

@@ -19,7 +19,7 @@ set(RESY_TEST_LINK_view resy_render resy_field resy_shapes resy_IO nlohmann_json
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer MATCHES "^(support|fuzz)$")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer MATCHES "^(support|fuzz|consumer|headers)$")
     file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
     if(layer_sources)
       add_executable(resy_tests_${layer} ${layer_sources})

@@ -1,6 +1,6 @@
 # The field layer factorizes its connection Laplacians with CHOLMOD (SuiteSparse, supernodal
 # Cholesky) when it is installed; without it the layer still builds and uses Eigen's SimplicialLDLT.
-# Include this file from src/CMakeLists.txt after the layer loop has created resy_field.
+# Include this file from src/CMakeLists.txt after resy_layer() has created resy_field.
 option(RESY_WITH_CHOLMOD "Factorize the field layer's systems with CHOLMOD when it is found" ON)
 if(RESY_WITH_CHOLMOD)
   find_path(RESY_CHOLMOD_INCLUDE_DIR cholmod.h PATHS /usr/include/suitesparse /usr/local/include/suitesparse PATH_SUFFIXES suitesparse)

@@ -1,5 +1,5 @@
 # The render layer writes PNG pictures through libpng and rasterizes in worker threads.
-# Include this file from src/CMakeLists.txt after the layer loop has created resy_render.
+# Include this file from src/CMakeLists.txt after resy_layer() has created resy_render.
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 target_link_libraries(resy_render PUBLIC PNG::PNG Threads::Threads)

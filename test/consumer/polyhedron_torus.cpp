@@ -1,0 +1,54 @@
+// A CGAL user's program: the smoothest 4-field of a torus held in a CGAL::Polyhedron_3, written into
+// the user's vertex map; prints the index sum = N chi = 0.
+#include <ReSy/field/compute_reflection_field.h>
+#include <ReSy/field/singularities.h>
+#include <ReSy/shapes/generate_shape.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <boost/property_map/property_map.hpp>
+
+#include <complex>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <vector>
+
+using Kernel = CGAL::Epick;
+using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+
+int main()
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Shape_info info;
+  if(ReSy::generate_shape("torus", soup, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
+  std::vector<Kernel::Point_3> points;
+  for(const auto& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::vector<std::size_t>> polygons;
+  for(const auto& t : soup.triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+  Polyhedron torus;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, torus);
+
+  using vertex_descriptor = boost::graph_traits<Polyhedron>::vertex_descriptor;
+  std::map<vertex_descriptor, std::complex<double>> values;
+  ReSy::Field_options options;
+  options.n = 4;
+  ReSy::Reflection_field field;
+  if(ReSy::compute_reflection_field(torus, boost::make_assoc_property_map(values), options, {}, nullptr, &field) !=
+     ReSy::Error_code::OK)
+    return EXIT_FAILURE;
+  ReSy::Singularity_report singularities;
+  if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
+  std::cout << "Polyhedron_3 torus: " << torus.size_of_facets() << " faces, " << values.size()
+            << " vertex values, index sum = " << singularities.numerator_sum << "/4 (N chi = "
+            << 4 * singularities.euler_characteristic << ")\n";
+  return singularities.numerator_sum == 4 * singularities.euler_characteristic && values.size() == torus.size_of_vertices()
+           ? EXIT_SUCCESS
+           : EXIT_FAILURE;
+}
