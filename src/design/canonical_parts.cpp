@@ -76,26 +76,66 @@ Point_3d sudanese_point(double phi, double eta)
   return {x[1] / d, (a * x[0] + a * x[2]) / d, x[3] / d};
 }
 
+// The boundary circle of the Sudanese band is (0, 0, cos ψ, sin ψ) in S³; its image is a circle, but
+// the projection spaces it unevenly. `boundary_parameters()` returns ψ at n + 1 points evenly spaced
+// by arc length along the image from ψ = `from` to ψ = `from` + π (each half of the circle is half
+// of the image, by the symmetry ψ ↦ 2π − ψ of the projection).
+std::vector<double> boundary_parameters(double from, int n)
+{
+  const int samples = 4096;
+  std::vector<double> psi(samples + 1), arc(samples + 1, 0.);
+  for(int k = 0; k <= samples; ++k)
+    psi[k] = from + pi * k / samples;
+  const double a = std::sqrt(0.5);
+  auto image = [&](double t) { return Point_3d{0., a * std::cos(t) / (1. - a * std::cos(t)), std::sin(t) / (1. - a * std::cos(t))}; };
+  for(int k = 1; k <= samples; ++k)
+    arc[k] = arc[k - 1] + internal::distance(image(psi[k - 1]), image(psi[k]));
+  std::vector<double> out(n + 1);
+  for(int i = 0, k = 0; i <= n; ++i) {
+    const double target = arc[samples] * i / n;
+    while(k < samples - 1 && arc[k + 1] < target)
+      ++k;
+    const double f = arc[k + 1] > arc[k] ? std::clamp((target - arc[k]) / (arc[k + 1] - arc[k]), 0., 1.) : 0.;
+    out[i] = psi[k] + f * (psi[k + 1] - psi[k]);
+  }
+  out.front() = from;
+  out.back() = from + pi;
+  return out;
+}
+
 void make_mobius(std::size_t m, const Part_options& options, Builder& b)
 {
   const int nu = even_up(m) / 2;
   const int nv = std::max(options.min_rings, nu / 2);
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return sudanese_point(2. * pi * i / nu, pi * j / nv); });
+  // Row 0 (η = 0) has ψ = φ/2, row nv (η = π) has ψ = φ/2 + π: each row gets its own φ spacing so that
+  // the whole boundary is evenly spaced, blended across the band; φ = 0 and 2π stay fixed, so the
+  // identification (2π, η) ~ (0, π − η) holds exactly.
+  const std::vector<double> first = boundary_parameters(0., nu), second = boundary_parameters(pi, nu);
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
+    const double w = static_cast<double>(j) / nv;
+    const double phi = (1. - w) * 2. * first[i] + w * 2. * (second[i] - pi);
+    return sudanese_point(phi, pi * j / nv);
+  });
   wrap_u_reflected(b, p, nv, false);
   if(m % 2 == 1)
     b.identify(b.node(p, nu / 2, 0), b.node(p, nu / 2 + 1, 0));
 }
 
-// RP² minus a disk: the points of S² at angle t in [ρ, π/2] from c = (0, 1, 0), the great circle
-// t = π/2 glued antipodally, mapped by the cross-cap F(p) = (yz, 2xy, x² − y²). Near ±c the map is
-// regular (F(c) = (0, 0, −1), the bottom of the bag), so the boundary is a round-ish loop.
+// RP² minus a disk: the points of S² at angle t in [t0(u), π/2] from c = (0, 1, 0) in the direction
+// cos u e1 + sin u e2 (e1 = (1, 0, 0), e2 = (0, 0, 1)), the great circle t = π/2 glued antipodally,
+// mapped by the cross-cap F(p) = (yz, 2xy, x² − y²). Near c the map is regular (F(c) = (0, 0, −1), the
+// bottom of the bag) and stretches e1 twice as much as e2, so the hole is an ellipse t0(u) ∝
+// 1/|(2 cos u, sin u)| whose image is round, and u is spaced so that the image angle is even.
 void make_cross_cap(std::size_t m, const Part_options& options, Builder& b)
 {
   const int nu = std::max(6, even_up(m));
   const int nv = std::max(options.min_rings, nu / 4);
-  const double rho = 0.55;
+  const double rho = 0.5;
   const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    const double t = rho + (0.5 * pi - rho) * j / nv, u = 2. * pi * i / nu;
+    const double theta = 2. * pi * i / nu;
+    const double u = std::atan2(2. * std::sin(theta), std::cos(theta)); // tan u = 2 tan θ: u(θ + π) = u(θ) + π
+    const double t0 = rho / std::hypot(2. * std::cos(u), std::sin(u)) * 2.;
+    const double t = t0 + (0.5 * pi - t0) * j / nv;
     const Point_3d s = {std::sin(t) * std::cos(u), std::cos(t), std::sin(t) * std::sin(u)};
     return cross_cap_point(s);
   });

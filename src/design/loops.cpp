@@ -296,7 +296,7 @@ void analyze_loop(const Surface& surface, const Edge_loop& loop, Loop_analysis& 
   }
   for(auto s : analysis.face_side)
     if(s < 2)
-      ++analysis.side_faces[s];
+      ++analysis.side_faces[analysis.two_sided ? s : 0]; // a one-sided loop has no sides: all touching faces count once
 }
 
 long euler_characteristic_of_faces(const Surface& surface, const std::vector<std::uint8_t>& faces)

@@ -8,6 +8,7 @@
 #include "design/design_graph.h"
 #include "internal/geometry.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -86,7 +87,11 @@ bool share_vertex(const Triangle_indices& s, const Triangle_indices& t)
   return false;
 }
 
-Point_3d to_point(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
+// The double curve's segments are constructed exactly (Epeck): near-coplanar pairs, common along
+// the double circle of an immersion, make inexact constructions wander off the triangles.
+using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+
+Point_3d to_point(const Exact::Point_3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
 
 // The two farthest points of a point set (the ends of a convex intersection polygon's diameter).
 std::array<Point_3d, 2> farthest_pair(const std::vector<Point_3d>& points)
@@ -105,10 +110,10 @@ std::array<Point_3d, 2> farthest_pair(const std::vector<Point_3d>& points)
 struct Intersection_ends
 {
   std::array<Point_3d, 2>* ends;
-  void operator()(const Point_3& p) const { *ends = {to_point(p), to_point(p)}; }
-  void operator()(const Segment_3& s) const { *ends = {to_point(s.source()), to_point(s.target())}; }
-  void operator()(const Triangle_3& t) const { *ends = farthest_pair({to_point(t[0]), to_point(t[1]), to_point(t[2])}); }
-  void operator()(const std::vector<Point_3>& polygon) const
+  void operator()(const Exact::Point_3& p) const { *ends = {to_point(p), to_point(p)}; }
+  void operator()(const Exact::Segment_3& s) const { *ends = {to_point(s.source()), to_point(s.target())}; }
+  void operator()(const Exact::Triangle_3& t) const { *ends = farthest_pair({to_point(t[0]), to_point(t[1]), to_point(t[2])}); }
+  void operator()(const std::vector<Exact::Point_3>& polygon) const
   {
     std::vector<Point_3d> points;
     for(const auto& p : polygon)
@@ -231,16 +236,16 @@ void double_curve_segments(const Triangle_soup& soup, std::vector<Double_curve_s
   find_intersecting_pairs(soup.points, soup.triangles, pairs);
   const auto corner = [&](std::uint32_t f, int k) {
     const Point_3d& q = soup.points[soup.triangles[f][k]];
-    return Point_3(q[0], q[1], q[2]);
+    return Exact::Point_3(q[0], q[1], q[2]);
   };
   for(const auto& q : pairs) {
     Double_curve_segment s;
     s.faces = q;
-    const Point_3 a0 = corner(q.first, 0), a1 = corner(q.first, 1), a2 = corner(q.first, 2);
-    const Point_3 b0 = corner(q.second, 0), b1 = corner(q.second, 1), b2 = corner(q.second, 2);
+    const Exact::Point_3 a0 = corner(q.first, 0), a1 = corner(q.first, 1), a2 = corner(q.first, 2);
+    const Exact::Point_3 b0 = corner(q.second, 0), b1 = corner(q.second, 1), b2 = corner(q.second, 2);
     if(CGAL::collinear(a0, a1, a2) || CGAL::collinear(b0, b1, b2))
       continue; // a degenerate triangle adds no length to the curve
-    const auto result = CGAL::intersection(Triangle_3(a0, a1, a2), Triangle_3(b0, b1, b2));
+    const auto result = CGAL::intersection(Exact::Triangle_3(a0, a1, a2), Exact::Triangle_3(b0, b1, b2));
     if(!result)
       continue;
     Intersection_ends visitor{&s.ends};

@@ -13,6 +13,7 @@
 namespace ReSy {
 
 class Surface;
+class Section;
 
 /// What `flip_region()` changed.
 struct Seam_edit_report
@@ -49,6 +50,17 @@ Error_code faces_on_side(const Surface& surface,
 
 /// the triangles whose centroid lies within `radius` of `center` (a ball region)
 std::vector<std::uint32_t> faces_within(const Surface& surface, const Point_3d& center, double radius);
+
+/*!
+ * \ingroup PkgReSyFunctions
+ * seam editing by region: a section whose seam avoids the interior of `region` (one flag per triangle).
+ * The dual graph is walked breadth first inside each connected piece of the region before anything
+ * else, so every edge inside an orientable piece joins adjacent copies; the seam falls outside, where
+ * the walk's fronts meet, and is then shortened by flipping single triangles outside the region while
+ * that removes seam edges. Writes the section into `section` and returns the number of seam edges
+ * left inside the region (0 when every piece is orientable, such as a disk or an annulus).
+ */
+std::size_t section_avoiding(const Surface& surface, const std::vector<std::uint8_t>& region, Section& section);
 
 } // namespace ReSy
 
