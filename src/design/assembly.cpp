@@ -35,13 +35,6 @@ Point_3d mirror(const Point_3d& p, const Point_3d& c, const Point_3d& unit_norma
   return internal::sub(p, internal::scale(unit_normal, 2. * d));
 }
 
-std::size_t outside_pairs_of_new_faces(const Assembly& assembly, const std::vector<std::uint8_t>& new_face)
-{
-  std::vector<Face_pair> pairs;
-  find_intersecting_pairs(assembly.soup.points, assembly.soup.triangles, pairs, &new_face);
-  return count_pairs_outside(pairs, assembly.allowed);
-}
-
 } // namespace
 
 void start_assembly(const Surface& surface,
@@ -105,14 +98,13 @@ std::size_t part_boundary_size(Part_kind kind, std::size_t m)
   return std::min<std::size_t>(m, 64);
 }
 
-Error_code place_part(const Canonical_part& part,
-                      const std::vector<std::uint32_t>& loop,
-                      const Point_3d& away,
-                      Gluing_direction direction,
-                      const Design_options& options,
-                      Assembly& assembly,
-                      Design_report& report,
-                      Error_detail* detail)
+void place_part(const Canonical_part& part,
+                const std::vector<std::uint32_t>& loop,
+                const Point_3d& away,
+                Gluing_direction direction,
+                double flatten,
+                Assembly& assembly,
+                Design_report& report)
 {
   const std::size_t m = loop.size(), m0 = part.boundary.size();
   std::vector<Point_3d> target(m);
@@ -172,7 +164,6 @@ Error_code place_part(const Canonical_part& part,
       assembly.soup.points.push_back(internal::add(fit.transform.apply(points[k]), lift));
       moving.push_back(id[k]);
     }
-  std::vector<std::uint8_t> new_face(assembly.soup.triangles.size(), 0);
   std::vector<Triangle_indices> added;
   for(const auto& t : part.soup.triangles)
     added.push_back({id[t[0]], id[t[1]], id[t[2]]});
@@ -181,7 +172,6 @@ Error_code place_part(const Canonical_part& part,
   if(m0 < m)
     zip_rings(loop, ring, added);
   append_new_triangles(assembly, added);
-  new_face.resize(assembly.soup.triangles.size(), 1);
   report.added_faces += added.size();
   assembly.collar_seeds.insert(assembly.collar_seeds.end(), loop.begin(), loop.end());
   if(m0 < m)
@@ -191,21 +181,41 @@ Error_code place_part(const Canonical_part& part,
   report.placement_rms = fit.rms;
   report.placement_scale = fit.transform.scale;
 
-  if(!options.control)
-    return Error_code::OK;
-  for(int h = 0; outside_pairs_of_new_faces(assembly, new_face) > 0; ++h) {
+  for(std::uint32_t v : moving) {
+    Point_3d& p = assembly.soup.points[v];
+    const double d = internal::dot(internal::sub(p, loop_center), normal);
+    p = internal::sub(p, internal::scale(normal, (1. - flatten) * d));
+  }
+}
+
+Error_code build_with_control(const Assembly_builder& build,
+                              const Design_options& options,
+                              Design_report& report,
+                              Triangle_soup& result,
+                              Error_detail* detail)
+{
+  const Design_report start = report;
+  double flatten = 1.;
+  for(int h = 0;; ++h) {
+    Assembly assembly;
+    Design_report attempt = start;
+    if(const Error_code status = build(flatten, assembly, attempt); status != Error_code::OK)
+      return internal::fail(status, detail, "the parts could not be built");
+    attempt.placement_halvings = h;
+    Triangle_soup out;
+    if(const Error_code status = finish_assembly(assembly, options, attempt, out, detail); status != Error_code::OK)
+      return status;
+    if(!options.control || attempt.pairs_outside_allowed == 0) {
+      report = std::move(attempt);
+      result = std::move(out);
+      return Error_code::OK;
+    }
     if(h == options.max_halvings)
       return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
-                            "control: the placed part still meets triangles outside the allowed set after " +
-                              std::to_string(h) + " flattenings");
-    for(std::uint32_t v : moving) {
-      Point_3d& p = assembly.soup.points[v];
-      const double d = internal::dot(internal::sub(p, loop_center), normal);
-      p = internal::sub(p, internal::scale(normal, 0.5 * d));
-    }
-    ++report.placement_halvings;
+                            "control: " + std::to_string(attempt.pairs_outside_allowed) +
+                              " intersecting pairs outside the allowed set remain after " + std::to_string(h) + " flattenings of the part");
+    flatten *= 0.5;
   }
-  return Error_code::OK;
 }
 
 Error_code finish_assembly(Assembly& assembly,

@@ -12,6 +12,7 @@
 #include <ReSy/surface/Surface.h>
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace ReSy {
@@ -45,17 +46,30 @@ void zip_rings(const std::vector<std::uint32_t>& a, const std::vector<std::uint3
  * places `part` at the loop `loop` (vertex ids of the assembly, in order): its boundary is fitted onto
  * the loop (or, when the part's boundary is coarser, onto the loop resampled, and joined to the loop by
  * a ring of triangles), on the side of `away` (a point of the removed side; the part is mirrored if it
- * would lie on the other side), and glued by index. With control, a part that meets triangles outside
- * the allowed set is flattened towards the loop's plane by halves.
+ * would lie on the other side), glued by index, and its distances to the loop's plane scaled by
+ * `flatten` (1: as placed).
  */
-Error_code place_part(const Canonical_part& part,
-                      const std::vector<std::uint32_t>& loop,
-                      const Point_3d& away,
-                      Gluing_direction direction,
-                      const Design_options& options,
-                      Assembly& assembly,
-                      Design_report& report,
-                      Error_detail* detail);
+void place_part(const Canonical_part& part,
+                const std::vector<std::uint32_t>& loop,
+                const Point_3d& away,
+                Gluing_direction direction,
+                double flatten,
+                Assembly& assembly,
+                Design_report& report);
+
+/// builds an assembly with its parts flattened by the given factor (see `place_part()`)
+using Assembly_builder = std::function<Error_code(double flatten, Assembly& assembly, Design_report& report)>;
+
+/*!
+ * builds and finishes an assembly (`finish_assembly()`). With control, a result with an intersecting
+ * pair outside the allowed set is built again with its parts flattened by half, up to
+ * `options.max_halvings` times, then refused (`ERROR_NOT_CONVERGED`).
+ */
+Error_code build_with_control(const Assembly_builder& build,
+                              const Design_options& options,
+                              Design_report& report,
+                              Triangle_soup& result,
+                              Error_detail* detail);
 
 /// the loop-vertex count a part is built with for a loop of `m` vertices (coarser parts get a ring
 /// of triangles to the loop)

@@ -78,14 +78,14 @@ Error_code attach_part(const Surface& surface,
   const Topology_report kept = design_internal::topology_of_faces(surface, keep);
   r.expected_orientable = kept.orientable == Tristate::YES && part.orientable ? Tristate::YES : Tristate::NO;
 
-  Assembly assembly;
-  design_internal::start_assembly(surface, nullptr, keep, options, assembly, r);
   const Point_3d away = design_internal::centroid_of_faces(surface, removed);
-  if(const Error_code status = design_internal::place_part(part, loop.vertices, away, options.direction, options, assembly, r, detail);
-     status != Error_code::OK)
-    return status;
+  const auto build = [&](double flatten, Assembly& assembly, Design_report& rr) {
+    design_internal::start_assembly(surface, nullptr, keep, options, assembly, rr);
+    design_internal::place_part(part, loop.vertices, away, options.direction, flatten, assembly, rr);
+    return Error_code::OK;
+  };
   Triangle_soup out;
-  if(const Error_code status = design_internal::finish_assembly(assembly, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
     return status;
   r.seconds = seconds_since(start);
   result = std::move(out);
@@ -147,23 +147,24 @@ Error_code cut_handle(const Surface& surface,
   r.before = compute_topology_report(surface);
   r.expected_euler_characteristic = r.before.euler_characteristic + 2;
   r.part_euler_characteristic = 2;
-  Assembly assembly;
-  design_internal::start_assembly(surface, &cut.soup, std::vector<std::uint8_t>(surface.number_of_faces(), 1), options, assembly, r);
   Part_options flat = options.part;
   flat.cap_height = 0.;
   Canonical_part cap;
   if(const Error_code status = make_canonical_part(Part_kind::DISK, loop.vertices.size(), cap, flat, detail); status != Error_code::OK)
     return status;
-  for(const auto& boundary : cut.boundaries) {
-    Point_3d c{0., 0., 0.};
-    for(auto v : boundary)
-      c = internal::add(c, internal::scale(assembly.soup.points[v], 1. / boundary.size()));
-    if(const Error_code status = design_internal::place_part(cap, boundary, c, Gluing_direction::BEST, options, assembly, r, detail);
-       status != Error_code::OK)
-      return status;
-  }
+  const std::vector<std::uint8_t> everything(surface.number_of_faces(), 1);
+  const auto build = [&](double flatten, Assembly& assembly, Design_report& rr) {
+    design_internal::start_assembly(surface, &cut.soup, everything, options, assembly, rr);
+    for(const auto& boundary : cut.boundaries) {
+      Point_3d c{0., 0., 0.};
+      for(auto v : boundary)
+        c = internal::add(c, internal::scale(assembly.soup.points[v], 1. / boundary.size()));
+      design_internal::place_part(cap, boundary, c, Gluing_direction::BEST, flatten, assembly, rr);
+    }
+    return Error_code::OK;
+  };
   Triangle_soup out;
-  if(const Error_code status = design_internal::finish_assembly(assembly, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
     return status;
   if(r.after.boundary_loops != r.before.boundary_loops)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "internal error: cut-handle changed the number of boundary loops");

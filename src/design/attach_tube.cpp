@@ -106,6 +106,7 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
                 const std::vector<std::uint32_t>& second,
                 const Point_3d& away1,
                 const Point_3d& away2,
+                double flatten,
                 int rings_wanted,
                 Assembly& assembly,
                 std::vector<Triangle_indices>& triangles)
@@ -130,7 +131,8 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
   double edge = 0.;
   for(std::size_t i = 0; i < p1.size(); ++i)
     edge += internal::distance(p1[i], p1[(i + 1) % p1.size()]) / p1.size();
-  const double length = std::max(internal::distance(c1, c2), 4. * edge);
+  // with control, a tube that meets the surface is built again with shorter end tangents (flatter)
+  const double length = flatten * std::max(internal::distance(c1, c2), 4. * edge);
   // The rings must turn alike about the tube's direction at both ends: ring 0 turns sense1 about n1,
   // the last ring sense2 about n2. Equal senses: arrive along n2, from behind the surface (through the
   // wall, as a Klein bottle's neck); opposite senses: arrive against n2, from outside (a handle).
@@ -254,18 +256,20 @@ Error_code attach_tube(const Surface& surface,
   // An orientation-preserving tube meets the second hole against its boundary orientation.
   const int second_order = options.twisted ? h2.orientation : -h2.orientation;
 
-  Assembly assembly;
-  design_internal::start_assembly(surface, nullptr, keep, options, assembly, r);
-  std::vector<Triangle_indices> triangles;
-  build_tube(in_order(first.vertices, h1.orientation, 0), in_order(second.vertices, second_order, 0),
-             design_internal::centroid_of_faces(surface, removed[0]), design_internal::centroid_of_faces(surface, removed[1]),
-             options.tube_rings, assembly, triangles);
-  design_internal::append_new_triangles(assembly, triangles);
-  r.added_faces = triangles.size();
-  assembly.collar_seeds = first.vertices;
-  assembly.collar_seeds.insert(assembly.collar_seeds.end(), second.vertices.begin(), second.vertices.end());
+  const Point_3d away[2] = {design_internal::centroid_of_faces(surface, removed[0]), design_internal::centroid_of_faces(surface, removed[1])};
+  const auto build = [&](double flatten, Assembly& assembly, Design_report& rr) {
+    design_internal::start_assembly(surface, nullptr, keep, options, assembly, rr);
+    std::vector<Triangle_indices> triangles;
+    build_tube(in_order(first.vertices, h1.orientation, 0), in_order(second.vertices, second_order, 0), away[0], away[1], flatten,
+               options.tube_rings, assembly, triangles);
+    design_internal::append_new_triangles(assembly, triangles);
+    rr.added_faces = triangles.size();
+    assembly.collar_seeds = first.vertices;
+    assembly.collar_seeds.insert(assembly.collar_seeds.end(), second.vertices.begin(), second.vertices.end());
+    return Error_code::OK;
+  };
   Triangle_soup out;
-  if(const Error_code status = design_internal::finish_assembly(assembly, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
     return status;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result = std::move(out);

@@ -5,6 +5,7 @@
 #include <ReSy/design/attach_part.h>
 
 #include <ReSy/design/canonical_parts.h>
+#include <ReSy/design/self_intersection_control.h>
 #include <ReSy/surface/Surface.h>
 #include <ReSy/surface/Topology_report.h>
 
@@ -200,4 +201,116 @@ TEST_CASE("attach_part: refusals", "[design][unit]")
   bad.relaxation_step = 2.;
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
   CHECK(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 2), Part_kind::DISK, bad, result, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("cut_handle: torus to sphere, and the Klein bottle along its two-sided loop to a sphere", "[design][unit][nonorientable]")
+{
+  const int n = 12;
+  for(double fraction : {0., 0.5}) {
+    const auto torus = ReSy_test::surface_of(ReSy_test::randomly_reversed(shape_soup("torus", n), fraction, 4));
+    const ReSy::Edge_loop meridian = grid_loop(*torus, n, [&](int j) { return ReSy::torus_point(0., 2. * pi * j / n, 1., 0.4); });
+    ReSy::Triangle_soup result;
+    ReSy::Design_report report;
+    ReSy::Error_detail detail;
+    REQUIRE(ReSy::cut_handle(*torus, meridian, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::OK);
+    ReSy::Topology_report t = ReSy::compute_topology_report(result);
+    CHECK(t.classification == "sphere");
+    CHECK(t.euler_characteristic == 2);
+    CHECK(report.self_intersecting_pairs_after == 0);
+
+    // Which loops of the figure-8 Klein bottle exist: a column (constant u) is two-sided and does
+    // not separate, so it is the one a handle removal takes; the result is orientable
+    const auto klein = ReSy_test::surface_of(ReSy_test::randomly_reversed(shape_soup("klein-figure8", n), fraction, 8));
+    const ReSy::Edge_loop column = grid_loop(*klein, n, [&](int j) { return ReSy::klein_figure8_point(2. * pi * 5 / (2 * n), 2. * pi * j / n); });
+    REQUIRE(ReSy::cut_handle(*klein, column, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::OK);
+    t = ReSy::compute_topology_report(result);
+    CHECK(t.classification == "sphere");
+    CHECK(is_orientable(t));
+
+    // the one-sided row and the separating double row are refused with the reason
+    const ReSy::Edge_loop row = grid_loop(*klein, 2 * n, [&](int i) { return ReSy::klein_figure8_point(2. * pi * i / (2 * n), 0.); });
+    CHECK(ReSy::cut_handle(*klein, row, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    CHECK(detail.message.find("one-sided") != std::string::npos);
+    const ReSy::Edge_loop double_row = grid_loop(*klein, 4 * n, [&](int i) {
+      return ReSy::klein_figure8_point(2. * pi * (i % (2 * n)) / (2 * n), 2. * pi * (i < 2 * n ? 2 : n - 2) / n);
+    });
+    CHECK(ReSy::cut_handle(*klein, double_row, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    CHECK(detail.message.find("separating") != std::string::npos);
+  }
+}
+
+TEST_CASE("cut_handle: a genus-2 surface loses one handle", "[design][unit]")
+{
+  // the meridian of the first torus of `genus` (its u = π/2 side, away from the tube)
+  const int n = 8;
+  const auto genus2 = ReSy_test::surface_of(shape_soup("genus", n));
+  const int m = (n + 1) / 2, nv = 2 * m;
+  const ReSy::Edge_loop meridian = grid_loop(*genus2, nv, [&](int j) { return ReSy::torus_point(pi, -pi + 2. * pi * j / nv, 1., 0.4); });
+  ReSy::Loop_report kind;
+  REQUIRE(ReSy::classify_loop(*genus2, meridian, kind) == ReSy::Error_code::OK);
+  REQUIRE(kind.kind == ReSy::Loop_kind::TWO_SIDED_NON_SEPARATING);
+  ReSy::Triangle_soup result;
+  ReSy::Design_report report;
+  REQUIRE(ReSy::cut_handle(*genus2, meridian, ReSy::Design_options(), result, report) == ReSy::Error_code::OK);
+  CHECK(ReSy::compute_topology_report(result).classification == "torus");
+}
+
+TEST_CASE("attach_part: loops longer than a part's boundary get a ring of triangles, odd counts work too", "[design][unit][nonorientable]")
+{
+  const int n = 48; // latitude loops of 96 vertices: the parts are built with 64 and joined by a ring
+  const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
+  const ReSy::Edge_loop loop = sphere_latitude(*sphere, n, 6);
+  for(const auto& [kind, expected] : sphere_table) {
+    const ReSy::Topology_report t = attach(*sphere, loop, kind, ReSy::Design_options());
+    INFO(ReSy::part_name(kind));
+    CHECK(t.euler_characteristic == expected.chi);
+    CHECK(is_orientable(t) == expected.orientable);
+    CHECK(t.nonmanifold_edges == 0);
+  }
+  // an odd loop: a small square around a vertex of the equator joined by shortest paths
+  const int k = 12;
+  const auto small = ReSy_test::surface_of(shape_soup("sphere", k));
+  std::vector<ReSy::Point_3d> corners;
+  for(auto [di, dj] : {std::pair{-2, -1}, std::pair{2, -2}, std::pair{1, 2}})
+    corners.push_back(ReSy::sphere_point(2. * pi * di / (2 * k), pi * (k / 2 + dj) / k));
+  ReSy::Edge_loop odd;
+  REQUIRE(ReSy::make_loop_from_points(*small, corners, odd) == ReSy::Error_code::OK);
+  INFO("loop of " << odd.vertices.size());
+  for(const auto& [kind, expected] : sphere_table) {
+    if(odd.vertices.size() < 6 && kind != Part_kind::DISK)
+      continue;
+    const ReSy::Topology_report t = attach(*small, odd, kind, ReSy::Design_options());
+    CHECK(t.euler_characteristic == expected.chi);
+    CHECK(is_orientable(t) == expected.orientable);
+  }
+}
+
+TEST_CASE("attach_part: with control no pair outside the allowed set, or a refusal", "[design][unit][nonorientable]")
+{
+  const int n = 12;
+  const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
+  const ReSy::Edge_loop loop = sphere_latitude(*sphere, n, 3);
+  for(const auto& [kind, expected] : sphere_table) {
+    ReSy::Design_options options;
+    options.control = true;
+    ReSy::Triangle_soup result;
+    ReSy::Design_report report;
+    ReSy::Error_detail detail;
+    const auto code = ReSy::attach_part(*sphere, loop, kind, options, result, report, &detail);
+    INFO(ReSy::part_name(kind) << ": " << detail.message);
+    REQUIRE(code == ReSy::Error_code::OK);
+    // An embedded Moebius band with a round boundary crosses the plane of its boundary (RP² does not
+    // embed in space), so as placed it meets the sphere: control flattens it until only the band meets itself.
+    if(kind == Part_kind::MOBIUS)
+      CHECK(report.placement_halvings > 0);
+    CHECK(report.pairs_outside_allowed == 0);
+    // checked from scratch: every intersecting pair lies inside the new part (the sphere's own
+    // triangles keep their numbers and come first in the result)
+    std::vector<ReSy::Face_pair> pairs;
+    ReSy::find_intersecting_pairs(result.points, result.triangles, pairs);
+    const std::size_t kept = sphere->number_of_faces() - report.removed_faces;
+    for(const auto& q : pairs)
+      CHECK(q.first >= kept);
+    CHECK(ReSy::compute_topology_report(result).euler_characteristic == expected.chi);
+  }
 }
