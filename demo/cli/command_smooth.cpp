@@ -86,6 +86,65 @@ std::string html_page(const std::string& title, const std::vector<std::string>& 
   return h.str();
 }
 
+// Writes every frame's mesh (and picture, when `width` > 0) and lists them as JSON.
+bool write_frames(const ReSy::Surface& input,
+                  const std::vector<std::vector<ReSy::Point_3d>>& frames,
+                  const ReSy::Smoothing_report& report,
+                  const std::string& prefix,
+                  int width,
+                  int height,
+                  bool measured,
+                  Json& list,
+                  std::vector<std::string>& picture_names,
+                  int& code)
+{
+  for(std::size_t k = 0; k < frames.size(); ++k) {
+    ReSy::Triangle_soup soup{frames[k], input.triangles()};
+    const std::string mesh_file = frame_name(prefix, static_cast<int>(k), ".obj");
+    if(!design_cli::write_mesh(mesh_file, soup, code))
+      return false;
+    std::string picture_file;
+    if(width > 0) {
+      picture_file = frame_name(prefix, static_cast<int>(k), ".png");
+      std::shared_ptr<const ReSy::Surface> moved;
+      if(!make_cli_surface(std::move(soup), mesh_file, moved, code))
+        return false;
+      ReSy::Render_options render;
+      render.width = width;
+      render.height = height;
+      render.draw_seams = true;
+      render.draw_boundary = true;
+      ReSy::Image image;
+      const ReSy::Section shown(moved->number_of_faces());
+      if(const auto e = ReSy::render_surface(*moved, shown, render, image); e != ReSy::Error_code::OK) {
+        code = fail(e, picture_file, "cannot render the frame");
+        return false;
+      }
+      if(const auto e = design_cli::write_png_atomically(picture_file, image); e != ReSy::Error_code::OK) {
+        code = fail(e, picture_file);
+        return false;
+      }
+      picture_names.push_back(base_name(picture_file));
+    }
+    const auto& f = report.frames[k];
+    Json frame{{"frame", k},
+               {"mesh", mesh_file},
+               {"picture", picture_file.empty() ? Json(nullptr) : Json(picture_file)},
+               {"self_intersecting_pairs", f.self_intersecting_pairs},
+               {"pairs_outside_allowed", f.pairs_outside_allowed >= 0 ? Json(f.pairs_outside_allowed) : Json(nullptr)},
+               {"halvings", f.halvings},
+               {"rejected", f.rejected},
+               {"area", f.area}};
+    if(measured)
+      frame["double_curve_to_seam"] = {{"curve_segments", f.seam_distance.curve_segments}, {"seam_edges", f.seam_distance.seam_edges},
+                                       {"curve_to_seam_max", f.seam_distance.curve_to_seam_max}, {"curve_to_seam_mean", f.seam_distance.curve_to_seam_mean},
+                                       {"seam_to_curve_max", f.seam_distance.seam_to_curve_max}, {"seam_to_curve_mean", f.seam_distance.seam_to_curve_mean},
+                                       {"hausdorff", f.seam_distance.hausdorff}, {"bounding_diagonal", f.seam_distance.bounding_diagonal}};
+    list.push_back(frame);
+  }
+  return true;
+}
+
 int run_smooth(const std::vector<std::string>& args)
 {
   po::options_description options("resy smooth [MESH] --frames K --tau T -o PREFIX [options]");
@@ -156,46 +215,9 @@ int run_smooth(const std::vector<std::string>& args)
 
   Json list = Json::array();
   std::vector<std::string> picture_names;
-  for(std::size_t k = 0; k < frames.size(); ++k) {
-    ReSy::Triangle_soup soup{frames[k], surface->triangles()};
-    const std::string mesh_file = frame_name(prefix, static_cast<int>(k), ".obj");
-    if(!design_cli::write_mesh(mesh_file, soup, code))
-      return code;
-    std::string picture_file;
-    if(pictures) {
-      picture_file = frame_name(prefix, static_cast<int>(k), ".png");
-      std::shared_ptr<const ReSy::Surface> moved;
-      if(!make_cli_surface(std::move(soup), mesh_file, moved, code))
-        return code;
-      ReSy::Render_options render;
-      render.width = static_cast<int>(width);
-      render.height = static_cast<int>(height);
-      render.draw_seams = true;
-      render.draw_boundary = true;
-      ReSy::Image image;
-      const ReSy::Section shown(moved->number_of_faces());
-      if(const auto e = ReSy::render_surface(*moved, shown, render, image); e != ReSy::Error_code::OK)
-        return fail(e, picture_file, "cannot render the frame");
-      if(const auto e = design_cli::write_png_atomically(picture_file, image); e != ReSy::Error_code::OK)
-        return fail(e, picture_file);
-      picture_names.push_back(base_name(picture_file));
-    }
-    const auto& f = report.frames[k];
-    Json frame{{"frame", k},
-               {"mesh", mesh_file},
-               {"picture", picture_file.empty() ? Json(nullptr) : Json(picture_file)},
-               {"self_intersecting_pairs", f.self_intersecting_pairs},
-               {"pairs_outside_allowed", f.pairs_outside_allowed >= 0 ? Json(f.pairs_outside_allowed) : Json(nullptr)},
-               {"halvings", f.halvings},
-               {"rejected", f.rejected},
-               {"area", f.area}};
-    if(smoothing.measure_seam_distance)
-      frame["double_curve_to_seam"] = {{"curve_segments", f.seam_distance.curve_segments}, {"seam_edges", f.seam_distance.seam_edges},
-                                       {"curve_to_seam_max", f.seam_distance.curve_to_seam_max}, {"curve_to_seam_mean", f.seam_distance.curve_to_seam_mean},
-                                       {"seam_to_curve_max", f.seam_distance.seam_to_curve_max}, {"seam_to_curve_mean", f.seam_distance.seam_to_curve_mean},
-                                       {"hausdorff", f.seam_distance.hausdorff}, {"bounding_diagonal", f.seam_distance.bounding_diagonal}};
-    list.push_back(frame);
-  }
+  if(!write_frames(*surface, frames, report, prefix, pictures ? static_cast<int>(width) : 0, static_cast<int>(height),
+                   smoothing.measure_seam_distance, list, picture_names, code))
+    return code;
   std::string page;
   if(pictures) {
     page = prefix + ".html";

@@ -78,18 +78,32 @@ struct Tube_geometry
   std::vector<Eigen::Matrix3d> forward, backward;
 };
 
-// A cubic Hermite curve from c1 (leaving along t0) to c2 (arriving along t1), with frames parallel
-// transported from each end.
-Tube_geometry tube_curve(const Eigen::Vector3d& c1, const Eigen::Vector3d& t0, const Eigen::Vector3d& c2, const Eigen::Vector3d& t1, int rings)
+// A piecewise cubic Hermite curve through `q` (chord-length parameter), leaving along `t0` and
+// arriving along `t1` (unit vectors), sampled at rings + 1 points evenly in its parameter, with frames
+// parallel transported from each end.
+Tube_geometry tube_curve(const std::vector<Eigen::Vector3d>& q, const Eigen::Vector3d& t0, const Eigen::Vector3d& t1, int rings)
 {
+  const std::size_t n = q.size();
+  std::vector<double> s(n, 0.);
+  for(std::size_t k = 1; k < n; ++k)
+    s[k] = s[k - 1] + std::max((q[k] - q[k - 1]).norm(), 1e-300);
+  std::vector<Eigen::Vector3d> m(n);
+  m.front() = t0;
+  m.back() = t1;
+  for(std::size_t k = 1; k + 1 < n; ++k)
+    m[k] = (q[k + 1] - q[k - 1]) / (s[k + 1] - s[k - 1]);
   Tube_geometry g;
+  std::size_t seg = 0;
   for(int k = 0; k <= rings; ++k) {
-    const double t = static_cast<double>(k) / rings;
+    const double x = s.back() * k / rings;
+    while(seg + 2 < n && x > s[seg + 1])
+      ++seg;
+    const double h = s[seg + 1] - s[seg], t = std::clamp((x - s[seg]) / h, 0., 1.);
     const double h00 = 2 * t * t * t - 3 * t * t + 1, h10 = t * t * t - 2 * t * t + t, h01 = -2 * t * t * t + 3 * t * t, h11 = t * t * t - t * t;
     const double d00 = 6 * t * t - 6 * t, d10 = 3 * t * t - 4 * t + 1, d01 = -6 * t * t + 6 * t, d11 = 3 * t * t - 2 * t;
-    g.curve.push_back(h00 * c1 + h10 * t0 + h01 * c2 + h11 * t1);
-    Eigen::Vector3d d = d00 * c1 + d10 * t0 + d01 * c2 + d11 * t1;
-    g.tangent.push_back(d.norm() > 0. ? d.normalized() : (k == 0 ? t0.normalized() : g.tangent.back()));
+    g.curve.push_back(h00 * q[seg] + h10 * h * m[seg] + h01 * q[seg + 1] + h11 * h * m[seg + 1]);
+    const Eigen::Vector3d d = d00 * q[seg] + d10 * h * m[seg] + d01 * q[seg + 1] + d11 * h * m[seg + 1];
+    g.tangent.push_back(d.norm() > 0. ? d.normalized() : (k == 0 ? t0 : g.tangent.back()));
   }
   g.forward.assign(rings + 1, Eigen::Matrix3d::Identity());
   g.backward.assign(rings + 1, Eigen::Matrix3d::Identity());
@@ -98,6 +112,33 @@ Tube_geometry tube_curve(const Eigen::Vector3d& c1, const Eigen::Vector3d& t0, c
   for(int k = rings - 1; k >= 0; --k)
     g.backward[k] = rotation_between(g.tangent[k + 1], g.tangent[k]) * g.backward[k + 1];
   return g;
+}
+
+// The tube's path: out of hole 1 along n1, into hole 2 along `arrive`, and round the outside of the
+// body (a waypoint at its radius) when the straight way between the two would cross it.
+std::vector<Eigen::Vector3d> tube_path(const Eigen::Vector3d& c1, const Eigen::Vector3d& n1, const Eigen::Vector3d& c2, const Eigen::Vector3d& n2,
+                                       const Eigen::Vector3d& arrive, double lift, const Eigen::Vector3d& centre, double radius)
+{
+  const Eigen::Vector3d p1 = c1 + lift * n1, p2 = c2 - lift * arrive;
+  std::vector<Eigen::Vector3d> q{c1, p1};
+  const Eigen::Vector3d u = p2 - p1;
+  const double t = u.squaredNorm() > 0. ? std::clamp((centre - p1).dot(u) / u.squaredNorm(), 0., 1.) : 0.;
+  const Eigen::Vector3d closest = p1 + t * u;
+  const double reach = std::min((c1 - centre).norm(), (c2 - centre).norm());
+  if((closest - centre).norm() < 0.8 * reach) {
+    Eigen::Vector3d d = (0.5 * (p1 + p2) - centre) - ((0.5 * (p1 + p2) - centre).dot(u.normalized())) * u.normalized();
+    if(d.norm() < 1e-9 * std::max(radius, 1e-300)) {
+      // symmetric (antipodal holes): any direction across the chord, the world axis least along it
+      Eigen::Index axis = 0;
+      (u.cwiseAbs()).minCoeff(&axis);
+      d = Eigen::Vector3d::Unit(axis) - Eigen::Vector3d::Unit(axis).dot(u.normalized()) * u.normalized();
+    }
+    q.push_back(centre + (radius + lift) * d.normalized());
+  }
+  q.push_back(p2);
+  q.push_back(c2);
+  (void)n2;
+  return q;
 }
 
 // Builds the tube's rings between ring0 (loop 1, in its gluing order) and the second loop's ids
@@ -131,20 +172,38 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
   double edge = 0.;
   for(std::size_t i = 0; i < p1.size(); ++i)
     edge += internal::distance(p1[i], p1[(i + 1) % p1.size()]) / p1.size();
-  // with control, a tube that meets the surface is built again with shorter end tangents (flatter)
-  const double length = flatten * std::max(internal::distance(c1, c2), 4. * edge);
+  double loop_radius = 0.;
+  for(const auto& p : p1)
+    loop_radius = std::max(loop_radius, internal::distance(p, c1));
+  for(const auto& p : p2)
+    loop_radius = std::max(loop_radius, internal::distance(p, c2));
+  // the kept body (the triangles present before the tube): its centre and radius
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double count = 0., radius = 0.;
+  for(const auto& t : assembly.soup.triangles)
+    for(auto v : t) {
+      centre += to_eigen(pts[v]);
+      count += 1.;
+    }
+  centre /= std::max(count, 1.);
+  for(const auto& t : assembly.soup.triangles)
+    for(auto v : t)
+      radius = std::max(radius, (to_eigen(pts[v]) - centre).norm());
   // The rings must turn alike about the tube's direction at both ends: ring 0 turns sense1 about n1,
   // the last ring sense2 about n2. Equal senses: arrive along n2, from behind the surface (through the
   // wall, as a Klein bottle's neck); opposite senses: arrive against n2, from outside (a handle).
-  const Eigen::Vector3d t0 = length * to_eigen(n1), t1 = (sense1 == sense2 ? length : -length) * to_eigen(n2);
+  const Eigen::Vector3d e1 = to_eigen(n1), e2 = to_eigen(n2), arrive = sense1 == sense2 ? e2 : Eigen::Vector3d(-e2);
+  // with control, a tube that meets the surface is built again closer to the surface (flatter)
+  const double lift = flatten * std::max(2. * loop_radius, 4. * edge);
+  const std::vector<Eigen::Vector3d> path = tube_path(to_eigen(c1), e1, to_eigen(c2), e2, arrive, lift, centre, radius);
   double curve_length = 0.;
   {
-    const Tube_geometry probe = tube_curve(to_eigen(c1), t0, to_eigen(c2), t1, 64);
+    const Tube_geometry probe = tube_curve(path, e1, arrive, 64);
     for(int k = 1; k <= 64; ++k)
       curve_length += (probe.curve[k] - probe.curve[k - 1]).norm();
   }
   const int rings = rings_wanted > 0 ? rings_wanted : std::clamp(static_cast<int>(std::lround(curve_length / std::max(edge, 1e-300))), 2, 400);
-  const Tube_geometry g = tube_curve(to_eigen(c1), t0, to_eigen(c2), t1, rings);
+  const Tube_geometry g = tube_curve(path, e1, arrive, rings);
   std::vector<Eigen::Vector3d> o1, o2;
   for(const auto& p : p1)
     o1.push_back(to_eigen(p) - to_eigen(c1));
