@@ -59,6 +59,7 @@ resy_layer(field DEPENDS resy_core)
 resy_layer(topology DEPENDS resy_field)
 resy_layer(render DEPENDS resy_field)
 resy_layer(param DEPENDS resy_field)
+resy_layer(design DEPENDS resy_shapes resy_IO)
 
 # ---- install: the layers, the headers, the package configuration ---------------------------------
 string(REGEX REPLACE "^;" "" RESY_EXPORTED_LAYERS "${RESY_EXPORTED_LAYERS}")
