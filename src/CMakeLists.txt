@@ -43,6 +43,9 @@ endforeach()
 set(RESY_LAYER_DEPENDS_render resy_field)
 set(RESY_LAYER_DEPENDS_topology resy_field)
 set(RESY_LAYER_DEPENDS_param resy_field)
+# Synthesis reads maps (param), renders (render), solves stripes on fields (field) and writes
+# polylines with the topology layer's OBJ writer.
+set(RESY_LAYER_DEPENDS_synthesis resy_param resy_render resy_field resy_topology)
 foreach(layer ${RESY_LAYER_DIRS})
   if(TARGET resy_${layer} AND DEFINED RESY_LAYER_DEPENDS_${layer})
     foreach(dependency ${RESY_LAYER_DEPENDS_${layer}})

@@ -303,10 +303,12 @@ class Sample_shader
 {
 public:
   Sample_shader(const Surface_frame& frame, const Triangle_soup& soup, const Render_options& options, const Shading_data& data,
-                const Vec& light, const std::vector<float>& intensity, const Color_rgba8& background)
+                const Vec& light, const std::vector<float>& intensity, const std::vector<Color_rgba8>& colors,
+                const Color_rgba8& background)
     : m_frame(frame), m_soup(soup), m_options(options), m_data(data), m_light(light),
       m_half(normalized(internal::add(light, scaled(frame.camera.forward, -1.)))), m_intensity(intensity),
-      m_modulated(intensity.size() == frame.keys.size()), m_background(background)
+      m_modulated(intensity.size() == frame.keys.size()), m_colors(colors), m_colored(colors.size() == frame.keys.size()),
+      m_background(background)
   {
   }
 
@@ -362,7 +364,8 @@ private:
     double factor = m_options.ambient + (1. - m_options.ambient) * diffuse;
     if(m_modulated)
       factor *= std::clamp(static_cast<double>(m_intensity[sample]), 0., 2.);
-    const Color_rgba8& base = m_data.front[f] ? m_options.front_color : m_options.back_color;
+    const Color_rgba8& side = m_data.front[f] ? m_options.front_color : m_options.back_color;
+    const Color_rgba8& base = m_colored && m_colors[sample][3] != 0 ? m_colors[sample] : side;
     for(int k = 0; k < 3; ++k)
       out[k] = to_byte(base[k] * factor + 255. * highlight);
     out[3] = 255;
@@ -375,6 +378,8 @@ private:
   Vec m_light, m_half;
   const std::vector<float>& m_intensity;
   bool m_modulated;
+  const std::vector<Color_rgba8>& m_colors;
+  bool m_colored;
   Color_rgba8 m_background;
 };
 
@@ -495,7 +500,7 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   const Shading_data data = shading_data(*m_surface, *m_section, frame.camera, o.smooth_shading, workers);
   const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
                                                           : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
-  const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, background);
+  const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, m_colors, background);
   std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(frame.width()) * frame.height());
   std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
   run_row_bands(static_cast<std::size_t>(frame.height()), workers, [&](int t, std::size_t begin, std::size_t end) {

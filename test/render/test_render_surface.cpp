@@ -381,3 +381,46 @@ TEST_CASE("render_surface: degenerate geometry still gives a picture", "[render]
   point.triangles = {{0, 1, 2}};
   CHECK(ReSy::render_surface(*ReSy_test::surface_of(point), ReSy::Section(1), small_options(), image) == ReSy::Error_code::OK);
 }
+
+TEST_CASE("Surface_renderer: sample colours replace the side colours where their alpha is set", "[render]")
+{
+  const auto soup = ReSy_test::grid_surface("klein", 24, 12);
+  const auto surface = ReSy_test::surface_of(soup);
+  const ReSy::Section section = ReSy::display_section(*surface);
+  auto o = small_options();
+  o.ambient = 1.; // the lit colour is the base colour itself
+  o.specular = 0.;
+  o.supersampling = 1;
+  ReSy::Surface_renderer renderer(*surface, section, o);
+  REQUIRE(renderer.rasterize() == ReSy::Error_code::OK);
+  const ReSy::Surface_frame& frame = renderer.frame();
+  // the left half of the raster gets a texture colour, the right half keeps the side colours
+  std::vector<Color_rgba8> colors(frame.keys.size(), Color_rgba8{0, 0, 0, 0});
+  for(int y = 0; y < frame.height(); ++y)
+    for(int x = 0; x < frame.width() / 2; ++x)
+      colors[frame.index(x, y)] = {10, 200, 30, 255};
+  renderer.set_sample_colors(colors);
+  Image image;
+  REQUIRE(renderer.finish(image) == ReSy::Error_code::OK);
+  std::size_t textured = 0, sides = 0, other = 0;
+  for(int y = 0; y < image.height; ++y)
+    for(int x = 0; x < image.width; ++x) {
+      const Color_rgba8 c = image.at(x, y);
+      if(is_background(c))
+        continue;
+      if(x < image.width / 2)
+        (c == Color_rgba8{10, 200, 30, 255} ? textured : other) += 1;
+      else
+        (c == o.front_color || c == o.back_color ? sides : other) += 1;
+    }
+  CHECK(textured > 100);
+  CHECK(sides > 100);
+  CHECK(other == 0);
+  // a vector of the wrong size is ignored
+  ReSy::Surface_renderer plain(*surface, section, o);
+  REQUIRE(plain.rasterize() == ReSy::Error_code::OK);
+  plain.set_sample_colors(std::vector<Color_rgba8>(3, Color_rgba8{10, 200, 30, 255}));
+  Image untextured;
+  REQUIRE(plain.finish(untextured) == ReSy::Error_code::OK);
+  CHECK(untextured.pixels == render(soup, section, o).pixels);
+}

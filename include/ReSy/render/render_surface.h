@@ -134,6 +134,10 @@ public:
 
   /// multiplies the shaded colour of every sample by `intensity[sample]` (clamped to [0, 2])
   void set_sample_intensity(std::vector<float> intensity) { m_intensity = std::move(intensity); }
+  /// replaces the side colour (`front_color` / `back_color`) of every sample whose entry has a nonzero
+  /// alpha by `colors[sample]` (textures), lit like the side colours; one entry per sample of `frame()`
+  /// (a vector of another size is ignored)
+  void set_sample_colors(std::vector<Color_rgba8> colors) { m_colors = std::move(colors); }
   void add_polyline(Render_polyline polyline) { m_polylines.push_back(std::move(polyline)); }
   void add_marker(const Render_marker& marker) { m_markers.push_back(marker); }
 
@@ -149,6 +153,7 @@ private:
   double m_radius = 1.;
   Surface_frame m_frame;
   std::vector<float> m_intensity;
+  std::vector<Color_rgba8> m_colors;
   std::vector<Render_polyline> m_polylines;
   std::vector<Render_marker> m_markers;
   double m_start_seconds = 0.;

@@ -1,0 +1,46 @@
+// Copyright (c) 2026 ReSy developers. All rights reserved.
+// SPDX-License-Identifier: MIT
+#include "synthesis_test_support.h"
+
+#include <ReSy/field/solve_reflection_field.h>
+#include <ReSy/param/face_matchings.h>
+#include <ReSy/shapes/generate_shape.h>
+
+#include <catch2/catch.hpp>
+
+namespace synthesis_test {
+
+ReSy::Triangle_soup shape(const std::string& name, int resolution)
+{
+  ReSy::Triangle_soup soup;
+  ReSy::Shape_info info;
+  ReSy::Shape_options options;
+  options.resolution = resolution;
+  REQUIRE(ReSy::generate_shape(name, soup, info, options) == ReSy::Error_code::OK);
+  return soup;
+}
+
+Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces)
+{
+  Mapped m;
+  REQUIRE(ReSy::make_field_surface(soup, m.surface) == ReSy::Error_code::OK);
+  ReSy::Field_options field_options;
+  field_options.n = n;
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  REQUIRE(ReSy::compute_smoothest_field(m.surface, field_options, field, report) == ReSy::Error_code::OK);
+  ReSy::Face_matchings matchings;
+  ReSy::Error_detail detail;
+  REQUIRE(ReSy::compute_face_matchings(*m.surface, field, matchings, &detail) == ReSy::Error_code::OK);
+  ReSy::Param_options options;
+  options.target_faces = target_faces;
+  const ReSy::Error_code code =
+    ReSy::compute_seamless_map(m.base(), ReSy::corner_geometry(m.base()), matchings, options, m.map, &detail);
+  INFO(detail.message);
+  REQUIRE(code == ReSy::Error_code::OK);
+  REQUIRE(m.map.is_seamless());
+  m.uv = ReSy::corner_uv_map(m.map);
+  return m;
+}
+
+} // namespace synthesis_test
