@@ -149,6 +149,62 @@ std::vector<double> fade_weights(const Surface& surface, const Section& section,
   return weight;
 }
 
+/// The displaced vertices: per refined vertex the position its first corner gives, whether some
+/// corner reached it, and its fade weight.
+struct Displaced_vertices
+{
+  std::vector<Point_3d> position;
+  std::vector<std::uint8_t> seen;
+  std::vector<double> weight;
+};
+
+/// moves every refined corner along its oriented normal (interpolated from the input corners of
+/// `section`, so nothing is averaged across the seam) by amplitude · w · h; the first corner of a
+/// vertex places it, the others are measured against it (`report.max_corner_gap`)
+Displaced_vertices displace_corners(const Surface& surface, const Refined_surface& refined, const Section& section, int band,
+                                    const Lattice_pattern& pattern, double amplitude, Displacement_report& report)
+{
+  const std::vector<std::array<Point_3d, 3>> normals = internal::oriented_corner_normals(surface, section);
+  const std::vector<double> weight = fade_weights(surface, section, band);
+  const std::size_t V = refined.soup.points.size(), RF = refined.soup.triangles.size();
+  const double unit = std::ldexp(1., refined.levels);
+  Displaced_vertices out;
+  out.position.assign(V, Point_3d{0., 0., 0.});
+  out.seen.assign(V, 0);
+  out.weight.assign(V, 1.);
+  for(std::uint32_t g = 0; g < RF; ++g) {
+    const std::uint32_t f = refined.coarse_face[g];
+    const auto x = refined.map.reduced_face_lattice(g);
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t c = 3 * g + k, v = refined.soup.triangles[g][k];
+      const auto& beta = refined.coarse_barycentric[c];
+      // the same non-zero terms in any order from every face around v: the sums agree exactly
+      Point_3d n{0., 0., 0.};
+      double w = 0.;
+      for(int j = 0; j < 3; ++j) {
+        const double b = beta[j] / unit;
+        n = internal::add(n, internal::scale(normals[f][j], b));
+        w += b * weight[surface.triangles()[f][j]];
+      }
+      const double lift = amplitude * w * pattern.height(x[k]);
+      const Point_3d p = internal::add(refined.soup.points[v], internal::scale(internal::unit(n), lift));
+      report.max_displacement = std::max(report.max_displacement, std::fabs(lift));
+      if(!out.seen[v]) {
+        out.seen[v] = 1;
+        out.position[v] = p;
+        out.weight[v] = w;
+        continue;
+      }
+      const double gap = internal::distance(p, out.position[v]);
+      if(gap > report.max_corner_gap) {
+        report.max_corner_gap = gap;
+        report.worst_vertex = v;
+      }
+    }
+  }
+  return out;
+}
+
 bool same_topology(const Topology_report& a, const Topology_report& b)
 {
   return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable && a.components == b.components &&
@@ -200,48 +256,13 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
     return code;
   report.seconds_refine = seconds_since(clock);
   clock = Clock::now();
-  const std::vector<std::array<Point_3d, 3>> normals = internal::oriented_corner_normals(surface, section);
-  const std::vector<double> weight = fade_weights(surface, section, options.seam_band);
-  const std::size_t V = refined.soup.points.size(), RF = refined.soup.triangles.size();
-  const double unit = std::ldexp(1., options.levels);
-  std::vector<Point_3d> position(V);
-  std::vector<std::uint8_t> seen(V, 0);
-  std::vector<double> vertex_weight(V, 1.);
+  const Displaced_vertices moved = displace_corners(surface, refined, section, options.seam_band, pattern, options.amplitude, report);
+  const std::size_t V = refined.soup.points.size();
+  const std::vector<std::uint8_t>& seen = moved.seen;
   const std::array<double, 6>& box = surface.bounding_box();
   const double radius = 0.5 * internal::norm({box[3] - box[0], box[4] - box[1], box[5] - box[2]});
-  for(std::uint32_t g = 0; g < RF; ++g) {
-    const std::uint32_t f = refined.coarse_face[g];
-    const auto x = refined.map.reduced_face_lattice(g);
-    for(int k = 0; k < 3; ++k) {
-      const std::uint32_t c = 3 * g + k, v = refined.soup.triangles[g][k];
-      const auto& beta = refined.coarse_barycentric[c];
-      Point_3d n{0., 0., 0.};
-      double w = 0.;
-      for(int j = 0; j < 3; ++j) {
-        const double b = beta[j] / unit;
-        n = internal::add(n, internal::scale(normals[f][j], b));
-        w += b * weight[surface.triangles()[f][j]];
-      }
-      n = internal::unit(n);
-      const double h = pattern.height(x[k]);
-      const double lift = options.amplitude * w * h;
-      const Point_3d p = internal::add(refined.soup.points[v], internal::scale(n, lift));
-      report.max_displacement = std::max(report.max_displacement, std::fabs(lift));
-      if(!seen[v]) {
-        seen[v] = 1;
-        position[v] = p;
-        vertex_weight[v] = w;
-        continue;
-      }
-      const double gap = internal::distance(p, position[v]);
-      if(gap > report.max_corner_gap) {
-        report.max_corner_gap = gap;
-        report.worst_vertex = v;
-      }
-    }
-  }
   for(std::size_t v = 0; v < V; ++v)
-    report.faded_vertices += seen[v] && vertex_weight[v] < 1. ? 1 : 0;
+    report.faded_vertices += seen[v] && moved.weight[v] < 1. ? 1 : 0;
   report.seconds_displace = seconds_since(clock);
   if(report.max_corner_gap > options.tear_tolerance * std::max(1., radius))
     return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
@@ -250,7 +271,7 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
   displaced.points = refined.soup.points;
   for(std::size_t v = 0; v < V; ++v)
     if(seen[v])
-      displaced.points[v] = position[v];
+      displaced.points[v] = moved.position[v];
   displaced.triangles = refined.soup.triangles;
   report.input_vertices = surface.number_of_used_vertices();
   report.input_faces = surface.number_of_faces();

@@ -4,6 +4,7 @@
 
 #include "internal/geometry.h"
 #include "render/render_support.h"
+#include "synthesis/sample_colors.h"
 #include "topology/polyline_obj.h"
 
 #include <algorithm>
@@ -232,23 +233,17 @@ Error_code render_stripes(const Surface& surface, const Section& section, const 
   Surface_renderer renderer(surface, section, options);
   if(const Error_code code = renderer.rasterize(); code != Error_code::OK)
     return code;
-  const Surface_frame& frame = renderer.frame();
-  std::vector<Color_rgba8> colors(frame.keys.size(), Color_rgba8{0, 0, 0, 0});
-  internal::parallel_chunks(static_cast<std::size_t>(frame.height()), internal::render_thread_count(options.threads),
-                            [&](std::size_t begin, std::size_t end) {
-                              for(std::size_t y = begin; y < end; ++y)
-                                for(int x = 0; x < frame.width(); ++x) {
-                                  std::uint32_t f;
-                                  std::array<double, 3> l;
-                                  if(!renderer.surface_point_at(x + 0.5, static_cast<double>(y) + 0.5, f, l))
-                                    continue;
-                                  const double s = 0.5 + 0.5 * pattern.value(surface, f, l);
-                                  Color_rgba8 c{0, 0, 0, 255};
-                                  for(int k = 0; k < 3; ++k)
-                                    c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * dark[k] + s * light[k] + 0.5));
-                                  colors[frame.index(x, static_cast<int>(y))] = c;
-                                }
-                            });
+  std::size_t covered = 0;
+  std::vector<Color_rgba8> colors = internal::sample_colors(
+    renderer,
+    [&](std::uint32_t f, const std::array<double, 3>& l) {
+      const double s = 0.5 + 0.5 * pattern.value(surface, f, l);
+      Color_rgba8 c{0, 0, 0, 255};
+      for(int k = 0; k < 3; ++k)
+        c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * dark[k] + s * light[k] + 0.5));
+      return c;
+    },
+    covered);
   renderer.set_sample_colors(std::move(colors));
   return renderer.finish(image, report);
 }

@@ -3,10 +3,9 @@
 #include <ReSy/synthesis/texture.h>
 
 #include "internal/geometry.h"
-#include "render/render_support.h"
+#include "synthesis/sample_colors.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -109,23 +108,11 @@ Error_code render_texture(const Surface& surface, const Corner_uv_map& map, cons
   if(const Error_code code = renderer.rasterize(); code != Error_code::OK)
     return internal::fail(code, detail, "the surface cannot be rasterized with these options");
   const double start = seconds_now();
-  const Surface_frame& frame = renderer.frame();
-  std::vector<Color_rgba8> colors(frame.keys.size(), Color_rgba8{0, 0, 0, 0});
-  const int workers = internal::render_thread_count(options.render.threads);
-  std::atomic<std::size_t> textured{0};
-  internal::parallel_chunks(static_cast<std::size_t>(frame.height()), workers, [&](std::size_t begin, std::size_t end) {
-    std::size_t count = 0;
-    for(std::size_t y = begin; y < end; ++y)
-      for(int x = 0; x < frame.width(); ++x) {
-        std::uint32_t f;
-        std::array<double, 3> l;
-        if(!renderer.surface_point_at(x + 0.5, static_cast<double>(y) + 0.5, f, l))
-          continue;
-        colors[frame.index(x, static_cast<int>(y))] = pattern.color8(interpolate(map.reduced_face_lattice(f), l));
-        ++count;
-      }
-    textured += count;
-  });
+  std::size_t textured = 0;
+  std::vector<Color_rgba8> colors = internal::sample_colors(
+    renderer,
+    [&](std::uint32_t f, const std::array<double, 3>& l) { return pattern.color8(interpolate(map.reduced_face_lattice(f), l)); },
+    textured);
   const double seconds_texture = seconds_now() - start;
   renderer.set_sample_colors(std::move(colors));
   Render_report render_report;
@@ -133,7 +120,7 @@ Error_code render_texture(const Surface& surface, const Corner_uv_map& map, cons
     return internal::fail(code, detail, "the picture cannot be finished");
   if(report) {
     report->render = render_report;
-    report->textured_samples = textured.load();
+    report->textured_samples = textured;
     report->seconds_texture = seconds_texture;
   }
   return Error_code::OK;

@@ -8,6 +8,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+
 namespace synthesis_test {
 
 ReSy::Triangle_soup shape(const std::string& name, int resolution)
@@ -41,6 +43,17 @@ Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces)
   REQUIRE(m.map.is_seamless());
   m.uv = ReSy::corner_uv_map(m.map);
   return m;
+}
+
+ReSy::Image random_image(int width, int height, std::uint32_t seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> byte(0, 255);
+  ReSy::Image image(width, height);
+  for(int y = 0; y < height; ++y)
+    for(int x = 0; x < width; ++x)
+      image.set(x, y, {static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), 255});
+  return image;
 }
 
 } // namespace synthesis_test

@@ -6,6 +6,7 @@
 #include <ReSy/Triangle_soup.h>
 #include <ReSy/field/Field_surface.h>
 #include <ReSy/param/seamless_map.h>
+#include <ReSy/render/Image.h>
 #include <ReSy/synthesis/Corner_uv_map.h>
 
 #include <memory>
@@ -27,6 +28,9 @@ struct Mapped
 
 /// the map of `soup` for N = `n` (the test fails unless it is exactly seamless)
 Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces = 0);
+
+/// an image of random bytes (no symmetry at all)
+ReSy::Image random_image(int width, int height, std::uint32_t seed);
 
 } // namespace synthesis_test
 

@@ -4,6 +4,7 @@
 
 #include <ReSy/param/seamless_map.h>
 
+#include "synthesis_test_support.h"
 #include "test_data.h"
 
 #include <catch2/catch.hpp>
@@ -64,17 +65,6 @@ std::pair<double, double> worst_violation(const ReSy::Lattice_pattern& p, std::u
   return {color, height};
 }
 
-/// an image without any symmetry
-ReSy::Image random_image(int w, int h, std::uint32_t seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> byte(0, 255);
-  ReSy::Image image(w, h);
-  for(int y = 0; y < h; ++y)
-    for(int x = 0; x < w; ++x)
-      image.set(x, y, {static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), 255});
-  return image;
-}
 
 } // namespace
 
@@ -135,7 +125,7 @@ TEST_CASE("make_tile_pattern: a tile without symmetry is averaged over the group
 {
   for(int n : {4, 6}) {
     INFO("N = " << n);
-    const ReSy::Image image = random_image(24, 24, 5);
+    const ReSy::Image image = synthesis_test::random_image(24, 24, 5);
     ReSy::Lattice_pattern p;
     ReSy::Tile_report report;
     REQUIRE(ReSy::make_tile_pattern(image, n, false, ReSy::Pattern_options(), p, &report) == ReSy::Error_code::OK);
@@ -158,7 +148,7 @@ TEST_CASE("make_tile_pattern: without symmetrizing a tile that is not invariant 
   ReSy::Lattice_pattern p;
   ReSy::Error_detail detail;
   ReSy::Tile_report report;
-  CHECK(ReSy::make_tile_pattern(random_image(16, 16, 2), 4, false, strict, p, &report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::make_tile_pattern(synthesis_test::random_image(16, 16, 2), 4, false, strict, p, &report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("p4m") != std::string::npos);
   // a tile that depends only on the distance of (i, j) to the lattice (p4m on the pixel grid)
   ReSy::Image symmetric(16, 16);
@@ -181,7 +171,7 @@ TEST_CASE("make_tile_pattern: the pseudo-scalar projection changes sign under re
 {
   for(int n : {4, 6}) {
     ReSy::Lattice_pattern p;
-    REQUIRE(ReSy::make_tile_pattern(random_image(20, 20, 9), n, true, ReSy::Pattern_options(), p) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(20, 20, 9), n, true, ReSy::Pattern_options(), p) == ReSy::Error_code::OK);
     CHECK(p.is_pseudo_scalar());
     const auto [color, height] = worst_violation(p, 4);
     CHECK(color <= 1e-12);
@@ -197,7 +187,7 @@ TEST_CASE("make_tile_pattern: the pseudo-scalar projection changes sign under re
 TEST_CASE("make_pattern: image tiles are read from PNG files - non-square ones are resampled", "[unit][synthesis]")
 {
   const std::string path = ReSy_test::temporary_path(".png");
-  REQUIRE(ReSy::write_png(path, random_image(30, 20, 8)) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::write_png(path, synthesis_test::random_image(30, 20, 8)) == ReSy::Error_code::OK);
   ReSy::Lattice_pattern p;
   ReSy::Tile_report report;
   REQUIRE(ReSy::make_pattern("image:" + path, 4, ReSy::Pattern_options(), p, &report) == ReSy::Error_code::OK);

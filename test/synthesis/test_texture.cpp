@@ -9,24 +9,12 @@
 
 #include <cstdio>
 #include <fstream>
-#include <random>
 #include <sstream>
 
 namespace {
 
 using synthesis_test::mapped;
 using synthesis_test::shape;
-
-ReSy::Image random_image(int w, int h, std::uint32_t seed)
-{
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> byte(0, 255);
-  ReSy::Image image(w, h);
-  for(int y = 0; y < h; ++y)
-    for(int x = 0; x < w; ++x)
-      image.set(x, y, {static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), 255});
-  return image;
-}
 
 } // namespace
 
@@ -47,7 +35,7 @@ TEST_CASE("measure_pattern_jumps: built-in patterns and symmetrized tiles do not
         patterns.push_back(p);
     }
     ReSy::Lattice_pattern tile;
-    REQUIRE(ReSy::make_tile_pattern(random_image(32, 32, 4), c.n, false, ReSy::Pattern_options(), tile) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(32, 32, 4), c.n, false, ReSy::Pattern_options(), tile) == ReSy::Error_code::OK);
     patterns.push_back(tile);
     for(const auto& p : patterns) {
       INFO(p.name());
