@@ -25,12 +25,11 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 bool draw_picture(const po::variables_map& vm, const ReSy::Surface& surface, const ReSy::Stripe_pattern& pattern, int& exit_code)
 {
   const std::string path = vm["picture"].as<std::string>();
-  ReSy::Render_options options;
-  if(!read_picture_options(vm, options, exit_code))
+  ReSy::Stripe_render_options options;
+  if(!read_picture_options(vm, options.render, exit_code))
     return false;
   ReSy::Image image;
-  const ReSy::Section section = ReSy::display_section(surface);
-  if(const auto e = ReSy::render_stripes(surface, section, pattern, options, image); e != ReSy::Error_code::OK) {
+  if(const auto e = ReSy::render_stripes(surface, ReSy::display_section(surface), pattern, options, image); e != ReSy::Error_code::OK) {
     exit_code = fail(e, path);
     return false;
   }
@@ -152,6 +151,7 @@ int run_stripes(const std::vector<std::string>& args)
     j["seconds_field"] = seconds_field;
     j["seconds_assembly"] = report.seconds_assembly;
     j["seconds_solve"] = report.seconds_solve;
+    j["seconds_factorization"] = report.seconds_factorization;
     j["seconds_phases"] = report.seconds_phases;
     j["seconds"] = seconds_since(start);
     print_json(j);

@@ -225,12 +225,12 @@ Error_code write_stripe_phases_obj(const std::string& path, const Surface& surfa
   return rename_into(temporary, path, detail);
 }
 
-Error_code render_stripes(const Surface& surface, const Section& section, const Stripe_pattern& pattern, const Render_options& options,
-                          Image& image, Render_report* report, Color_rgba8 dark, Color_rgba8 light)
+Error_code render_stripes(const Surface& surface, const Section& section, const Stripe_pattern& pattern,
+                          const Stripe_render_options& options, Image& image, Render_report* report)
 {
   if(pattern.face_kind.size() != surface.number_of_faces() || pattern.edge_phase.size() != surface.number_of_edges())
     return Error_code::ERROR_INVALID_ARGUMENT;
-  Surface_renderer renderer(surface, section, options);
+  Surface_renderer renderer(surface, section, options.render);
   if(const Error_code code = renderer.rasterize(); code != Error_code::OK)
     return code;
   std::size_t covered = 0;
@@ -240,11 +240,22 @@ Error_code render_stripes(const Surface& surface, const Section& section, const 
       const double s = 0.5 + 0.5 * pattern.value(surface, f, l);
       Color_rgba8 c{0, 0, 0, 255};
       for(int k = 0; k < 3; ++k)
-        c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * dark[k] + s * light[k] + 0.5));
+        c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * options.dark[k] + s * options.light[k] + 0.5));
       return c;
     },
     covered);
   renderer.set_sample_colors(std::move(colors));
+  if(options.mark_special_faces)
+    for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
+      if(pattern.face_kind[f] == Stripe_face_kind::REGULAR)
+        continue;
+      const Triangle_indices& t = surface.triangles()[f];
+      Render_marker marker;
+      marker.position = internal::scale(internal::add(internal::add(surface.points()[t[0]], surface.points()[t[1]]), surface.points()[t[2]]), 1. / 3.);
+      marker.color = pattern.face_kind[f] == Stripe_face_kind::FIELD_SINGULAR ? Color_rgba8{210, 30, 30, 255} : Color_rgba8{30, 80, 220, 255};
+      marker.radius = 4.;
+      renderer.add_marker(marker);
+    }
   return renderer.finish(image, report);
 }
 

@@ -108,7 +108,9 @@ Error_code solve_component(const Field_surface& surface, const Edge_data& data, 
   Sparse A = L;
   for(Eigen::Index k = 0; k < n; ++k)
     A.coeffRef(k, k) += epsilon * mass[k];
+  const auto factor_start = Clock::now();
   Eigen::SimplicialLDLT<Sparse> ldlt(A);
+  report.seconds_factorization += seconds_since(factor_start);
   if(ldlt.info() != Eigen::Success)
     return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the stripe matrix could not be factorized");
   // Start vectors with real values only: they do not change when the direction X_v of a vertex is

@@ -24,7 +24,7 @@ struct Stripe_options
   /// stripes per unit length (of the stored points) along the field; 0: one stripe per 8 mean edge
   /// lengths, or fewer so that the longest edge spans at most a quarter period
   double frequency = 0.;
-  double tolerance = 1e-8;   ///< relative residual of the eigenvector
+  double tolerance = 1e-6;   ///< relative residual of the eigenvector
   int max_iterations = 300;  ///< block inverse iterations per component
   std::uint32_t seed = 1;    ///< seed of the start vectors
 };
@@ -86,6 +86,7 @@ struct Stripe_report
   double max_edge_phase = 0.;        ///< max |ω| over the edges (π would be one stripe per two edges)
   double max_corner_phase_difference = 0.; ///< max over REGULAR faces of the spread of the corner phases
   double seconds_assembly = 0., seconds_solve = 0., seconds_phases = 0.;
+  double seconds_factorization = 0.; ///< the sparse factorizations (part of `seconds_solve`)
 };
 
 /*!
@@ -136,6 +137,16 @@ Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Str
 Error_code write_stripe_phases_obj(const std::string& path, const Surface& surface, const Stripe_pattern& pattern,
                                    Error_detail* detail = nullptr);
 
+/// Knobs of `render_stripes()`.
+struct Stripe_render_options
+{
+  Render_options render;
+  Color_rgba8 dark{40, 40, 60, 255};
+  Color_rgba8 light{240, 236, 225, 255};
+  /// dots at the centroids of the FIELD_SINGULAR (red) and BRANCH (blue) faces
+  bool mark_special_faces = true;
+};
+
 /*!
  * \ingroup PkgReSyFunctions
  * renders the stripes on the surface (with `section`): each sample's colour mixes `dark` and
@@ -143,8 +154,7 @@ Error_code write_stripe_phases_obj(const std::string& path, const Surface& surfa
  * \returns as `Surface_renderer::rasterize()`; `ERROR_INVALID_ARGUMENT` if the pattern does not fit
  */
 Error_code render_stripes(const Surface& surface, const Section& section, const Stripe_pattern& pattern,
-                          const Render_options& options, Image& image, Render_report* report = nullptr,
-                          Color_rgba8 dark = {40, 40, 60, 255}, Color_rgba8 light = {240, 236, 225, 255});
+                          const Stripe_render_options& options, Image& image, Render_report* report = nullptr);
 
 } // namespace ReSy
 
