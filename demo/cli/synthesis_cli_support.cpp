@@ -233,7 +233,7 @@ std::vector<Synthesis_demo_stage> synthesis_demo_stages(const std::string& mesh,
   };
   std::vector<Synthesis_demo_stage> stages;
   stages.push_back({"param_map", "seamless 4-map with reflection transitions", "param",
-                    with_mesh({"--json", "-N", "4", "-o", in("param.obj")}), "", ""});
+                    with_mesh({"--json", "-N", "4", "--faces", "300", "-o", in("param.obj")}), "", ""});
   stages.push_back({"texture", "texture through the map", "texture",
                     {"--json", "--param", in("param.obj"), "--pattern", "checker", "-o", in("synthesis_texture.png"), "--obj",
                      in("textured.obj"), "--size", size},
