@@ -315,14 +315,14 @@ Error_code make_tile_pattern(const Image& image, int n, bool pseudo_scalar, cons
         const auto& M = group[g];
         const std::size_t q = wrap(static_cast<long>(M[2]) * i + static_cast<long>(M[3]) * j) * size +
                               wrap(static_cast<long>(M[0]) * i + static_cast<long>(M[1]) * j);
+        for(int c = 0; c < 3; ++c)
+          report.asymmetry = std::max(report.asymmetry, std::abs(tile[3 * q + c] - tile[3 * p + c]));
         if(pseudo_scalar) {
           const int gray = tile[3 * q] + tile[3 * q + 1] + tile[3 * q + 2];
           sums[p] += (g < static_cast<std::size_t>(n) ? 1 : -1) * gray;
         } else {
-          for(int c = 0; c < 3; ++c) {
+          for(int c = 0; c < 3; ++c)
             sums[3 * p + c] += tile[3 * q + c];
-            report.asymmetry = std::max(report.asymmetry, std::abs(tile[3 * q + c] - tile[3 * p + c]));
-          }
         }
       }
     }
