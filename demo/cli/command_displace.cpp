@@ -58,7 +58,7 @@ int run_displace(const std::vector<std::string>& args)
     "section", po::value<std::string>()->default_value("map"),
     "ordinary patterns: the section whose normals are used, 'map' (the seam where the map reflects) or 'display' (a short seam)")(
     "output,o", po::value<std::string>(), "the displaced mesh (.obj, .off or .ply)")(
-    "picture", po::value<std::string>(), "draw the displaced surface with the pattern (.png)")("json", "print one JSON object on stdout");
+    "picture", po::value<std::string>(), "draw the displaced surface with the seam (.png)")("json", "print one JSON object on stdout");
   add_picture_options(options);
   po::positional_options_description positional;
   positional.add("mesh", 1);
