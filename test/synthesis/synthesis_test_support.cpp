@@ -22,15 +22,12 @@ ReSy::Triangle_soup shape(const std::string& name, int resolution)
   return soup;
 }
 
-Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces)
+namespace {
+
+Mapped map_of(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field, std::size_t target_faces)
 {
   Mapped m;
-  REQUIRE(ReSy::make_field_surface(soup, m.surface) == ReSy::Error_code::OK);
-  ReSy::Field_options field_options;
-  field_options.n = n;
-  ReSy::Reflection_field field;
-  ReSy::Field_report report;
-  REQUIRE(ReSy::compute_smoothest_field(m.surface, field_options, field, report) == ReSy::Error_code::OK);
+  m.surface = surface;
   ReSy::Face_matchings matchings;
   ReSy::Error_detail detail;
   REQUIRE(ReSy::compute_face_matchings(*m.surface, field, matchings, &detail) == ReSy::Error_code::OK);
@@ -43,6 +40,37 @@ Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces)
   REQUIRE(m.map.is_seamless());
   m.uv = ReSy::corner_uv_map(m.map);
   return m;
+}
+
+} // namespace
+
+Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces)
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  REQUIRE(ReSy::make_field_surface(soup, surface) == ReSy::Error_code::OK);
+  ReSy::Field_options field_options;
+  field_options.n = n;
+  ReSy::Reflection_field field;
+  ReSy::Field_report report;
+  REQUIRE(ReSy::compute_smoothest_field(surface, field_options, field, report) == ReSy::Error_code::OK);
+  return map_of(surface, field, target_faces);
+}
+
+Mapped mapped(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field)
+{
+  return map_of(surface, field, 0);
+}
+
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface)
+{
+  ReSy::Reflection_field out(surface, field.symmetry());
+  for(std::uint32_t v = 0; v < field.number_of_vertices(); ++v)
+    if(field.surface().is_used_vertex(v)) {
+      const auto d = field.surface().vertex_direction(v, field.first_direction_angle(v));
+      out.set_representative(v, std::abs(field.representative(v)) *
+                                   ReSy::power_of_angle(surface->vertex_angle_of_direction(v, d), field.symmetry()));
+    }
+  return out;
 }
 
 ReSy::Image random_image(int width, int height, std::uint32_t seed)

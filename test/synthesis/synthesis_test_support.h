@@ -5,6 +5,7 @@
 
 #include <ReSy/Triangle_soup.h>
 #include <ReSy/field/Field_surface.h>
+#include <ReSy/field/Reflection_field.h>
 #include <ReSy/param/seamless_map.h>
 #include <ReSy/render/Image.h>
 #include <ReSy/synthesis/Corner_uv_map.h>
@@ -28,6 +29,10 @@ struct Mapped
 
 /// the map of `soup` for N = `n` (the test fails unless it is exactly seamless)
 Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces = 0);
+/// the map of a given field
+Mapped mapped(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field);
+/// `field` carried to `surface` (the same soup with other stored orders) by the 3D direction of its first member
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface);
 
 /// an image of random bytes (no symmetry at all)
 ReSy::Image random_image(int width, int height, std::uint32_t seed);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/synthesis/displacement.h>
 
+#include <ReSy/field/solve_reflection_field.h>
 #include <ReSy/render/render_surface.h>
 #include <ReSy/surface/Topology_report.h>
 
@@ -138,7 +139,7 @@ TEST_CASE("displace_surface: an ordinary height on an orientable surface needs n
   CHECK(report.output_topology.classification == "torus");
 }
 
-TEST_CASE("displace_surface: reversing stored triangles changes no count", "[unit][synthesis][nonorientable]")
+TEST_CASE("displace_surface: reversing stored triangles changes no count and no displaced point", "[unit][synthesis][nonorientable]")
 {
   const auto soup = shape("klein-figure8", 10);
   ReSy::Displacement_options options;
@@ -146,8 +147,17 @@ TEST_CASE("displace_surface: reversing stored triangles changes no count", "[uni
   options.amplitude = 0.05;
   std::vector<std::size_t> faces, vertices;
   std::vector<long> chi;
+  std::vector<ReSy::Triangle_soup> outputs;
+  const auto base = mapped(soup, 4);
+  ReSy::Field_options field_options;
+  ReSy::Reflection_field field;
+  ReSy::Field_report field_report;
+  REQUIRE(ReSy::compute_smoothest_field(base.surface, field_options, field, field_report) == ReSy::Error_code::OK);
   for(std::uint32_t seed : {0u, 1u, 2u}) {
-    const auto m = mapped(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), 4);
+    std::shared_ptr<const ReSy::Field_surface> surface;
+    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) == ReSy::Error_code::OK);
+    // the same field on every copy (a recomputed one may differ: the eigenvalue is not simple on a symmetric shape)
+    const auto m = mapped(surface, synthesis_test::transferred(field, surface));
     ReSy::Triangle_soup out;
     ReSy::Displacement_report report;
     REQUIRE(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 4), options, out, report) == ReSy::Error_code::OK);
@@ -155,7 +165,17 @@ TEST_CASE("displace_surface: reversing stored triangles changes no count", "[uni
     faces.push_back(report.output_faces);
     vertices.push_back(report.output_vertices);
     chi.push_back(report.output_topology.euler_characteristic);
+    outputs.push_back(out);
   }
+  // The map changes only by relabelling (param layer), a pseudo-scalar height by det of it and the
+  // section's normal with it: the displaced points are the same, whatever the stored orders.
+  double moved = 0.;
+  for(std::size_t k = 1; k < outputs.size(); ++k)
+    for(std::size_t v = 0; v < outputs[0].points.size(); ++v)
+      for(int d = 0; d < 3; ++d)
+        moved = std::max(moved, std::fabs(outputs[k].points[v][d] - outputs[0].points[v][d]));
+  WARN("displaced points differ by " << moved << " between stored orders (amplitude " << options.amplitude << ")");
+  CHECK(moved < 1e-6 * options.amplitude);
   CHECK(faces[0] == faces[1]);
   CHECK(faces[0] == faces[2]);
   CHECK(vertices[0] == vertices[1]);

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/synthesis/texture.h>
 
+#include <ReSy/field/solve_reflection_field.h>
+
 #include "synthesis_test_support.h"
 #include "test_data.h"
 
@@ -131,4 +133,33 @@ TEST_CASE("write_textured_obj: an OBJ with one vt per corner - its material and 
   CHECK(ReSy::write_textured_obj(path + ".png", m.base(), m.uv, p, 64) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   for(const auto& file : {files.obj, files.mtl, files.texture})
     std::remove(file.c_str());
+}
+
+TEST_CASE("render_texture: the picture does not depend on the stored orders of the triangles", "[unit][synthesis][nonorientable]")
+{
+  const auto soup = shape("klein-figure8", 12);
+  std::shared_ptr<const ReSy::Field_surface> first;
+  REQUIRE(ReSy::make_field_surface(soup, first) == ReSy::Error_code::OK);
+  ReSy::Field_options field_options;
+  ReSy::Reflection_field field;
+  ReSy::Field_report field_report;
+  REQUIRE(ReSy::compute_smoothest_field(first, field_options, field, field_report) == ReSy::Error_code::OK);
+  ReSy::Lattice_pattern p;
+  REQUIRE(ReSy::make_pattern("weave", 4, ReSy::Pattern_options(), p) == ReSy::Error_code::OK);
+  ReSy::Texture_options options;
+  options.render.width = options.render.height = 200;
+  options.render.draw_seams = false; // the seam moves with the section; the pattern does not
+  std::vector<ReSy::Image> images;
+  for(std::uint32_t seed : {0u, 5u}) {
+    std::shared_ptr<const ReSy::Field_surface> surface;
+    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) == ReSy::Error_code::OK);
+    const auto m = mapped(surface, synthesis_test::transferred(field, surface));
+    ReSy::Image image;
+    REQUIRE(ReSy::render_texture(m.base(), m.uv, p, options, image) == ReSy::Error_code::OK);
+    images.push_back(image);
+  }
+  int worst = 0;
+  for(std::size_t i = 0; i < images[0].pixels.size(); ++i)
+    worst = std::max(worst, std::abs(images[0].pixels[i] - images[1].pixels[i]));
+  CHECK(worst <= 1); // 8-bit rounding of equal colours computed from equivalent uv
 }
