@@ -181,7 +181,7 @@ int run_smooth(const std::vector<std::string>& args)
   const std::string weights = vm["weights"].as<std::string>(), term = vm["seam-term"].as<std::string>();
   if((weights != "cotan" && weights != "uniform") || (term != "none" && term != "reflect" && term != "pressure"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights/--seam-term", "weights cotan|uniform, seam term none|reflect|pressure");
-  smoothing.weights = weights == "cotan" ? ReSy::Laplacian_weights::COTANGENT : ReSy::Laplacian_weights::UNIFORM;
+  smoothing.weights = weights == "cotan" ? ReSy::Smoothing_weights::COTANGENT : ReSy::Smoothing_weights::UNIFORM;
   smoothing.seam_term = term == "none" ? ReSy::Seam_term::NONE : term == "reflect" ? ReSy::Seam_term::REFLECT : ReSy::Seam_term::PRESSURE;
   smoothing.seam_weight = vm["seam-weight"].as<double>();
   smoothing.control = vm.count("control") > 0;

@@ -27,7 +27,7 @@ struct Laplace_operator
   Eigen::VectorXd mass;  // positive
 };
 
-void assemble(const Surface& surface, const std::vector<Point_3d>& p, Laplacian_weights weights, Laplace_operator& op)
+void assemble(const Surface& surface, const std::vector<Point_3d>& p, Smoothing_weights weights, Laplace_operator& op)
 {
   const std::size_t V = p.size();
   std::vector<Eigen::Triplet<double>> triplets;
@@ -39,7 +39,7 @@ void assemble(const Surface& surface, const std::vector<Point_3d>& p, Laplacian_
     triplets.emplace_back(i, i, -w);
     triplets.emplace_back(j, j, -w);
   };
-  if(weights == Laplacian_weights::UNIFORM) {
+  if(weights == Smoothing_weights::UNIFORM) {
     for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
       const auto ab = connectivity.edge_vertices(e);
       add(ab.first, ab.second, 1.);

@@ -78,11 +78,11 @@ TEST_CASE("smooth_surface: orientation-free smoothing ignores the stored orders,
   const ReSy::Triangle_soup soup = shape_soup("klein-figure8", 12);
   const auto surface = ReSy_test::surface_of(soup);
   const auto reversed = ReSy_test::surface_of(ReSy_test::randomly_reversed(soup, 0.5, 11));
-  for(auto weights : {ReSy::Laplacian_weights::UNIFORM, ReSy::Laplacian_weights::COTANGENT}) {
+  for(auto weights : {ReSy::Smoothing_weights::UNIFORM, ReSy::Smoothing_weights::COTANGENT}) {
     ReSy::Smoothing_options options;
     options.frames = 3;
     options.weights = weights;
-    options.tau = weights == ReSy::Laplacian_weights::UNIFORM ? 0.3 : 1e-3;
+    options.tau = weights == ReSy::Smoothing_weights::UNIFORM ? 0.3 : 1e-3;
     options.count_self_intersections = false;
     const auto a = smooth(*surface, options), b = smooth(*reversed, options);
     CHECK(max_difference(a.back(), b.back()) <= 1e-12);

@@ -16,7 +16,7 @@ class Surface;
 class Section;
 
 /// The Laplacian of the smoothing step; both are orientation-free (unsigned areas and angles).
-enum class Laplacian_weights
+enum class Smoothing_weights
 {
   UNIFORM = 0, ///< L_ij = 1 per edge, mass 1: τ is dimensionless (about 0.1 to 1)
   COTANGENT    ///< cotangent weights, lumped area mass: τ is an area of the normalized frame (about 1e-3)
@@ -40,8 +40,8 @@ struct Smoothing_options
 {
   int frames = 10;                     ///< frames after the first (frame 0 is the input)
   int steps_per_frame = 1;
-  double tau = 1e-3;                   ///< time step of (M − τL) p' = M p (+ τ seam term), see `Laplacian_weights`
-  Laplacian_weights weights = Laplacian_weights::COTANGENT;
+  double tau = 1e-3;                   ///< time step of (M − τL) p' = M p (+ τ seam term), see `Smoothing_weights`
+  Smoothing_weights weights = Smoothing_weights::COTANGENT;
   Seam_term seam_term = Seam_term::NONE;
   double seam_weight = 1.;             ///< the seam term's factor
   bool preserve_area = true;           ///< after each step, scale about the centroid back to the initial area
