@@ -15,6 +15,7 @@ set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
 set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
+set(RESY_TEST_LINK_remesh resy_remesh resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})
@@ -38,3 +39,8 @@ foreach(layer ${RESY_TEST_LAYERS})
     endif()
   endif()
 endforeach()
+# The remesh tests reuse the quotient surfaces of the param tests (hemicube RP2, flat Klein bottle).
+if(TARGET resy_tests_remesh)
+  target_sources(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()
