@@ -218,6 +218,7 @@ Json report_json(const std::string& mesh, const Remeshed& r)
   j["degenerate_triangles"] = p.degenerate_triangles;
   j["reflection_transitions"] = p.reflection_transitions;
   j["uv_area_exact"] = p.uv_area_exact;
+  j["inverted_faces"] = m.inverted_faces;
   j["pieces"] = m.pieces;
   j["grid_points_at_vertices"] = m.grid_points_at_vertices;
   j["grid_points_on_edges"] = m.grid_points_on_edges;

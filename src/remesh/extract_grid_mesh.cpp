@@ -244,7 +244,7 @@ struct Assembly_faults
 };
 
 // 3. classes of glued pieces are the polygons; labels carried from the first piece of each class
-void assemble_polygons(const Extraction& x, Polygon_soup& out, Assembly_faults& faults)
+void assemble_polygons(const Extraction& x, Polygon_soup& out, Assembly_faults& faults, std::vector<Vec3>& reference_normal)
 {
   const std::size_t P = x.pieces.size();
   std::vector<std::uint32_t> begin(P + 1, 0), order;
@@ -287,6 +287,19 @@ void assemble_polygons(const Extraction& x, Polygon_soup& out, Assembly_faults& 
   const int m = x.grid.corners();
   out.polygons.assign(root_face.size(), std::vector<std::uint32_t>(m, none));
   out.polygon_origin = root_face;
+  // the surface normal of each polygon in its own orientation: the section normals of its pieces'
+  // triangles, each turned by whether the piece's labels run in the root's cyclic order
+  reference_normal.assign(root_face.size(), Vec3{0., 0., 0.});
+  for(std::uint32_t p = 0; p < P; ++p) {
+    const std::uint32_t f = x.pieces[p].face;
+    const auto sec = section_corners(x.map.cut.section, f);
+    const auto& c = x.geometry.corners[f];
+    Vec3 normal = triangle_normal(c[sec[0] % 3], c[sec[1] % 3], c[sec[2] % 3]);
+    if(!normalize(normal))
+      continue;
+    const bool same = labels[p][1] == (labels[p][0] + 1) % m;
+    reference_normal[class_of[p]] = add(reference_normal[class_of[p]], scale(normal, same ? 1. : -1.));
+  }
   for(const Sighting& s : x.sightings) {
     const std::uint32_t cls = class_of[s.piece];
     int r = 0;
@@ -367,6 +380,21 @@ Error_code check_input(const Surface& surface, const Corner_geometry& geometry, 
   return Error_code::OK;
 }
 
+// polygons whose Newell normal points against the surface normal of their pieces
+std::size_t count_inverted(const Polygon_soup& out, const std::vector<Vec3>& reference_normal)
+{
+  std::size_t inverted = 0;
+  for(std::size_t p = 0; p < out.polygons.size(); ++p) {
+    const auto& polygon = out.polygons[p];
+    Vec3 normal{0., 0., 0.};
+    const Point_3d& o = out.points[polygon[0]];
+    for(std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      normal = add(normal, triangle_normal(o, out.points[polygon[k]], out.points[polygon[k + 1]]));
+    inverted += dot(normal, reference_normal[p]) <= 0.;
+  }
+  return inverted;
+}
+
 bool same_topology(const Topology_report& a, const Topology_report& b)
 {
   return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable && a.components == b.components &&
@@ -427,7 +455,8 @@ Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geom
   report.grid_points_at_vertices = x.points.size() - x.vertex_on_edge.size() - x.vertex_in_face.size();
   Polygon_soup soup;
   Assembly_faults faults;
-  assemble_polygons(x, soup, faults);
+  std::vector<Vec3> reference_normal;
+  assemble_polygons(x, soup, faults, reference_normal);
   if(x.missing_images > 0 || faults.twisted > 0 || faults.conflicting > 0 || faults.incomplete > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           "the grid cells do not close up (" + count_text(x.missing_images, "unmatched sides, ") +
@@ -436,6 +465,7 @@ Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geom
   soup.points = std::move(x.points);
   if(const Error_code e = check_output(surface, soup, options, report, detail); e != Error_code::OK)
     return e;
+  report.inverted_faces = count_inverted(soup, reference_normal);
   find_cones(surface, map, report.cones);
   std::vector<Polygon_edge> edges;
   polygon_edges(soup, edges);

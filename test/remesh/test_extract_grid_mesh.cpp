@@ -110,6 +110,7 @@ TEST_CASE("extract_grid_mesh: flip-free phase-1 maps give closed pure quad meshe
     remesh_test::check_closed_identities(r, chi);
     CHECK(r.vertices == m.map.report.grid_points);
     CHECK(r.cones.size() == m.matchings.cones.size());
+    CHECK(r.inverted_faces == 0);
     const ReSy::Topology_report input = ReSy::compute_topology_report(*m.surface);
     CHECK(r.output.topology.orientable == input.orientable);
     CHECK(r.output.topology.classification == input.classification);

@@ -36,6 +36,7 @@ TEST_CASE("remesh_surface: flip-free phase-1 shapes end to end - topology kept, 
     CHECK(r.distance.samples > 0);
     CHECK(r.distance.max_distance < 0.5 * r.target_edge_length);
     CHECK(out.polygons.size() == r.mesh.faces);
+    CHECK(r.mesh.inverted_faces == 0);
   }
 }
 

@@ -45,6 +45,12 @@ struct Grid_mesh_report
   std::string expected_faces_exact;    ///< the same as an exact rational "p" or "p/q"
   std::size_t faces = 0, vertices = 0, edges = 0;
   std::size_t seam_edges = 0;          ///< output edges whose two polygons traverse them in the same direction
+  /// polygons whose normal (the vector area of their vertex cycle) points against the surface they
+  /// cover (the section normals of their pieces' triangles, each turned into the polygon's
+  /// orientation): geometric fold-overs of the output; 0 is
+  /// expected but not guaranteed where the grid is coarse against the curvature (reported, not refused);
+  /// meaningful for embedded surfaces (a quotient model places a vertex by one of its triangles)
+  std::size_t inverted_faces = 0;
   std::vector<Grid_mesh_cone> cones;   ///< the map's cones (from `map.cut`, or found from the uv angle sums)
   Polygon_soup_report output;          ///< degrees, valences and topology of the result
   bool topology_preserved = false;     ///< χ, orientability, components and boundary loops equal to the input's
