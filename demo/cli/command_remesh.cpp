@@ -76,6 +76,8 @@ bool from_param_file(const po::variables_map& vm, const std::string& path, Remes
      e != ReSy::Error_code::OK)
     return (code = fail(e, file, detail.message), false);
   r.report.seconds_extraction = seconds_since(extraction);
+  if(vm.count("no-distance"))
+    return true;
   const auto distance = Clock::now();
   ReSy::Triangle_soup star;
   ReSy::star_subdivision(r.output, star);
@@ -118,6 +120,7 @@ bool from_field(const po::variables_map& vm, const std::string& path, const std:
   if(vm.count("faces"))
     options.param.target_faces = vm["faces"].as<std::size_t>();
   options.param.stiffening_iterations = vm["stiffening"].as<int>();
+  options.measure_distance = !vm.count("no-distance");
   if(const auto e = ReSy::remesh_surface(*surface, field, options, r.output, r.map, r.report, &detail); e != ReSy::Error_code::OK) {
     if(r.map.report.flipped_triangles > 0)
       std::cerr << "resy remesh: the map has " << r.map.report.flipped_triangles << " flipped triangles ("
@@ -207,8 +210,9 @@ Json report_json(const std::string& mesh, const Remeshed& r)
                      {"output_vertex", c.output_vertex == ReSy::Surface::invalid ? Json(nullptr) : Json(c.output_vertex)},
                      {"valence", c.valence}});
   j["cones"] = cones;
-  j["hausdorff_distance"] = r.report.distance.max_distance;
-  j["hausdorff_mean_distance"] = r.report.distance.mean_distance;
+  const bool measured = r.report.distance.samples > 0;
+  j["hausdorff_distance"] = measured ? Json(r.report.distance.max_distance) : Json(nullptr);
+  j["hausdorff_mean_distance"] = measured ? Json(r.report.distance.mean_distance) : Json(nullptr);
   j["hausdorff_samples"] = r.report.distance.samples;
   j["hausdorff_spacing"] = r.report.distance.spacing;
   j["target_edge_length"] = r.report.target_edge_length;
@@ -281,6 +285,7 @@ int run_remesh(const std::vector<std::string>& args)
     "stiffening", po::value<int>()->default_value(5), "at most K re-solves of the map stiffening flipped triangles")(
     "output,o", po::value<std::string>(), "write the polygon mesh (.obj, .off or .ply; quads stay quads)")(
     "picture", po::value<std::string>(), "draw the result with its seam (.png)")(
+    "no-distance", "skip the Hausdorff distance to the input (the slowest check at 50k triangles)")(
     "size", po::value<int>()->default_value(800), "picture size in pixels")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -319,8 +324,11 @@ int run_remesh(const std::vector<std::string>& args)
               << "), " << m.vertices << " vertices, " << m.edges << " edges, " << m.seam_edges << " seam edges as stored\n"
               << "topology:    " << t.classification << ", chi " << t.euler_characteristic
               << (m.topology_preserved ? " (preserved)" : " (CHANGED)") << "\n"
-              << "distance:    Hausdorff " << r.report.distance.max_distance << " to the input (edge length "
-              << r.report.target_edge_length << ")\n";
+              << "distance:    ";
+    if(r.report.distance.samples > 0)
+      std::cout << "Hausdorff " << r.report.distance.max_distance << " to the input (edge length " << r.report.target_edge_length << ")\n";
+    else
+      std::cout << "not measured\n";
   }
   return 0;
 }

@@ -142,6 +142,9 @@ TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6
   CHECK(jb["source"] == param);
   for(const char* key : {"faces_by_degree", "expected_faces", "vertex_valences", "cones", "output"})
     CHECK(ja[key] == jb[key]);
+  const Run c = run(resy, "remesh --param " + param + " --no-distance --json");
+  REQUIRE(c.exit_code == 0);
+  CHECK(nlohmann::json::parse(c.out)["hausdorff_distance"].is_null());
   // MESH beside --param is checked against the map's mesh
   CHECK(run(resy, "remesh " + mesh + " --param " + param + " --json").exit_code == 0);
   // triangles from a 6-map (flip-free on this shape at resolution 32)
