@@ -80,6 +80,22 @@ struct Extraction
   }
 };
 
+// the number of cells in the triangles' bounding boxes (what enumerate_pieces() tests)
+double candidate_cells(const Surface& surface, const Seamless_map& map)
+{
+  double total = 0.;
+  for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
+    double cells = map.n == 4 ? 1. : 2.;
+    for(int d = 0; d < 2; ++d) {
+      const std::int64_t a = std::min({map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
+      const std::int64_t b = std::max({map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
+      cells *= static_cast<double>(floor_div(b + lattice_unit - 1, lattice_unit) - floor_div(a, lattice_unit));
+    }
+    total += cells;
+  }
+  return total;
+}
+
 // 1. the cells meeting each triangle's interior
 void enumerate_pieces(Extraction& x)
 {
@@ -444,6 +460,13 @@ Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geom
   if(const Error_code e = check_input(surface, geometry, map, validity, detail); e != Error_code::OK)
     return e;
   report.expected_faces_exact = expected_cells(map.n, validity.orientation_sum, report.expected_faces);
+  const double cells = static_cast<double>(validity.orientation_sum) /
+                       (static_cast<double>(lattice_unit) * static_cast<double>(lattice_unit) * (map.n == 4 ? 2. : 1.));
+  const double candidates = candidate_cells(surface, map);
+  if(cells > static_cast<double>(options.max_faces) || candidates > 16. * static_cast<double>(options.max_faces + surface.number_of_faces()))
+    return internal::fail(Error_code::ERROR_SIZE_LIMIT, detail,
+                          "the grid has " + report.expected_faces_exact + " cells (" + std::to_string(static_cast<long long>(candidates)) +
+                            " to test) beyond the limit of " + std::to_string(options.max_faces) + ": lower the scale");
   Extraction x(surface, geometry, map);
   enumerate_pieces(x);
   glue_pieces(x);

@@ -418,3 +418,17 @@ TEST_CASE("extract_grid_mesh: refusals - never holes or non-manifold output", "[
     CHECK(refusal(f, f.map).find(std::to_string(f.map.report.flipped_triangles) + " flipped") != std::string::npos);
   }
 }
+
+TEST_CASE("extract_grid_mesh: a grid beyond the size limit is refused before any work", "[unit][remesh]")
+{
+  const remesh_test::Mapped m = remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 1.);
+  ReSy::Grid_mesh_options options;
+  options.max_faces = 19;
+  ReSy::Polygon_soup out;
+  ReSy::Grid_mesh_report r;
+  ReSy::Error_detail detail;
+  CHECK(ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, options, out, r, &detail) == ReSy::Error_code::ERROR_SIZE_LIMIT);
+  CHECK(detail.message.find("20 cells") != std::string::npos);
+  options.max_faces = 20;
+  CHECK(ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, options, out, r, &detail) == ReSy::Error_code::OK);
+}

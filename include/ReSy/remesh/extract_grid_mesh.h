@@ -21,6 +21,9 @@ struct Grid_mesh_options
   /// check the result against the input by the double-cover topology report (same Euler
   /// characteristic, orientability, components and boundary loops) and refuse it otherwise
   bool check_topology = true;
+  /// refuse (`ERROR_SIZE_LIMIT`) before any work when the uv area promises more cells than this, or
+  /// when the cells to test (the triangles' bounding boxes in the grid) exceed 16 × (this + triangles)
+  std::size_t max_faces = std::size_t(1) << 26;
 };
 
 /// A cone of the map and the vertex it became.
@@ -90,8 +93,8 @@ struct Grid_mesh_report
  *
  * **Boundaries.** The param layer refuses surfaces with boundary for now; this function accepts a
  * map whose boundary edges lie on grid lines (a boundary-aligned map) and keeps the boundary loops.
- * \returns `OK` or `ERROR_INVALID_ARGUMENT` as above; the error of `Surface::check()` for a
- * non-manifold surface
+ * \returns `OK` or `ERROR_INVALID_ARGUMENT` as above; `ERROR_SIZE_LIMIT` for a grid beyond
+ * `options.max_faces`; the error of `Surface::check()` for a non-manifold surface
  */
 Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geometry, const Seamless_map& map,
                              const Grid_mesh_options& options, Polygon_soup& output, Grid_mesh_report& report,
