@@ -443,7 +443,9 @@ Error_code check_output(const Surface& surface, const Polygon_soup& out, const G
               std::to_string(input.euler_characteristic) + "), " + std::to_string(r.topology.components) + " components, " +
               std::to_string(r.topology.boundary_loops) + " boundary loops";
   if(!problem.empty())
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the extracted grid mesh is not valid (" + problem + "): the grid is too coarse for the mesh or the map winds");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the extracted grid mesh is not valid (" + problem +
+                            "): the grid is too coarse for the mesh (where a tube is less than about two cells around, two grid "
+                            "edges join the same two grid points) or the map winds; a finer grid may do");
   return Error_code::OK;
 }
 
