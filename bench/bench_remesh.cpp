@@ -10,6 +10,7 @@
 #include <ReSy/shapes/generate_shape.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -39,6 +40,7 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
   if(ReSy::generate_shape(shape, soup, info, shape_options) != ReSy::Error_code::OK)
     return false;
   const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   std::shared_ptr<const ReSy::Field_surface> surface;
   if(ReSy::make_field_surface(soup, surface) != ReSy::Error_code::OK)
     return false;
@@ -59,6 +61,7 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
   ReSy::Error_detail detail;
   const ReSy::Error_code code = ReSy::remesh_surface(*surface, field, options, out, map, r, &detail);
   const double total = since(start) - r.seconds_distance;
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC; // all threads, distance included
   if(code != ReSy::Error_code::OK) {
     std::printf("| %s | %zu | FAILED: %s (flipped triangles %zu) |\n", shape, surface->number_of_faces(), detail.message.c_str(),
                 map.report.flipped_triangles);
@@ -71,9 +74,9 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
   for(std::size_t k = 0; k < m.output.interior_valence.size(); ++k)
     defect += (regular - static_cast<long>(k)) * static_cast<long>(m.output.interior_valence[k]);
   const bool identities = m.topology_preserved && static_cast<long>(m.faces) == m.expected_faces && defect == regular * chi;
-  std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.3f | %.2f | %.2f | %zu | %zu | %zu | %zu | %zu | %.3f / %.3f | %s | %s |\n",
+  std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f | %zu | %zu | %zu | %zu | %zu | %.3f / %.3f | %s | %s |\n",
               shape, surface->number_of_faces(), m.cones.size(), surface_seconds, field_seconds, r.seconds_map + r.seconds_matchings,
-              r.seconds_extraction, r.seconds_distance, total, map.report.flipped_triangles, m.faces, m.vertices, m.inverted_faces,
+              r.seconds_extraction, r.seconds_distance, total, cpu, map.report.flipped_triangles, m.faces, m.vertices, m.inverted_faces,
               m.seam_edges, r.distance.max_distance, r.target_edge_length, identities ? "yes" : "NO", load().c_str());
   std::fflush(stdout);
   return identities;
@@ -95,9 +98,9 @@ int main(int argc, char** argv)
       n = std::atoi(argv[++i]);
   }
   std::printf("N = %d, one cell per %.1f triangles; total = surface + field + map + extraction (the distance is extra)\n", n, faces_per_cell);
-  std::printf("| mesh | triangles | cones | surface s | field s | map s | extraction s | distance s | total s | flipped triangles | "
+  std::printf("| mesh | triangles | cones | surface s | field s | map s | extraction s | distance s | total s | CPU s (with distance) | flipped triangles | "
               "faces | vertices | inverted faces | seam edges | Hausdorff / edge | identities | load (1, 5, 15 min) |\n"
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const int resolution = small ? 50 : 112;
   bool ok = run("klein-figure8", resolution, n, faces_per_cell);
   ok = run("torus", resolution, n, faces_per_cell) && ok;
