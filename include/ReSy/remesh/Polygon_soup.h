@@ -83,7 +83,8 @@ Error_code describe_polygon_soup(const Polygon_soup& soup, Polygon_soup_report& 
  * (quads stay quads). The file is written to a temporary file in the same folder and renamed.
  * \returns `OK`; `ERROR_UNKNOWN_FORMAT` (also `.stl`); `ERROR_CANNOT_WRITE_FILE` (nothing is left
  * behind); before writing, `ERROR_NON_FINITE_COORDINATE`, `ERROR_INDEX_OUT_OF_RANGE` or
- * `ERROR_DEGENERATE_POLYGON` (fewer than three vertices) for a soup the readers would reject
+ * `ERROR_DEGENERATE_POLYGON` (fewer than three vertices, or more than 255: the PLY count is a byte) for
+ * a soup the readers would reject
  */
 Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup, const Write_options& options = Write_options(),
                               Error_detail* detail = nullptr);
