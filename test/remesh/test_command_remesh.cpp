@@ -142,6 +142,14 @@ TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6
   CHECK(jb["source"] == param);
   for(const char* key : {"faces_by_degree", "expected_faces", "vertex_valences", "cones", "output"})
     CHECK(ja[key] == jb[key]);
+  // a field file of resy field gives the same mesh as the field computed here
+  const std::string field = ReSy_test::temporary_path(".field");
+  REQUIRE(run(resy, "field " + mesh + " -N 4 -o " + field).exit_code == 0);
+  const Run d = run(resy, "remesh " + mesh + " --field " + field + " --no-distance --json");
+  REQUIRE(d.exit_code == 0);
+  CHECK(nlohmann::json::parse(d.out)["faces_by_degree"] == ja["faces_by_degree"]);
+  CHECK(run(resy, "remesh " + mesh + " --field " + field + " -N 6").exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  std::remove(field.c_str());
   const Run c = run(resy, "remesh --param " + param + " --no-distance --json");
   REQUIRE(c.exit_code == 0);
   CHECK(nlohmann::json::parse(c.out)["hausdorff_distance"].is_null());
