@@ -59,6 +59,7 @@ resy_layer(field DEPENDS resy_core)
 resy_layer(topology DEPENDS resy_field)
 resy_layer(render DEPENDS resy_field)
 resy_layer(param DEPENDS resy_field)
+resy_layer(remesh DEPENDS resy_param resy_field resy_IO)
 resy_layer(design DEPENDS resy_shapes resy_IO)
 resy_layer(synthesis DEPENDS resy_param resy_render resy_field resy_topology)
 

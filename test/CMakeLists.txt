@@ -17,6 +17,7 @@ set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohma
 set(RESY_TEST_LINK_design resy_design resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_synthesis resy_synthesis resy_param resy_render resy_topology resy_field resy_shapes nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
+set(RESY_TEST_LINK_remesh resy_remesh resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_view resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json) # runs resy view/serve and chromium
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -41,6 +42,11 @@ foreach(layer ${RESY_TEST_LAYERS})
     endif()
   endif()
 endforeach()
+# The remesh tests reuse the quotient surfaces of the param tests (hemicube RP2, flat Klein bottle).
+if(TARGET resy_tests_remesh)
+  target_sources(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()
 
 # Every public header alone and all of them together (a compile check run by ctest).
 add_subdirectory(headers)
