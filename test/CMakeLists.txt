@@ -14,6 +14,7 @@ set(RESY_TEST_LINK_field resy_field resy_shapes resy_IO)
 set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
 set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_cover resy_cover resy_render resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -38,3 +39,8 @@ foreach(layer ${RESY_TEST_LAYERS})
     endif()
   endif()
 endforeach()
+# The cover tests build their quotient models (hemicube RP², flat Klein bottle) with the param test support.
+if(TARGET resy_tests_cover)
+  target_sources(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()
