@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <random>
 
 namespace cover_test {
 
@@ -173,6 +174,44 @@ Field_case flat_klein_field(int n, const ReSy::Vector_3d& direction, double reve
 {
   const param_test::Quotient_surface q = param_test::flat_klein(8, 6, 5.3, 3.7, 0.4, reversed, seed);
   return field_case("flat Klein bottle", param_test::surface_of(q), q.geometry, n, [&](std::uint32_t) { return direction; });
+}
+
+Field_case flat_torus_turning_field(int n, int turns, double reversed, std::uint32_t seed)
+{
+  const int nx = 6, ny = 4;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coin(0., 1.);
+  ReSy::Triangle_soup soup;
+  ReSy::Corner_geometry geometry;
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>((i % nx) * ny + (j % ny)); };
+  soup.points.resize(nx * ny);
+  for(int i = 0; i < nx; ++i)
+    for(int j = 0; j < ny; ++j)
+      soup.points[id(i, j)] = {double(i), double(j), 0.};
+  for(int i = 0; i < nx; ++i)
+    for(int j = 0; j < ny; ++j) {
+      const int q[4][2] = {{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}};
+      for(const auto& t : {std::array<int, 3>{0, 1, 2}, std::array<int, 3>{0, 2, 3}}) {
+        ReSy::Triangle_indices tri{};
+        std::array<ReSy::Point_3d, 3> corners{};
+        for(int k = 0; k < 3; ++k) {
+          tri[k] = id(q[t[k]][0], q[t[k]][1]);
+          corners[k] = {double(q[t[k]][0]), double(q[t[k]][1]), 0.};
+        }
+        if(coin(rng) < reversed) {
+          std::swap(tri[1], tri[2]);
+          std::swap(corners[1], corners[2]);
+        }
+        soup.triangles.push_back(tri);
+        geometry.corners.push_back(corners);
+      }
+    }
+  const auto surface = ReSy_test::surface_of(soup);
+  return field_case("flat torus", surface, geometry, n, [&](std::uint32_t f) {
+    const double x = (geometry.corners[f][0][0] + geometry.corners[f][1][0] + geometry.corners[f][2][0]) / 3.;
+    const double angle = turns * (2 * pi / n) * x / nx;
+    return ReSy::Vector_3d{std::cos(angle), std::sin(angle), 0.};
+  });
 }
 
 Field_case smoothest_on_shape(const std::string& name, int resolution, int n, double reversed, std::uint32_t seed)

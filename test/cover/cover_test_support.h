@@ -50,6 +50,11 @@ Field_case hemicube_cross_field(int k, double jitter, double reversed, std::uint
 /// direction `direction` (in the plane of the unfolded rectangle) as an N-direction field
 Field_case flat_klein_field(int n, const ReSy::Vector_3d& direction, double reversed, std::uint32_t seed);
 
+/// a flat torus [0,6]x[0,4] (6 x 4 cells, unfolded corners, a fraction `reversed` of the triangles
+/// reversed) with the N-direction field at angle `turns · (2π/N) · x / 6`: no cone, and the loops
+/// along x have the monodromy ρ^turns (cookbook §5.5)
+Field_case flat_torus_turning_field(int n, int turns, double reversed, std::uint32_t seed);
+
 /// a phase-1 shape with its smoothest N-ReSy field, a fraction `reversed` of its triangles reversed
 Field_case smoothest_on_shape(const std::string& name, int resolution, int n, double reversed, std::uint32_t seed);
 
