@@ -14,7 +14,7 @@ set(RESY_TEST_LINK_field resy_field resy_shapes resy_IO)
 set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
 set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
-set(RESY_TEST_LINK_cover resy_cover resy_render resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_cover resy_cover resy_render resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
