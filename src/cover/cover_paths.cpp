@@ -138,9 +138,67 @@ Error_code Cut_builder::split_paths(Error_detail* detail)
   return Error_code::OK;
 }
 
-void Cut_builder::annulus_trick()
+namespace {
+
+std::size_t non_involutions(const Cover_cut_graph& cut)
+{
+  return static_cast<std::size_t>(std::count_if(cut.paths.begin(), cut.paths.end(), [](const Cover_cut_path& p) { return !p.is_involution(); }));
+}
+
+} // namespace
+
+bool Cut_builder::flip_strip(const Cover_cut_path& loop, bool side_b)
 {
   const Soup_connectivity& c = surface.connectivity();
+  std::vector<std::uint32_t> side = loop.side_a;
+  if(side_b)
+    for(std::size_t t = 0; t < side.size(); ++t)
+      side[t] = face_across(surface, loop.edges[t], side[t]);
+  const std::vector<std::uint32_t> strip = side_faces(graph, loop.vertices, loop.edges, side, true);
+  std::vector<std::uint8_t> in_strip(surface.number_of_faces(), 0), on_loop(surface.number_of_edges(), 0),
+    loop_vertex(surface.number_of_vertices(), 0);
+  for(std::uint32_t f : strip)
+    in_strip[f] = 1;
+  for(std::uint32_t e : loop.edges)
+    on_loop[e] = 1;
+  for(std::uint32_t v : loop.vertices)
+    loop_vertex[v] = 1;
+  // an annulus beside the loop with no cone and no boundary off the loop
+  if(strip.empty() || euler_characteristic_of_faces(surface, in_strip) != 0)
+    return false;
+  std::vector<std::uint32_t> outer;
+  for(std::uint32_t f : strip)
+    for(int k = 0; k < 3; ++k) {
+      const std::uint32_t e = c.edge_of_side(3 * f + k), v = surface.triangles()[f][k];
+      if(!loop_vertex[v] && (branch[v] || graph.is_boundary_vertex(v)))
+        return false;
+      if(!on_loop[e] && c.edge_degree(e) == 2 && !in_strip[face_across(surface, e, f)])
+        outer.push_back(e);
+    }
+  // flip it; keep the flip only if the loop's jump became an involution and fewer jumps are not
+  const std::size_t before = non_involutions(cut);
+  const std::vector<Dihedral_element> gauge = cut.gauge;
+  const std::vector<int> kinds = edge_kind;
+  for(std::uint32_t e : outer)
+    if(edge_kind[e] == edge_source_none)
+      edge_kind[e] = int(Cover_path_kind::PARALLEL);
+  for(std::uint32_t f : strip)
+    cut.gauge[f] = compose(reflection, cut.gauge[f], n);
+  update_jumps();
+  bool improved = split_paths(nullptr) == Error_code::OK && non_involutions(cut) < before;
+  for(std::uint32_t e : loop.edges)
+    improved = improved && cut.path_of_edge[e] != Cover_cut_graph::invalid && cut.paths[cut.path_of_edge[e]].is_involution();
+  if(!improved) {
+    cut.gauge = gauge;
+    edge_kind = kinds;
+    update_jumps();
+    split_paths(nullptr);
+  }
+  return improved;
+}
+
+void Cut_builder::annulus_trick()
+{
   std::set<std::uint32_t> tried;
   for(;;) {
     std::size_t i = 0;
@@ -151,60 +209,10 @@ void Cut_builder::annulus_trick()
       return;
     const Cover_cut_path loop = cut.paths[i];
     tried.insert(loop.edges.front());
-    const std::vector<std::uint32_t> strip = side_faces(graph, loop.vertices, loop.edges, loop.side_a, true);
-    std::vector<std::uint8_t> in_strip(surface.number_of_faces(), 0), on_loop(surface.number_of_edges(), 0),
-      loop_vertex(surface.number_of_vertices(), 0);
-    for(std::uint32_t f : strip)
-      in_strip[f] = 1;
-    for(std::uint32_t e : loop.edges)
-      on_loop[e] = 1;
-    for(std::uint32_t v : loop.vertices)
-      loop_vertex[v] = 1;
-    bool valid = !strip.empty() && euler_characteristic_of_faces(surface, in_strip) == 0;
-    std::vector<std::uint32_t> outer;
-    for(std::uint32_t f : strip)
-      for(int k = 0; k < 3 && valid; ++k) {
-        const std::uint32_t e = c.edge_of_side(3 * f + k);
-        const std::uint32_t v = surface.triangles()[f][k];
-        if(!loop_vertex[v] && (branch[v] || cut_vertex[v] || graph.is_boundary_vertex(v)))
-          valid = false;
-        if(on_loop[e])
-          continue;
-        if(c.edge_degree(e) != 2 || cut.path_of_edge[e] != Cover_cut_graph::invalid)
-          valid = false;
-        else if(!in_strip[face_across(surface, e, f)])
-          outer.push_back(e);
-      }
-    const std::size_t before = std::count_if(cut.paths.begin(), cut.paths.end(), [](const Cover_cut_path& p) { return !p.is_involution(); });
-    if(!valid) {
+    if(!flip_strip(loop, false) && !flip_strip(loop, true))
       cut.notes.push_back("loop through vertex " + std::to_string(loop.vertices.front()) +
-                          ": no annulus beside it could be flipped (its jump keeps a cycle of length " +
-                          std::to_string(loop.longest_cycle) + ")");
-      continue;
-    }
-    const std::vector<Dihedral_element> gauge = cut.gauge;
-    const std::vector<int> kinds = edge_kind;
-    for(std::uint32_t e : outer)
-      if(edge_kind[e] == edge_source_none)
-        edge_kind[e] = int(Cover_path_kind::PARALLEL);
-    for(std::uint32_t f : strip)
-      cut.gauge[f] = compose(reflection, cut.gauge[f], n);
-    update_jumps();
-    bool improved = split_paths(nullptr) == Error_code::OK;
-    if(improved) {
-      const std::size_t after = std::count_if(cut.paths.begin(), cut.paths.end(), [](const Cover_cut_path& p) { return !p.is_involution(); });
-      for(std::uint32_t e : loop.edges)
-        improved = improved && cut.path_of_edge[e] != Cover_cut_graph::invalid && cut.paths[cut.path_of_edge[e]].is_involution();
-      improved = improved && after < before;
-    }
-    if(!improved) {
-      cut.gauge = gauge;
-      edge_kind = kinds;
-      update_jumps();
-      split_paths(nullptr);
-      cut.notes.push_back("loop through vertex " + std::to_string(loop.vertices.front()) +
-                          ": flipping the annulus beside it did not make its jump an involution");
-    }
+                          ": no annulus beside it could be flipped so that its jump (a cycle of length " +
+                          std::to_string(loop.longest_cycle) + ") becomes an involution");
   }
 }
 

@@ -54,6 +54,8 @@ struct Cut_builder
   void update_jumps();
   Error_code split_paths(Error_detail* detail);
   void annulus_trick();
+  /// flips the annulus beside closed loop `loop` on side A (or B); keeps it if it helps
+  bool flip_strip(const Cover_cut_path& loop, bool side_b);
 };
 
 } // namespace internal

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <numeric>
 
 namespace {
@@ -132,4 +133,26 @@ TEST_CASE("compute_cover_layout: pairwise refuses a cut graph with a jump of ord
   CHECK(detail.message.find("involution") != std::string::npos);
   options.tube_segments = 0;
   CHECK(ReSy::compute_cover_layout(cover, cut_of(cover, true), options, layout, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+}
+
+TEST_CASE("compute_cover_layout: random re-orientation of the input changes no figure of the layouts", "[unit][nonorientable]")
+{
+  auto figures = [](const cover_test::Field_case& c) {
+    const ReSy::Branched_cover cover = cover_of(c);
+    const ReSy::Cover_cut_graph linear = cut_of(cover, false), polygonal = cut_of(cover, true);
+    const ReSy::Cover_layout docking = layout_of(cover, linear, ReSy::Cover_layout_kind::DOCKING);
+    const ReSy::Cover_layout pairwise = layout_of(cover, polygonal, ReSy::Cover_layout_kind::PAIRWISE);
+    std::vector<long> out{long(docking.tubes.size()), long(docking.stations.size()), long(docking.openings),
+                          long(docking.sealed_openings), long(pairwise.tubes.size()), long(pairwise.openings),
+                          long(pairwise.sealed_openings), docking.topology.euler_characteristic, pairwise.topology.euler_characteristic};
+    std::vector<long> stations;
+    for(const auto& s : docking.stations)
+      stations.push_back(long(s.holes) * 1000 + s.genus);
+    std::sort(stations.begin(), stations.end());
+    out.insert(out.end(), stations.begin(), stations.end());
+    return out;
+  };
+  CHECK(figures(cover_test::sphere_with_two_groups(4, 20, 0., 1)) == figures(cover_test::sphere_with_two_groups(4, 20, 0.5, 7)));
+  CHECK(figures(cover_test::hemicube_cross_field(4, 0.3, 0., 3)) == figures(cover_test::hemicube_cross_field(4, 0.3, 0.5, 3)));
+  CHECK(figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0., 4)) == figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0.5, 4)));
 }
