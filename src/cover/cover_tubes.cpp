@@ -153,7 +153,7 @@ std::size_t add_tube(Cover_layout& layout, const Layer_vertices& lv, const Ring&
     const Vec3 c0 = sub(start_points[k], d0), c1 = sub(layout.soup.points[to.vertices[k]], d1);
     // the opening turns over about the path while it travels (side A of one layer meets side B of
     // the other), and widens on the way
-    const double turn = pi * t, widen = 1. + 1.5 * std::sin(pi * t);
+    const double turn = pi * t, widen = 1. + 3. * std::sin(pi * t);
     const Vec3 radial = add(scale(lerp(d0, scale(d1, -1.), t), std::cos(turn)), scale(from.normal[k], norm(d0) * std::sin(turn)));
     return add(lerp(c0, c1, t), scale(radial, widen));
   };
