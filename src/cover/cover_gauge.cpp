@@ -59,30 +59,14 @@ void grow(const Base_graph& graph, Contracted_tree& t, std::uint32_t start, std:
   }
 }
 
-} // namespace
-
-void Cut_builder::build_loops()
+// the nodes of the surface with each group (its vertices, joined) and each set of vertices joined
+// by contracted edges made one node; members listed per node
+Contracted_tree contracted_nodes(const Base_graph& graph, const std::vector<std::vector<std::uint32_t>>& group_vertices,
+                                 const std::vector<std::uint8_t>& edge_in_a)
 {
-  const std::size_t V = surface.number_of_vertices(), E = surface.number_of_edges(), F = surface.number_of_faces();
+  const Surface& surface = graph.surface();
   const Soup_connectivity& c = surface.connectivity();
-  // start again from the routed groups (loops may be rebuilt after a polygon is dropped)
-  cut.generator_loops = 0;
-  for(std::uint32_t e = 0; e < E; ++e) {
-    if(edge_group[e] < 0)
-      edge_kind[e] = edge_source_none;
-    in_gauge_cut[e] = edge_group[e] >= 0 && edge_kind[e] != int(Cover_path_kind::CLOSING) ? 1 : 0;
-  }
-  // what is contracted to a point: each group's paths (a tree) with its polygon (a closed disk),
-  // and each boundary loop (capped by a disk, so that the loops include arcs between boundaries)
-  std::vector<std::uint8_t> edge_in_a(E, 0), face_in_a(F, 0);
-  for(std::uint32_t e = 0; e < E; ++e)
-    edge_in_a[e] = edge_group[e] >= 0 || c.is_boundary_edge(e) ? 1 : 0;
-  for(const auto& inside : group_inside)
-    for(std::uint32_t f : inside) {
-      face_in_a[f] = 1;
-      for(int k = 0; k < 3; ++k)
-        edge_in_a[c.edge_of_side(3 * f + k)] = 1;
-    }
+  const std::size_t V = surface.number_of_vertices(), E = surface.number_of_edges();
   Union_find uf(V);
   for(const auto& vertices : group_vertices)
     for(std::uint32_t v : vertices)
@@ -115,6 +99,35 @@ void Cut_builder::build_loops()
   t.parent_node.assign(K, cover_invalid);
   t.root_of.assign(K, cover_invalid);
   t.visited.assign(K, 0);
+  return t;
+}
+
+} // namespace
+
+void Cut_builder::build_loops()
+{
+  const std::size_t E = surface.number_of_edges(), F = surface.number_of_faces();
+  const Soup_connectivity& c = surface.connectivity();
+  // start again from the routed groups (loops may be rebuilt after a polygon is dropped)
+  cut.generator_loops = 0;
+  for(std::uint32_t e = 0; e < E; ++e) {
+    if(edge_group[e] < 0)
+      edge_kind[e] = edge_source_none;
+    in_gauge_cut[e] = edge_group[e] >= 0 && edge_kind[e] != int(Cover_path_kind::CLOSING) ? 1 : 0;
+  }
+  // what is contracted to a point: each group's paths (a tree) with its polygon (a closed disk),
+  // and each boundary loop (capped by a disk, so that the loops include arcs between boundaries)
+  std::vector<std::uint8_t> edge_in_a(E, 0), face_in_a(F, 0);
+  for(std::uint32_t e = 0; e < E; ++e)
+    edge_in_a[e] = edge_group[e] >= 0 || c.is_boundary_edge(e) ? 1 : 0;
+  for(const auto& inside : group_inside)
+    for(std::uint32_t f : inside) {
+      face_in_a[f] = 1;
+      for(int k = 0; k < 3; ++k)
+        edge_in_a[c.edge_of_side(3 * f + k)] = 1;
+    }
+  Contracted_tree t = contracted_nodes(graph, group_vertices, edge_in_a);
+  const std::size_t K = t.leaf.size();
   std::vector<std::uint8_t> in_tree(E, 0);
   // one root per component: a boundary node if there is one, else an ordinary node, else a group node
   for(int pass = 0; pass < 3; ++pass)

@@ -219,6 +219,49 @@ Topology_report piece_topology(const Branched_cover& cover, const Docking_pieces
   return compute_topology_report(soup);
 }
 
+// collars: a strip of cylinder along every cover edge between a layer piece (code a < N) and a tube
+// or station (code b >= N), from the layer's copy of the edge to the piece's; the strips of
+// neighbouring edges share their columns (new vertices keyed by cover vertex, layer, piece, step)
+template <typename Vertex>
+void add_collars(const Branched_cover& cover, const Docking_pieces& pieces, int segments, const std::vector<std::uint32_t>& part,
+                 Vertex& vertex, Cover_layout& layout)
+{
+  const std::uint32_t n = static_cast<std::uint32_t>(cover.n);
+  const Soup_connectivity& cc = cover.surface->connectivity();
+  std::map<std::array<std::uint32_t, 4>, std::uint32_t> ring;
+  for(std::uint32_t e = 0; e < cc.number_of_edges(); ++e) {
+    if(cc.edge_degree(e) != 2)
+      continue;
+    std::uint32_t a = pieces.code[cc.sides_begin(e)[0] / 3], b = pieces.code[cc.sides_begin(e)[1] / 3];
+    if(a == b)
+      continue;
+    if(a > b)
+      std::swap(a, b);
+    const auto ends = cc.edge_vertices(e);
+    const std::vector<std::uint32_t> from{vertex(ends.first, a), vertex(ends.second, a)};
+    const std::vector<std::uint32_t> to{vertex(ends.first, b), vertex(ends.second, b)};
+    std::vector<std::uint32_t> previous = from;
+    for(int s = 1; s <= segments; ++s) {
+      std::vector<std::uint32_t> current = to;
+      if(s < segments)
+        for(int k = 0; k < 2; ++k) {
+          const std::array<std::uint32_t, 4> key{k == 0 ? ends.first : ends.second, a, b, static_cast<std::uint32_t>(s)};
+          const auto found = ring.find(key);
+          if(found != ring.end()) {
+            current[k] = found->second;
+            continue;
+          }
+          current[k] = static_cast<std::uint32_t>(layout.soup.points.size());
+          ring.emplace(key, current[k]);
+          layout.soup.points.push_back(lerp(layout.soup.points[from[k]], layout.soup.points[to[k]], double(s) / segments));
+        }
+      add_layout_face(layout, {previous[0], previous[1], current[1]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
+      add_layout_face(layout, {previous[0], current[1], current[0]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
+      previous = current;
+    }
+  }
+}
+
 void docking_layout(const Branched_cover& cover, const Cover_cut_graph& cut, const Cover_layout_options& options,
                     Cover_layout& layout)
 {
@@ -294,44 +337,7 @@ void docking_layout(const Branched_cover& cover, const Cover_cut_graph& cut, con
     else
       add_layout_face(layout, t, kind[code - n], -1, part[code - n], c);
   }
-  // collars: a cylinder along every cover edge between a layer piece and a tube or station
-  const Soup_connectivity& cc = cover.surface->connectivity();
-  std::map<std::array<std::uint32_t, 4>, std::uint32_t> ring; // (cover vertex, layer, station, step)
-  for(std::uint32_t e = 0; e < cc.number_of_edges(); ++e) {
-    if(cc.edge_degree(e) != 2)
-      continue;
-    std::uint32_t a = pieces.code[cc.sides_begin(e)[0] / 3], b = pieces.code[cc.sides_begin(e)[1] / 3];
-    if(a == b)
-      continue;
-    if(a > b)
-      std::swap(a, b); // a: the layer, b: the station
-    const auto ends = cc.edge_vertices(e);
-    const std::vector<std::uint32_t> from{vertex(ends.first, a), vertex(ends.second, a)};
-    const std::vector<std::uint32_t> to{vertex(ends.first, b), vertex(ends.second, b)};
-    // an open strip: the two columns are shared with the neighbouring edges' strips through the
-    // rings of new vertices keyed by (cover vertex, station)
-    std::vector<std::uint32_t> previous = from;
-    for(int s = 1; s <= options.tube_segments; ++s) {
-      std::vector<std::uint32_t> current = to;
-      if(s < options.tube_segments)
-        for(int k = 0; k < 2; ++k) {
-          const std::uint32_t w = k == 0 ? ends.first : ends.second;
-          const std::array<std::uint32_t, 4> key{w, a, b, static_cast<std::uint32_t>(s)};
-          const auto found = ring.find(key);
-          if(found != ring.end()) {
-            current[k] = found->second;
-            continue;
-          }
-          current[k] = static_cast<std::uint32_t>(layout.soup.points.size());
-          ring.emplace(key, current[k]);
-          const double t = double(s) / options.tube_segments;
-          layout.soup.points.push_back(lerp(layout.soup.points[from[k]], layout.soup.points[to[k]], t));
-        }
-      add_layout_face(layout, {previous[0], previous[1], current[1]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
-      add_layout_face(layout, {previous[0], current[1], current[0]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
-      previous = current;
-    }
-  }
+  add_collars(cover, pieces, options.tube_segments, part, vertex, layout);
   for(std::size_t p = 0; p < S; ++p) {
     std::size_t faces = 0;
     for(std::uint32_t c = 0; c < cover.number_of_faces(); ++c)

@@ -245,6 +245,18 @@ ReSy::Branched_cover cover_of(const Field_case& c, const ReSy::Cover_options& op
   return cover;
 }
 
+ReSy::Cover_cut_graph cut_of(const ReSy::Branched_cover& cover, bool polygonal)
+{
+  ReSy::Cover_cut_graph cut;
+  ReSy::Cover_cut_options options;
+  options.polygonal = polygonal;
+  ReSy::Error_detail detail;
+  const ReSy::Error_code code = ReSy::compute_cover_cut_graph(cover.base, cut, options, &detail);
+  INFO(detail.message);
+  REQUIRE(code == ReSy::Error_code::OK);
+  return cut;
+}
+
 Counts counts_of(const ReSy::Triangle_soup& soup)
 {
   const ReSy::Topology_report r = ReSy::compute_topology_report(soup);

@@ -4,6 +4,7 @@
 #define RESY_TEST_COVER_COVER_TEST_SUPPORT_H
 
 #include <ReSy/cover/Branched_cover.h>
+#include <ReSy/cover/cover_cut_graph.h>
 #include <ReSy/param/Corner_geometry.h>
 #include <ReSy/param/face_matchings.h>
 #include <ReSy/surface/Surface.h>
@@ -60,6 +61,9 @@ Field_case smoothest_on_shape(const std::string& name, int resolution, int n, do
 
 /// the cover of a case (the test fails if it cannot be built)
 ReSy::Branched_cover cover_of(const Field_case& c, const ReSy::Cover_options& options = ReSy::Cover_options());
+
+/// the essential cut graph of a cover, linear or polygonal (the test fails if it cannot be built)
+ReSy::Cover_cut_graph cut_of(const ReSy::Branched_cover& cover, bool polygonal);
 
 /// Connectivity counts of a soup read with the phase-1 topology report.
 struct Counts

@@ -13,20 +13,7 @@ namespace {
 
 using cover_test::counts_of;
 using cover_test::cover_of;
-
-ReSy::Cover_cut_graph cut_of(const ReSy::Branched_cover& cover, bool polygonal)
-{
-  ReSy::Cover_cut_graph cut;
-  ReSy::Cover_cut_options options;
-  options.polygonal = polygonal;
-  ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::compute_cover_cut_graph(cover.base, cut, options, &detail);
-  INFO(detail.message);
-  REQUIRE(code == ReSy::Error_code::OK);
-  for(const auto& note : cut.notes)
-    INFO("note: " << note);
-  return cut;
-}
+using cover_test::cut_of;
 
 // the cover rebuilt from the matchings renamed by the gauge: the same surface (cookbook §5.4)
 std::vector<long> figures(const ReSy::Triangle_soup& soup)

@@ -13,15 +13,7 @@ namespace {
 
 using cover_test::counts_of;
 using cover_test::cover_of;
-
-ReSy::Cover_cut_graph cut_of(const ReSy::Branched_cover& cover, bool polygonal)
-{
-  ReSy::Cover_cut_graph cut;
-  ReSy::Cover_cut_options options;
-  options.polygonal = polygonal;
-  REQUIRE(ReSy::compute_cover_cut_graph(cover.base, cut, options) == ReSy::Error_code::OK);
-  return cut;
-}
+using cover_test::cut_of;
 
 ReSy::Cover_layout layout_of(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut, ReSy::Cover_layout_kind kind,
                              bool self_intersections = false)

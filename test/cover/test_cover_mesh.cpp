@@ -30,20 +30,13 @@ struct Cover_layer_archetype
 
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
 
-ReSy::Cover_cut_graph cut_of(const ReSy::Branched_cover& cover)
-{
-  ReSy::Cover_cut_graph cut;
-  REQUIRE(ReSy::compute_cover_cut_graph(cover.base, cut) == ReSy::Error_code::OK);
-  return cut;
-}
-
 } // namespace
 
 TEST_CASE("put_cover_layers: the archetype of CoverLayer receives every cover face", "[unit][concept]")
 {
   const auto c = cover_test::sphere_with_two_groups(3, 16, 0.3, 2);
   const ReSy::Branched_cover cover = cover_test::cover_of(c);
-  const ReSy::Cover_cut_graph cut = cut_of(cover);
+  const ReSy::Cover_cut_graph cut = cover_test::cut_of(cover, false);
   std::map<std::size_t, ReSy::Cover_face_label> labels;
   ReSy::put_cover_layers(cover, cut, Cover_layer_archetype<std::size_t>{&labels});
   REQUIRE(labels.size() == cover.number_of_faces());
@@ -71,7 +64,7 @@ TEST_CASE("copy_cover_to_mesh: orientable covers become valid closed Surface_mes
   for(const auto& c : cases) {
     INFO(c.name);
     const ReSy::Branched_cover cover = cover_test::cover_of(c);
-    const ReSy::Cover_cut_graph cut = cut_of(cover);
+    const ReSy::Cover_cut_graph cut = cover_test::cut_of(cover, false);
     Mesh mesh;
     std::map<Mesh::Face_index, ReSy::Cover_face_label> labels;
     REQUIRE(ReSy::copy_cover_to_mesh(cover, cut, mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}) == ReSy::Error_code::OK);
@@ -97,7 +90,7 @@ TEST_CASE("copy_cover_to_mesh: a non-orientable cover is refused", "[unit][nonor
   Mesh mesh;
   std::map<Mesh::Face_index, ReSy::Cover_face_label> labels;
   ReSy::Error_detail detail;
-  CHECK(ReSy::copy_cover_to_mesh(cover, cut_of(cover), mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}, &detail) ==
+  CHECK(ReSy::copy_cover_to_mesh(cover, cover_test::cut_of(cover, false), mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}, &detail) ==
         ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(num_faces(mesh) == 0);
 }
