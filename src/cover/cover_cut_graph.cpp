@@ -30,6 +30,7 @@ Cut_builder::Cut_builder(const Cover_base& b, Cover_cut_graph& c)
   }
   edge_kind.assign(E, edge_source_none);
   edge_group.assign(E, -1);
+  chain_group.assign(E, -1);
   cut_vertex.assign(V, 0);
   in_gauge_cut.assign(E, 0);
 }
@@ -95,20 +96,20 @@ void Cut_builder::group_cones()
         ++count;
       }
     while(count >= size) {
-      std::vector<std::uint32_t> chain{static_cast<std::uint32_t>(std::find(same.begin(), same.end(), 1) - same.begin())};
-      same[chain.back()] = 0;
+      std::vector<std::uint32_t> members{static_cast<std::uint32_t>(std::find(same.begin(), same.end(), 1) - same.begin())};
+      same[members.back()] = 0;
       std::uint32_t next = 0;
-      while(chain.size() < size && extend_nearest(graph, chain.back(), same, next)) {
-        chain.push_back(next);
+      while(members.size() < size && extend_nearest(graph, members.back(), same, next)) {
+        members.push_back(next);
         same[next] = 0;
       }
-      count -= chain.size();
-      if(chain.size() < size) { // the rest of this residue is out of reach (another component)
-        for(std::uint32_t v : chain)
+      count -= members.size();
+      if(members.size() < size) { // the rest of this residue is out of reach (another component)
+        for(std::uint32_t v : members)
           same[v] = 0;
         continue;
       }
-      add_group(Cover_group_kind::CHAIN, chain);
+      add_group(Cover_group_kind::CHAIN, members);
     }
   }
   // 3. the rest, one mixed linear graph per component (nearest first)
@@ -116,16 +117,16 @@ void Cut_builder::group_cones()
   for(std::uint32_t v = 0; v < V; ++v) {
     if(!rest[v])
       continue;
-    std::vector<std::uint32_t> chain{v};
+    std::vector<std::uint32_t> members{v};
     rest[v] = 0;
     std::uint32_t next = 0;
-    while(extend_nearest(graph, chain.back(), rest, next)) {
-      chain.push_back(next);
+    while(extend_nearest(graph, members.back(), rest, next)) {
+      members.push_back(next);
       rest[next] = 0;
     }
-    for(std::uint32_t w : chain)
+    for(std::uint32_t w : members)
       cut.ungrouped.push_back(w);
-    add_group(Cover_group_kind::MIXED, chain);
+    add_group(Cover_group_kind::MIXED, members);
   }
   std::sort(cut.ungrouped.begin(), cut.ungrouped.end());
   to_boundary.assign(cut.groups.size(), 0);
@@ -144,20 +145,25 @@ namespace {
 // the shortest path from `a` to one of `targets` avoiding `blocked` (then only the branch points,
 // then nothing); records it as routed edges of `kind` for group `g`
 bool route(Cut_builder& b, std::uint32_t a, const std::vector<std::uint8_t>& targets, int kind, int g,
-           std::vector<std::uint8_t> blocked, Vertex_path* out = nullptr)
+           std::vector<std::uint8_t> blocked, Vertex_path* out = nullptr, const std::vector<std::uint8_t>* clear = nullptr)
 {
-  Vertex_path path = b.graph.shortest_path(a, targets, blocked);
+  Vertex_path path = clear ? b.graph.shortest_path(a, targets, *clear) : Vertex_path();
+  if(path.empty())
+    path = b.graph.shortest_path(a, targets, blocked);
   if(path.empty())
     path = b.graph.shortest_path(a, targets, b.branch);
   if(path.empty())
     path = b.graph.shortest_path(a, targets, std::vector<std::uint8_t>(b.branch.size(), 0));
   if(path.empty())
     return false;
-  for(std::uint32_t e : path.edges)
+  for(std::uint32_t e : path.edges) {
     if(b.edge_kind[e] == edge_source_none) {
       b.edge_kind[e] = kind;
       b.edge_group[e] = g;
     }
+    if(b.chain_group[e] < 0)
+      b.chain_group[e] = g;
+  }
   for(std::uint32_t v : path.vertices) {
     b.cut_vertex[v] = 1;
     b.group_vertices[g].push_back(v);
@@ -165,6 +171,23 @@ bool route(Cut_builder& b, std::uint32_t a, const std::vector<std::uint8_t>& tar
   if(out)
     *out = std::move(path);
   return true;
+}
+
+// `blocked` and every vertex next to one, except next to the group's own cones: a path through the
+// rest keeps one vertex of room on both sides for the closing path of a polygon
+std::vector<std::uint8_t> with_clearance(const Cut_builder& b, const std::vector<std::uint8_t>& blocked,
+                                         const std::vector<std::uint32_t>& own)
+{
+  std::vector<std::uint8_t> out(blocked), mine(blocked.size(), 0);
+  for(std::uint32_t v : own)
+    mine[v] = 1;
+  for(std::uint32_t v = 0; v < blocked.size(); ++v)
+    if(blocked[v] && !mine[v])
+      for(const std::uint32_t* it = b.graph.edges_begin(v); it != b.graph.edges_end(v); ++it)
+        out[b.graph.other_end(*it, v)] = 1;
+  for(std::uint32_t v : own)
+    out[v] = blocked[v];
+  return out;
 }
 
 // what a group path must avoid: other cones, the boundary and earlier cut vertices
@@ -178,10 +201,11 @@ std::vector<std::uint8_t> obstacles(const Cut_builder& b, bool boundary)
 
 } // namespace
 
-void Cut_builder::route_groups()
+void Cut_builder::route_groups(bool polygonal)
 {
   const std::size_t V = surface.number_of_vertices();
   chain.assign(cut.groups.size(), Vertex_path());
+  chain_vertices.assign(cut.groups.size(), {});
   for(std::size_t g = 0; g < cut.groups.size(); ++g) {
     const auto& cones = cut.groups[g].cones;
     bool complete = true;
@@ -189,7 +213,9 @@ void Cut_builder::route_groups()
       std::vector<std::uint8_t> target(V, 0);
       target[cones[t + 1]] = 1;
       Vertex_path piece;
-      if(!route(*this, cones[t], target, int(Cover_path_kind::GROUP), int(g), obstacles(*this, true), &piece)) {
+      const std::vector<std::uint8_t> blocked = obstacles(*this, true);
+      const std::vector<std::uint8_t> clear = polygonal ? with_clearance(*this, blocked, cones) : std::vector<std::uint8_t>();
+      if(!route(*this, cones[t], target, int(Cover_path_kind::GROUP), int(g), blocked, &piece, polygonal ? &clear : nullptr)) {
         cut.notes.push_back("group " + std::to_string(g) + ": cones " + std::to_string(cones[t]) + " and " +
                             std::to_string(cones[t + 1]) + " are not connected");
         complete = false;
@@ -213,9 +239,13 @@ void Cut_builder::route_groups()
     }
     for(std::uint32_t v : cones)
       cut_vertex[v] = 1;
+    // the polygon right away, so that the groups routed later keep off it
+    chain_vertices[g] = group_vertices[g];
+    if(polygonal)
+      close_polygon(g);
   }
   for(std::uint32_t e = 0; e < surface.number_of_edges(); ++e)
-    in_gauge_cut[e] = edge_kind[e] != edge_source_none ? 1 : 0;
+    in_gauge_cut[e] = chain_group[e] >= 0 ? 1 : 0;
 }
 
 namespace {
@@ -290,16 +320,13 @@ std::vector<Vertex_path> closing_candidates(const Cut_builder& b, std::size_t g)
 
 } // namespace
 
-void Cut_builder::close_polygons()
+void Cut_builder::close_polygon(std::size_t g)
 {
   const std::size_t V = surface.number_of_vertices();
-  chain_vertices = group_vertices;
-  for(std::size_t g = 0; g < cut.groups.size(); ++g) {
+  {
     Cover_group& group = cut.groups[g];
-    if(group.cones.size() < 2 || to_boundary[g])
-      continue;
-    if(chain[g].edges.empty())
-      continue;
+    if(group.cones.size() < 2 || to_boundary[g] || chain[g].edges.empty())
+      return;
     std::vector<std::uint8_t> target(V, 0);
     target[group.cones.front()] = 1;
     std::vector<std::uint32_t> inside;
@@ -316,7 +343,7 @@ void Cut_builder::close_polygons()
     }
     if(inside.empty()) {
       cut.notes.push_back("group " + std::to_string(g) + ": no closing path bounds a disk without other cones; left linear");
-      continue;
+      return;
     }
     for(std::uint32_t e : closing.edges)
       if(edge_kind[e] == edge_source_none) {
@@ -352,15 +379,19 @@ bool Cut_builder::drop_touched_polygons()
     std::vector<std::uint8_t> polygon(surface.number_of_vertices(), 0);
     for(std::uint32_t v : group_vertices[g])
       polygon[v] = !on_chain[v];
+    // a loop, or the path of another group (routed across it when nothing else was left), that
+    // meets the polygon off its linear graph would leave a region around the group's cones uncut
     bool touched = false;
     for(std::uint32_t e = 0; e < surface.number_of_edges() && !touched; ++e)
-      touched = edge_kind[e] == int(Cover_path_kind::LOOP) && (polygon[c.edge_vertices(e).first] || polygon[c.edge_vertices(e).second]);
+      touched = (edge_kind[e] == int(Cover_path_kind::LOOP) || (chain_group[e] >= 0 && chain_group[e] != int(g))) &&
+                (polygon[c.edge_vertices(e).first] || polygon[c.edge_vertices(e).second]);
     if(!touched)
       continue;
     for(std::uint32_t e = 0; e < surface.number_of_edges(); ++e)
       if(edge_group[e] == int(g) && edge_kind[e] == int(Cover_path_kind::CLOSING)) {
-        edge_kind[e] = edge_source_none;
-        edge_group[e] = -1;
+        // an edge another group's linear graph shares stays that group's
+        edge_kind[e] = chain_group[e] >= 0 ? int(Cover_path_kind::GROUP) : edge_source_none;
+        edge_group[e] = chain_group[e];
       }
     for(std::uint32_t v : group_vertices[g])
       cut_vertex[v] = on_chain[v];
@@ -368,7 +399,7 @@ bool Cut_builder::drop_touched_polygons()
     group_inside[g].clear();
     cut.groups[g].polygon = false;
     cut.groups[g].inside_faces = 0;
-    cut.notes.push_back("group " + std::to_string(g) + ": a generator loop meets its polygon; left linear");
+    cut.notes.push_back("group " + std::to_string(g) + ": a generator loop or another group's path meets its polygon; left linear");
     dropped = true;
   }
   return dropped;
@@ -387,9 +418,7 @@ Error_code compute_cover_cut_graph(const Cover_base& base, Cover_cut_graph& cut,
   cut.polygonal = options.polygonal;
   internal::Cut_builder b(base, cut);
   b.group_cones();
-  b.route_groups();
-  if(options.polygonal)
-    b.close_polygons();
+  b.route_groups(options.polygonal);
   b.build_loops();
   while(options.polygonal && b.drop_touched_polygons())
     b.build_loops();

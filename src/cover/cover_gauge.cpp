@@ -59,8 +59,8 @@ void grow(const Base_graph& graph, Contracted_tree& t, std::uint32_t start, std:
   }
 }
 
-// the nodes of the surface with each group (its vertices, joined) and each set of vertices joined
-// by contracted edges made one node; members listed per node
+// the nodes of the surface with each set of vertices joined by contracted edges made one node
+// (a group node if it holds a group's vertex); members listed per node
 Contracted_tree contracted_nodes(const Base_graph& graph, const std::vector<std::vector<std::uint32_t>>& group_vertices,
                                  const std::vector<std::uint8_t>& edge_in_a)
 {
@@ -68,9 +68,6 @@ Contracted_tree contracted_nodes(const Base_graph& graph, const std::vector<std:
   const Soup_connectivity& c = surface.connectivity();
   const std::size_t V = surface.number_of_vertices(), E = surface.number_of_edges();
   Union_find uf(V);
-  for(const auto& vertices : group_vertices)
-    for(std::uint32_t v : vertices)
-      uf.unite(vertices.front(), v);
   for(std::uint32_t e = 0; e < E; ++e)
     if(edge_in_a[e])
       uf.unite(c.edge_vertices(e).first, c.edge_vertices(e).second);
@@ -113,21 +110,33 @@ void Cut_builder::build_loops()
   for(std::uint32_t e = 0; e < E; ++e) {
     if(edge_group[e] < 0)
       edge_kind[e] = edge_source_none;
-    in_gauge_cut[e] = edge_group[e] >= 0 && edge_kind[e] != int(Cover_path_kind::CLOSING) ? 1 : 0;
+    in_gauge_cut[e] = chain_group[e] >= 0 ? 1 : 0;
   }
-  // what is contracted to a point: each group's paths (a tree) with its polygon (a closed disk),
-  // and each boundary loop (capped by a disk, so that the loops include arcs between boundaries)
+  // what is contracted to a point: each group's paths with its polygon (a closed disk), and each
+  // boundary loop (capped by a disk, so that the loops include arcs between boundaries); a group
+  // edge that would close a cycle (paths of two groups crossing twice, a path leaving and
+  // re-entering a polygon) stays an ordinary edge, so that what is contracted is contractible
   std::vector<std::uint8_t> edge_in_a(E, 0), face_in_a(F, 0);
-  for(std::uint32_t e = 0; e < E; ++e)
-    edge_in_a[e] = edge_group[e] >= 0 || c.is_boundary_edge(e) ? 1 : 0;
+  Union_find joined(surface.number_of_vertices());
+  auto take = [&](std::uint32_t e) {
+    edge_in_a[e] = 1;
+    joined.unite(c.edge_vertices(e).first, c.edge_vertices(e).second);
+  };
   for(const auto& inside : group_inside)
     for(std::uint32_t f : inside) {
       face_in_a[f] = 1;
       for(int k = 0; k < 3; ++k)
-        edge_in_a[c.edge_of_side(3 * f + k)] = 1;
+        take(c.edge_of_side(3 * f + k));
     }
+  for(std::uint32_t e = 0; e < E; ++e)
+    if(c.is_boundary_edge(e))
+      take(e);
+  for(std::uint32_t e = 0; e < E; ++e)
+    if((edge_group[e] >= 0 || chain_group[e] >= 0) && !edge_in_a[e] && joined.find(c.edge_vertices(e).first) != joined.find(c.edge_vertices(e).second))
+      take(e);
   Contracted_tree t = contracted_nodes(graph, group_vertices, edge_in_a);
   const std::size_t K = t.leaf.size();
+
   std::vector<std::uint8_t> in_tree(E, 0);
   // one root per component: a boundary node if there is one, else an ordinary node, else a group node
   for(int pass = 0; pass < 3; ++pass)

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: MIT
 // The PAIRWISE layout: layers slit along the polygonal cut graph and joined by one tube per
 // transposition of each path's jump (the paper's §6.2).
+#include "cover/cover_base.h"
 #include "cover/cover_graph.h"
 #include "cover/layout_support.h"
 
@@ -16,7 +17,8 @@ namespace {
 
 // The layout vertices of the layers: one per (layer, cover vertex) off the nodes, so that a slit
 // vertex of a moved layer has two (one per side) and a fixed layer keeps one; one per (layer, base
-// vertex) at the nodes, where the slits of a layer meet.
+// vertex) at the inner nodes, where the slits of a layer meet. A path's end on the boundary is no
+// branch point: it keeps one copy per side, and the tube is open there (a strip).
 struct Layer_vertices
 {
   const Branched_cover& cover;
@@ -27,11 +29,11 @@ struct Layer_vertices
 
   Layer_vertices(const Branched_cover& c, const Cover_cut_graph& g) : cover(c), cut(g), node(c.base.surface->number_of_vertices(), 0)
   {
+    const std::vector<std::uint8_t> boundary = boundary_vertices(*c.base.surface);
     for(const auto& p : cut.paths)
-      if(!p.closed) {
-        node[p.vertices.front()] = 1;
-        node[p.vertices.back()] = 1;
-      }
+      if(!p.closed)
+        for(std::uint32_t x : {p.vertices.front(), p.vertices.back()})
+          node[x] = boundary[x] ? 0 : 1;
   }
   /// the cover face over base face f on layer `layer`
   std::uint32_t cover_face(std::uint32_t f, int layer) const
@@ -105,12 +107,15 @@ struct Ring
 {
   std::vector<std::uint32_t> vertices;
   std::vector<Vec3> normal;
+  std::vector<std::uint8_t> open_after; ///< no tube face between positions k and k+1 (a path's end on the boundary)
 };
 
-void push(Ring& r, Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, std::uint32_t f, int layer, std::uint32_t x)
+void push(Ring& r, Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, std::uint32_t f, int layer, std::uint32_t x,
+          bool open = false)
 {
   r.vertices.push_back(lv.at(layout, frame, f, layer, x));
   r.normal.push_back(face_normal(*lv.cover.base.surface, f));
+  r.open_after.push_back(open ? 1 : 0);
 }
 
 // open path: A side from the first node to the last, B side back; closed: one side (`side` 0 = A,
@@ -122,10 +127,16 @@ Ring ring(Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, c
   auto face_of = [&](std::size_t t, bool a) { return a ? p.side_a[t] : face_across(s, p.edges[t], p.side_a[t]); };
   Ring r;
   if(!p.closed) {
+    // an end on the boundary has a copy per side with a gap between them
+    const bool open_first = !lv.node[p.vertices.front()], open_last = !lv.node[p.vertices.back()];
     for(std::size_t t = 0; t <= L; ++t)
-      push(r, lv, layout, frame, face_of(t == L ? L - 1 : t, !swap), layer, p.vertices[t]);
+      push(r, lv, layout, frame, face_of(t == L ? L - 1 : t, !swap), layer, p.vertices[t], t == L && open_last);
+    if(open_last)
+      push(r, lv, layout, frame, face_of(L - 1, swap), layer, p.vertices[L]);
     for(std::size_t t = L - 1; t >= 1; --t)
       push(r, lv, layout, frame, face_of(t, swap), layer, p.vertices[t]);
+    if(open_first)
+      push(r, lv, layout, frame, face_of(0, swap), layer, p.vertices[0], true);
     return r;
   }
   for(int pass = 0; pass < (p.one_sided ? 2 : 1); ++pass) {
@@ -157,7 +168,56 @@ std::size_t add_tube(Cover_layout& layout, const Layer_vertices& lv, const Ring&
     const Vec3 radial = add(scale(lerp(d0, scale(d1, -1.), t), std::cos(turn)), scale(from.normal[k], norm(d0) * std::sin(turn)));
     return add(lerp(c0, c1, t), scale(radial, widen));
   };
-  return add_cylinder(layout, from.vertices, to.vertices, segments, Cover_piece_kind::TUBE, part, position);
+  return add_cylinder(layout, from.vertices, to.vertices, segments, Cover_piece_kind::TUBE, part, position, from.open_after);
+}
+
+/*!
+ * Where the slits of a layer meet (a node), tubes join the layer copies of the node two by two
+ * (one column per transposition of each path there). Glued so, the copies form the node's lifts
+ * exactly when the graph of the columns is a forest with one tree per lift of the node in the
+ * cover; otherwise (a cone of higher order whose two polygon jumps generate larger orbits than their
+ * product's cycles) tubes cannot give the cover: returns the first such node, or invalid.
+ */
+std::uint32_t node_without_tube_model(const Layer_vertices& lv)
+{
+  const int n = lv.cover.n;
+  std::vector<std::uint32_t> lifts(lv.node.size(), 0);
+  for(std::uint32_t x : lv.cover.base_vertex)
+    ++lifts[x];
+  std::vector<std::vector<std::pair<int, int>>> columns(lv.node.size());
+  for(const Cover_cut_path& p : lv.cut.paths)
+    if(!p.closed)
+      for(std::uint32_t x : {p.vertices.front(), p.vertices.back()})
+        if(lv.node[x])
+          for(int i = 0; i < n; ++i)
+            if(p.jump[i] > i)
+              columns[x].push_back({i, p.jump[i]});
+  for(std::uint32_t x = 0; x < lv.node.size(); ++x) {
+    if(!lv.node[x])
+      continue;
+    std::vector<int> root(n);
+    for(int i = 0; i < n; ++i)
+      root[i] = i;
+    auto find = [&](int i) {
+      while(root[i] != i)
+        i = root[i] = root[root[i]];
+      return i;
+    };
+    int trees = n;
+    bool forest = true;
+    for(const auto& [i, j] : columns[x]) {
+      const int a = find(i), b = find(j);
+      if(a == b)
+        forest = false;
+      else {
+        root[a] = b;
+        --trees;
+      }
+    }
+    if(!forest || static_cast<std::uint32_t>(trees) != lifts[x])
+      return x;
+  }
+  return Cover_layout::invalid;
 }
 
 } // namespace
@@ -173,6 +233,11 @@ Error_code pairwise_layout(const Branched_cover& cover, const Cover_cut_graph& c
   const Surface& base = *cover.base.surface;
   const Layout_frame frame = layout_frame(base, options);
   Layer_vertices lv(cover, cut);
+  if(const std::uint32_t x = node_without_tube_model(lv); x != Cover_layout::invalid)
+    return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                "pairwise tubes cannot join the layers at vertex " + std::to_string(x) + " (index " +
+                  std::to_string(cover.base.matchings.vertex_numerator[x]) + "/" + std::to_string(cover.n) +
+                  "): the tubes' columns there do not form one tree per lift of the vertex; use the docking layout");
   for(std::uint32_t f = 0; f < base.number_of_faces(); ++f)
     for(int layer = 0; layer < cover.n; ++layer) {
       const Triangle_indices t{lv.of(layout, frame, f, layer, 0), lv.of(layout, frame, f, layer, 1), lv.of(layout, frame, f, layer, 2)};

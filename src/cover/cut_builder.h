@@ -34,6 +34,7 @@ struct Cut_builder
   std::vector<int> residue;                ///< per vertex: k mod N in [0, N)
   std::vector<int> edge_kind;              ///< per edge: `Cover_path_kind` of the routed edge, or edge_source_none
   std::vector<int> edge_group;             ///< per edge: its group, or −1
+  std::vector<int> chain_group;            ///< per edge: the group whose linear graph (or path to the boundary) uses it, or −1
   std::vector<std::uint8_t> cut_vertex;    ///< per vertex: on a routed group path (or a polygon)
   std::vector<std::vector<std::uint32_t>> group_vertices; ///< per group: its routed vertices (and its polygon's inside)
   std::vector<std::vector<std::uint32_t>> group_inside;   ///< per group: the faces inside its polygon
@@ -44,8 +45,9 @@ struct Cut_builder
 
   // grouping and routing (cover_cut_graph.cpp)
   void group_cones();
-  void route_groups();
-  void close_polygons();
+  /// routes every group's linear graph; with `polygonal`, closes each into a polygon right after it
+  void route_groups(bool polygonal);
+  void close_polygon(std::size_t g);
   /// undoes the polygons that a loop touches off their linear graph; true if any was undone
   bool drop_touched_polygons();
   // loops, gauge, paths (cover_gauge.cpp)

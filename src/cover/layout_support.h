@@ -33,11 +33,13 @@ void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piec
 /*!
  * appends a cylinder between two rings of layout vertices (`from[k]` is joined to `to[k]`, cyclic in
  * k) with `segments - 1` rings of new vertices in between; `position(k, t)` gives the point of
- * column k at t in (0, 1). Returns the number of faces added.
+ * column k at t in (0, 1). Where `open_after[k]` is set, no face joins columns k and k+1 (the
+ * cylinder is cut open there into strips). Returns the number of faces added.
  */
 template <typename Position>
 std::size_t add_cylinder(Cover_layout& layout, const std::vector<std::uint32_t>& from, const std::vector<std::uint32_t>& to,
-                         int segments, Cover_piece_kind piece, std::uint32_t part, const Position& position)
+                         int segments, Cover_piece_kind piece, std::uint32_t part, const Position& position,
+                         const std::vector<std::uint8_t>& open_after = std::vector<std::uint8_t>())
 {
   const std::size_t m = from.size();
   std::vector<std::uint32_t> previous = from, current(m);
@@ -51,6 +53,8 @@ std::size_t add_cylinder(Cover_layout& layout, const std::vector<std::uint32_t>&
         layout.soup.points.push_back(position(k, double(s) / segments));
       }
     for(std::size_t k = 0; k < m; ++k) {
+      if(!open_after.empty() && open_after[k])
+        continue;
       const std::size_t l = (k + 1) % m;
       add_layout_face(layout, {previous[k], previous[l], current[l]}, piece, -1, part, Cover_layout::invalid);
       add_layout_face(layout, {previous[k], current[l], current[k]}, piece, -1, part, Cover_layout::invalid);
