@@ -148,3 +148,20 @@ TEST_CASE("compute_cover_layout: random re-orientation of the input changes no f
   CHECK(figures(cover_test::hemicube_cross_field(4, 0.3, 0., 3)) == figures(cover_test::hemicube_cross_field(4, 0.3, 0.5, 3)));
   CHECK(figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0., 4)) == figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0.5, 4)));
 }
+
+TEST_CASE("compute_cover_layout: surfaces with boundary (paths that end on the boundary open the tubes into strips)", "[unit][nonorientable]")
+{
+  for(const char* name : {"mobius", "cylinder", "disk", "cross-handle"})
+    for(int n : {2, 3, 4}) {
+      INFO(name << ", N = " << n);
+      const auto c = cover_test::smoothest_on_shape(name, 12, n, 0.3, 2);
+      const ReSy::Branched_cover cover = cover_of(c);
+      CHECK(cover.riemann_hurwitz.holds);
+      CHECK(cover.topology.boundary_loops > 0);
+      const ReSy::Cover_cut_graph linear = cut_of(cover, false), polygonal = cut_of(cover, true);
+      check_same_surface(cover, layout_of(cover, linear, ReSy::Cover_layout_kind::COINCIDENT));
+      check_same_surface(cover, layout_of(cover, linear, ReSy::Cover_layout_kind::DOCKING));
+      REQUIRE(polygonal.all_involutions());
+      check_same_surface(cover, layout_of(cover, polygonal, ReSy::Cover_layout_kind::PAIRWISE));
+    }
+}
