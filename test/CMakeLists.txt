@@ -16,6 +16,7 @@ set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_design resy_design resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_synthesis resy_synthesis resy_param resy_render resy_topology resy_field resy_shapes nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_cover resy_cover resy_render resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
 set(RESY_TEST_LINK_remesh resy_remesh resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_view resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json) # runs resy view/serve and chromium
@@ -50,3 +51,8 @@ endif()
 
 # Every public header alone and all of them together (a compile check run by ctest).
 add_subdirectory(headers)
+# The cover tests build their quotient models (hemicube RP², flat Klein bottle) with the param test support.
+if(TARGET resy_tests_cover)
+  target_sources(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()
