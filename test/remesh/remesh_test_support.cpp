@@ -4,6 +4,8 @@
 
 #include <ReSy/field/solve_reflection_field.h>
 
+#include "test_data.h"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -107,6 +109,19 @@ Mapped map_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_optio
   ReSy::Field_report report;
   REQUIRE(ReSy::compute_smoothest_field(surface, field_options, field, report) == ReSy::Error_code::OK);
   return map_field(surface, field, options);
+}
+
+Mapped flip_free_map_of_shape(const std::string& name, int n, std::uint32_t seed, const std::vector<int>& resolutions)
+{
+  for(int resolution : resolutions) {
+    Mapped m = map_shape(ReSy_test::randomly_reversed(param_test::shape(name, resolution), 0.45, seed), n);
+    if(m.map.report.flipped_triangles == 0 && m.map.report.degenerate_triangles == 0)
+      return m;
+    WARN(name << " N=" << n << " at resolution " << resolution << ": " << m.map.report.flipped_triangles
+              << " flipped triangles, trying the next resolution");
+  }
+  FAIL("no flip-free " << n << "-map of " << name << " at any of the resolutions tried");
+  return Mapped();
 }
 
 ReSy::Polygon_soup extract(const Mapped& m, ReSy::Grid_mesh_report& report)

@@ -37,6 +37,10 @@ Mapped map_quotient(const param_test::Quotient_surface& q, double scale, int n =
 
 /// the smoothest N-field of `soup` and its seamless map (default options: one cell per 8 triangles)
 Mapped map_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_options& options = ReSy::Param_options());
+/// the map of the first resolution of `resolutions` at which the phase-1 shape `name` (stored with 45%
+/// of its triangles reversed, seed `seed`) has a flip-free N-map. Extraction needs one, and whether a
+/// given resolution gives one depends on the field's details (rounding, gauge); the test fails if none does.
+Mapped flip_free_map_of_shape(const std::string& name, int n, std::uint32_t seed, const std::vector<int>& resolutions);
 
 /// the same with a given field on a given surface
 Mapped map_field(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field,

@@ -121,8 +121,8 @@ TEST_CASE("extract_grid_mesh: 6-maps give closed pure triangle meshes with sum(6
 {
   for(const char* name : {"klein-figure8", "torus"}) {
     INFO(name);
-    // resolution 32: the 6-maps of these shapes are flip-free there (at 20 they are not)
-    const remesh_test::Mapped m = remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape(name, 32), 0.45, 3), 6);
+    // the 6-maps of these shapes have flips at resolution 20; from about 32 on they are flip-free
+    const remesh_test::Mapped m = remesh_test::flip_free_map_of_shape(name, 6, 3, {32, 36, 40});
     REQUIRE(m.map.report.flipped_triangles == 0);
     ReSy::Grid_mesh_report r;
     remesh_test::extract(m, r);
@@ -153,7 +153,7 @@ TEST_CASE("extract_grid_mesh: on the double cover every count is exactly twice -
   cases.emplace_back("flat klein", remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 11), 1.));
   cases.emplace_back("klein-figure8", remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("klein-figure8", 20), 0.45, 2), 4));
   cases.emplace_back("torus", remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("torus", 20), 0.45, 2), 4));
-  cases.emplace_back("klein-figure8 N=6", remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("klein-figure8", 32), 0.45, 2), 6));
+  cases.emplace_back("klein-figure8 N=6", remesh_test::flip_free_map_of_shape("klein-figure8", 6, 2, {32, 36, 40}));
   for(const auto& [name, base] : cases) {
     INFO(name);
     ReSy::Grid_mesh_report r;
