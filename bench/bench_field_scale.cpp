@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -71,7 +72,8 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   shape_options.resolution = resolution;
   if(ReSy::generate_shape(shape, generated, info, shape_options) != ReSy::Error_code::OK)
     return 1;
-  const std::string path = "/tmp/bench_field_scale_" + std::to_string(getpid()) + ".off";
+  const std::string path =
+    (std::filesystem::temp_directory_path() / ("bench_field_scale_" + std::to_string(getpid()) + ".off")).string();
   if(ReSy::write_triangle_soup(path, generated) != ReSy::Error_code::OK)
     return 1;
   generated = ReSy::Triangle_soup();

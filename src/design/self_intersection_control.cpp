@@ -9,6 +9,8 @@
 #include "internal/geometry.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include "internal/triangle_intersection.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -27,56 +29,9 @@ using Segment_3 = K::Segment_3;
 using Triangle_3 = K::Triangle_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
-// A triangle as the simplex it spans (CGAL's triangle predicates need non-degenerate triangles).
-struct Simplex
-{
-  int dimension = 2;
-  Triangle_3 triangle;
-  Segment_3 segment;
-  Point_3 point;
-};
-
-Simplex make_simplex(const Point_3& a, const Point_3& b, const Point_3& c)
-{
-  Simplex s;
-  if(!CGAL::collinear(a, b, c)) {
-    s.triangle = Triangle_3(a, b, c);
-    return s;
-  }
-  const Point_3* p[3] = {&a, &b, &c};
-  const auto less = [](const Point_3* x, const Point_3* y) { return CGAL::compare_xyz(*x, *y) == CGAL::SMALLER; };
-  const Point_3* lo = *std::min_element(p, p + 3, less);
-  const Point_3* hi = *std::max_element(p, p + 3, less);
-  if(*lo == *hi) {
-    s.dimension = 0;
-    s.point = *lo;
-  }
-  else {
-    s.dimension = 1;
-    s.segment = Segment_3(*lo, *hi);
-  }
-  return s;
-}
-
-bool intersect(const Simplex& x, const Simplex& y)
-{
-  if(x.dimension < y.dimension)
-    return intersect(y, x);
-  switch(x.dimension * 3 + y.dimension) {
-  case 8:
-    return CGAL::do_intersect(x.triangle, y.triangle);
-  case 7:
-    return CGAL::do_intersect(x.triangle, y.segment);
-  case 6:
-    return x.triangle.has_on(y.point);
-  case 4:
-    return CGAL::do_intersect(x.segment, y.segment);
-  case 3:
-    return x.segment.has_on(y.point);
-  default:
-    return x.point == y.point;
-  }
-}
+using internal::Simplex;
+using internal::intersect;
+using internal::make_simplex;
 
 bool share_vertex(const Triangle_indices& s, const Triangle_indices& t)
 {

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/surface/self_intersections.h>
 
+#include "internal/triangle_intersection.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
@@ -19,57 +21,9 @@ using Point_3 = K::Point_3;
 using Segment_3 = K::Segment_3;
 using Triangle_3 = K::Triangle_3;
 
-// A triangle as the simplex it really spans: CGAL's triangle tests require non-degenerate input.
-struct Simplex
-{
-  int dimension = 2; // 2 triangle, 1 segment, 0 point
-  Triangle_3 triangle;
-  Segment_3 segment;
-  Point_3 point;
-};
-
-Simplex make_simplex(const Point_3& a, const Point_3& b, const Point_3& c)
-{
-  Simplex s;
-  if(!CGAL::collinear(a, b, c)) {
-    s.triangle = Triangle_3(a, b, c);
-    return s;
-  }
-  // Collinear: the lexicographic extremes are the segment's ends (exact comparisons).
-  const Point_3* p[3] = {&a, &b, &c};
-  const auto less = [](const Point_3* x, const Point_3* y) { return CGAL::compare_xyz(*x, *y) == CGAL::SMALLER; };
-  const Point_3* lo = *std::min_element(p, p + 3, less);
-  const Point_3* hi = *std::max_element(p, p + 3, less);
-  if(*lo == *hi) {
-    s.dimension = 0;
-    s.point = *lo;
-  }
-  else {
-    s.dimension = 1;
-    s.segment = Segment_3(*lo, *hi);
-  }
-  return s;
-}
-
-bool intersect(const Simplex& x, const Simplex& y)
-{
-  if(x.dimension < y.dimension)
-    return intersect(y, x);
-  switch(x.dimension * 3 + y.dimension) {
-  case 8:
-    return CGAL::do_intersect(x.triangle, y.triangle);
-  case 7:
-    return CGAL::do_intersect(x.triangle, y.segment);
-  case 6:
-    return x.triangle.has_on(y.point);
-  case 4:
-    return CGAL::do_intersect(x.segment, y.segment);
-  case 3:
-    return x.segment.has_on(y.point);
-  default:
-    return x.point == y.point;
-  }
-}
+using internal::Simplex;
+using internal::intersect;
+using internal::make_simplex;
 
 } // namespace
 

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-// Files written by other programs (see /work/shared/data/SOURCES.md): the counts listed there, and
+// Files written by other programs (see ../shared/data/SOURCES.md): the counts listed there, and
 // the Euler characteristic of the topology they were published with.
 #include "io_test_support.h"
 

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-// repair_triangle_soup on meshes written by others (/work/shared/data/SOURCES.md). They are read
+// repair_triangle_soup on meshes written by others (../shared/data/SOURCES.md). They are read
 // with CGAL's polygon-soup reader, an implementation independent of ReSy's, so that this layer's
 // tests need only this layer.
 #include "repair_test_support.h"
