@@ -52,10 +52,42 @@ std::uint64_t parse_count(const char* first, const char* last, const char* what,
   }
 }
 
+/// The first record line with more values than its record uses (colours, normals, or, in a file with
+/// several records on a line, the next records): named when the file then ends too early.
+struct Crowded_line
+{
+  std::size_t line = 0;
+  std::size_t values = 0;
+
+  /// counts what is left on the line after a record of `used` values (call before `skip_line()`)
+  void check(Text_cursor& cursor, std::size_t line_number, std::size_t used)
+  {
+    if(line != 0)
+      return;
+    const char* first = nullptr;
+    const char* last = nullptr;
+    std::size_t extra = 0;
+    while(cursor.token_on_line(first, last))
+      ++extra;
+    if(extra >= 3) { // fewer cannot hold another record
+      line = line_number;
+      values = used + extra;
+    }
+  }
+  std::string hint() const
+  {
+    if(line == 0)
+      return std::string();
+    return " (line " + std::to_string(line) + " holds " + std::to_string(values) +
+           " values: OFF needs each vertex and each face on its own line)";
+  }
+};
+
 } // namespace
 
 void read_off(const char* data, std::size_t size, Soup_builder& builder)
 {
+  Crowded_line crowded;
   Text_cursor cursor(data, data + size, true);
   const char* first = nullptr;
   const char* last = nullptr;
@@ -81,6 +113,15 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
       throw_read_failure(Error_code::ERROR_MALFORMED_FILE, header_line,
                          "malformed edge count " + quoted(first, last));
   }
+  if(cursor.token_on_line(first, last)) {
+    std::size_t more = 1;
+    while(cursor.token_on_line(first, last))
+      ++more;
+    throw_read_failure(Error_code::ERROR_MALFORMED_FILE, header_line,
+                       "the line of the counts holds " + std::to_string(more) +
+                         " more values after the vertex, face and edge counts: OFF needs each vertex and each face "
+                         "on its own line");
+  }
   cursor.skip_line();
 
   const std::uint64_t number_of_vertices = counts[0], number_of_faces = counts[1];
@@ -102,7 +143,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
     if(cursor.at_end())
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, cursor.line(),
                          "the file ends after " + std::to_string(i) + " of " +
-                           std::to_string(number_of_vertices) + " vertices");
+                           std::to_string(number_of_vertices) + " vertices" + crowded.hint());
     const std::size_t line = cursor.line();
     double xyz[3];
     for(int k = 0; k < 3; ++k) {
@@ -121,6 +162,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
       }
     }
     builder.add_point(xyz[0], xyz[1], xyz[2], line);
+    crowded.check(cursor, line, 3);
     cursor.skip_line(); // colours, normals, texture coordinates
   }
 
@@ -130,7 +172,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
     if(cursor.at_end())
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, cursor.line(),
                          "the file ends after " + std::to_string(f) + " of " + std::to_string(number_of_faces) +
-                           " faces");
+                           " faces" + crowded.hint());
     const std::size_t line = cursor.line();
     cursor.token_on_line(first, last);
     std::uint64_t n = 0;
@@ -157,8 +199,10 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
       polygon.push_back(static_cast<std::uint32_t>(index));
     }
     builder.add_polygon(polygon.data(), polygon.size(), line);
+    crowded.check(cursor, line, 1 + static_cast<std::size_t>(n));
     cursor.skip_line(); // a face colour
   }
+  builder.count_trailing_lines(cursor);
 }
 
 } // namespace internal

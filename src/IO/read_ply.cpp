@@ -429,6 +429,7 @@ void read_binary_body(const Ply_header& header, const Ply_layout& layout, const 
         builder.add_polygon(polygon.data(), polygon.size(), 0);
     }
   }
+  builder.report().ignored_trailing_bytes = static_cast<std::size_t>(end - p);
 }
 
 void read_ascii_body(const Ply_header& header, const Ply_layout& layout, const char* first, const char* last,
@@ -506,6 +507,8 @@ void read_ascii_body(const Ply_header& header, const Ply_layout& layout, const c
         builder.add_polygon(polygon.data(), polygon.size(), line);
     }
   }
+  cursor.skip_line(); // the rest of the last record's line
+  builder.count_trailing_lines(cursor);
 }
 
 } // namespace

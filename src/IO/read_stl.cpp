@@ -18,9 +18,11 @@ constexpr std::size_t stl_header_size = 84; // 80 bytes of text and the triangle
 constexpr std::size_t stl_record_size = 50; // normal, 3 corners, attribute word
 
 /*
- * STL stores corners, not indices: corners with bit-identical coordinates become one vertex, in the
- * order of first appearance. An open-addressing table of point numbers keyed by the coordinate bits
- * (so that 0.0 and -0.0 stay apart, as "bit-identical" demands).
+ * STL stores corners, not indices: corners with equal coordinates become one vertex, in the order of
+ * first appearance. Equal means equal as numbers, so 0.0 and -0.0 are one coordinate (a writer that
+ * prints "-0" for some corners must not cut a closed surface open). An open-addressing table of point
+ * numbers keyed by the coordinate bits after -0.0 is turned into 0.0 (coordinates are finite: NaN
+ * never reaches the table, `Soup_builder::add_point` refuses it).
  */
 class Corner_table
 {
@@ -31,13 +33,14 @@ public:
   std::uint32_t find_or_add(const double xyz[3], Soup_builder& builder, Triangle_soup& soup, std::size_t line)
   {
     std::uint64_t bits[3];
-    std::memcpy(bits, xyz, sizeof bits);
+    key(xyz, bits);
     std::size_t slot = hash(bits) & m_mask;
     for(;;) {
       const std::uint32_t v = m_slots[slot];
       if(v == empty)
         break;
-      if(std::memcmp(soup.points[v].data(), xyz, sizeof bits) == 0)
+      const Point_3d& p = soup.points[v];
+      if(p[0] == xyz[0] && p[1] == xyz[1] && p[2] == xyz[2])
         return v;
       slot = (slot + 1) & m_mask;
     }
@@ -51,6 +54,13 @@ public:
 
 private:
   static constexpr std::uint32_t empty = 0xffffffffu;
+
+  /// the bits of the coordinates with -0.0 replaced by 0.0: equal numbers give equal keys
+  static void key(const double xyz[3], std::uint64_t bits[3])
+  {
+    const double canonical[3] = {xyz[0] == 0. ? 0. : xyz[0], xyz[1] == 0. ? 0. : xyz[1], xyz[2] == 0. ? 0. : xyz[2]};
+    std::memcpy(bits, canonical, sizeof canonical);
+  }
 
   static std::size_t capacity_for(std::size_t n)
   {
@@ -86,7 +96,7 @@ private:
     rehash(m_slots.size() * 2);
     for(std::uint32_t v = 0; v < soup.points.size(); ++v) {
       std::uint64_t bits[3];
-      std::memcpy(bits, soup.points[v].data(), sizeof bits);
+      key(soup.points[v].data(), bits);
       std::size_t slot = hash(bits) & m_mask;
       while(m_slots[slot] != empty)
         slot = (slot + 1) & m_mask;
@@ -139,6 +149,10 @@ std::size_t read_binary_stl(const unsigned char* data, std::size_t size, Soup_bu
     }
     builder.add_polygon(corners, 3, 0);
   }
+  // a count smaller than the records present (or bytes after the last one): ignored, but said
+  const std::size_t trailing = size - stl_header_size - static_cast<std::size_t>(n) * stl_record_size;
+  builder.report().ignored_trailing_bytes = trailing;
+  builder.report().ignored_trailing_records = trailing / stl_record_size;
   return static_cast<std::size_t>(3 * n);
 }
 
@@ -248,7 +262,9 @@ void read_stl(const char* data, std::size_t size, Soup_builder& builder, bool al
        size == stl_header_size + stl_record_size * static_cast<std::uint64_t>(load_u32_le(bytes + 80)))
       binary = true;
     else {
-      std::size_t i = 0;
+      // text may begin with a UTF-8 byte-order mark (binary files were recognized by their size)
+      const std::size_t mark = byte_order_mark_size(data, size);
+      std::size_t i = mark;
       while(i < size && std::isspace(static_cast<unsigned char>(data[i])))
         ++i;
       const bool starts_with_solid = size - i >= 5 && equals_ignoring_case(data + i, data + i + 5, "solid");
@@ -258,6 +274,11 @@ void read_stl(const char* data, std::size_t size, Soup_builder& builder, bool al
       if(!starts_with_solid && size < stl_header_size && !has_nul)
         throw_read_failure(Error_code::ERROR_MALFORMED_FILE, 0,
                            "neither ASCII STL (no 'solid') nor binary STL (shorter than 84 bytes)");
+      if(!binary && mark > 0) {
+        builder.report().byte_order_mark = true;
+        data += mark;
+        size -= mark;
+      }
     }
   }
   format = binary ? Mesh_format::STL_BINARY : Mesh_format::STL_ASCII;

@@ -18,6 +18,17 @@ void throw_read_failure(Error_code code, std::size_t line, std::string message)
   throw Read_failure{code, line, std::move(message)};
 }
 
+std::size_t byte_order_mark_size(const char* data, std::size_t size)
+{
+  const auto* b = reinterpret_cast<const unsigned char*>(data);
+  if(size >= 3 && b[0] == 0xEF && b[1] == 0xBB && b[2] == 0xBF)
+    return 3;
+  if(size >= 2 && ((b[0] == 0xFF && b[1] == 0xFE) || (b[0] == 0xFE && b[1] == 0xFF)))
+    throw_read_failure(Error_code::ERROR_MALFORMED_FILE, 1,
+                       "the file is UTF-16 text (it starts with a UTF-16 byte-order mark); save it as UTF-8 or ASCII");
+  return 0;
+}
+
 std::string quoted(const char* first, const char* last)
 {
   constexpr std::ptrdiff_t shown = 40;
@@ -115,6 +126,7 @@ Soup_builder::Soup_builder(Triangle_soup& soup, Read_report& report, const Read_
   : m_soup(soup)
   , m_report(report)
   , m_drop_degenerate(options.drop_degenerate_polygons)
+  , m_keep_repeated_triangles(options.keep_repeated_vertex_triangles)
   , m_max_vertices(std::min<std::size_t>(options.max_vertices, std::numeric_limits<std::uint32_t>::max()))
   , m_max_faces(options.max_faces)
 {}
@@ -123,6 +135,16 @@ void Soup_builder::reserve(std::size_t points, std::size_t triangles)
 {
   m_soup.points.reserve(std::min(points, m_max_vertices));
   m_soup.triangles.reserve(triangles);
+}
+
+void Soup_builder::count_trailing_lines(Text_cursor& cursor)
+{
+  const char* first = nullptr;
+  const char* last = nullptr;
+  while(cursor.token(first, last)) {
+    ++m_report.ignored_trailing_records;
+    cursor.skip_line();
+  }
 }
 
 void Soup_builder::fail_non_finite(std::size_t line) const
@@ -184,6 +206,10 @@ void Soup_builder::process(const std::uint32_t* v, std::size_t n, std::size_t li
     m_scratch.assign(v, v + n);
     std::sort(m_scratch.begin(), m_scratch.end());
     degenerate = std::adjacent_find(m_scratch.begin(), m_scratch.end()) != m_scratch.end();
+  }
+  if(degenerate && n == 3 && m_keep_repeated_triangles) {
+    ++m_report.repeated_vertex_triangles;
+    degenerate = false;
   }
   if(degenerate) {
     if(m_drop_degenerate) {

@@ -31,6 +31,10 @@ struct Read_failure
 
 [[noreturn]] void throw_read_failure(Error_code code, std::size_t line, std::string message);
 
+/// the number of bytes of a UTF-8 byte-order mark at the start of [data, data + size) (0 or 3);
+/// throws `ERROR_MALFORMED_FILE` for a UTF-16 mark, which no ReSy text format allows
+std::size_t byte_order_mark_size(const char* data, std::size_t size);
+
 /// `'token'` for a message: at most 40 characters, control and non-ASCII bytes shown as '?'
 std::string quoted(const char* first, const char* last);
 
@@ -210,6 +214,9 @@ class Soup_builder
 public:
   Soup_builder(Triangle_soup& soup, Read_report& report, const Read_options& options);
 
+  /// counts what follows the declared records in a text body: the non-blank, non-comment lines
+  void count_trailing_lines(Text_cursor& cursor);
+
   /// the bounds of the options, with vertices also limited to what 32-bit indices address
   std::size_t max_vertices() const { return m_max_vertices; }
   std::size_t max_faces() const { return m_max_faces; }
@@ -247,6 +254,7 @@ private:
   Triangle_soup& m_soup;
   Read_report& m_report;
   bool m_drop_degenerate;
+  bool m_keep_repeated_triangles;
   std::size_t m_max_vertices;
   std::size_t m_max_faces;
   bool m_deferral_allowed = false;

@@ -83,16 +83,21 @@ Error_code read_triangle_soup_from_buffer(const char* data,
     internal::Soup_builder builder(soup, report, options);
     switch(format) {
     case Mesh_format::OFF:
-      internal::read_off(data, size, builder);
-      break;
     case Mesh_format::OBJ:
-      internal::read_obj(data, size, builder);
-      break;
     case Mesh_format::PLY_ASCII:
     case Mesh_format::PLY_BINARY_LITTLE_ENDIAN:
-    case Mesh_format::PLY_BINARY_BIG_ENDIAN:
-      internal::read_ply(data, size, builder, report.format);
+    case Mesh_format::PLY_BINARY_BIG_ENDIAN: {
+      // text, or a text header: a UTF-8 byte-order mark is skipped (line numbers do not change)
+      const std::size_t mark = internal::byte_order_mark_size(data, size);
+      report.byte_order_mark = mark > 0;
+      if(format == Mesh_format::OFF)
+        internal::read_off(data + mark, size - mark, builder);
+      else if(format == Mesh_format::OBJ)
+        internal::read_obj(data + mark, size - mark, builder);
+      else
+        internal::read_ply(data + mark, size - mark, builder, report.format);
       break;
+    }
     case Mesh_format::STL_ASCII:
     case Mesh_format::STL_BINARY:
       internal::read_stl(data, size, builder, format == Mesh_format::STL_ASCII, report.format);

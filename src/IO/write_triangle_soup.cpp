@@ -2,12 +2,15 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/IO/write_triangle_soup.h>
 
+#include <ReSy/Atomic_file.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,11 +18,13 @@ namespace ReSy {
 
 namespace {
 
-// Formats into a buffer and hands it to fwrite in large blocks: one call per number would dominate.
+// Formats into a buffer and hands it to fwrite (or a stream) in large blocks: one call per number
+// would dominate.
 class Output_file
 {
 public:
-  explicit Output_file(const std::string& path) : m_file(std::fopen(path.c_str(), "wb")) { m_buffer.resize(1 << 20); }
+  explicit Output_file(std::FILE* file) : m_file(file) { m_buffer.resize(1 << 20); }
+  explicit Output_file(std::ostream& stream) : m_stream(&stream) { m_buffer.resize(1 << 20); }
   ~Output_file()
   {
     if(m_file != nullptr)
@@ -28,14 +33,12 @@ public:
   Output_file(const Output_file&) = delete;
   Output_file& operator=(const Output_file&) = delete;
 
-  bool is_open() const { return m_file != nullptr; }
-
   void write(const char* s, std::size_t n)
   {
     if(m_size + n > m_buffer.size()) {
       flush();
       if(n > m_buffer.size()) {
-        m_ok = m_ok && std::fwrite(s, 1, n, m_file) == n;
+        put(s, n);
         return;
       }
     }
@@ -77,12 +80,18 @@ public:
       m_buffer[m_size++] = static_cast<char>((bits >> (8 * i)) & 0xff);
   }
 
-  /// flushes and closes; false if anything failed
+  /// flushes and closes (a file; a stream is flushed); false if anything failed
   bool close()
   {
     flush();
-    const bool closed = std::fclose(m_file) == 0;
-    m_file = nullptr;
+    bool closed = true;
+    if(m_file != nullptr) {
+      closed = std::fclose(m_file) == 0;
+      m_file = nullptr;
+    } else {
+      m_stream->flush();
+      closed = static_cast<bool>(*m_stream);
+    }
     return m_ok && closed;
   }
 
@@ -95,11 +104,21 @@ private:
   void flush()
   {
     if(m_size > 0)
-      m_ok = m_ok && std::fwrite(m_buffer.data(), 1, m_size, m_file) == m_size;
+      put(m_buffer.data(), m_size);
     m_size = 0;
   }
+  void put(const char* s, std::size_t n)
+  {
+    if(!m_ok)
+      return; // after the first failure (a full disk) nothing more is tried
+    if(m_file != nullptr)
+      m_ok = std::fwrite(s, 1, n, m_file) == n;
+    else
+      m_ok = static_cast<bool>(m_stream->write(s, static_cast<std::streamsize>(n)));
+  }
 
-  std::FILE* m_file;
+  std::FILE* m_file = nullptr;
+  std::ostream* m_stream = nullptr;
   std::vector<char> m_buffer;
   std::size_t m_size = 0;
   bool m_ok = true;
@@ -181,14 +200,9 @@ void write_ply(Output_file& out, const Triangle_soup& soup, int precision, bool 
   }
 }
 
-} // namespace
-
-Error_code write_triangle_soup(const std::string& path, const Triangle_soup& soup, const Write_options& options)
+// a soup the readers would reject is not written at all
+Error_code check_writable(const Triangle_soup& soup)
 {
-  const Mesh_format format = format_from_extension(path);
-  if(format != Mesh_format::OFF && format != Mesh_format::OBJ && format != Mesh_format::PLY_ASCII)
-    return Error_code::ERROR_UNKNOWN_FORMAT;
-  // a file our readers would reject is not written at all
   for(const Point_3d& p : soup.points)
     if(!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])))
       return Error_code::ERROR_NON_FINITE_COORDINATE;
@@ -196,22 +210,51 @@ Error_code write_triangle_soup(const std::string& path, const Triangle_soup& sou
   for(const Triangle_indices& t : soup.triangles)
     if(t[0] >= n || t[1] >= n || t[2] >= n)
       return Error_code::ERROR_INDEX_OUT_OF_RANGE;
+  return Error_code::OK;
+}
 
-  Output_file out(path);
-  if(!out.is_open())
-    return Error_code::ERROR_CANNOT_WRITE_FILE;
+bool write_format(Output_file& out, Mesh_format format, const Triangle_soup& soup, const Write_options& options)
+{
   const int precision = std::min(options.precision, 17);
   if(format == Mesh_format::OFF)
     write_off(out, soup, precision);
   else if(format == Mesh_format::OBJ)
     write_obj(out, soup, precision);
   else
-    write_ply(out, soup, precision, options.binary);
-  if(!out.close()) {
-    std::remove(path.c_str()); // no half-written file stays behind
+    write_ply(out, soup, precision, options.binary || format == Mesh_format::PLY_BINARY_LITTLE_ENDIAN);
+  return out.close();
+}
+
+} // namespace
+
+Error_code write_triangle_soup(const std::string& path, const Triangle_soup& soup, const Write_options& options)
+{
+  const Mesh_format format = format_from_extension(path);
+  if(format != Mesh_format::OFF && format != Mesh_format::OBJ && format != Mesh_format::PLY_ASCII)
+    return Error_code::ERROR_UNKNOWN_FORMAT;
+  if(const Error_code code = check_writable(soup); code != Error_code::OK)
+    return code;
+  // written beside the destination and renamed over it: a failure leaves the old file (or none)
+  Atomic_file file(path);
+  std::FILE* handle = std::fopen(file.temporary_path().c_str(), "wb");
+  if(handle == nullptr)
     return Error_code::ERROR_CANNOT_WRITE_FILE;
-  }
-  return Error_code::OK;
+  Output_file out(handle);
+  if(!write_format(out, format, soup, options))
+    return Error_code::ERROR_CANNOT_WRITE_FILE; // the temporary file is removed by `file`
+  return file.commit();
+}
+
+Error_code write_triangle_soup(std::ostream& stream, Mesh_format format, const Triangle_soup& soup,
+                               const Write_options& options)
+{
+  if(format != Mesh_format::OFF && format != Mesh_format::OBJ && format != Mesh_format::PLY_ASCII &&
+     format != Mesh_format::PLY_BINARY_LITTLE_ENDIAN)
+    return Error_code::ERROR_UNKNOWN_FORMAT;
+  if(const Error_code code = check_writable(soup); code != Error_code::OK)
+    return code;
+  Output_file out(stream);
+  return write_format(out, format, soup, options) ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
 }
 
 } // namespace ReSy

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/field/field_io.h>
 
+#include <ReSy/Atomic_file.h>
+
 #include "internal/geometry.h"
 
 #include <cctype>
@@ -29,6 +31,8 @@ public:
     std::string line;
     while(std::getline(m_in, line)) {
       ++m_line;
+      if(m_line == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) // a UTF-8 byte-order mark
+        line.erase(0, 3);
       if(const auto hash = line.find('#'); hash != std::string::npos)
         line.erase(hash);
       std::istringstream words(line);
@@ -69,6 +73,29 @@ bool parse_long(const std::string& s, long& x)
   return end == s.c_str() + s.size() && errno != ERANGE;
 }
 
+std::string fingerprint_text(std::uint64_t h)
+{
+  static const char digits[] = "0123456789abcdef";
+  std::string s(16, '0');
+  for(int i = 15; i >= 0; --i, h >>= 4)
+    s[static_cast<std::size_t>(i)] = digits[h & 15];
+  return s;
+}
+
+bool parse_fingerprint(const std::string& s, std::uint64_t& h)
+{
+  if(s.size() != 16)
+    return false;
+  h = 0;
+  for(char c : s) {
+    const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    if(d < 0)
+      return false;
+    h = h << 4 | static_cast<std::uint64_t>(d);
+  }
+  return true;
+}
+
 Error_code fail(Error_detail& report, std::size_t line, Error_code code, const std::string& message)
 {
   report.line = line;
@@ -80,18 +107,36 @@ Error_code fail(Error_detail& report, std::size_t line, Error_code code, const s
 
 // ---- field files -------------------------------------------------------------------------------
 
+std::uint64_t triangle_soup_fingerprint(const Triangle_soup& soup)
+{
+  std::uint64_t h = 0xcbf29ce484222325ull; // FNV-1a, 64 bits
+  auto bytes = [&h](std::uint64_t value, int count) {
+    for(int i = 0; i < count; ++i, value >>= 8) {
+      h ^= value & 0xffu;
+      h *= 0x100000001b3ull;
+    }
+  };
+  bytes(soup.points.size(), 8);
+  bytes(soup.triangles.size(), 8);
+  for(const Triangle_indices& t : soup.triangles)
+    for(std::uint32_t v : t)
+      bytes(v, 4);
+  return h;
+}
+
 Error_code write_reflection_field(std::ostream& out, const Reflection_field& field, const Singularity_report* singularities)
 {
   if(field.is_empty())
     return Error_code::ERROR_INVALID_ARGUMENT;
   const Field_surface& surface = field.surface();
-  out << "RESY_FIELD 1\n";
+  out << "RESY_FIELD 2\n";
   out << "# N-ReSy field: one power representative u = z^N per vertex, in the vertex frame, then the\n";
   out << "# first of the N directions as a 3D unit vector. See doc/field_file_format.md.\n";
   out << "symmetry " << field.symmetry() << "\n";
   out << "frame " << Reflection_field::frame_convention << "\n";
   out << "vertices " << field.number_of_vertices() << "\n";
   out << "faces " << surface.number_of_faces() << "\n";
+  out << "fingerprint " << fingerprint_text(triangle_soup_fingerprint(surface.soup())) << "\n";
   out << "values\n";
   for(std::uint32_t v = 0; v < field.number_of_vertices(); ++v) {
     const std::complex<double> u = field.representative(v);
@@ -115,16 +160,21 @@ Error_code write_reflection_field(std::ostream& out, const Reflection_field& fie
 
 Error_code write_reflection_field(const std::string& path, const Reflection_field& field, const Singularity_report* singularities)
 {
-  std::ofstream out(path);
+  if(field.is_empty())
+    return Error_code::ERROR_INVALID_ARGUMENT;
+  Atomic_file file(path); // a failed write leaves the previous file, never a truncated one
+  std::ofstream out(file.temporary_path());
   if(!out)
     return Error_code::ERROR_CANNOT_WRITE_FILE;
   const Error_code code = write_reflection_field(out, field, singularities);
   out.close();
-  return code != Error_code::OK ? code : (out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE);
+  if(code != Error_code::OK)
+    return code;
+  return out ? file.commit() : Error_code::ERROR_CANNOT_WRITE_FILE;
 }
 
 Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Error_detail& report)
+                                 Reflection_field& field, Error_detail& report, Field_file_info* info)
 {
   report = Error_detail();
   if(!surface)
@@ -132,9 +182,11 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
   Token_lines lines(in);
   std::vector<std::string> t;
   if(!lines.next(t) || t.size() != 2 || t[0] != "RESY_FIELD")
-    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected the header 'RESY_FIELD 1'");
-  if(t[1] != "1")
+    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected the header 'RESY_FIELD 2'");
+  if(t[1] != "1" && t[1] != "2")
     return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "unsupported field format version " + t[1]);
+  Field_file_info found;
+  found.version = t[1] == "1" ? 1 : 2;
   long n = 0, vertices = -1, faces = -1;
   std::string frame;
   for(;;) {
@@ -146,6 +198,13 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
       return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "expected 'key value' or 'values'");
     if(t[0] == "frame") {
       frame = t[1];
+      continue;
+    }
+    if(t[0] == "fingerprint") {
+      if(!parse_fingerprint(t[1], found.fingerprint))
+        return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE,
+                    "the fingerprint '" + t[1] + "' is not 16 lower-case hexadecimal digits");
+      found.has_fingerprint = true;
       continue;
     }
     long value = 0;
@@ -170,6 +229,17 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
                 "the field is for a mesh with " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
                   " faces, not " + std::to_string(surface->number_of_vertices()) + " and " +
                   std::to_string(surface->number_of_faces()));
+  if(found.version >= 2 && !found.has_fingerprint)
+    return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "a version-2 field file needs a 'fingerprint'");
+  if(found.has_fingerprint) {
+    const std::uint64_t here = triangle_soup_fingerprint(surface->soup());
+    if(here != found.fingerprint)
+      return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
+                  "the field belongs to other stored triangles: the counts match (" + std::to_string(vertices) +
+                    " vertices, " + std::to_string(faces) + " faces) but the fingerprint of the triangles and their vertex "
+                    "orders is " + fingerprint_text(found.fingerprint) + " in the file and " + fingerprint_text(here) +
+                    " for this mesh (was the mesh re-saved, oriented or repaired after the field was computed?)");
+  }
   std::vector<std::complex<double>> values(static_cast<std::size_t>(vertices));
   for(long v = 0; v < vertices; ++v) {
     if(!lines.next(t))
@@ -203,11 +273,13 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
     }
   }
   field = Reflection_field(surface, static_cast<int>(n), std::move(values));
+  if(info)
+    *info = found;
   return Error_code::OK;
 }
 
 Error_code read_reflection_field(const std::string& path, const std::shared_ptr<const Field_surface>& surface,
-                                 Reflection_field& field, Error_detail& report)
+                                 Reflection_field& field, Error_detail& report, Field_file_info* info)
 {
   std::ifstream in(path);
   if(!in) {
@@ -215,7 +287,7 @@ Error_code read_reflection_field(const std::string& path, const std::shared_ptr<
     report.message = "cannot open the file";
     return Error_code::ERROR_CANNOT_OPEN_FILE;
   }
-  return read_reflection_field(in, surface, field, report);
+  return read_reflection_field(in, surface, field, report, info);
 }
 
 // ---- constraint files ----------------------------------------------------------------------------
@@ -410,7 +482,8 @@ Error_code write_field_glyphs(const std::string& path, const Reflection_field& f
       points.push_back(internal::add(p, internal::scale(d, length)));
     }
   }
-  std::ofstream out(path);
+  Atomic_file file(path);
+  std::ofstream out(file.temporary_path());
   if(!out)
     return Error_code::ERROR_CANNOT_WRITE_FILE;
   out << std::setprecision(9);
@@ -430,7 +503,7 @@ Error_code write_field_glyphs(const std::string& path, const Reflection_field& f
       out << k << ' ' << k + 1 << '\n';
   }
   out.close();
-  return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
+  return out ? file.commit() : Error_code::ERROR_CANNOT_WRITE_FILE;
 }
 
 } // namespace ReSy

@@ -529,14 +529,16 @@ TEST_CASE("read_triangle_soup: binary STL is recognized by its size even when it
   }
 }
 
-TEST_CASE("read_triangle_soup: STL keeps 0.0 and -0.0 apart (bit identity, not equality)", "[unit]")
+TEST_CASE("read_triangle_soup: STL compares corners by value, so 0.0 and -0.0 are one vertex", "[unit]")
 {
   const auto r = read_bytes(stl_binary("", {{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, {{{-0.0f, 0, 0}, {0, 1, 0}, {1, 0, 0}}}}),
                             ".stl");
   REQUIRE(r.code == Error_code::OK);
-  CHECK(r.soup.points.size() == 4);
-  CHECK(r.report.stl_merged_points == 2);
-  CHECK(std::signbit(r.soup.points[3][0]));
+  CHECK(r.soup.points.size() == 3);
+  CHECK(r.report.stl_merged_points == 3);
+  CHECK(r.soup.triangles == std::vector<ReSy::Triangle_indices>{{0, 1, 2}, {0, 2, 1}});
+  // the first appearance is stored
+  CHECK_FALSE(std::signbit(r.soup.points[0][0]));
 }
 
 TEST_CASE("read_triangle_soup_from_buffer: the given flavour is only a hint for PLY and STL", "[unit]")

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -69,13 +70,13 @@ TEST_CASE("read_reflection_field: refuses foreign, truncated and malformed files
   std::istringstream truncated(text.substr(0, text.size() / 2));
   CHECK(ReSy::read_reflection_field(truncated, surface, back, report) == ReSy::Error_code::ERROR_TRUNCATED_FILE);
 
-  // A garbage number on the first value line (line 8: header, 2 comments, 4 keys, 'values').
+  // A garbage number on the first value line (line 10: header, 2 comments, 5 keys, 'values').
   std::string garbage = text;
   const auto at = garbage.find("values\n") + 7;
   garbage.replace(at, garbage.find(' ', at) - at, "1.2.3");
   std::istringstream bad(garbage);
   CHECK(ReSy::read_reflection_field(bad, surface, back, report) == ReSy::Error_code::ERROR_MALFORMED_FILE);
-  CHECK(report.line == 9);
+  CHECK(report.line == 10);
   CHECK(report.message.find("1.2.3") != std::string::npos);
 
   std::istringstream not_a_field("OFF\n3 1 0\n");
@@ -216,4 +217,129 @@ TEST_CASE("write_field_glyphs: N segments per vertex, a fraction of the mean edg
   CHECK(header.find("element edge " + std::to_string(lines)) != std::string::npos);
   CHECK(ReSy::write_field_glyphs(ReSy_test::temporary_path(".svg"), field) == ReSy::Error_code::ERROR_UNKNOWN_FORMAT);
   CHECK(ReSy::write_field_glyphs("/nonexistent/dir/glyphs.obj", field) == ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
+}
+
+TEST_CASE("read_reflection_field: a field is refused on the same mesh stored with other triangles", "[field][io][robustness]")
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  const ReSy::Reflection_field field = designed_klein(surface, 4);
+  const std::string path = ReSy_test::temporary_path(".field");
+  REQUIRE(ReSy::write_reflection_field(path, field) == ReSy::Error_code::OK);
+  const ReSy::Triangle_soup& soup = surface->soup();
+  ReSy::Reflection_field back;
+  ReSy::Error_detail report;
+
+  // the same points and triangles, each stored with other vertex orders, or in another order: the
+  // counts agree, the field's frames do not
+  ReSy::Triangle_soup reversed = ReSy_test::randomly_reversed(soup, 0.5, 7);
+  ReSy::Triangle_soup rotated = soup;
+  std::swap(rotated.triangles[3][0], rotated.triangles[3][1]);
+  std::swap(rotated.triangles[3][1], rotated.triangles[3][2]); // a cyclic shift of one triangle: same orientation
+  ReSy::Triangle_soup renumbered = soup;
+  std::swap(renumbered.triangles.front(), renumbered.triangles.back());
+  for(const ReSy::Triangle_soup* other : {&reversed, &rotated, &renumbered}) {
+    const auto restored = field_test::surface_of(*other);
+    CHECK(ReSy::read_reflection_field(path, restored, back, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    INFO(report.message);
+    CHECK(report.message.find("fingerprint") != std::string::npos);
+  }
+
+  // coordinates do not enter: a moved and scaled copy reads the field
+  ReSy::Triangle_soup moved = soup;
+  for(auto& p : moved.points)
+    p = {3. * p[0] + 1., 3. * p[1] - 2., 3. * p[2]};
+  REQUIRE(ReSy::read_reflection_field(path, field_test::surface_of(moved), back, report) == ReSy::Error_code::OK);
+  CHECK(back.representatives() == field.representatives());
+}
+
+TEST_CASE("triangle_soup_fingerprint: the documented FNV-1a of the counts and the stored indices", "[field][io]")
+{
+  // values computed independently with the Python lines of doc/field_file_format.md
+  ReSy::Triangle_soup soup;
+  soup.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  soup.triangles = {{0, 1, 2}};
+  CHECK(ReSy::triangle_soup_fingerprint(soup) == 0xf1d762bcd7df3454ull);
+  soup.triangles = {{0, 2, 1}};
+  CHECK(ReSy::triangle_soup_fingerprint(soup) == 0x72d747bc2325a6c4ull);
+  soup.points.push_back({0, 0, 1});
+  soup.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  CHECK(ReSy::triangle_soup_fingerprint(soup) == 0x16e9a0d6c0e2b995ull);
+}
+
+TEST_CASE("read_reflection_field: version-1 files without a fingerprint are read on counts, and say so", "[field][io]")
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  const ReSy::Reflection_field field = designed_klein(surface, 4);
+  std::ostringstream out;
+  REQUIRE(ReSy::write_reflection_field(out, field) == ReSy::Error_code::OK);
+  const std::string text = out.str();
+  REQUIRE(text.rfind("RESY_FIELD 2\n", 0) == 0);
+  const auto key = text.find("fingerprint ");
+  REQUIRE(key != std::string::npos);
+  const std::string without = text.substr(0, key) + text.substr(text.find('\n', key) + 1);
+  ReSy::Reflection_field back;
+  ReSy::Error_detail report;
+  ReSy::Field_file_info info;
+
+  std::istringstream current(text);
+  REQUIRE(ReSy::read_reflection_field(current, surface, back, report, &info) == ReSy::Error_code::OK);
+  CHECK(info.version == 2);
+  CHECK(info.has_fingerprint);
+  CHECK(info.fingerprint == ReSy::triangle_soup_fingerprint(surface->soup()));
+
+  std::istringstream old("RESY_FIELD 1" + without.substr(12));
+  REQUIRE(ReSy::read_reflection_field(old, surface, back, report, &info) == ReSy::Error_code::OK);
+  CHECK(info.version == 1);
+  CHECK_FALSE(info.has_fingerprint);
+  CHECK(back.representatives() == field.representatives());
+
+  std::istringstream missing(without);
+  CHECK(ReSy::read_reflection_field(missing, surface, back, report) == ReSy::Error_code::ERROR_MALFORMED_FILE);
+  CHECK(report.message.find("fingerprint") != std::string::npos);
+  std::string bad = text;
+  bad.replace(key + 12, 16, "not-hexadecimal!");
+  std::istringstream malformed(bad);
+  CHECK(ReSy::read_reflection_field(malformed, surface, back, report) == ReSy::Error_code::ERROR_MALFORMED_FILE);
+  CHECK(report.line == 8);
+}
+
+TEST_CASE("field files and constraint files may begin with a UTF-8 byte-order mark", "[field][io]")
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  const ReSy::Reflection_field field = designed_klein(surface, 4);
+  std::ostringstream out;
+  REQUIRE(ReSy::write_reflection_field(out, field) == ReSy::Error_code::OK);
+  std::istringstream marked("\xEF\xBB\xBF" + out.str());
+  ReSy::Reflection_field back;
+  ReSy::Error_detail report;
+  REQUIRE(ReSy::read_reflection_field(marked, surface, back, report) == ReSy::Error_code::OK);
+  CHECK(back.representatives() == field.representatives());
+
+  std::istringstream constraints("\xEF\xBB\xBFsymmetry 4\nregular vertex 3 direction 1 0 0\n");
+  std::vector<ReSy::Design_element> elements;
+  int symmetry = 0;
+  REQUIRE(ReSy::read_design_elements(constraints, *surface, elements, symmetry, report) == ReSy::Error_code::OK);
+  CHECK(symmetry == 4);
+  CHECK(elements.size() == 1);
+}
+
+TEST_CASE("field writers keep the previous file when a write fails half way", "[field][io][robustness]")
+{
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  const ReSy::Reflection_field field = designed_klein(surface, 4);
+  const std::string dir = ReSy_test::temporary_path("_dir");
+  std::filesystem::create_directories(dir);
+  for(const std::string name : {"field.txt", "glyphs.obj", "glyphs.ply"}) {
+    INFO(name);
+    const std::string path = dir + "/" + name;
+    std::ofstream(path) << "previous";
+    const int result = ReSy_test::run_with_file_size_limit(2048, [&] {
+      return static_cast<int>(name == "field.txt" ? ReSy::write_reflection_field(path, field)
+                                                  : ReSy::write_field_glyphs(path, field));
+    });
+    CHECK(result == static_cast<int>(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE));
+    std::ifstream in(path);
+    CHECK(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()) == "previous");
+  }
+  CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{"field.txt", "glyphs.obj", "glyphs.ply"});
 }

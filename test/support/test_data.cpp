@@ -7,7 +7,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <algorithm>
+#include <csignal>
 #include <stdexcept>
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace ReSy_test {
@@ -38,6 +42,35 @@ std::string temporary_path(const std::string& suffix)
   const auto dir = std::filesystem::temp_directory_path() / "resy_tests";
   std::filesystem::create_directories(dir);
   return (dir / ("t" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + suffix)).string();
+}
+
+int run_with_file_size_limit(std::size_t max_file_bytes, const std::function<int()>& body)
+{
+  const pid_t child = ::fork();
+  if(child < 0)
+    throw std::runtime_error("fork failed");
+  if(child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    rlimit limit{};
+    limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(max_file_bytes);
+    int result = 255;
+    if(::setrlimit(RLIMIT_FSIZE, &limit) == 0)
+      result = body();
+    ::_exit(result & 0xff);
+  }
+  int status = 0;
+  if(::waitpid(child, &status, 0) != child || !WIFEXITED(status))
+    return -1;
+  return WEXITSTATUS(status);
+}
+
+std::vector<std::string> folder_entries(const std::string& dir)
+{
+  std::vector<std::string> names;
+  for(const auto& entry : std::filesystem::directory_iterator(dir))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 ReSy::Triangle_soup randomly_reversed(const ReSy::Triangle_soup& soup, double fraction, std::uint32_t seed)

@@ -6,8 +6,10 @@
 #include <ReSy/Triangle_soup.h>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ReSy_test {
 
@@ -24,6 +26,14 @@ ReSy::Triangle_soup randomly_reversed(const ReSy::Triangle_soup& soup, double fr
 /// a grid of (nu x nv) quads over [0,1]^2 split into triangles, with the side identifications of
 /// `kind`: "disk", "cylinder", "torus", "mobius" or "klein"; vertices are identified by index
 ReSy::Triangle_soup grid_surface(const std::string& kind, int nu, int nv);
+
+/// runs `body` in a child process whose files may not grow beyond `max_file_bytes` (RLIMIT_FSIZE,
+/// with SIGXFSZ ignored so that writes fail with EFBIG instead of killing it, as on a full disk);
+/// returns the value `body` returned, or -1 if the child did not exit normally
+int run_with_file_size_limit(std::size_t max_file_bytes, const std::function<int()>& body);
+
+/// the names of the entries of folder `dir` (not recursive), sorted
+std::vector<std::string> folder_entries(const std::string& dir);
 
 /// true when meshes written by others must be present (the environment variable
 /// RESY_REQUIRE_EXTERNAL_DATA is set to a non-empty value other than 0, as `.ci/run` does)

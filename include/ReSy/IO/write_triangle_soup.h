@@ -7,6 +7,7 @@
 #include <ReSy/IO/read_triangle_soup.h>
 #include <ReSy/Triangle_soup.h>
 
+#include <iosfwd>
 #include <string>
 
 namespace ReSy {
@@ -23,12 +24,22 @@ struct Write_options
 /*!
  * \ingroup PkgReSyFunctions
  * writes `soup` to `path` as OFF, OBJ or PLY (chosen by the extension), keeping every triangle's
- * vertex order and every vertex index. STL is not written: it cannot keep the indices.
+ * vertex order and every vertex index. STL is not written: it cannot keep the indices. The file is
+ * written beside `path` under a temporary name and renamed over it (`ReSy::Atomic_file`), so a
+ * failure (a full disk, a size limit) leaves the previous file, or none, never a truncated one.
  * \returns `Error_code::OK`, `ERROR_UNKNOWN_FORMAT` (also for `.stl`), `ERROR_CANNOT_WRITE_FILE`
- * (a partly written file is removed), or, before anything is written, `ERROR_NON_FINITE_COORDINATE`
+ * (nothing is left behind), or, before anything is written, `ERROR_NON_FINITE_COORDINATE`
  * or `ERROR_INDEX_OUT_OF_RANGE` for a soup that the readers would reject
  */
 Error_code write_triangle_soup(const std::string& path,
+                               const Triangle_soup& soup,
+                               const Write_options& options = Write_options());
+
+/// the same to a stream (for example standard output) in the named `format`: `OFF`, `OBJ`,
+/// `PLY_ASCII` (binary little-endian with `Write_options::binary`) or `PLY_BINARY_LITTLE_ENDIAN`;
+/// other formats give `ERROR_UNKNOWN_FORMAT`. Binary PLY needs a stream opened in binary mode.
+Error_code write_triangle_soup(std::ostream& out,
+                               Mesh_format format,
                                const Triangle_soup& soup,
                                const Write_options& options = Write_options());
 
