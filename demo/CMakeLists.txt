@@ -7,6 +7,8 @@ if(RESY_CLI_SOURCES)
   add_executable(resy_cli ${RESY_CLI_SOURCES})
   set_target_properties(resy_cli PROPERTIES OUTPUT_NAME resy)
   target_link_libraries(resy_cli PRIVATE ReSy::resy Boost::program_options nlohmann_json::nlohmann_json)
+  # `resy --version` prints the version of project(ReSy VERSION ...)
+  target_compile_definitions(resy_cli PRIVATE RESY_VERSION_STRING="${PROJECT_VERSION}")
   resy_set_warnings(resy_cli)
 endif()
 

@@ -158,6 +158,11 @@ int run_edit(const std::vector<std::string>& args)
     j["singularities"] = singularity_list(after);
     j["output"] = success && vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
     j["seconds"] = seconds;
+    if(!success) { // a refusal is an error: the keys every error object has (doc/cli.md)
+      j["error"] = ReSy::get_error_name(ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+      j["code"] = ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+      j["message"] = "refused: " + reason;
+    }
     print_json(j);
   } else {
     std::cout << "mesh:                 " << mesh_name << "\n"

@@ -38,6 +38,9 @@ int run_field(const std::vector<std::string>& args)
     "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
     "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
     "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
+    "repair", "repair the mesh first, as 'resy repair' does (merge equal points, drop degenerate faces, split non-manifold parts)")(
+    "repaired-mesh", po::value<std::string>(), "with --repair: also write the repaired mesh, the one the field belongs to")(
+    "format", po::value<std::string>(), "the format of a mesh read from - (standard input): off, obj, ply or stl")(
     "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -77,8 +80,23 @@ int run_field(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--glyph-length", "must be positive");
 
   std::shared_ptr<const ReSy::Field_surface> surface;
-  if(!load_field_surface(path, surface, code))
+  Load_options load;
+  load.repair = vm.count("repair") > 0;
+  load.read.drop_degenerate_polygons = load.repair; // as 'resy repair' reads
+  ReSy::Repair_report repaired;
+  {
+    std::shared_ptr<const ReSy::Surface> base;
+    if(!load_surface(path, base, code, ReSy::Surface_requirements(), load, nullptr, &repaired) ||
+       !make_cli_field_surface(base, mesh_name, surface, code))
+      return code;
+  }
+  if(vm.count("repaired-mesh") && !load.repair)
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--repaired-mesh", "is only written with --repair");
+  if(vm.count("repaired-mesh") && !write_mesh(vm["repaired-mesh"].as<std::string>(), surface->soup(), code))
     return code;
+  if(load.repair && !repaired.is_unchanged() && vm.count("output") && !vm.count("repaired-mesh"))
+    std::cerr << "resy field: warning: the field belongs to the repaired mesh, not to " << mesh_name
+              << " (write it with --repaired-mesh FILE to use the field later)\n";
   ReSy::Error_detail detail;
 
   ReSy::Field_options field_options;
@@ -156,6 +174,10 @@ int run_field(const std::vector<std::string>& args)
     j["weights"] = weights;
     j["energy"] = report.energy;
     j["eigenvalue"] = number_or_null(report.eigenvalue);
+    Json eigenvalues = Json::array();
+    for(double lambda : report.component_eigenvalues)
+      eigenvalues.push_back(number_or_null(lambda));
+    j["component_eigenvalues"] = eigenvalues;
     j["iterations"] = report.iterations;
     j["residual"] = report.residual;
     j["converged"] = report.converged;
@@ -187,6 +209,12 @@ int run_field(const std::vector<std::string>& args)
     j["max_rounding_residual"] = singularities.max_rounding_residual;
     j["output"] = vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
     j["glyphs"] = vm.count("glyphs") ? Json(vm["glyphs"].as<std::string>()) : Json(nullptr);
+    if(load.repair) {
+      j["repair"] = {{"changes", changes_to_json(repaired)},
+                     {"topology_changed", repaired.topology_changed},
+                     {"topology_change", repaired.topology_change},
+                     {"repaired_mesh", vm.count("repaired-mesh") ? Json(vm["repaired-mesh"].as<std::string>()) : Json(nullptr)}};
+    }
     j["seconds_assembly"] = report.seconds_assembly;
     j["seconds_factorization"] = report.seconds_factorization;
     j["seconds_solve"] = report.seconds_solve;

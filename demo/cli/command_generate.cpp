@@ -3,7 +3,6 @@
 // resy generate SHAPE -o OUT [--resolution R] [--json]: canonical surfaces stitched by index.
 #include "cli_support.h"
 
-#include <ReSy/IO/write_triangle_soup.h>
 #include <ReSy/shapes/generate_shape.h>
 
 #include <iostream>
@@ -24,7 +23,8 @@ int run_generate(const std::vector<std::string>& args)
   const ReSy::Shape_options defaults;
   po::options_description options("resy generate SHAPE -o OUT [options]\nshapes: " + joined_shape_names());
   options.add_options()("help,h", "show this help")("shape", po::value<std::string>()->required(), "shape name")(
-    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply)")(
+    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
+    "format", po::value<std::string>(), "the format written to -: off, obj, ply or ply-binary")(
     "resolution,r", po::value<int>()->default_value(defaults.resolution), "grid subdivisions (4..4096)")(
     "genus", po::value<int>()->default_value(defaults.genus), "genus of the 'genus' shape")(
     "p", po::value<int>()->default_value(defaults.p), "knot parameter p (torus-knot, mobius-knot)")(
@@ -36,8 +36,10 @@ int run_generate(const std::vector<std::string>& args)
   if(!parse(args, options, positional, vm, "generate", code))
     return code;
   const std::string shape = vm["shape"].as<std::string>(), output = vm["output"].as<std::string>();
+  if(!check_stream_output(output, code))
+    return code;
   const auto format = ReSy::format_from_extension(output);
-  if(format == ReSy::Mesh_format::UNKNOWN || format == ReSy::Mesh_format::STL_ASCII)
+  if(output != standard_stream && (format == ReSy::Mesh_format::UNKNOWN || format == ReSy::Mesh_format::STL_ASCII))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "write .off, .obj or .ply");
 
   ReSy::Shape_options shape_options;
@@ -47,11 +49,22 @@ int run_generate(const std::vector<std::string>& args)
   shape_options.q = vm["q"].as<int>();
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
+  progress("generating " + shape);
   if(const auto error = ReSy::generate_shape(shape, soup, info, shape_options); error != ReSy::Error_code::OK)
     return fail(error, shape, "unknown shape or parameter out of range (shapes: " + joined_shape_names() + ")");
-  if(const auto error = ReSy::write_triangle_soup(output, soup); error != ReSy::Error_code::OK)
-    return fail(error, output);
+  progress("computing the topology of " + shape);
   const auto report = ReSy::compute_topology_report(soup);
+  // The generator's textbook topology and the measured one must agree; say so loudly (and write
+  // nothing) if not.
+  const bool agrees = report.euler_characteristic == info.euler_characteristic &&
+                      (report.orientable == ReSy::Tristate::YES) == info.orientable &&
+                      report.boundary_loops == static_cast<std::size_t>(info.boundary_loops);
+  if(!agrees) {
+    std::cerr << "resy generate: " << shape << ": measured topology differs from the textbook value (a bug)\n";
+    return internal_exit_code;
+  }
+  if(!write_mesh(output, soup, code))
+    return code;
 
   if(vm.count("json")) {
     Json j;
@@ -67,17 +80,9 @@ int run_generate(const std::vector<std::string>& args)
     merge_into(j, to_json(report));
     print_json(j);
   } else {
-    std::cout << "wrote " << output << ": " << info.name << ", " << soup.triangles.size() << " triangles, "
+    human_out(output) << "wrote " << output << ": " << info.name << ", " << soup.triangles.size() << " triangles, "
               << report.classification << " (chi " << report.euler_characteristic << ")"
               << (info.pinch_points ? ", " + std::to_string(info.pinch_points) + " pinch points" : std::string()) << "\n";
-  }
-  // The generator's textbook topology and the measured one must agree; say so loudly if not.
-  const bool agrees = report.euler_characteristic == info.euler_characteristic &&
-                      (report.orientable == ReSy::Tristate::YES) == info.orientable &&
-                      report.boundary_loops == static_cast<std::size_t>(info.boundary_loops);
-  if(!agrees) {
-    std::cerr << "resy generate: " << shape << ": measured topology differs from the textbook value (a bug)\n";
-    return internal_exit_code;
   }
   return 0;
 }

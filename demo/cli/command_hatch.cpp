@@ -28,9 +28,10 @@ int run_hatch(const std::vector<std::string>& args)
   options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output drawing (.svg), required")(
     "preview", po::value<std::string>()->default_value(""), "also write the drawing rasterized to this .png");
   add_surface_options(options);
+  add_up_option(options);
   add_field_options(options);
   options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
-    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
+    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (about the --up axis)")(
     "separation", po::value<double>()->default_value(6.), "hatch spacing in shadow, pixels, in [2, 200]")(
     "hatch-width", po::value<double>()->default_value(0.6), "hatch pen width in pixels")(
     "seams", "draw the seam in green")("orthographic", "parallel projection")("json", "print one JSON object on stdout");
@@ -42,8 +43,7 @@ int run_hatch(const std::vector<std::string>& args)
     return code;
   const std::string output = vm["output"].as<std::string>(), preview = vm["preview"].as<std::string>();
   if(output.empty()) {
-    std::cerr << "resy hatch: give the output drawing with -o OUT.svg (see resy hatch --help)\n";
-    return usage_exit_code;
+    return usage_fail("give the output drawing with -o OUT.svg (see resy hatch --help)");
   }
   if(!ends_with(output, ".svg"))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the drawing is written as SVG: name it *.svg");

@@ -3,7 +3,6 @@
 // resy orient MESH -o OUT [--json]: choose vertex orders with few seam edges.
 #include "cli_support.h"
 
-#include <ReSy/IO/write_triangle_soup.h>
 #include <ReSy/surface/Section.h>
 #include <ReSy/surface/Soup_connectivity.h>
 
@@ -15,8 +14,9 @@ namespace {
 int run_orient(const std::vector<std::string>& args)
 {
   po::options_description options("resy orient [MESH] -o OUT [options]");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply)")(
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (- for standard input)")(
+    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
+    "format", po::value<std::string>(), "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
     "passes", po::value<int>()->default_value(ReSy::Orientation_options().max_improvement_passes), "local improvement passes")(
     "json", "print one JSON object on stdout");
   po::positional_options_description positional;
@@ -28,8 +28,10 @@ int run_orient(const std::vector<std::string>& args)
   const std::string path = vm["mesh"].as<std::string>(), output = vm["output"].as<std::string>();
   if(vm["passes"].as<int>() < 0)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--passes", "must be >= 0");
-  if(ReSy::format_from_extension(output) == ReSy::Mesh_format::UNKNOWN ||
-     ReSy::format_from_extension(output) == ReSy::Mesh_format::STL_ASCII)
+  if(!check_stream_output(output, code))
+    return code;
+  if(output != standard_stream && (ReSy::format_from_extension(output) == ReSy::Mesh_format::UNKNOWN ||
+                                   ReSy::format_from_extension(output) == ReSy::Mesh_format::STL_ASCII))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "write .off, .obj or .ply");
 
   std::shared_ptr<const ReSy::Surface> surface;
@@ -39,10 +41,12 @@ int run_orient(const std::vector<std::string>& args)
   ReSy::Section section;
   ReSy::Orientation_options orientation_options;
   orientation_options.max_improvement_passes = vm["passes"].as<int>();
+  progress("choosing vertex orders");
   const auto report = ReSy::orient_with_few_seams(connectivity, section, orientation_options);
   const auto oriented = section.applied_to(surface->soup());
-  if(const auto error = ReSy::write_triangle_soup(output, oriented); error != ReSy::Error_code::OK)
-    return fail(error, output);
+  if(!write_mesh(output, oriented, code))
+    return code;
+  progress("computing the topology of the result");
   const auto topology = ReSy::compute_topology_report(oriented);
 
   if(vm.count("json")) {
@@ -59,7 +63,7 @@ int run_orient(const std::vector<std::string>& args)
     j["classification"] = topology.classification;
     print_json(j);
   } else {
-    std::cout << "seam edges: " << report.seam_edges_before << " as stored -> " << report.seam_edges_after << " (length "
+    human_out(output) << "seam edges: " << report.seam_edges_before << " as stored -> " << report.seam_edges_after << " (length "
               << report.seam_length_before << " -> " << report.seam_length_after << "), " << report.reversed_faces
               << " faces reversed\n"
               << "wrote " << output << " (" << topology.classification << ")\n";

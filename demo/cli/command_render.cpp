@@ -27,6 +27,7 @@ int run_render(const std::vector<std::string>& args)
     "the other side cool (blue); a one-sided surface shows both, and the colour flips across the seam");
   options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output picture (.png), required");
   add_surface_options(options);
+  add_up_option(options);
   add_field_options(options);
   options.add_options()("singularities", "mark the field's singularities (red: positive index, blue: negative; size by |index|)")(
     "streamlines", "draw evenly spaced streamlines of every line family of the field")(
@@ -34,7 +35,7 @@ int run_render(const std::vector<std::string>& args)
     "separation", po::value<double>()->default_value(12.), "streamline spacing in pixels, in [2, 200]")(
     "lic-length", po::value<double>()->default_value(10.), "LIC kernel half-length in pixels, in [1, 200]");
   options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
-    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (z is up)")(
+    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (about the --up axis)")(
     "seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
     "nonmanifold", "draw edges with three or more triangles (red)")("flat", "one normal per triangle")(
     "orthographic", "parallel projection")("transparent", "transparent background instead of white")(
@@ -50,8 +51,7 @@ int run_render(const std::vector<std::string>& args)
 
   const std::string output = vm["output"].as<std::string>();
   if(output.empty()) {
-    std::cerr << "resy render: give the output picture with -o OUT.png (see resy render --help)\n";
-    return usage_exit_code;
+    return usage_fail("give the output picture with -o OUT.png (see resy render --help)");
   }
   if(!ends_with(output, ".png") && !ends_with(output, ".PNG"))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the picture is written as PNG: name it *.png");

@@ -3,7 +3,6 @@
 // resy repair [MESH] -o OUT [--weld-tolerance T] [--json]: merge, drop, split, and say what changed.
 #include "cli_support.h"
 
-#include <ReSy/IO/write_triangle_soup.h>
 #include <ReSy/repair/repair_triangle_soup.h>
 
 #include <chrono>
@@ -18,8 +17,9 @@ namespace {
 int run_repair(const std::vector<std::string>& args)
 {
   po::options_description options("resy repair [MESH] -o OUT [options]; without MESH the built-in Klein bottle");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (OFF, OBJ, PLY, STL)")(
-    "output,o", po::value<std::string>(), "output mesh (OFF, OBJ or PLY)")(
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (OFF, OBJ, PLY, STL, or - for standard input with --format)")(
+    "output,o", po::value<std::string>(), "output mesh (OFF, OBJ or PLY, or - for standard output with --format)")(
+    "format", po::value<std::string>(), "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
     "weld-tolerance", po::value<double>()->default_value(0.),
     "merge points closer than T x bounding-box diagonal (0: only exactly equal points)")(
     "drop-unreferenced", "also drop points that no triangle uses")(
@@ -32,8 +32,8 @@ int run_repair(const std::vector<std::string>& args)
   if(!parse(args, options, positional, vm, "repair", code))
     return code;
   if(!vm.count("output")) {
-    std::cerr << "resy repair: the output file is required (-o OUT)\n" << options;
-    return usage_exit_code;
+    std::cerr << options;
+    return usage_fail("the output file is required (-o OUT)");
   }
   const std::string path = vm["mesh"].as<std::string>();
   const std::string output = vm["output"].as<std::string>();
@@ -43,8 +43,10 @@ int run_repair(const std::vector<std::string>& args)
   repair_options.split_nonmanifold_vertices = vm.count("keep-nonmanifold-vertices") == 0;
   if(!std::isfinite(repair_options.weld_tolerance) || repair_options.weld_tolerance < 0.)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weld-tolerance", "must be a finite number >= 0");
-  if(ReSy::format_from_extension(output) == ReSy::Mesh_format::UNKNOWN ||
-     ReSy::format_from_extension(output) == ReSy::Mesh_format::STL_ASCII)
+  if(!check_stream_output(output, code))
+    return code;
+  if(output != standard_stream && (ReSy::format_from_extension(output) == ReSy::Mesh_format::UNKNOWN ||
+                                   ReSy::format_from_extension(output) == ReSy::Mesh_format::STL_ASCII))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the output must end in .off, .obj or .ply");
 
   const auto start = std::chrono::steady_clock::now();
@@ -54,7 +56,7 @@ int run_repair(const std::vector<std::string>& args)
   read_options.drop_degenerate_polygons = true; // repair exists for such files: count them, go on
   if(const auto error = load_mesh(path, soup, read, read_options); error != ReSy::Error_code::OK)
     return ReSy::exit_code(error);
-  const std::string name = path.empty() ? builtin_mesh_name : path;
+  const std::string name = path.empty() ? builtin_mesh_name : path == standard_stream ? "<stdin>" : path;
   if(soup.triangles.empty())
     return fail(ReSy::Error_code::ERROR_EMPTY_MESH, name,
                 read.dropped_degenerate_polygons > 0
@@ -62,6 +64,7 @@ int run_repair(const std::vector<std::string>& args)
                   : "the mesh has no polygon");
 
   ReSy::Repair_report report;
+  progress("repairing " + name);
   if(const auto error = ReSy::repair_triangle_soup(soup, report, repair_options); error != ReSy::Error_code::OK) {
     std::string message = ReSy::get_error_message(error);
     if(error == ReSy::Error_code::ERROR_EMPTY_MESH)
@@ -77,25 +80,13 @@ int run_repair(const std::vector<std::string>& args)
   if(report.weld_distance > 0. && report.max_merge_distance > report.weld_distance)
     std::cerr << "resy repair: warning: chains of close points merged points up to " << report.max_merge_distance
               << " apart (tolerance distance " << report.weld_distance << ")\n";
-  if(const auto error = ReSy::write_triangle_soup(output, soup); error != ReSy::Error_code::OK)
-    return fail(error, output);
+  if(!write_mesh(output, soup, code))
+    return code;
+  progress_end();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if(vm.count("json")) {
-    Json changes;
-    changes["dropped_degenerate_polygons"] = read.dropped_degenerate_polygons;
-    changes["merged_points"] = report.merged_points;
-    changes["dropped_degenerate_faces"] = report.dropped_degenerate_faces;
-    changes["dropped_zero_area_faces"] = report.dropped_zero_area_faces;
-    changes["collapsed_faces"] = report.collapsed_faces;
-    changes["dropped_duplicate_faces"] = report.dropped_duplicate_faces;
-    changes["dropped_unreferenced_vertices"] = report.dropped_unreferenced_vertices;
-    changes["split_nonmanifold_edges"] = report.split_nonmanifold_edges;
-    changes["added_edges"] = report.added_edges;
-    changes["unpaired_sides"] = report.unpaired_sides;
-    changes["cut_edges"] = report.cut_edges;
-    changes["split_nonmanifold_vertices"] = report.split_nonmanifold_vertices;
-    changes["added_vertices"] = report.added_vertices;
+    const Json changes = changes_to_json(report, read.dropped_degenerate_polygons);
     Json j;
     j["mesh"] = name;
     j["format"] = path.empty() ? "generated" : ReSy::format_name(read.format);
@@ -141,7 +132,7 @@ int run_repair(const std::vector<std::string>& args)
       << (report.topology_changed ? "CHANGED: " + report.topology_change : "unchanged (" + report.after.classification + ")")
       << "\n--- result ---\n"
       << to_text(report.after);
-    std::cout << s.str();
+    human_out(output) << s.str();
   }
   return 0;
 }

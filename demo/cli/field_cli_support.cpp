@@ -5,6 +5,8 @@
 #include <ReSy/field/field_io.h>
 #include <ReSy/field/solve_reflection_field.h>
 
+#include <iostream>
+
 namespace resy_cli {
 
 bool make_cli_field_surface(const std::shared_ptr<const ReSy::Surface>& surface, const std::string& name,
@@ -29,13 +31,17 @@ bool read_field_file(const std::string& path, const std::shared_ptr<const ReSy::
                      ReSy::Reflection_field& field, int& exit_code)
 {
   ReSy::Error_detail text;
-  if(const auto error = ReSy::read_reflection_field(path, surface, field, text); error != ReSy::Error_code::OK) {
+  ReSy::Field_file_info info;
+  if(const auto error = ReSy::read_reflection_field(path, surface, field, text, &info); error != ReSy::Error_code::OK) {
     std::string what = text.message.empty() ? ReSy::get_error_message(error) : text.message;
     if(text.line > 0)
       what = "line " + std::to_string(text.line) + ": " + what;
     exit_code = fail(error, path, what);
     return false;
   }
+  if(!info.has_fingerprint) // an old file: accepted, but the user should know what was not checked
+    std::cerr << "resy: " << path << ": warning: a field file of format version 1 has no fingerprint of its mesh; only the "
+              << "vertex and face counts were checked (write it again with 'resy field' to bind it to its mesh)\n";
   return true;
 }
 

@@ -24,10 +24,31 @@ void add_surface_options(po::options_description& options)
     "which copy of each triangle is shown: 'display' (short seam; closed orientable parts outside out) or 'stored'");
 }
 
+void add_up_option(po::options_description& options)
+{
+  options.add_options()("up", po::value<std::string>()->default_value("z"), "the axis drawn upwards: x, y or z");
+}
+
+bool turn_up_to_z(const std::string& up, ReSy::Triangle_soup& soup)
+{
+  if(up != "x" && up != "y" && up != "z")
+    return false;
+  if(up == "z")
+    return true;
+  for(auto& p : soup.points)
+    p = up == "y" ? ReSy::Point_3d{p[2], p[0], p[1]} : ReSy::Point_3d{p[1], p[2], p[0]};
+  return true;
+}
+
 bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surface>& surface, std::string& name,
                   int& exit_code)
 {
   const std::string shape = vm["shape"].as<std::string>();
+  const std::string up = vm.count("up") ? vm["up"].as<std::string>() : "z";
+  if(up != "x" && up != "y" && up != "z") {
+    exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--up " + up, "use x, y or z");
+    return false;
+  }
   if(!shape.empty()) {
     ReSy::Triangle_soup soup;
     ReSy::Shape_options options;
@@ -42,11 +63,21 @@ bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surfa
       return false;
     }
     name = "shape:" + shape;
+    turn_up_to_z(up, soup);
     return make_cli_surface(std::move(soup), name, surface, exit_code);
   }
   const std::string path = vm["mesh"].as<std::string>();
   name = path.empty() ? builtin_mesh_name : path;
-  return load_surface(path, surface, exit_code);
+  if(up == "z")
+    return load_surface(path, surface, exit_code);
+  ReSy::Triangle_soup soup;
+  ReSy::Read_report read;
+  if(const auto error = load_mesh(path, soup, read); error != ReSy::Error_code::OK) {
+    exit_code = ReSy::exit_code(error);
+    return false;
+  }
+  turn_up_to_z(up, soup); // a rotation: the field file of the mesh still fits (its fingerprint ignores coordinates)
+  return make_cli_surface(std::move(soup), name, surface, exit_code);
 }
 
 bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, ReSy::Section& section, int& exit_code)

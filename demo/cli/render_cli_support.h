@@ -17,6 +17,12 @@ namespace resy_cli {
 /// the mesh options shared by `render`, `export` and `hatch`: a file, or `--shape NAME`
 void add_surface_options(po::options_description& options);
 
+/// `--up x|y|z`: the axis drawn upwards (render and hatch; scans are often y-up)
+void add_up_option(po::options_description& options);
+/// turns `soup` so that axis `up` ("x", "y" or "z") becomes z, by a cyclic permutation of the
+/// coordinates (a rotation: orientations, and so fields, are kept); false for another name
+bool turn_up_to_z(const std::string& up, ReSy::Triangle_soup& soup);
+
 /// loads the surface named by the options (`--shape` wins over MESH) with `load_surface()`; prints the
 /// error and returns false on failure
 bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surface>& surface, std::string& name,

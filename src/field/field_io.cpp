@@ -373,7 +373,11 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
       Point_3d p{};
       for(double& x : p)
         RESY_FIELD_IO_TRY(number("a point coordinate", x));
-      element.location = Surface_location::at_vertex(nearest_vertex(surface, p));
+      const std::uint32_t nearest = nearest_vertex(surface, p);
+      if(nearest == Field_surface::invalid) // squared distances beyond the double range (or no vertex)
+        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
+                    "no mesh vertex can be found nearest to the point: it is too far away from the mesh");
+      element.location = Surface_location::at_vertex(nearest);
     } else
       return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
                   "unknown location '" + where + "' (expected face, vertex or point)");

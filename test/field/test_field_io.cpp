@@ -167,6 +167,8 @@ TEST_CASE("read_design_elements: garbage gives a clear error naming the line", "
     {"regular face 3 1 1 1 direction 1 0 0 weight -2\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "weight"},
     {"symmetry 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "symmetry"},
     {"regular sphere 3\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown location 'sphere'"},
+    {"# far away: squared distances overflow\nregular point 1e200 1e200 1e200 direction 1 0 0\n",
+     ReSy::Error_code::ERROR_INVALID_ARGUMENT, 2, "too far away"},
     {"\x01\x02\x03 garbage\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown keyword"}};
   for(const Case& c : cases) {
     INFO(c.text);

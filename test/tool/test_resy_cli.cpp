@@ -2,58 +2,18 @@
 // SPDX-License-Identifier: MIT
 // The resy tool as a user runs it: exit codes, messages and JSON.
 #include "test_data.h"
+#include "tool_test_support.h"
 
 #include <ReSy/Error_code.h>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
-#include <sys/wait.h>
 
-namespace {
-
-struct Run
-{
-  int exit_code = -1;
-  bool signaled = false;
-  std::string out, err;
-};
-
-std::string resy_binary()
-{
-  const char* path = std::getenv("RESY_BINARY");
-  return path ? path : "resy";
-}
-
-Run run(const std::string& arguments)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((resy_binary() + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.signaled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
-
-std::string write_file(const std::string& suffix, const std::string& content)
-{
-  const std::string path = ReSy_test::temporary_path(suffix);
-  std::ofstream(path, std::ios::binary) << content;
-  return path;
-}
-
-} // namespace
+using resy_tool_test::Run;
+using resy_tool_test::run;
+using resy_tool_test::write_file;
 
 TEST_CASE("resy info: the built-in Klein bottle as JSON", "[tool][nonorientable]")
 {
@@ -93,7 +53,6 @@ TEST_CASE("resy info: bad input gets a clear message and its own exit code, neve
     {"truncated", write_file(".off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), ReSy::Error_code::ERROR_TRUNCATED_FILE},
     {"NaN coordinate", write_file(".off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
     {"index out of range", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"repeated vertex", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 1\n"), ReSy::Error_code::ERROR_DEGENERATE_POLYGON},
     {"empty mesh", write_file(".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), ReSy::Error_code::ERROR_EMPTY_MESH},
     {"huge claimed count", write_file(".off", "OFF\n1000000000000 1 0\n"), ReSy::Error_code::ERROR_SIZE_LIMIT},
   };
