@@ -353,7 +353,7 @@ bool parse(const std::vector<std::string>& args, const po::options_description& 
     collect_paths(vm, name, outputs);
   std::sort(outputs.begin(), outputs.end());
   outputs.erase(std::unique(outputs.begin(), outputs.end()), outputs.end());
-  for(const char* name : {"output", "glyphs", "separatrices", "preview", "colored", "repaired-mesh"})
+  for(const char* name : {"output", "glyphs", "separatrices", "preview", "colored", "picture", "repaired-mesh"})
     collect_paths(vm, name, outputs);
   outputs.erase(std::remove(outputs.begin(), outputs.end(), std::string()), outputs.end());
   return check_outputs(inputs, outputs, exit_code);

@@ -114,7 +114,7 @@ bool check_outputs(const std::vector<std::string>& inputs, const std::vector<std
  * parses `args` with `options` (and the positional names) or prints a usage error; returns false on
  * error or after `--help` (`exit_code` 0). It also, for every subcommand: sets `state()`; refuses a
  * negative number for an unsigned option; and refuses an output option (`--output`, `--glyphs`,
- * `--separatrices`, `--preview`, `--seams`, `--boundary`, `--nonmanifold`, `--colored`,
+ * `--separatrices`, `--preview`, `--seams`, `--boundary`, `--nonmanifold`, `--colored`, `--picture`,
  * `--repaired-mesh`) that names an input (`MESH`, `--field`, `--constraints`) or another output
  * (`resy export`'s edge groups may share one file: it writes them together).
  */

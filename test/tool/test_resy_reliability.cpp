@@ -309,7 +309,7 @@ TEST_CASE("resy info: several meshes or a folder give one JSON line per mesh", "
   std::filesystem::copy_file(generated("mobius", 8, ".ply"), dir + "/b.ply");
   std::filesystem::copy_file(generated("klein-bottle", 8, ".obj"), dir + "/c.obj");
   std::ofstream(dir + "/notes.txt") << "not a mesh";
-  for(const std::string arguments : {dir + "/a.off " + dir + "/b.ply " + dir + "/c.obj", dir}) {
+  for(const std::string& arguments : std::vector<std::string>{dir + "/a.off " + dir + "/b.ply " + dir + "/c.obj", dir}) {
     INFO(arguments);
     const Run r = run("info --json " + arguments);
     REQUIRE(r.exit_code == 0);

@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-#include "topology/face_charts.h"
+#include "field/face_charts.h"
 #include <ReSy/topology/streamlines.h>
 
 #include "topology_test_support.h"
@@ -66,17 +66,18 @@ TEST_CASE("Streamline_tracer: a constant field on a flat square gives a straight
   for(int n : {1, 2, 4, 6}) {
     const auto field = field_from_directions(surface, n, [&](const ReSy::Point_3d&) { return direction; });
     const ReSy::Streamline_tracer tracer(field);
+    const ReSy::internal::Face_charts charts(*surface);
     // The only singular triangles are at the four corners, whose quarter-disk stars the field
     // layer flattens to half-disks.
     for(const auto& s : tracer.singularities().singularities) {
-      const auto c = tracer.charts().point(s.face, {{1. / 3, 1. / 3, 1. / 3}});
+      const auto c = tracer.point(s.face, {{1. / 3, 1. / 3, 1. / 3}});
       CHECK(std::min(c[0], 1. - c[0]) + std::min(c[1], 1. - c[1]) < 0.11);
     }
     // The centroid of a face near (0.5, 0.5).
     std::uint32_t seed_face = 0;
     double best = 1e9;
     for(std::uint32_t f = 0; f < surface->number_of_faces(); ++f) {
-      const auto p = tracer.charts().point(f, {{1. / 3, 1. / 3, 1. / 3}});
+      const auto p = tracer.point(f, {{1. / 3, 1. / 3, 1. / 3}});
       const double d = std::hypot(p[0] - 0.5, p[1] - 0.5);
       if(d < best) {
         best = d;
@@ -101,10 +102,10 @@ TEST_CASE("Streamline_tracer: a constant field on a flat square gives a straight
     for(std::size_t i = 0; i < line.faces.size(); ++i) {
       // Both ends of every segment lie in its triangle (barycentric coordinates ≥ -1e-9).
       for(const auto& p : {line.points[i], line.points[i + 1]}) {
-        const auto x = tracer.charts().to_2d(line.faces[i], {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
+        const auto x = charts.to_2d(line.faces[i], {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
                                                              p[1] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][1],
                                                              p[2] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][2]});
-        const auto b = tracer.charts().to_barycentric(line.faces[i], x);
+        const auto b = charts.to_barycentric(line.faces[i], x);
         CHECK(*std::min_element(b.begin(), b.end()) > -1e-9);
       }
     }
@@ -147,6 +148,52 @@ TEST_CASE("Streamline_tracer: a tracer running along mesh edges and through vert
   CHECK(traced > 20);
 }
 
+TEST_CASE("Streamline_tracer: a triangle without area is degenerate, and lines stop where they reach it")
+{
+  // A flat square with a triangle of zero area glued to a side of the boundary y = 0 (its third
+  // vertex is the midpoint of that side): an exact orientation test tells it from the others.
+  auto soup = ReSy_test::grid_surface("disk", 8, 8);
+  std::uint32_t glued = ReSy::Field_surface::invalid;
+  for(std::uint32_t f = 0; f < soup.triangles.size() && glued == ReSy::Field_surface::invalid; ++f)
+    for(int k = 0; k < 3; ++k) {
+      const auto a = soup.triangles[f][k], b = soup.triangles[f][(k + 1) % 3];
+      const auto &p = soup.points[a], &q = soup.points[b];
+      if(p[1] == 0. && q[1] == 0. && std::min(p[0], q[0]) > 0.3 && std::max(p[0], q[0]) < 0.7) {
+        soup.points.push_back({0.5 * (p[0] + q[0]), 0., 0.});
+        glued = static_cast<std::uint32_t>(soup.triangles.size());
+        soup.triangles.push_back({b, a, static_cast<std::uint32_t>(soup.points.size() - 1)});
+        break;
+      }
+    }
+  REQUIRE(glued != ReSy::Field_surface::invalid);
+  std::shared_ptr<const ReSy::Field_surface> surface;
+  REQUIRE(ReSy::make_field_surface(soup, surface) == ReSy::Error_code::OK);
+  const auto field = field_from_directions(surface, 4, [](const ReSy::Point_3d&) { return ReSy::Vector_3d{1., 0., 0.}; });
+  const ReSy::Streamline_tracer tracer(field);
+  for(std::uint32_t f = 0; f < glued; ++f)
+    CHECK_FALSE(tracer.is_degenerate(f));
+  CHECK(tracer.is_degenerate(glued));
+  CHECK(tracer.is_degenerate(glued + 1)); // not a face
+  std::vector<ReSy::Streamline> lines;
+  ReSy::Streamline_placement placement;
+  placement.lines = 400;
+  REQUIRE(ReSy::trace_streamlines(field, placement, ReSy::Streamline_options(), lines) == ReSy::Error_code::OK);
+  int stopped = 0;
+  for(const auto& l : lines) {
+    CHECK(l.seed_face != glued);
+    for(const std::uint32_t f : l.faces)
+      CHECK(f != glued);
+    const std::pair<ReSy::Streamline_stop, ReSy::Point_3d> ends[2] = {{l.stop_forward, l.points.back()},
+                                                                     {l.stop_backward, l.points.front()}};
+    for(const auto& [stop, end] : ends)
+      if(stop == ReSy::Streamline_stop::DEGENERATE_FACE) {
+        ++stopped;
+        CHECK(std::abs(end[1]) < 1e-12); // it stops on the glued side
+      }
+  }
+  CHECK(stopped > 0);
+}
+
 TEST_CASE("Streamline_tracer: a field along the circles of a prism closes exactly")
 {
   // The prism is developable (every cone angle is 2π or π), so the interpolated field is exactly
@@ -159,7 +206,7 @@ TEST_CASE("Streamline_tracer: a field along the circles of a prism closes exactl
   const ReSy::Streamline_tracer tracer(field);
   CHECK(tracer.singularities().singularities.empty());
   for(std::uint32_t f = 0; f < surface->number_of_faces(); f += 13) {
-    const auto c = tracer.charts().point(f, {{1. / 3, 1. / 3, 1. / 3}});
+    const auto c = tracer.point(f, {{1. / 3, 1. / 3, 1. / 3}});
     ReSy::Streamline_seed seed;
     seed.face = f;
     seed.member = member_towards(field, f, {-c[1], c[0], 0.});
@@ -285,7 +332,7 @@ TEST_CASE("Streamline_tracer: streamlines do not depend on the stored vertex ord
       if(tracer.singularities().face_numerators[f] != 0)
         continue;
       const std::array<double, 3> w{{0.2, 0.3, 0.5}};
-      const auto c = tracer.charts().point(f, w);
+      const auto c = tracer.point(f, w);
       const auto members = field.member_directions_in_face(f, w);
       ReSy::Streamline_seed seed;
       seed.face = f;
