@@ -262,17 +262,11 @@ int usage_fail(const std::string& message)
 
 namespace {
 
-int usage_error(const std::string& command, const std::string& message, const po::options_description& options)
+int usage_error(const std::string& message, const po::options_description& options)
 {
-  std::cerr << "resy " << command << ": " << message << "\n" << options;
-  if(state().json) {
-    Json j;
-    j["error"] = "USAGE_ERROR";
-    j["code"] = usage_exit_code;
-    j["message"] = message;
-    print_json(j);
-  }
-  return usage_exit_code;
+  const int code = usage_fail(message);
+  std::cerr << options;
+  return code;
 }
 
 bool is_unsigned(const po::value_semantic* semantic)
@@ -318,7 +312,7 @@ bool parse(const std::vector<std::string>& args, const po::options_description& 
     }
     po::notify(vm);
   } catch(const po::error& e) {
-    exit_code = usage_error(command, e.what(), options);
+    exit_code = usage_error(e.what(), options);
     return false;
   }
   // "--lines=-5" would wrap around to a huge count

@@ -3,7 +3,7 @@
 // libFuzzer target for the field-file and constraint-file readers on one fixed surface (a grid
 // Klein bottle, stored with random vertex orders). The first byte chooses the reader: even, a field
 // file (`read_reflection_field`, then the singularities of what it accepted); odd, a constraint file
-// (`read_design_elements`, then the designed field when it has a few elements). A reader must fail
+// (`read_design_elements`, then, when bits 1 and 2 are set too, the designed field of a few elements). A reader must fail
 // cleanly (a message, and a line within the file) or return values the rest of ReSy can use.
 //
 // With RESY_FUZZ_WRITE_SEEDS=DIR set, the target writes a valid field file and a constraint file
@@ -81,7 +81,7 @@ void write_seeds(const std::string& dir)
   std::ofstream(dir + "/field_seed", std::ios::binary) << '\0' << text.str();
   std::ofstream(dir + "/field_seed_bom", std::ios::binary) << '\0' << "\xEF\xBB\xBF" << text.str();
   std::ofstream(dir + "/constraints_seed", std::ios::binary)
-    << '\1' << "# design\nsymmetry 4\nsingular face 10 1 1 1 index 4\nregular vertex 20 direction 0 0 1\n"
+    << '\7' << "# design\nsymmetry 4\nsingular face 10 1 1 1 index 4\nregular vertex 20 direction 0 0 1\n"
     << "regular point 0.5 0.5 -0.0 direction 1 0 0 weight 10 rings 1\n";
   std::ofstream(dir + "/constraints_seed_bom", std::ios::binary) << '\1' << "\xEF\xBB\xBFregular face 3 0.2 0.3 0.5 direction -0 1 0\n";
 }
@@ -131,7 +131,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if(symmetry < 0 || symmetry > 360)
     __builtin_trap();
-  if(!elements.empty() && elements.size() <= 6) {
+  // the designed field is a linear solve: only for a quarter of the inputs, so that the readers get
+  // most of the executions
+  if(!elements.empty() && elements.size() <= 6 && (data[0] & 6) == 6) {
     ReSy::Field_options options;
     options.n = symmetry > 0 ? symmetry : 4;
     ReSy::Reflection_field field;

@@ -14,9 +14,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 {
   if(size < 1)
     return 0;
-  // The first byte chooses the options, so both strict and dropping readers are explored.
+  // The first byte chooses the options, so strict, dropping and keeping readers are explored.
   ReSy::Read_options options;
   options.drop_degenerate_polygons = (data[0] & 1) != 0;
+  options.keep_repeated_vertex_triangles = (data[0] & 2) != 0;
   options.max_vertices = std::size_t(1) << 16;
   options.max_faces = std::size_t(1) << 16;
   const std::vector<char> buffer(data + 1, data + size);
@@ -33,6 +34,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for(auto v : t)
       if(v >= soup.points.size())
         __builtin_trap();
+  // what the reader says it ignored or kept lies within the file and the options
+  if(report.ignored_trailing_bytes > buffer.size() || report.ignored_trailing_records > buffer.size() ||
+     (!options.keep_repeated_vertex_triangles && report.repeated_vertex_triangles > 0) ||
+     report.repeated_vertex_triangles > soup.triangles.size())
+    __builtin_trap();
   std::shared_ptr<const ReSy::Surface> surface;
   if(ReSy::make_surface(soup, surface) != ReSy::Error_code::OK)
     __builtin_trap(); // the reader accepted it: indices are in range and coordinates finite

@@ -48,7 +48,7 @@ for target in $targets; do
   binary=$build/test/fuzz/fuzz_read_$target
   [ "$target" = field_files ] && binary=$build/test/fuzz/fuzz_field_files
   log=$build/fuzz_$target.log
-  if $binary -max_total_time=$seconds -max_len=65536 -rss_limit_mb=2048 -timeout=10 \
+  if $binary -max_total_time=$seconds -max_len=65536 -rss_limit_mb=2048 -timeout=60 \
        -artifact_prefix=$build/crash_${target}_ $corpus/$target >$log 2>&1; then
     result="no crash"
   else

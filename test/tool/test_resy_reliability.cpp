@@ -85,6 +85,16 @@ std::string off_to_obj(const std::string& off)
   return obj;
 }
 
+/// the JSON objects of a JSON Lines output
+std::vector<Json> json_lines(const std::string& out)
+{
+  std::istringstream lines(out);
+  std::vector<Json> objects;
+  for(std::string line; std::getline(lines, line);)
+    objects.push_back(Json::parse(line));
+  return objects;
+}
+
 const std::string bowtie = "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 0\n3 0 1 2\n3 0 3 4\n";
 
 } // namespace
@@ -313,10 +323,7 @@ TEST_CASE("resy info: several meshes or a folder give one JSON line per mesh", "
     INFO(arguments);
     const Run r = run("info --json " + arguments);
     REQUIRE(r.exit_code == 0);
-    std::istringstream lines(r.out);
-    std::vector<Json> objects;
-    for(std::string line; std::getline(lines, line);)
-      objects.push_back(Json::parse(line));
+    const std::vector<Json> objects = json_lines(r.out);
     REQUIRE(objects.size() == 3);
     CHECK(objects[0]["classification"] == "sphere");
     CHECK(objects[1]["classification"] == "Moebius band");
@@ -325,10 +332,7 @@ TEST_CASE("resy info: several meshes or a folder give one JSON line per mesh", "
   // a bad mesh among good ones: its error line, the others still reported, its code at the end
   const Run r = run("info --json " + dir + "/a.off /nonexistent/x.off " + dir + "/b.ply");
   CHECK(r.exit_code == code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
-  std::istringstream lines(r.out);
-  std::vector<Json> objects;
-  for(std::string line; std::getline(lines, line);)
-    objects.push_back(Json::parse(line));
+  const std::vector<Json> objects = json_lines(r.out);
   REQUIRE(objects.size() == 3);
   CHECK(objects[1]["error"] == "ERROR_CANNOT_OPEN_FILE");
   CHECK(objects[2]["classification"] == "Moebius band");
