@@ -11,9 +11,12 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 using ReSy::Error_code;
@@ -176,4 +179,55 @@ TEST_CASE("write_triangle_soup: errors are reported and leave no file", "[unit]"
   bad_point.points[1][2] = std::numeric_limits<double>::quiet_NaN();
   CHECK(ReSy::write_triangle_soup(path, bad_point) == Error_code::ERROR_NON_FINITE_COORDINATE);
   CHECK(!std::filesystem::exists(path));
+}
+
+namespace {
+
+std::string fresh_folder()
+{
+  const std::string dir = ReSy_test::temporary_path("_dir");
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+} // namespace
+
+TEST_CASE("write_triangle_soup: a write beyond a file size limit fails and keeps the previous file", "[unit]")
+{
+  // about 200 kB of OFF text; the child may write 4 kB
+  const ReSy::Triangle_soup soup = ReSy_test::grid_surface("torus", 60, 60);
+  for(const std::string name : {"mesh.off", "mesh.obj", "mesh.ply"}) {
+    INFO(name);
+    const std::string dir = fresh_folder(), path = dir + "/" + name;
+    std::ofstream(path, std::ios::binary) << "the previous file";
+    const int result = ReSy_test::run_with_file_size_limit(4096, [&] {
+      return static_cast<int>(ReSy::write_triangle_soup(path, soup));
+    });
+    CHECK(result == static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
+    CHECK(ReSy_test_io::file_bytes(path) == "the previous file");
+    CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{name});
+    // and with no previous file, nothing at all is left
+    std::filesystem::remove(path);
+    CHECK(ReSy_test::run_with_file_size_limit(4096, [&] { return static_cast<int>(ReSy::write_triangle_soup(path, soup)); }) ==
+          static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
+    CHECK(ReSy_test::folder_entries(dir).empty());
+    // without the limit the same write succeeds (the limit is what failed)
+    CHECK(ReSy::write_triangle_soup(path, soup) == Error_code::OK);
+  }
+}
+
+TEST_CASE("write_triangle_soup: a stream in a named format gives the bytes of the file", "[unit]")
+{
+  const ReSy::Triangle_soup soup = ReSy_test::grid_surface("mobius", 5, 3);
+  for(const auto& [name, format] : std::vector<std::pair<std::string, ReSy::Mesh_format>>{
+        {"a.off", ReSy::Mesh_format::OFF}, {"a.obj", ReSy::Mesh_format::OBJ}, {"a.ply", ReSy::Mesh_format::PLY_ASCII}}) {
+    INFO(name);
+    const std::string path = fresh_folder() + "/" + name;
+    REQUIRE(ReSy::write_triangle_soup(path, soup) == Error_code::OK);
+    std::ostringstream stream;
+    REQUIRE(ReSy::write_triangle_soup(stream, format, soup) == Error_code::OK);
+    CHECK(stream.str() == ReSy_test_io::file_bytes(path));
+  }
+  std::ostringstream stream;
+  CHECK(ReSy::write_triangle_soup(stream, ReSy::Mesh_format::STL_BINARY, soup) == Error_code::ERROR_UNKNOWN_FORMAT);
 }

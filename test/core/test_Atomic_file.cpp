@@ -1,17 +1,15 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
 // Outputs are written beside the destination and renamed over it (issue 20, item 4).
-#include "io_test_support.h"
+#include "test_data.h"
 
 #include <ReSy/Atomic_file.h>
-#include <ReSy/IO/write_triangle_soup.h>
 
 #include <catch2/catch.hpp>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -28,6 +26,12 @@ std::string fresh_folder()
 
 void put_file(const std::string& path, const std::string& content) { std::ofstream(path, std::ios::binary) << content; }
 
+std::string file_bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
 } // namespace
 
 TEST_CASE("Atomic_file: commit replaces the destination and leaves nothing else", "[unit]")
@@ -40,10 +44,10 @@ TEST_CASE("Atomic_file: commit replaces the destination and leaves nothing else"
     CHECK(file.temporary_path() != path);
     CHECK(std::filesystem::path(file.temporary_path()).parent_path() == std::filesystem::path(path).parent_path());
     put_file(file.temporary_path(), "new");
-    CHECK(ReSy_test_io::file_bytes(path) == "old"); // not visible before the commit
+    CHECK(file_bytes(path) == "old"); // not visible before the commit
     REQUIRE(file.commit() == Error_code::OK);
   }
-  CHECK(ReSy_test_io::file_bytes(path) == "new");
+  CHECK(file_bytes(path) == "new");
   CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{"out.txt"});
 }
 
@@ -55,7 +59,7 @@ TEST_CASE("Atomic_file: without a commit the destination keeps its content and t
     ReSy::Atomic_file file(path);
     put_file(file.temporary_path(), "half writ");
   }
-  CHECK(ReSy_test_io::file_bytes(path) == "old");
+  CHECK(file_bytes(path) == "old");
   CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{"out.txt"});
   // a destination that cannot be renamed over (a folder) fails and cleans up
   std::filesystem::create_directories(dir + "/sub");
@@ -73,48 +77,8 @@ TEST_CASE("Atomic_file: a symbolic link keeps its target, a device is written in
   std::filesystem::create_symlink("real.txt", dir + "/link.txt");
   REQUIRE(ReSy::write_file_atomically(dir + "/link.txt", "new") == Error_code::OK);
   CHECK(std::filesystem::is_symlink(dir + "/link.txt"));
-  CHECK(ReSy_test_io::file_bytes(dir + "/real.txt") == "new");
+  CHECK(file_bytes(dir + "/real.txt") == "new");
   CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{"link.txt", "real.txt"});
   if(std::filesystem::exists("/dev/null"))
     CHECK(ReSy::write_file_atomically("/dev/null", "discarded") == Error_code::OK);
-}
-
-TEST_CASE("write_triangle_soup: a write beyond a file size limit fails and keeps the previous file", "[unit]")
-{
-  // about 200 kB of OFF text; the child may write 4 kB
-  const ReSy::Triangle_soup soup = ReSy_test::grid_surface("torus", 60, 60);
-  for(const std::string name : {"mesh.off", "mesh.obj", "mesh.ply"}) {
-    INFO(name);
-    const std::string dir = fresh_folder(), path = dir + "/" + name;
-    put_file(path, "the previous file");
-    const int result = ReSy_test::run_with_file_size_limit(4096, [&] {
-      return static_cast<int>(ReSy::write_triangle_soup(path, soup));
-    });
-    CHECK(result == static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
-    CHECK(ReSy_test_io::file_bytes(path) == "the previous file");
-    CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{name});
-    // and with no previous file, nothing at all is left
-    std::filesystem::remove(path);
-    CHECK(ReSy_test::run_with_file_size_limit(4096, [&] { return static_cast<int>(ReSy::write_triangle_soup(path, soup)); }) ==
-          static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
-    CHECK(ReSy_test::folder_entries(dir).empty());
-    // without the limit the same write succeeds (the limit is what failed)
-    CHECK(ReSy::write_triangle_soup(path, soup) == Error_code::OK);
-  }
-}
-
-TEST_CASE("write_triangle_soup: a stream in a named format gives the bytes of the file", "[unit]")
-{
-  const ReSy::Triangle_soup soup = ReSy_test::grid_surface("mobius", 5, 3);
-  for(const auto& [name, format] : std::vector<std::pair<std::string, ReSy::Mesh_format>>{
-        {"a.off", ReSy::Mesh_format::OFF}, {"a.obj", ReSy::Mesh_format::OBJ}, {"a.ply", ReSy::Mesh_format::PLY_ASCII}}) {
-    INFO(name);
-    const std::string path = fresh_folder() + "/" + name;
-    REQUIRE(ReSy::write_triangle_soup(path, soup) == Error_code::OK);
-    std::ostringstream stream;
-    REQUIRE(ReSy::write_triangle_soup(stream, format, soup) == Error_code::OK);
-    CHECK(stream.str() == ReSy_test_io::file_bytes(path));
-  }
-  std::ostringstream stream;
-  CHECK(ReSy::write_triangle_soup(stream, ReSy::Mesh_format::STL_BINARY, soup) == Error_code::ERROR_UNKNOWN_FORMAT);
 }
