@@ -14,12 +14,16 @@ set(RESY_TEST_LINK_field resy_field resy_shapes resy_IO)
 set(RESY_TEST_LINK_topology resy_topology resy_field resy_shapes)
 set(RESY_TEST_LINK_render resy_render resy_field resy_shapes)
 set(RESY_TEST_LINK_param resy_param resy_field resy_shapes nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_design resy_design resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_synthesis resy_synthesis resy_param resy_render resy_topology resy_field resy_shapes nlohmann_json::nlohmann_json)
+set(RESY_TEST_LINK_cover resy_cover resy_render resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_tool resy_core nlohmann_json::nlohmann_json) # runs the resy binary
+set(RESY_TEST_LINK_remesh resy_remesh resy_param resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json)
 set(RESY_TEST_LINK_view resy_render resy_field resy_shapes resy_IO nlohmann_json::nlohmann_json) # runs resy view/serve and chromium
 
 file(GLOB RESY_TEST_LAYERS LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(layer ${RESY_TEST_LAYERS})
-  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer MATCHES "^(support|fuzz)$")
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${layer} AND NOT layer MATCHES "^(support|fuzz|consumer|headers)$")
     file(GLOB layer_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
     if(layer_sources)
       add_executable(resy_tests_${layer} ${layer_sources})
@@ -43,6 +47,16 @@ endforeach()
 if(TARGET resy_tests_tool)
   target_compile_definitions(resy_tests_tool PRIVATE RESY_PROJECT_VERSION="${PROJECT_VERSION}")
 endif()
+# The remesh tests reuse the quotient surfaces of the param tests (hemicube RP2, flat Klein bottle).
+if(TARGET resy_tests_remesh)
+  target_sources(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()
 
 # Every public header alone and all of them together (a compile check run by ctest).
 add_subdirectory(headers)
+# The cover tests build their quotient models (hemicube RP², flat Klein bottle) with the param test support.
+if(TARGET resy_tests_cover)
+  target_sources(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param/param_test_support.cpp)
+  target_include_directories(resy_tests_cover PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
+endif()

@@ -3,6 +3,8 @@
 // The `resy` tool: dispatches to the subcommands that registered themselves.
 #include "cli_support.h"
 
+#include <ReSy/version.h>
+
 #include <CGAL/exceptions.h>
 
 #include <algorithm>
@@ -10,17 +12,13 @@
 #include <exception>
 #include <iostream>
 
-#ifndef RESY_VERSION_STRING
-#error "RESY_VERSION_STRING is defined by demo/CMakeLists.txt from project(ReSy VERSION ...)"
-#endif
-
 namespace {
 
 void print_usage()
 {
   auto commands = resy_cli::registry();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
-  std::cout << "resy " RESY_VERSION_STRING ": N-way reflectional symmetry fields on non-orientable surfaces\n\n"
+  std::cout << "resy " RESY_VERSION ": N-way reflectional symmetry fields on non-orientable surfaces\n\n"
                "usage: resy COMMAND [options]   (resy COMMAND --help for the options)\n"
                "       resy --version\n\ncommands:\n";
   for(const auto& c : commands)
@@ -56,7 +54,7 @@ int main(int argc, char** argv)
     return argc < 2 ? resy_cli::usage_exit_code : 0;
   }
   if(std::string(argv[1]) == "--version" || std::string(argv[1]) == "version") {
-    std::cout << "resy " RESY_VERSION_STRING "\n";
+    std::cout << "resy " RESY_VERSION "\n";
     return 0;
   }
   const std::string name = argv[1];

@@ -39,12 +39,13 @@ std::array<std::uint32_t, 3> sorted_vertices(const Triangle_indices& t, int& par
 
 /// twice the area vector of the triangle, computed in increasing vertex order so that any stored
 /// order of the same triangle gives exactly the same numbers up to sign
-Vec canonical_normal(const Triangle_soup& soup, const std::array<std::uint32_t, 3>& s)
+Vec canonical_normal(const std::vector<Point_3d>& points, const std::array<std::uint32_t, 3>& s)
 {
-  const Vec& p0 = soup.points[s[0]];
-  return cross(sub(soup.points[s[1]], p0), sub(soup.points[s[2]], p0));
+  const Vec& p0 = points[s[0]];
+  return cross(sub(points[s[1]], p0), sub(points[s[2]], p0));
 }
 
+/// the bounding radius of the triangles of `soup` (pass the normalized points: squares overflow)
 double soup_bounding_radius(const Triangle_soup& soup)
 {
   const double inf = std::numeric_limits<double>::infinity();
@@ -189,8 +190,11 @@ Error_code Surface_renderer::rasterize()
   while(m_supersampling > 1 &&
         static_cast<std::uint64_t>(o.width) * o.height * m_supersampling * m_supersampling > (1ull << 26))
     --m_supersampling;
-  m_radius = soup_bounding_radius(soup);
   const Camera camera = fit_camera(soup, o.width, o.height, o.view).scaled(m_supersampling);
+  // In camera units, like every depth: from the normalized points (both are the geometry scaled by a
+  // power of two, so this is exact).
+  m_radius = std::ldexp(soup_bounding_radius(Triangle_soup{m_surface->normalized_points(), soup.triangles}),
+                        m_surface->scale_exponent() - camera.unit_exponent);
   const Error_code code = rasterize_surface(*m_surface, camera, m_frame, o.threads);
   if(code != Error_code::OK)
     return code;
@@ -271,8 +275,10 @@ Shading_data shading_data(const Surface& surface, const Section& section, const 
       int parity;
       const auto s = sorted_vertices(t, parity);
       const int chosen = section.is_reversed(static_cast<std::uint32_t>(f)) ? -parity : parity;
-      const Vec n = scaled(canonical_normal(soup, s), chosen);
-      const Vec to_eye = camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, soup.points[s[0]]);
+      // Normals from the normalized points (exact scaling: the same directions, no overflow).
+      const Vec n = scaled(canonical_normal(surface.normalized_points(), s), chosen);
+      const Vec to_eye =
+        camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, camera.to_camera_units(soup.points[s[0]]));
       data.front[f] = dot(n, to_eye) > 0. ? 1 : 0;
       data.face_normal[f] = normalized(n);
     }
@@ -303,10 +309,12 @@ class Sample_shader
 {
 public:
   Sample_shader(const Surface_frame& frame, const Triangle_soup& soup, const Render_options& options, const Shading_data& data,
-                const Vec& light, const std::vector<float>& intensity, const Color_rgba8& background)
+                const Vec& light, const std::vector<float>& intensity, const std::vector<Color_rgba8>& colors,
+                const Color_rgba8& background)
     : m_frame(frame), m_soup(soup), m_options(options), m_data(data), m_light(light),
       m_half(normalized(internal::add(light, scaled(frame.camera.forward, -1.)))), m_intensity(intensity),
-      m_modulated(intensity.size() == frame.keys.size()), m_background(background)
+      m_modulated(intensity.size() == frame.keys.size()), m_colors(colors), m_colored(colors.size() == frame.keys.size()),
+      m_background(background)
   {
   }
 
@@ -362,7 +370,8 @@ private:
     double factor = m_options.ambient + (1. - m_options.ambient) * diffuse;
     if(m_modulated)
       factor *= std::clamp(static_cast<double>(m_intensity[sample]), 0., 2.);
-    const Color_rgba8& base = m_data.front[f] ? m_options.front_color : m_options.back_color;
+    const Color_rgba8& side = m_data.front[f] ? m_options.front_color : m_options.back_color;
+    const Color_rgba8& base = m_colored && m_colors[sample][3] != 0 ? m_colors[sample] : side;
     for(int k = 0; k < 3; ++k)
       out[k] = to_byte(base[k] * factor + 255. * highlight);
     out[3] = 255;
@@ -375,6 +384,8 @@ private:
   Vec m_light, m_half;
   const std::vector<float>& m_intensity;
   bool m_modulated;
+  const std::vector<Color_rgba8>& m_colors;
+  bool m_colored;
   Color_rgba8 m_background;
 };
 
@@ -495,7 +506,7 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   const Shading_data data = shading_data(*m_surface, *m_section, frame.camera, o.smooth_shading, workers);
   const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
                                                           : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
-  const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, background);
+  const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, m_colors, background);
   std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(frame.width()) * frame.height());
   std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
   run_row_bands(static_cast<std::size_t>(frame.height()), workers, [&](int t, std::size_t begin, std::size_t end) {
@@ -551,7 +562,7 @@ std::vector<Point_3d> cover_vertex_normals(const Surface& surface)
       continue;
     int parity;
     const auto sorted = sorted_vertices(t, parity);
-    const Vec n = scaled(canonical_normal(soup, sorted), parity); // normal of the stored order
+    const Vec n = scaled(canonical_normal(surface.normalized_points(), sorted), parity); // normal of the stored order
     for(std::uint32_t j = 0; j < 3; ++j)
       for(int c = 0; c < 3; ++c) {
         cover_normal[surface.corner_lift(3 * f + j, false)][c] += n[c];
@@ -602,7 +613,8 @@ Section display_section(const Surface& surface)
     Triangle_indices t = soup.triangles[f];
     if(section.is_reversed(f))
       std::swap(t[1], t[2]);
-    volume[c] += dot(soup.points[t[0]], cross(soup.points[t[1]], soup.points[t[2]]));
+    const auto& q = surface.normalized_points(); // a product of three coordinates: keep it in range
+    volume[c] += dot(q[t[0]], cross(q[t[1]], q[t[2]]));
   }
   for(std::uint32_t f = 0; f < F; ++f) {
     const std::uint32_t c = connectivity.face_component(f);
