@@ -36,8 +36,7 @@ int run_hatch(const std::vector<std::string>& args)
     return code;
   const std::string output = vm["output"].as<std::string>(), preview = vm["preview"].as<std::string>();
   if(output.empty()) {
-    std::cerr << "resy hatch: give the output drawing with -o OUT.svg (see resy hatch --help)\n";
-    return usage_exit_code;
+    return usage_fail("give the output drawing with -o OUT.svg (see resy hatch --help)");
   }
   if(!has_suffix(output, {".svg"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the drawing is written as SVG: name it *.svg");

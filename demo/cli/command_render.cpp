@@ -122,8 +122,7 @@ int run_render(const std::vector<std::string>& args)
 
   const std::string output = vm["output"].as<std::string>();
   if(output.empty()) {
-    std::cerr << "resy render: give the output picture with -o OUT.png (see resy render --help)\n";
-    return usage_exit_code;
+    return usage_fail("give the output picture with -o OUT.png (see resy render --help)");
   }
   if(!has_suffix(output, {".png", ".PNG"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the picture is written as PNG: name it *.png");

@@ -20,6 +20,10 @@ namespace resy_cli {
 /// the mesh options shared by `render`, `export` and `hatch`: a file, or `--shape NAME`
 void add_surface_options(po::options_description& options);
 
+/// turns `soup` so that axis `up` ("x", "y" or "z") becomes z, by a cyclic permutation of the
+/// coordinates (a rotation: orientations, and so fields, are kept); false for another name
+bool turn_up_to_z(const std::string& up, ReSy::Triangle_soup& soup);
+
 /// loads the surface named by the options (`--shape` wins over MESH) with `load_surface()`; prints the
 /// error and returns false on failure
 bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surface>& surface, std::string& name,
@@ -40,7 +44,7 @@ struct Shown_surface
 /// `load_surface()` followed by `choose_section()`; prints the error and returns false on failure
 bool load_shown_surface(const po::variables_map& vm, Shown_surface& shown, int& exit_code);
 
-/// the picture options shared by `render` and `hatch`: `--size`, `--view`, `--orthographic`
+/// the picture options shared by `render` and `hatch`: `--size`, `--view`, `--up`, `--orthographic`
 void add_picture_options(po::options_description& options);
 
 /// reads the options of `add_picture_options()` into `render` (size, view); prints the error and
