@@ -17,7 +17,8 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(resy_python MODULE resy_module.cpp)
+# NO_EXTRAS: no link-time optimization (a serial LTO link of the whole library costs CI a minute).
+pybind11_add_module(resy_python MODULE NO_EXTRAS resy_module.cpp)
 set_target_properties(resy_python PROPERTIES OUTPUT_NAME resy LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(resy_python PRIVATE ReSy::resy)
 target_compile_definitions(resy_python PRIVATE RESY_PROJECT_VERSION="${PROJECT_VERSION}")
