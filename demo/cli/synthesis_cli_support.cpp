@@ -241,7 +241,7 @@ std::vector<Synthesis_demo_stage> synthesis_demo_stages(const std::string& mesh,
                     "A p4m-invariant checker read through the seamless map: it runs on across the green seam, where the map's "
                     "transitions reflect, with no jump (the largest colour jump across a cut edge is in report.json)."});
   stages.push_back({"displace", "geometry synthesis by displacement", "displace",
-                    {"--json", "--param", in("param.obj"), "--pattern", "pseudo", "--levels", "2", "-o", in("displaced.obj"),
+                    {"--json", "--param", in("param.obj"), "--pattern", "pseudo", "--levels", "1", "-o", in("displaced.obj"),
                      "--picture", in("synthesis_displaced.png"), "--size", size},
                     "synthesis_displaced.png",
                     "Displacement along the section's normal by a pseudo-scalar height (h(Mx+t) = det(M) h(x)): the normal flips at "

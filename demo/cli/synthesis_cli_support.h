@@ -64,7 +64,7 @@ struct Synthesis_demo_stage
  * the stages that make the textured Klein bottle, the displaced surface and the striped surface
  * of `resy demo` (as doc/fig/synthesis_*.png): `resy param` (N = 4, about 300 quads) on `mesh`
  * (empty: the built-in Klein bottle), `resy texture` through that map, `resy displace` with the
- * pseudo-scalar pattern (2 levels, about 150 k triangles) and `resy stripes`. `folder` is the demo
+ * pseudo-scalar pattern (1 level: 4 triangles per input triangle, 37 k on the Klein bottle) and `resy stripes`. `folder` is the demo
  * folder, `size` the picture size (WxH).
  */
 std::vector<Synthesis_demo_stage> synthesis_demo_stages(const std::string& mesh, const std::string& folder, const std::string& size);
