@@ -3,7 +3,7 @@
 // resy demo [MESH] [--out DIR]: the main job. Runs every stage the tool has on one surface (the
 // built-in Klein bottle by default) through the subcommands themselves, and writes DIR/index.html,
 // DIR/report.json and every stage's files. Progress goes to stderr, a one-line summary to stdout.
-#include "cli_support.h"
+#include "demo_stages.h"
 
 #include <ReSy/Atomic_file.h>
 
@@ -16,6 +16,7 @@
 #include <sstream>
 
 namespace resy_cli {
+namespace demo {
 namespace {
 
 const Command* find_command(const std::string& name)
@@ -26,14 +27,7 @@ const Command* find_command(const std::string& name)
   return nullptr;
 }
 
-/// One stage: a subcommand run in-process with its stdout captured (the JSON object it prints).
-struct Stage_result
-{
-  bool ran = false;
-  int exit_code = 0;
-  Json json;
-  double seconds = 0.;
-};
+} // namespace
 
 Stage_result run_stage(const std::string& title, const std::string& command, std::vector<std::string> args)
 {
@@ -70,7 +64,6 @@ Stage_result run_stage(const std::string& title, const std::string& command, std
   return result;
 }
 
-/// the --help text of a command (empty if there is none), to see which options this build has
 std::string command_help(const std::string& command)
 {
   const Command* c = find_command(command);
@@ -118,6 +111,33 @@ std::string figure(const std::string& file, const std::string& caption)
   return "<figure><img src=\"" + file + "\" alt=\"" + escape_html(caption) + "\"><figcaption>" + caption + "</figcaption></figure>\n";
 }
 
+void Demo_run::record(const std::string& key, const Stage_result& r, bool optional)
+{
+  if(!r.ran)
+    return;
+  Json s = r.json.is_object() ? r.json : Json::object();
+  s["exit_code"] = r.exit_code;
+  s["stage_seconds"] = r.seconds;
+  if(r.exit_code != 0) {
+    s["failed"] = true;
+    if(optional) {
+      s["optional"] = true;
+      failed_optional.push_back(key);
+    } else {
+      failed.push_back(key);
+      if(first_failure_code == 0)
+        first_failure_code = r.exit_code;
+    }
+  }
+  stages[key] = s;
+}
+
+} // namespace demo
+
+namespace {
+
+using namespace demo;
+
 /// the picture axis for `--up auto`: the one of y and z on whose lowest value the model stands (its
 /// minimum at 0 while the other two coordinates straddle 0, as exporters place a scan on the
 /// ground), else z
@@ -147,41 +167,6 @@ std::string guess_up(const Json& box, std::string& reason)
   reason = z ? "the model stands on z = 0" : "no axis stands out: z, the default";
   return "z";
 }
-
-struct Demo_settings
-{
-  std::string mesh; // the input as given (empty: the built-in surface)
-  std::filesystem::path out;
-  int n = 4;
-  std::string size, up, up_reason;
-  bool repair = false;
-};
-
-/// The stages run so far, their JSON objects and what failed.
-struct Demo_run
-{
-  Json stages = Json::object();
-  std::vector<std::string> failed;
-  int first_failure_code = 0;
-  std::vector<std::pair<std::string, std::string>> pictures; // file, caption
-
-  void record(const std::string& key, const Stage_result& r)
-  {
-    if(!r.ran)
-      return;
-    Json s = r.json.is_object() ? r.json : Json::object();
-    s["exit_code"] = r.exit_code;
-    s["stage_seconds"] = r.seconds;
-    if(r.exit_code != 0) {
-      s["failed"] = true;
-      failed.push_back(key);
-      if(first_failure_code == 0)
-        first_failure_code = r.exit_code;
-    }
-    stages[key] = s;
-  }
-  bool succeeded(const std::string& key) const { return stages.contains(key) && stages[key].value("exit_code", 1) == 0; }
-};
 
 /// runs every stage on `settings.mesh` (the repaired copy with --repair); the fields and pictures on
 /// the mesh written by the orientation stage, so that every file of the folder belongs to one mesh
@@ -263,6 +248,8 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
   if(hatch.ran && hatch.exit_code == 0)
     run.pictures.emplace_back("hatching.svg", "Pen-and-ink illustration: hatching strokes along the field, denser where the surface is "
                                               "darker, with silhouettes and hidden lines removed (SVG, prints crisp).");
+  // 6. Optional stages on the field: map, quads, synthesis, cover, viewer (demo_stages_extra.cpp).
+  run_extra_stages(settings, run, field_mesh);
 }
 
 /// the smallest of the per-component eigenvalues of a field stage (NaN when there is none)
@@ -296,13 +283,14 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
     html << "<p>Fields, streamlines and pictures belong to <code>" << escape_html(report["field_mesh"].get<std::string>())
          << "</code> (their files are bound to it by its fingerprint). Pictures are drawn with " << escape_html(settings.up)
          << " up (" << escape_html(settings.up_reason) << ").</p>\n";
-  if(!run.failed.empty()) {
+  if(!run.failed.empty() || !run.failed_optional.empty()) {
     html << "<h2 class=\"bad\">Stages that failed</h2>\n<ul class=\"bad\" id=\"failed-stages\">\n";
-    for(const auto& key : run.failed) {
-      const Json& s = stages[key];
-      html << "<li><b>" << escape_html(key) << "</b> (exit code " << s.value("exit_code", 0) << "): "
-           << escape_html(s.value("message", std::string("see report.json"))) << "</li>\n";
-    }
+    for(const auto* keys : {&run.failed, &run.failed_optional})
+      for(const auto& key : *keys) {
+        const Json& s = stages[key];
+        html << "<li><b>" << escape_html(key) << "</b>" << (keys == &run.failed ? "" : " (optional)") << " (exit code "
+             << s.value("exit_code", 0) << "): " << escape_html(s.value("message", std::string("see report.json"))) << "</li>\n";
+      }
     html << "</ul>\n";
   }
   html << "<h2>Pictures</h2>\n";
@@ -359,6 +347,7 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
          << row("solver", number(f["iterations"]) + " iterations, residual " + number(f["residual"]), "inverse iteration on one factorization")
          << row("time", number(f["seconds"]) + " s", "") << "</table>\n";
   }
+  html << extra_html_sections(run, settings);
   html << "<h2>Files</h2>\n<ul>\n";
   std::vector<std::string> files;
   std::error_code ec;
@@ -394,20 +383,24 @@ std::string summary_line(const Demo_run& run, const Demo_settings& settings, Jso
             << (poincare_hopf ? " = N chi" : " != N chi") << (turning != 0 ? " + boundary turning" : "") << ")";
     report["poincare_hopf_holds"] = poincare_hopf;
   }
+  summary << extra_summary(run);
   if(!run.failed.empty())
     summary << ", " << run.failed.size() << " stages FAILED (" << run.failed.front() << " first)";
+  if(!run.failed_optional.empty())
+    summary << ", " << run.failed_optional.size() << " optional stages failed (" << run.failed_optional.front() << " first)";
   summary << ", " << run.pictures.size() << " pictures; open " << (settings.out / "index.html").string() << " ("
           << static_cast<int>(seconds + 0.5) << " s)";
   return summary.str();
 }
 
 /// the files the demo writes in its folder (an input among them would be overwritten)
-const std::vector<std::string>& demo_files()
+std::vector<std::string> demo_files()
 {
-  static const std::vector<std::string> files = {"repaired.off", "oriented.off", "field_smooth.txt", "field_smooth_glyphs.obj",
+  std::vector<std::string> files = {"repaired.off", "oriented.off", "field_smooth.txt", "field_smooth_glyphs.obj",
                                                  "field_curvature.txt", "streamlines.obj", "separatrices.obj", "surface.png",
                                                  "surface_back.png", "field.png", "field_lic.png", "field_curvature.png",
                                                  "hatching.svg", "hatching.png", "report.json", "index.html"};
+  files.insert(files.end(), extra_demo_files().begin(), extra_demo_files().end());
   return files;
 }
 
@@ -477,6 +470,8 @@ int run_demo(const std::vector<std::string>& args)
   report["repair"] = settings.repair;
   report["stages"] = run.stages;
   report["failed_stages"] = run.failed;
+  report["failed_optional_stages"] = run.failed_optional;
+  report["skipped_stages"] = run.skipped;
   report["seconds"] = seconds;
   report["summary"] = summary_line(run, settings, report, seconds);
   if(run.succeeded("smoothest_field")) {
