@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: MIT
 // resy demo [MESH] [--out DIR]: the main job. Runs every stage the tool has on one surface (the
 // built-in Klein bottle by default) through the subcommands themselves, and writes DIR/index.html,
-// DIR/report.json and every stage's files. Progress goes to stderr, a one-line summary to stdout.
+// DIR/report.json and every stage's files (the optional stages after the field are in
+// demo_stages_extra.cpp). Progress goes to stderr, a one-line summary to stdout.
 #include "demo_stages.h"
 
 #include <ReSy/Atomic_file.h>
@@ -205,7 +206,10 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
   run.record("smoothest_field", smooth);
   const bool have_field = smooth.ran && smooth.exit_code == 0;
   Stage_result curvature;
-  if(have_field && command_help("field").find("curvature") != std::string::npos) {
+  if(have_field && settings.n % 2 != 0) {
+    std::cerr << "resy demo: [skip] curvature-aligned field (principal directions need an even N)\n";
+    run.skip("curvature_field", "principal directions are a 2-field: resy field --method curvature needs an even N");
+  } else if(have_field && command_help("field").find("curvature") != std::string::npos) {
     curvature = run_stage("curvature-aligned " + N + "-ReSy field", "field",
                           with(field_mesh, {"--json", "-N", N, "--method", "curvature", "-o", in_out("field_curvature.txt")}));
     run.record("curvature_field", curvature);
@@ -248,7 +252,7 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
   if(hatch.ran && hatch.exit_code == 0)
     run.pictures.emplace_back("hatching.svg", "Pen-and-ink illustration: hatching strokes along the field, denser where the surface is "
                                               "darker, with silhouettes and hidden lines removed (SVG, prints crisp).");
-  // 6. Optional stages on the field: map, quads, synthesis, cover, viewer (demo_stages_extra.cpp).
+  // 6.-8. Optional stages on the field: map, quads, synthesis, cover, viewer (demo_stages_extra.cpp).
   run_extra_stages(settings, run, field_mesh);
 }
 

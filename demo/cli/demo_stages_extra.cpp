@@ -114,9 +114,9 @@ void run_extra_stages(const Demo_settings& settings, Demo_run& run, const std::s
   const std::string N = std::to_string(settings.n), field = in_out("field_smooth.txt");
   const Json topology = run.stages["topology"]; // a copy: recording stages moves the elements
   const bool closed = topology.value("boundary_loops", 1L) == 0;
-  // 7. The seamless map, the quads, texture, displacement and stripes.
+  // 6. The seamless map, the quads, texture, displacement and stripes.
   run_map_stages(settings, run, field_mesh, closed);
-  // 8. The branched N-fold cover of the field, its layers apart and joined by tubes at docking stations.
+  // 7. The branched N-fold cover of the field, its layers apart and joined by tubes at docking stations.
   const Stage_result cover = run_stage("branched " + N + "-fold cover", "cover",
                                        with_mesh(field_mesh, {"--json", "--field", field, "-N", N, "--layout", "docking",
                                                               "--no-self-intersections", "-o", in_out("cover.obj"), "--picture",
@@ -126,7 +126,7 @@ void run_extra_stages(const Demo_settings& settings, Demo_run& run, const std::s
     run.pictures.emplace_back("cover.png", "The branched " + N + "-fold cover of the field: one colour per sheet (the " + N +
                                              " directions lifted apart), joined by grey tubes and docking stations where the "
                                              "directions are exchanged around the singularities.");
-  // 9. The interactive page, with the quads and the cover as extra layers.
+  // 8. The interactive page, with the quads and the cover as extra layers.
   std::vector<std::string> view = with_mesh(field_mesh, {"--json", "-o", in_out("view"), "--field", field, "-N", N, "--title",
                                                          "ReSy demo: " + topology.value("classification", std::string("surface"))});
   if(run_ok(cover))

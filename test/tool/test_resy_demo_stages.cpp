@@ -238,3 +238,19 @@ TEST_CASE("resy demo: a failed optional stage is reported and leaves the exit co
   CHECK(page.find("<b>viewer</b> (optional)") != std::string::npos);
   CHECK(page.find("<img src=\"cover.png\"") != std::string::npos);
 }
+
+TEST_CASE("resy demo -N 3: no curvature-aligned field for odd N, and the 3-fold cover obeys Riemann-Hurwitz", "[tool]")
+{
+  const std::string dir = ReSy_test::temporary_path("_demo");
+  const Run r = run("demo -N 3 --json --size 32x32 --out " + dir);
+  CHECK(r.exit_code == 0);
+  const Json j = Json::parse(r.out);
+  CHECK(j["failed_stages"].empty());
+  CHECK(j["skipped_stages"].contains("curvature_field"));
+  CHECK_FALSE(j["stages"].contains("curvature_field"));
+  const Json& cover = j["stages"]["cover"];
+  REQUIRE(cover["exit_code"] == 0);
+  CHECK(cover["n"] == 3);
+  const long missing = 3 * (cover["base"]["vertices"].get<long>() + cover["refined_edges"].get<long>()) - cover["cover"]["vertices"].get<long>();
+  CHECK(cover["cover"]["euler_characteristic"].get<long>() == 3 * cover["base"]["euler_characteristic"].get<long>() - missing);
+}
