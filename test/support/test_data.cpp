@@ -38,10 +38,17 @@ bool external_data_required()
 
 std::string temporary_path(const std::string& suffix)
 {
+  // The process id alone is not enough: ids are reused, and an earlier run may have left a file (or a
+  // folder) of the same name. A random token per process and a check that the name is free are.
   static std::atomic<int> counter{0};
+  static const std::string token = std::to_string(std::random_device{}() % 1000000u);
   const auto dir = std::filesystem::temp_directory_path() / "resy_tests";
   std::filesystem::create_directories(dir);
-  return (dir / ("t" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + suffix)).string();
+  for(;;) {
+    const auto path = dir / ("t" + std::to_string(::getpid()) + "_" + token + "_" + std::to_string(counter++) + suffix);
+    if(!std::filesystem::exists(std::filesystem::symlink_status(path)))
+      return path.string();
+  }
 }
 
 int run_with_file_size_limit(std::size_t max_file_bytes, const std::function<int()>& body)
