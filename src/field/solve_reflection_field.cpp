@@ -235,6 +235,38 @@ double near_zero_fraction(const Reflection_field& field)
   return used > 0 ? static_cast<double>(small) / static_cast<double>(used) : 0.;
 }
 
+/// u_v ← u_v / |u_v| at every eigen row pair (`rows`); a vertex with u_v = 0 exactly stays 0
+void normalize_per_vertex(Eigen::VectorXd& y, const Eigen::VectorXd& rows)
+{
+  for(Eigen::Index f = 0; 2 * f < y.size(); ++f) {
+    if(rows[2 * f] == 0.)
+      continue;
+    const double r = std::hypot(y[2 * f], y[2 * f + 1]);
+    if(r > 0.) {
+      y[2 * f] /= r;
+      y[2 * f + 1] /= r;
+    }
+  }
+}
+
+/// the normalized field (Field_options::normalization_iterations) of the eigen rows `y` in place:
+/// k steps of normalization and `A x = M u` with the factorization of the eigensolve, then a last
+/// normalization; only the eigen rows are touched (the others of `y` are zero and stay so)
+Error_code normalize_eigen_components(Linear_solver& solver, const Eigen::VectorXd& mass, const Eigen::VectorXd& rows,
+                                      const Field_options& options, Eigen::VectorXd& y, Error_detail* detail)
+{
+  const int max_cg = std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(y.size() / 2)) + 1000));
+  Eigen::MatrixXd X;
+  for(int k = 0; k < options.normalization_iterations; ++k) {
+    normalize_per_vertex(y, rows);
+    if(!solver.solve(mass.cwiseProduct(y), X, options.linear_tolerance, max_cg, 0.) || !X.allFinite())
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "a solve of the field normalization failed");
+    y = rows.cwiseProduct(X.col(0));
+  }
+  normalize_per_vertex(y, rows);
+  return Error_code::OK;
+}
+
 } // namespace
 
 Error_code check_field_options(const Field_options& options, Error_detail* detail)
@@ -252,6 +284,9 @@ Error_code check_field_options(const Field_options& options, Error_detail* detai
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the linear tolerance must be positive");
   if(options.block_size < 1 || options.block_size > 32)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "block_size must be between 1 and 32");
+  if(options.normalization_iterations < 0 || options.normalization_iterations > max_normalization_iterations)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "normalization_iterations must be between 0 and " +
+                                                                        std::to_string(max_normalization_iterations));
   return Error_code::OK;
 }
 
@@ -375,7 +410,21 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
     report.iterations = c.eigen_report.iterations;
   } else
     report.iterations = 0; // the eigen-solved components are those of the last solve
-  x += c.eigen_rows.cwiseProduct(c.eigen_x);
+  Eigen::VectorXd eigen_x = c.eigen_rows.cwiseProduct(c.eigen_x);
+  if(options.normalization_iterations > 0 && c.has_eigen_rows) {
+    // the eigenvector's numbers first, then the normalized field in its place
+    write_field(surface_pointer, options.n, constraints, c.unknowns.free, x + eigen_x, field);
+    const double eigen_norm = mass_norm_squared(field);
+    report.eigenvector_energy = eigen_norm > 0. ? connection_energy(field, options.weights) / eigen_norm : 0.;
+    report.eigenvector_near_zero_fraction = near_zero_fraction(field);
+    const auto normalization_start = Clock::now();
+    if(const Error_code code = normalize_eigen_components(solver, c.mass, c.eigen_rows, options, eigen_x, detail);
+       code != Error_code::OK)
+      return code;
+    report.normalization_iterations = options.normalization_iterations;
+    report.seconds_normalization = seconds_since(normalization_start);
+  }
+  x += eigen_x;
   // λ and ε back in the units of the stored geometry
   report.component_eigenvalues = c.eigen_report.component_eigenvalues;
   for(double& lambda : report.component_eigenvalues)

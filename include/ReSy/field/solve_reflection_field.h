@@ -46,6 +46,16 @@ constexpr double field_shift_relative = 1e-8;
 /// the relative modulus below which `Field_report::near_zero_fraction` counts a vertex
 constexpr double near_zero_threshold = 1e-3;
 
+/// the `Field_report::near_zero_fraction` of the smoothest field above which it counts as localized:
+/// `resy demo` then uses the normalized field (`Field_options::normalization_iterations`)
+constexpr double localized_field_threshold = 0.05;
+
+/// the normalization steps of `resy field --method normalized` (and of `resy demo` on a localized field)
+constexpr int default_normalization_iterations = 3;
+
+/// the largest `Field_options::normalization_iterations`
+constexpr int max_normalization_iterations = 1000;
+
 /// Where a field solve is (for `Field_options::progress`).
 struct Field_progress
 {
@@ -68,6 +78,14 @@ struct Field_options
   Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
   double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
   int preconditioner_iterations = 20;          ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
+  /// the normalized field (Knöppel et al. 2013, "globally optimal direction fields"): after the
+  /// eigenvector u is found, k steps of `u_v ← u_v / |u_v|` at every vertex, then `A x = M u` with the
+  /// factorization the eigensolver used (`A = L + εM`), `u ← x`; at the end `u_v ← u_v / |u_v|` again.
+  /// The result has |u_v| = 1 at every vertex of the eigen-solved components, so it has directions
+  /// everywhere even where the eigenvector is localized (nearly zero on large regions). A vertex where
+  /// u is exactly 0 stays 0 in a normalization (the next solve fills it in from its neighbours).
+  /// 0 (the default): the eigenvector itself. Components with constraints are left alone.
+  int normalization_iterations = 0;
   /// called at the end of each stage and after every eigensolver iteration (empty: not called);
   /// the CLI prints it on stderr for solves over ~2 s
   std::function<void(const Field_progress&)> progress;
@@ -92,6 +110,10 @@ struct Field_report
   /// component: near 0 for a field that lives everywhere; a large value means a localized
   /// eigenvector (directions are then unreliable where |u| is tiny)
   double near_zero_fraction = 0.;
+  int normalization_iterations = 0; ///< normalization steps done (`Field_options::normalization_iterations`, 0 if no component is eigen-solved)
+  /// with normalization: `energy` and `near_zero_fraction` of the eigenvector before it (NaN without normalization)
+  double eigenvector_energy = std::numeric_limits<double>::quiet_NaN();
+  double eigenvector_near_zero_fraction = std::numeric_limits<double>::quiet_NaN();
   std::size_t free_vertices = 0;
   std::size_t constrained_vertices = 0; ///< hard constraints (design elements and aligned boundary)
   std::size_t soft_vertices = 0;
@@ -99,7 +121,8 @@ struct Field_report
   double seconds_assembly = 0.;
   double seconds_factorization = 0.; ///< ordering and numeric factorization (or the Jacobi set-up)
   double seconds_ordering = 0.;      ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
-  double seconds_solve = 0.;         ///< constrained solve and eigensolver iterations
+  double seconds_solve = 0.;         ///< constrained solve and eigensolver iterations (and the normalization)
+  double seconds_normalization = 0.; ///< the part of `seconds_solve` spent on the normalization steps
 };
 
 /// the BLAS that the sparse factorizations run on, as loaded in this process (for example
@@ -121,6 +144,11 @@ std::string field_blas_library();
  * by symmetry), so that the same surface gives the same directions however its vertices and
  * triangles are numbered or oriented; not fixed when λ₁ is degenerate beyond that factor, or when
  * the alignment with every axis vanishes (then `report.near_zero_fraction` and the eigenvalues tell).
+ * An eigenvector can be localized (|u| < 1e-3 of its largest value on a third of the vertices of
+ * CGAL's elephant, as reported in issue 20), so that streamlines and singularities there depend on rounding and on the tolerance. With
+ * `options.normalization_iterations` = k > 0 the result is instead the normalized field (see
+ * there): unit modulus at every vertex, `report.near_zero_fraction` 0, `report.energy` ≥ λ₁,
+ * and `report.eigenvector_energy` and `report.eigenvector_near_zero_fraction` tell the eigenvector's.
  * \returns `OK` (also when not converged: see `report.converged`), `ERROR_INVALID_ARGUMENT` for bad
  * options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the factorization fails.
  */
