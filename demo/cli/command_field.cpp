@@ -1,6 +1,6 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
-// resy field [MESH] -N n --method smooth|design [--constraints FILE] [--boundary free|aligned]
+// resy field [MESH] -N n --method smooth|normalized|design|curvature [--constraints FILE] [--boundary free|aligned]
 //            -o FIELD [--glyphs OUT.obj|.ply] [--json]: an N-ReSy direction field and its singularities.
 #include "field_cli_support.h"
 
@@ -28,7 +28,11 @@ int run_field(const std::vector<std::string>& args)
   po::options_description options("resy field [MESH] -N n [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
     "symmetry,N", po::value<int>(), "symmetry order N >= 1 (default 4, or the constraint file's 'symmetry')")(
-    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector), design (constraints) or curvature (aligned with principal directions; N even)")(
+    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector), normalized (the smallest eigenvector made unit-length everywhere by a few "
+    "normalized inverse-iteration steps: directions where the eigenvector nearly vanishes), design (constraints) or curvature "
+    "(aligned with principal directions; N even)")(
+    "normalization-iterations", po::value<int>()->default_value(ReSy::default_normalization_iterations),
+    "--method normalized: normalize-and-solve steps (1..1000)")(
     "constraints", po::value<std::string>(), "design elements file (doc/field_file_format.md), for --method design")(
     "boundary", po::value<std::string>()->default_value("free"), "free, or aligned (one direction along the boundary)")(
     "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
@@ -54,9 +58,15 @@ int run_field(const std::vector<std::string>& args)
   const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
   const std::string method = vm["method"].as<std::string>(), boundary = vm["boundary"].as<std::string>();
   const std::string weights = vm["weights"].as<std::string>();
-  if(method != "smooth" && method != "design" && method != "curvature")
+  if(method != "smooth" && method != "normalized" && method != "design" && method != "curvature")
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method",
-                "must be 'smooth', 'design' or 'curvature', not '" + method + "'");
+                "must be 'smooth', 'normalized', 'design' or 'curvature', not '" + method + "'");
+  const int normalization = vm["normalization-iterations"].as<int>();
+  if(normalization < 1 || normalization > ReSy::max_normalization_iterations)
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--normalization-iterations",
+                "must be between 1 and " + std::to_string(ReSy::max_normalization_iterations));
+  if(method != "normalized" && !vm["normalization-iterations"].defaulted())
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--normalization-iterations", "is only used with --method normalized");
   if(boundary != "free" && boundary != "aligned")
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary", "must be 'free' or 'aligned', not '" + boundary + "'");
   if(weights != "cotan" && weights != "uniform")
@@ -110,6 +120,8 @@ int run_field(const std::vector<std::string>& args)
   field_options.solver = solver == "direct"      ? ReSy::Linear_solver_kind::DIRECT
                          : solver == "iterative" ? ReSy::Linear_solver_kind::ITERATIVE
                                                  : ReSy::Linear_solver_kind::AUTOMATIC;
+  if(method == "normalized")
+    field_options.normalization_iterations = normalization;
 
   // Progress on stderr once a solve has run for ~2 s, at most one line a second.
   const auto progress_start = std::chrono::steady_clock::now();
@@ -152,7 +164,7 @@ int run_field(const std::vector<std::string>& args)
     error = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail);
     report = curvature_report.solve;
   } else {
-    error = method == "smooth" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &detail)
+    error = method != "design" ? ReSy::compute_smoothest_field(surface, field_options, field, report, &detail)
                                : ReSy::compute_designed_field(surface, elements, field_options, field, report, &detail);
   }
   if(error != ReSy::Error_code::OK)
@@ -201,6 +213,9 @@ int run_field(const std::vector<std::string>& args)
     j["solver"] = report.direct_solver ? "direct" : "iterative";
     j["factorization"] = report.factorization;
     j["near_zero_fraction"] = report.near_zero_fraction;
+    j["normalization_iterations"] = report.normalization_iterations;
+    j["eigenvector_energy"] = number_or_null(report.eigenvector_energy);
+    j["eigenvector_near_zero_fraction"] = number_or_null(report.eigenvector_near_zero_fraction);
     j["blas"] = ReSy::field_blas_library();
     j["linear_iterations"] = report.linear_iterations;
     j["constrained_vertices"] = report.constrained_vertices;
@@ -239,6 +254,7 @@ int run_field(const std::vector<std::string>& args)
     j["seconds_factorization"] = report.seconds_factorization;
     j["seconds_ordering"] = report.seconds_ordering;
     j["seconds_solve"] = report.seconds_solve;
+    j["seconds_normalization"] = report.seconds_normalization;
     j["seconds"] = seconds;
     print_json(j);
   } else {
@@ -249,6 +265,10 @@ int run_field(const std::vector<std::string>& args)
     if(std::isfinite(report.eigenvalue))
       std::cout << "eigenvalue:           " << report.eigenvalue << " (" << report.iterations << " iterations, residual "
                 << report.residual << ")\n";
+    if(report.normalization_iterations > 0)
+      std::cout << "normalized:           " << report.normalization_iterations << " steps; near-zero vertices "
+                << report.eigenvector_near_zero_fraction << " -> " << report.near_zero_fraction << ", energy "
+                << report.eigenvector_energy << " -> " << report.energy << "\n";
     std::cout << "singular triangles:   " << singularities.singularities.size() << ", index sum "
               << fraction(singularities.numerator_sum, n) << " (N chi = " << n * singularities.euler_characteristic;
     if(surface->number_of_boundary_loops() > 0)
