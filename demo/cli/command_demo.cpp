@@ -7,6 +7,7 @@
 #include "demo_stages.h"
 
 #include <ReSy/Atomic_file.h>
+#include <ReSy/field/solve_reflection_field.h>
 
 #include <algorithm>
 #include <chrono>
@@ -169,6 +170,32 @@ std::string guess_up(const Json& box, std::string& reason)
   return "z";
 }
 
+/// the stage whose field the later stages use: the normalized field when it replaced a localized smoothest one
+std::string used_field_key(const Demo_run& run) { return run.succeeded("normalized_field") ? "normalized_field" : "smoothest_field"; }
+
+/// When the smoothest field is localized (its near_zero_fraction above ReSy::localized_field_threshold:
+/// no streamlines where |u| is tiny, singularities that depend on the tolerance), keeps it as
+/// field_eigenvector.txt and writes the normalized field (resy field --method normalized) as
+/// field_smooth.txt, the file of the later stages; stage `normalized_field`.
+void normalize_localized_field(const Demo_settings& settings, Demo_run& run, const std::string& field_mesh)
+{
+  const Json& smooth = run.stages["smoothest_field"];
+  const double fraction = smooth.value("near_zero_fraction", 0.);
+  if(!(fraction > ReSy::localized_field_threshold))
+    return;
+  auto in_out = [&](const std::string& file) { return (settings.out / file).string(); };
+  std::error_code ec;
+  std::filesystem::copy_file(in_out("field_smooth.txt"), in_out("field_eigenvector.txt"),
+                             std::filesystem::copy_options::overwrite_existing, ec);
+  std::vector<std::string> a = {"--json", "-N", std::to_string(settings.n), "--method", "normalized", "-o",
+                                in_out("field_smooth.txt"), "--glyphs", in_out("field_smooth_glyphs.obj")};
+  if(!field_mesh.empty())
+    a.insert(a.begin(), field_mesh);
+  std::cerr << "resy demo: the smoothest field is nearly zero on " << fraction * 100
+            << "% of the vertices (localized): the normalized field replaces it\n";
+  run.record_optional("normalized_field", run_stage("normalized " + std::to_string(settings.n) + "-ReSy field", "field", a));
+}
+
 /// runs every stage on `settings.mesh` (the repaired copy with --repair); the fields and pictures on
 /// the mesh written by the orientation stage, so that every file of the folder belongs to one mesh
 void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& field_mesh)
@@ -205,6 +232,9 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
                                                   in_out("field_smooth_glyphs.obj")}));
   run.record("smoothest_field", smooth);
   const bool have_field = smooth.ran && smooth.exit_code == 0;
+  if(have_field)
+    normalize_localized_field(settings, run, field_mesh);
+  const std::string which = run.succeeded("normalized_field") ? "normalized" : "smoothest";
   Stage_result curvature;
   if(have_field && settings.n % 2 != 0) {
     std::cerr << "resy demo: [skip] curvature-aligned field (principal directions need an even N)\n";
@@ -237,7 +267,7 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
   if(!have_field)
     return;
   picture("picture_field", "field.png",
-          "Evenly spaced streamlines of the smoothest " + N + "-ReSy field, with its singularities: red dots have positive index, "
+          "Evenly spaced streamlines of the " + which + " " + N + "-ReSy field, with its singularities: red dots have positive index, "
           "blue dots negative; the dot size grows with |index|. Lines cross the seam without a kink: the field does not see it.",
           {"--field", in_out("field_smooth.txt"), "-N", N, "--streamlines", "--singularities", "--seams"});
   picture("picture_lic", "field_lic.png", "Line integral convolution of the same field: the texture is smeared along the field's directions.",
@@ -327,13 +357,24 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
          << "</table>\n";
   }
   if(run.succeeded("smoothest_field")) {
-    const Json& f = stages["smoothest_field"];
+    const Json& f = stages[used_field_key(run)];
+    const bool normalized = used_field_key(run) == "normalized_field";
     const double smallest = smallest_eigenvalue(f);
     std::string per_component;
     if(f.contains("component_eigenvalues") && f["component_eigenvalues"].size() > 1)
       for(const auto& lambda : f["component_eigenvalues"])
         per_component += (per_component.empty() ? "per component: " : ", ") + number(lambda);
-    html << "<h2>The smoothest " << N << "-ReSy field</h2>\n<p>An N-ReSy field assigns to every point N directions that form a "
+    html << "<h2>The " << (normalized ? "normalized" : "smoothest") << " " << N << "-ReSy field</h2>\n";
+    if(normalized)
+      html << "<p id=\"normalized-field\">The smoothest field (the eigenvector of the smallest eigenvalue) is nearly zero "
+           << "(|u| &lt; " << ReSy::near_zero_threshold << " of its largest value) on " << number(f["eigenvector_near_zero_fraction"])
+           << " of the vertices, more than " << ReSy::localized_field_threshold << ": it is localized, and there its "
+           << "directions and singularities depend on rounding. The fields, streamlines and pictures below use the "
+           << "<em>normalized</em> field instead: " << number(f["normalization_iterations"]) << " steps of normalizing every "
+           << "value to unit length and one inverse-iteration solve (Kn&ouml;ppel et al. 2013), so it has a direction "
+           << "everywhere. Its energy " << number(f["energy"]) << " is above the eigenvector's " << number(f["eigenvector_energy"])
+           << "; the eigenvector is kept as field_eigenvector.txt.</p>\n";
+    html << "<p>An N-ReSy field assigns to every point N directions that form a "
          << "regular star; it needs no orientation, so it lives on one-sided surfaces. It is stored as one value per vertex in the "
          << "frame of one lift of the vertex to the double cover, and transported across a seam by a rotation composed with a "
          << "reflection. A <em>singularity</em> is a triangle around which the directions turn by k/N of a full turn: its index is "
@@ -379,11 +420,11 @@ std::string summary_line(const Demo_run& run, const Demo_settings& settings, Jso
     summary << ", seam " << number(stages["orientation"]["seam_edges_before"]) << " -> " << number(stages["orientation"]["seam_edges_after"])
             << " edges";
   if(run.succeeded("smoothest_field")) {
-    const Json& f = stages["smoothest_field"];
+    const Json& f = stages[used_field_key(run)];
     const long sum = f.value("index_sum_numerator", 0L), chi = f.value("euler_characteristic", 0L);
     const long turning = f.value("boundary_turning_sum", 0L);
     const bool poincare_hopf = sum == settings.n * chi + turning;
-    summary << ", " << settings.n << "-ReSy field with " << f["singularities"].size() << " singularities (index numerators sum to " << sum
+    summary << ", " << settings.n << "-ReSy field" << (used_field_key(run) == "normalized_field" ? " (normalized: the smoothest is localized)" : "") << " with " << f["singularities"].size() << " singularities (index numerators sum to " << sum
             << (poincare_hopf ? " = N chi" : " != N chi") << (turning != 0 ? " + boundary turning" : "") << ")";
     report["poincare_hopf_holds"] = poincare_hopf;
   }
@@ -400,7 +441,7 @@ std::string summary_line(const Demo_run& run, const Demo_settings& settings, Jso
 /// the files the demo writes in its folder (an input among them would be overwritten)
 std::vector<std::string> demo_files()
 {
-  std::vector<std::string> files = {"repaired.off", "oriented.off", "field_smooth.txt", "field_smooth_glyphs.obj",
+  std::vector<std::string> files = {"repaired.off", "oriented.off", "field_smooth.txt", "field_eigenvector.txt", "field_smooth_glyphs.obj",
                                                  "field_curvature.txt", "streamlines.obj", "separatrices.obj", "surface.png",
                                                  "surface_back.png", "field.png", "field_lic.png", "field_curvature.png",
                                                  "hatching.svg", "hatching.png", "report.json", "index.html"};
@@ -477,6 +518,15 @@ int run_demo(const std::vector<std::string>& args)
   report["failed_optional_stages"] = run.failed_optional;
   report["skipped_stages"] = run.skipped;
   report["seconds"] = seconds;
+  if(run.succeeded("smoothest_field")) {
+    const bool normalized = used_field_key(run) == "normalized_field";
+    report["field_used"] = {{"stage", used_field_key(run)},
+                            {"method", normalized ? "normalized" : "smooth"},
+                            {"near_zero_fraction", run.stages["smoothest_field"].value("near_zero_fraction", 0.)},
+                            {"localized_threshold", ReSy::localized_field_threshold},
+                            {"reason", normalized ? "the smoothest field is localized: near_zero_fraction above localized_threshold"
+                                                  : "the smoothest field is not localized"}};
+  }
   report["summary"] = summary_line(run, settings, report, seconds);
   if(run.succeeded("smoothest_field")) {
     const double smallest = smallest_eigenvalue(run.stages["smoothest_field"]);
