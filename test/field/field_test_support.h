@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <memory>
 #include <string>
 #include <vector>
@@ -97,6 +98,44 @@ inline std::vector<Named_soup> closed_surfaces()
           {"klein-bottle", shape("klein-bottle", 16), 0},
           {"genus", shape("genus", 12), -2},
           {"cross-cap", shape("cross-cap", 16), 1}};
+}
+
+/// `soup` with its vertices and triangles renumbered at random and a third of the triangles reversed;
+/// `old_of_new[v']` is the original index of new vertex v'
+inline ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed, std::vector<std::uint32_t>& old_of_new)
+{
+  std::mt19937 rng(seed);
+  old_of_new.resize(soup.points.size());
+  for(std::uint32_t v = 0; v < old_of_new.size(); ++v)
+    old_of_new[v] = v;
+  std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
+  std::vector<std::uint32_t> new_of_old(old_of_new.size());
+  ReSy::Triangle_soup out;
+  for(std::uint32_t v = 0; v < old_of_new.size(); ++v) {
+    new_of_old[old_of_new[v]] = v;
+    out.points.push_back(soup.points[old_of_new[v]]);
+  }
+  std::vector<std::uint32_t> faces(soup.triangles.size());
+  for(std::uint32_t f = 0; f < faces.size(); ++f)
+    faces[f] = f;
+  std::shuffle(faces.begin(), faces.end(), rng);
+  std::bernoulli_distribution coin(1. / 3);
+  for(std::uint32_t f : faces) {
+    auto t = soup.triangles[f];
+    if(coin(rng))
+      std::swap(t[1], t[2]);
+    out.triangles.push_back({new_of_old[t[0]], new_of_old[t[1]], new_of_old[t[2]]});
+  }
+  return out;
+}
+
+/// `soup` with every coordinate multiplied by `factor`
+inline ReSy::Triangle_soup scaled(ReSy::Triangle_soup soup, double factor)
+{
+  for(auto& p : soup.points)
+    for(double& x : p)
+      x *= factor;
+  return soup;
 }
 
 } // namespace field_test

@@ -347,35 +347,6 @@ TEST_CASE("compute_smoothest_field: an aligned boundary makes a Dirichlet proble
 
 namespace {
 
-/// `soup` with its vertices and triangles renumbered at random and a third of the triangles reversed;
-/// `old_of_new[v']` is the original index of new vertex v'
-ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed, std::vector<std::uint32_t>& old_of_new)
-{
-  std::mt19937 rng(seed);
-  old_of_new.resize(soup.points.size());
-  for(std::uint32_t v = 0; v < old_of_new.size(); ++v)
-    old_of_new[v] = v;
-  std::shuffle(old_of_new.begin(), old_of_new.end(), rng);
-  std::vector<std::uint32_t> new_of_old(old_of_new.size());
-  ReSy::Triangle_soup out;
-  for(std::uint32_t v = 0; v < old_of_new.size(); ++v) {
-    new_of_old[old_of_new[v]] = v;
-    out.points.push_back(soup.points[old_of_new[v]]);
-  }
-  std::vector<std::uint32_t> faces(soup.triangles.size());
-  for(std::uint32_t f = 0; f < faces.size(); ++f)
-    faces[f] = f;
-  std::shuffle(faces.begin(), faces.end(), rng);
-  std::bernoulli_distribution coin(1. / 3);
-  for(std::uint32_t f : faces) {
-    auto t = soup.triangles[f];
-    if(coin(rng))
-      std::swap(t[1], t[2]);
-    out.triangles.push_back({new_of_old[t[0]], new_of_old[t[1]], new_of_old[t[2]]});
-  }
-  return out;
-}
-
 /// the N directions of the field at v as 3D unit vectors
 std::vector<V3> directions(const ReSy::Reflection_field& field, std::uint32_t v)
 {
@@ -411,7 +382,7 @@ TEST_CASE("compute_smoothest_field: the same surface stored otherwise gives the 
       options.max_iterations = 5000;
       std::vector<std::uint32_t> old_of_new;
       const auto a = field_test::surface_of(soup);
-      const auto b = field_test::surface_of(restored(soup, 17, old_of_new));
+      const auto b = field_test::surface_of(field_test::restored(soup, 17, old_of_new));
       ReSy::Reflection_field fa, fb;
       ReSy::Field_report ra, rb;
       REQUIRE(ReSy::compute_smoothest_field(a, options, fa, ra) == ReSy::Error_code::OK);
@@ -440,14 +411,6 @@ TEST_CASE("compute_smoothest_field: the same surface stored otherwise gives the 
 }
 
 namespace {
-
-ReSy::Triangle_soup scaled(ReSy::Triangle_soup soup, double factor)
-{
-  for(auto& p : soup.points)
-    for(double& x : p)
-      x *= factor;
-  return soup;
-}
 
 /// the largest angle between a member direction of `a` and the nearest member of `b`, over vertices
 double max_direction_gap(const ReSy::Reflection_field& a, const ReSy::Reflection_field& b)
@@ -488,7 +451,7 @@ TEST_CASE("compute_smoothest_field: the same field at every scale from 1e-150 to
       INFO(name << " scaled by " << factor);
       ReSy::Reflection_field field;
       ReSy::Field_report report;
-      REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(scaled(soup, factor)), options, field, report) ==
+      REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(field_test::scaled(soup, factor)), options, field, report) ==
               ReSy::Error_code::OK);
       CHECK(report.converged == reference_report.converged);
       CHECK(std::abs(report.eigenvalue * factor * factor - reference_report.eigenvalue) <=
