@@ -196,3 +196,69 @@ TEST_CASE("resy field --method curvature: a torus of revolution has no umbilics,
   // Odd N has no curvature alignment: a clear refusal.
   CHECK(run("field --method curvature -N 3 " + torus + " -o " + field).exit_code != 0);
 }
+
+TEST_CASE("resy field --method normalized: directions everywhere where the smoothest field is localized", "[tool][nonorientable]")
+{
+  // the generated Klein bottle's smoothest 4-field nearly vanishes on 1/8 of the vertices
+  const std::string klein = ReSy_test::temporary_path(".off"), field = ReSy_test::temporary_path(".txt");
+  REQUIRE(run("generate klein-bottle --resolution 16 -o " + klein).exit_code == 0);
+  const Run smooth = run("field --json " + klein);
+  REQUIRE(smooth.exit_code == 0);
+  const auto s = nlohmann::json::parse(smooth.out);
+  CHECK(s["near_zero_fraction"].get<double>() > 0.05);
+  CHECK(s["normalization_iterations"] == 0);
+  CHECK(s["eigenvector_near_zero_fraction"].is_null());
+  const Run normalized = run("field --json --method normalized " + klein + " -o " + field);
+  REQUIRE(normalized.exit_code == 0);
+  const auto j = nlohmann::json::parse(normalized.out);
+  CHECK(j["method"] == "normalized");
+  CHECK(j["near_zero_fraction"] == 0.);
+  CHECK(j["eigenvector_near_zero_fraction"] == s["near_zero_fraction"]);
+  CHECK(j["eigenvector_energy"].get<double>() == Approx(s["energy"].get<double>()).epsilon(1e-9));
+  CHECK(j["energy"].get<double>() >= j["eigenvalue"].get<double>());
+  CHECK(j["normalization_iterations"] == 3);
+  CHECK(j["seconds_normalization"].get<double>() >= 0.);
+  CHECK(j["index_sum_numerator"] == 4 * j["euler_characteristic"].get<int>());
+  CHECK(std::ifstream(field).good());
+  const Run more = run("field --json --method normalized --normalization-iterations 7 " + klein);
+  REQUIRE(more.exit_code == 0);
+  CHECK(nlohmann::json::parse(more.out)["normalization_iterations"] == 7);
+  const int invalid = ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(run("field --method normalized --normalization-iterations 0 " + klein).exit_code == invalid);
+  CHECK(run("field --method normalized --normalization-iterations 1001 " + klein).exit_code == invalid);
+  CHECK(run("field --normalization-iterations 3 " + klein).exit_code == invalid); // only with --method normalized
+}
+
+TEST_CASE("resy demo: a localized smoothest field is replaced by the normalized one, and the report says so", "[tool][nonorientable]")
+{
+  const std::string klein = ReSy_test::temporary_path(".off"), dir = ReSy_test::temporary_path("_demo");
+  REQUIRE(run("generate klein-bottle --resolution 16 -o " + klein).exit_code == 0);
+  const Run r = run("demo " + klein + " --json --size 32x32 --out " + dir);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stages"]["smoothest_field"]["near_zero_fraction"].get<double>() > j["field_used"]["localized_threshold"].get<double>());
+  CHECK(j["field_used"]["localized_threshold"] == 0.05);
+  CHECK(j["field_used"]["method"] == "normalized");
+  CHECK(j["field_used"]["stage"] == "normalized_field");
+  CHECK(j["stages"]["normalized_field"]["exit_code"] == 0);
+  CHECK(j["stages"]["normalized_field"]["near_zero_fraction"] == 0.);
+  CHECK(j["poincare_hopf_holds"] == true);
+  CHECK(j["summary"].get<std::string>().find("normalized") != std::string::npos);
+  // the later stages read field_smooth.txt: it is the normalized field now, the eigenvector is kept beside it
+  const std::string normalized = resy_tool_test::slurp(dir + "/field_smooth.txt");
+  const std::string eigenvector = resy_tool_test::slurp(dir + "/field_eigenvector.txt");
+  CHECK(!eigenvector.empty());
+  CHECK(normalized != eigenvector);
+  const std::string page = resy_tool_test::slurp(dir + "/index.html");
+  CHECK(page.find("id=\"normalized-field\"") != std::string::npos);
+  CHECK(page.find("Evenly spaced streamlines of the normalized 4-ReSy field") != std::string::npos);
+
+  // the built-in Klein bottle's smoothest field lives everywhere: it is used as it is
+  const std::string builtin = ReSy_test::temporary_path("_demo");
+  const Run b = run("demo --json --size 32x32 --out " + builtin);
+  REQUIRE(b.exit_code == 0);
+  const auto k = nlohmann::json::parse(b.out);
+  CHECK(k["field_used"]["method"] == "smooth");
+  CHECK(!k["stages"].contains("normalized_field"));
+  CHECK(!std::ifstream(builtin + "/field_eigenvector.txt").good());
+}
