@@ -18,9 +18,10 @@ from the values with `ReSy::Reflection_field(surface, n, values)`.
 
 \cgalRefines `WritablePropertyMap`
 
-\cgalHasModel `CGAL::Pointer_property_map<std::complex<double>>::type` (from `CGAL::make_property_map(std::vector<std::complex<double>>&)`), key `std::size_t`
-\cgalHasModel `CGAL::Surface_mesh<P>::Property_map<Vertex_index, std::complex<double>>`, key `Vertex_index`
-\cgalHasModel any `boost::associative_property_map` over a map from the key type to `std::complex<double>`
+\cgalHasModel `CGAL::Pointer_property_map<std::complex<double>>::type` (from
+`CGAL::make_property_map(std::vector<std::complex<double>>&)`), key `std::size_t` \cgalHasModel
+`CGAL::Surface_mesh<P>::Property_map<Vertex_index, std::complex<double>>`, key `Vertex_index` \cgalHasModel any
+`boost::associative_property_map` over a map from the key type to `std::complex<double>`
 */
 class ReflectionFieldMap
 {

@@ -102,7 +102,8 @@ inline std::vector<Named_soup> closed_surfaces()
 
 /// `soup` with its vertices and triangles renumbered at random and a third of the triangles reversed;
 /// `old_of_new[v']` is the original index of new vertex v'
-inline ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed, std::vector<std::uint32_t>& old_of_new)
+inline ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed,
+                                    std::vector<std::uint32_t>& old_of_new)
 {
   std::mt19937 rng(seed);
   old_of_new.resize(soup.points.size());

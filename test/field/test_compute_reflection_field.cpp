@@ -40,7 +40,7 @@ TEST_CASE("compute_reflection_field: writes the core's values into a vector-back
     triangles.push_back({t[0], t[1], t[2]});
   ReSy::Field_options options;
   const std::vector<ReSy::Design_element> elements = {
-    ReSy::Design_element::singular(ReSy::Surface_location::in_face(20, {0.3, 0.3, 0.4}), 1)};
+      ReSy::Design_element::singular(ReSy::Surface_location::in_face(20, {0.3, 0.3, 0.4}), 1)};
   std::vector<std::complex<double>> values(points.size(), std::complex<double>(-7., -7.));
   ReSy::Field_report report;
   ReSy::Reflection_field field;
@@ -64,8 +64,8 @@ TEST_CASE("compute_reflection_field: writes the core's values into a vector-back
         ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
   triangles.back() = {0, 1, 9999};
   ReSy::Error_detail detail;
-  CHECK(ReSy::compute_reflection_field(points, triangles, CGAL::make_property_map(values), options, {}, nullptr, nullptr,
-                                       &detail) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(ReSy::compute_reflection_field(points, triangles, CGAL::make_property_map(values), options, {}, nullptr,
+                                       nullptr, &detail) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
   CHECK(detail.message.find("9999") != std::string::npos);
 }
 
@@ -82,13 +82,14 @@ TEST_CASE("compute_reflection_field: works on a CGAL::Surface_mesh with a vertex
   ReSy::Field_options options;
   options.n = 4;
   const std::vector<ReSy::Design_element> elements = {
-    ReSy::Design_element::singular(ReSy::Surface_location::in_face(5, {0.3, 0.3, 0.4}), 4),
-    ReSy::Design_element::regular(ReSy::Surface_location::in_face(300, {0.3, 0.3, 0.4}), {0., 0., 1.})};
+      ReSy::Design_element::singular(ReSy::Surface_location::in_face(5, {0.3, 0.3, 0.4}), 4),
+      ReSy::Design_element::regular(ReSy::Surface_location::in_face(300, {0.3, 0.3, 0.4}), {0., 0., 1.})};
   ReSy::Reflection_field field;
   REQUIRE(ReSy::compute_reflection_field(mesh, field_map, options, elements, nullptr, &field) == ReSy::Error_code::OK);
   ReSy::Reflection_field direct;
   ReSy::Field_report report;
-  REQUIRE(ReSy::compute_designed_field(field_test::surface_of(soup), elements, options, direct, report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_designed_field(field_test::surface_of(soup), elements, options, direct, report) ==
+          ReSy::Error_code::OK);
   for(std::size_t v = 0; v < vertices.size(); ++v)
     CHECK(field_map[vertices[v]] == direct.representative(static_cast<std::uint32_t>(v)));
   ReSy::Singularity_report s;

@@ -32,8 +32,8 @@ namespace ReSy {
 namespace internal {
 
 inline Error_code solve_on_soup(const Triangle_soup& soup, const Field_options& options,
-                                const std::vector<Design_element>& elements, Reflection_field& field, Field_report& report,
-                                Error_detail* detail)
+                                const std::vector<Design_element>& elements, Reflection_field& field,
+                                Field_report& report, Error_detail* detail)
 {
   std::shared_ptr<const Field_surface> surface;
   if(const Error_code code = make_field_surface(soup, surface, detail); code != Error_code::OK)
@@ -70,13 +70,10 @@ inline Error_code solve_on_soup(const Triangle_soup& soup, const Field_options& 
 template <typename PointRange, typename TriangleRange, typename ReflectionFieldMap,
           // keeps `compute_reflection_field(mesh, map, options)` unambiguous
           typename = std::enable_if_t<!std::is_same<std::decay_t<ReflectionFieldMap>, Field_options>::value>>
-Error_code compute_reflection_field(const PointRange& points,
-                                    const TriangleRange& triangles,
-                                    ReflectionFieldMap field_map,
-                                    const Field_options& options = Field_options(),
+Error_code compute_reflection_field(const PointRange& points, const TriangleRange& triangles,
+                                    ReflectionFieldMap field_map, const Field_options& options = Field_options(),
                                     const std::vector<Design_element>& elements = std::vector<Design_element>(),
-                                    Field_report* report = nullptr,
-                                    Reflection_field* field = nullptr,
+                                    Field_report* report = nullptr, Reflection_field* field = nullptr,
                                     Error_detail* detail = nullptr)
 {
   Triangle_soup soup;
@@ -111,19 +108,19 @@ Error_code compute_reflection_field(const PointRange& points,
  *         `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type
  * \tparam NamedParameters a sequence of named parameters among `vertex_point_map`
  */
-template <typename TriangleMesh, typename VertexFieldMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Error_code compute_reflection_field(const TriangleMesh& mesh,
-                                    VertexFieldMap field_map,
+template <typename TriangleMesh, typename VertexFieldMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Error_code compute_reflection_field(const TriangleMesh& mesh, VertexFieldMap field_map,
                                     const Field_options& options = Field_options(),
                                     const std::vector<Design_element>& elements = std::vector<Design_element>(),
-                                    Field_report* report = nullptr,
-                                    Reflection_field* field = nullptr,
+                                    Field_report* report = nullptr, Reflection_field* field = nullptr,
                                     Error_detail* detail = nullptr,
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                      get_const_property_map(CGAL::vertex_point, mesh));
+  const auto vpm =
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                         get_const_property_map(CGAL::vertex_point, mesh));
   Triangle_soup soup;
   std::vector<vertex_descriptor> descriptors;
   std::unordered_map<vertex_descriptor, std::uint32_t> index;

@@ -28,12 +28,17 @@ enum class Boundary_condition
 /// How the sparse systems are solved.
 enum class Linear_solver_kind
 {
-  AUTOMATIC = 0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns) and, with CHOLMOD, for constrained systems from `direct_constrained_limit` unknowns; ITERATIVE otherwise
-  DIRECT = 1,    ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
-  ITERATIVE = 2  ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
+  AUTOMATIC =
+      0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns) and, with
+         ///< CHOLMOD, for constrained systems from `direct_constrained_limit` unknowns; ITERATIVE otherwise
+  DIRECT = 1, ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library
+              ///< was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
+  ITERATIVE =
+      2 ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
 };
 
-/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without CHOLMOD
+/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without
+/// CHOLMOD
 constexpr std::size_t direct_solver_limit = 20000;
 /// number of real unknowns from which AUTOMATIC also factorizes constrained (designed) systems with CHOLMOD
 constexpr std::size_t direct_constrained_limit = 100000;
@@ -59,25 +64,25 @@ constexpr int max_normalization_iterations = 1000;
 /// Where a field solve is (for `Field_options::progress`).
 struct Field_progress
 {
-  const char* stage;    ///< "assembly", "factorization", "solve" (constrained components) or "iterations" (eigensolver)
-  int iteration;        ///< "iterations": the eigensolver iteration (0 first)
-  double residual;      ///< "iterations": the largest relative residual of the eigen-solved components
-  double seconds;       ///< seconds since the stage began
+  const char* stage; ///< "assembly", "factorization", "solve" (constrained components) or "iterations" (eigensolver)
+  int iteration;     ///< "iterations": the eigensolver iteration (0 first)
+  double residual;   ///< "iterations": the largest relative residual of the eigen-solved components
+  double seconds;    ///< seconds since the stage began
 };
 
 /// Knobs of the field solvers.
 struct Field_options
 {
-  int n = 4;                                   ///< symmetry order N ≥ 1 (at most `max_symmetry`)
+  int n = 4; ///< symmetry order N ≥ 1 (at most `max_symmetry`)
   Laplacian_weights weights = Laplacian_weights::COTAN;
   Boundary_condition boundary = Boundary_condition::FREE;
-  double tolerance = 1e-8;                     ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
-  int max_iterations = 500;                    ///< cap of the eigensolver iterations
-  int block_size = 1;                          ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
-  std::uint32_t seed = 1;                      ///< seed of the start vectors
+  double tolerance = 1e-8;  ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
+  int max_iterations = 500; ///< cap of the eigensolver iterations
+  int block_size = 1;       ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
+  std::uint32_t seed = 1;   ///< seed of the start vectors
   Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
-  double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
-  int preconditioner_iterations = 20;          ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
+  double linear_tolerance = 1e-8;     ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
+  int preconditioner_iterations = 20; ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
   /// the normalized field (Knöppel et al. 2013, "globally optimal direction fields"): after the
   /// eigenvector u is found, k steps of `u_v ← u_v / |u_v|` at every vertex, then `A x = M u` with the
   /// factorization the eigensolver used (`A = L + εM`), `u ← x`; at the end `u_v ← u_v / |u_v|` again.
@@ -96,21 +101,24 @@ struct Field_options
 /// What a solve did.
 struct Field_report
 {
-  double energy = 0.;              ///< Rayleigh quotient `xᵀLx / xᵀMx` of the result
-  double eigenvalue = std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
-  std::vector<double> component_eigenvalues; ///< per component; NaN for a component solved with constraints
-  int iterations = 0;              ///< block inverse iterations
-  double residual = 0.;            ///< largest relative residual of an eigen-solved component
-  bool converged = true;           ///< false if the iteration cap was reached first
-  double shift = 0.;               ///< ε
-  bool direct_solver = true;       ///< whether the systems were factorized (else conjugate gradients)
-  std::string factorization;       ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
-  long linear_iterations = 0;      ///< conjugate-gradient iterations in total (ITERATIVE)
+  double energy = 0.; ///< Rayleigh quotient `xᵀLx / xᵀMx` of the result
+  double eigenvalue =
+      std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
+  std::vector<double> component_eigenvalues;    ///< per component; NaN for a component solved with constraints
+  int iterations = 0;                           ///< block inverse iterations
+  double residual = 0.;                         ///< largest relative residual of an eigen-solved component
+  bool converged = true;                        ///< false if the iteration cap was reached first
+  double shift = 0.;                            ///< ε
+  bool direct_solver = true;                    ///< whether the systems were factorized (else conjugate gradients)
+  std::string factorization;  ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without
+                              ///< handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
+  long linear_iterations = 0; ///< conjugate-gradient iterations in total (ITERATIVE)
   /// the fraction of used vertices where |u| < `near_zero_threshold` × the largest |u| of their
   /// component: near 0 for a field that lives everywhere; a large value means a localized
   /// eigenvector (directions are then unreliable where |u| is tiny)
   double near_zero_fraction = 0.;
-  int normalization_iterations = 0; ///< normalization steps done (`Field_options::normalization_iterations`, 0 if no component is eigen-solved)
+  int normalization_iterations =
+      0; ///< normalization steps done (`Field_options::normalization_iterations`, 0 if no component is eigen-solved)
   /// with normalization: `energy` and `near_zero_fraction` of the eigenvector before it (NaN without normalization)
   double eigenvector_energy = std::numeric_limits<double>::quiet_NaN();
   double eigenvector_near_zero_fraction = std::numeric_limits<double>::quiet_NaN();
@@ -120,7 +128,8 @@ struct Field_report
   std::vector<std::vector<std::uint32_t>> element_vertices; ///< per design element: the vertices it constrains
   double seconds_assembly = 0.;
   double seconds_factorization = 0.; ///< ordering and numeric factorization (or the Jacobi set-up)
-  double seconds_ordering = 0.;      ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
+  double seconds_ordering =
+      0.; ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
   double seconds_solve = 0.;         ///< constrained solve and eigensolver iterations (and the normalization)
   double seconds_normalization = 0.; ///< the part of `seconds_solve` spent on the normalization steps
 };
@@ -145,18 +154,15 @@ std::string field_blas_library();
  * triangles are numbered or oriented; not fixed when λ₁ is degenerate beyond that factor, or when
  * the alignment with every axis vanishes (then `report.near_zero_fraction` and the eigenvalues tell).
  * An eigenvector can be localized (|u| < 1e-3 of its largest value on a third of the vertices of
- * CGAL's elephant, as reported in issue 20), so that streamlines and singularities there depend on rounding and on the tolerance. With
- * `options.normalization_iterations` = k > 0 the result is instead the normalized field (see
- * there): unit modulus at every vertex, `report.near_zero_fraction` 0, `report.energy` ≥ λ₁,
- * and `report.eigenvector_energy` and `report.eigenvector_near_zero_fraction` tell the eigenvector's.
- * \returns `OK` (also when not converged: see `report.converged`), `ERROR_INVALID_ARGUMENT` for bad
- * options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the factorization fails.
+ * CGAL's elephant, as reported in issue 20), so that streamlines and singularities there depend on rounding and on the
+ * tolerance. With `options.normalization_iterations` = k > 0 the result is instead the normalized field (see there):
+ * unit modulus at every vertex, `report.near_zero_fraction` 0, `report.energy` ≥ λ₁, and `report.eigenvector_energy`
+ * and `report.eigenvector_near_zero_fraction` tell the eigenvector's. \returns `OK` (also when not converged: see
+ * `report.converged`), `ERROR_INVALID_ARGUMENT` for bad options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the
+ * factorization fails.
  */
-Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface,
-                                   const Field_options& options,
-                                   Reflection_field& field,
-                                   Field_report& report,
-                                   Error_detail* detail = nullptr);
+Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface, const Field_options& options,
+                                   Reflection_field& field, Field_report& report, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -169,11 +175,8 @@ Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& s
  * a non-finite or zero direction, k = 0, a negative weight), `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`.
  */
 Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& surface,
-                                  const std::vector<Design_element>& elements,
-                                  const Field_options& options,
-                                  Reflection_field& field,
-                                  Field_report& report,
-                                  Error_detail* detail = nullptr);
+                                  const std::vector<Design_element>& elements, const Field_options& options,
+                                  Reflection_field& field, Field_report& report, Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -53,23 +53,19 @@ namespace ReSy {
  * `ERROR_NON_MANIFOLD_EDGE` when an edge has three or more faces (no double cover exists); `cover` is then empty.
  * \sa `Surface::double_cover()`, the same cover as a `CGAL::Surface_mesh` inside the one surface value
  */
-template <typename PointRange, typename TriangleRange, typename PolygonMesh, typename BaseFaceMap,
-          typename ReversedMap, typename BaseVertexMap,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Error_code build_orientation_double_cover(const PointRange& points,
-                                          const TriangleRange& triangles,
-                                          PolygonMesh& cover,
-                                          BaseFaceMap base_face,
-                                          ReversedMap reversed,
-                                          BaseVertexMap base_vertex,
+template <typename PointRange, typename TriangleRange, typename PolygonMesh, typename BaseFaceMap, typename ReversedMap,
+          typename BaseVertexMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Error_code build_orientation_double_cover(const PointRange& points, const TriangleRange& triangles, PolygonMesh& cover,
+                                          BaseFaceMap base_face, ReversedMap reversed, BaseVertexMap base_vertex,
                                           const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;
   using face_descriptor = typename boost::graph_traits<PolygonMesh>::face_descriptor;
   using VPM = typename CGAL::GetVertexPointMap<PolygonMesh, NamedParameters>::type;
   using Point = typename boost::property_traits<VPM>::value_type;
-  const VPM vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                     get_property_map(CGAL::vertex_point, cover));
+  const VPM vpm =
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                         get_property_map(CGAL::vertex_point, cover));
 
   // Gather into the compiled core's arrays; make_surface() validates them.
   Triangle_soup soup;
@@ -88,7 +84,8 @@ Error_code build_orientation_double_cover(const PointRange& points,
   std::vector<vertex_descriptor> vertices(c.number_of_vertices());
   for(std::uint32_t v = 0; v < c.number_of_vertices(); ++v) {
     vertices[v] = add_vertex(cover);
-    put(vpm, vertices[v], Point(points[c.base_vertex(v)].x(), points[c.base_vertex(v)].y(), points[c.base_vertex(v)].z()));
+    put(vpm, vertices[v],
+        Point(points[c.base_vertex(v)].x(), points[c.base_vertex(v)].y(), points[c.base_vertex(v)].z()));
     put(base_vertex, vertices[v], c.base_vertex(v));
   }
   for(std::uint32_t cf = 0; cf < c.number_of_faces(); ++cf) {
