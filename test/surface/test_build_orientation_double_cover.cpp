@@ -2,9 +2,12 @@
 // SPDX-License-Identifier: MIT
 #include <ReSy/surface/build_orientation_double_cover.h>
 
+#include <ReSy/surface/triangulate_polygons.h>
+
 #include "hand_made.h"
 #include "test_data.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -104,6 +107,61 @@ TEST_CASE("build_orientation_double_cover: bad input gives an error and an empty
   CHECK(cover.number_of_faces() == 0);
   const std::vector<std::vector<int>> out_of_range = {{0, 1, 9}};
   CHECK(ReSy::build_orientation_double_cover(points, out_of_range, cover, base_face, reversed, base_vertex) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
-  const std::vector<std::vector<int>> quad = {{0, 1, 2, 3}};
-  CHECK(ReSy::build_orientation_double_cover(points, quad, cover, base_face, reversed, base_vertex) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+  ReSy::Error_detail detail;
+  const std::vector<std::vector<int>> segment = {{0, 1}};
+  CHECK(ReSy::build_orientation_double_cover(points, segment, cover, base_face, reversed, base_vertex,
+                                             ReSy::parameters::error_detail(detail)) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+  CHECK(detail.message == "polygon 0 has 2 vertices");
+  const std::vector<std::vector<int>> repeated = {{0, 1, 2, 1}};
+  CHECK(ReSy::build_orientation_double_cover(points, repeated, cover, base_face, reversed, base_vertex) ==
+        ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+  CHECK(cover.number_of_faces() == 0);
+}
+
+TEST_CASE("build_orientation_double_cover: polygons are split as ReSy's readers split them, points come through a point map",
+          "[unit][nonorientable]")
+{
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+  using Mesh = CGAL::Surface_mesh<Epeck::Point_3>;
+  // A Möbius band of 12 quads, its points stored with a label beside them (read through point_map).
+  const int nu = 12;
+  std::vector<std::pair<Epick::Point_3, int>> points;
+  std::vector<std::vector<std::size_t>> quads;
+  const double pi = std::acos(-1.);
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < 2; ++j) {
+      const double u = 2 * pi * i / nu, s = j == 0 ? -1. : 1., r = 1 + 0.4 * s * std::cos(u / 2);
+      points.emplace_back(Epick::Point_3(r * std::cos(u), r * std::sin(u), 0.4 * s * std::sin(u / 2)), i);
+    }
+  for(std::size_t i = 0; i < static_cast<std::size_t>(nu); ++i) {
+    const bool last = i + 1 == static_cast<std::size_t>(nu);
+    quads.push_back({2 * i, last ? 1 : 2 * i + 2, last ? 0 : 2 * i + 3, 2 * i + 1});
+  }
+  Mesh cover;
+  std::map<Mesh::Face_index, std::size_t> base_face;
+  std::map<Mesh::Face_index, bool> reversed;
+  std::map<Mesh::Vertex_index, std::size_t> base_vertex;
+  REQUIRE(ReSy::build_orientation_double_cover(points, quads, cover, boost::make_assoc_property_map(base_face),
+                                               boost::make_assoc_property_map(reversed), boost::make_assoc_property_map(base_vertex),
+                                               ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
+          ReSy::Error_code::OK);
+  // an annulus: the double cover of the band, two faces per triangle, two triangles per quad
+  CHECK(cover.number_of_faces() == 4 * quads.size());
+  CHECK(static_cast<long>(cover.number_of_vertices()) - static_cast<long>(cover.number_of_edges()) +
+          static_cast<long>(cover.number_of_faces()) == 0);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> polygon_of;
+  REQUIRE(ReSy::triangulate_polygons(points, quads, triangles, polygon_of,
+                                     ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
+          ReSy::Error_code::OK);
+  for(const auto f : cover.faces()) {
+    // every cover vertex of the face sits on a vertex of its base triangle, at its point
+    const auto& t = triangles[base_face[f]];
+    for(const auto v : CGAL::vertices_around_face(cover.halfedge(f), cover)) {
+      const std::size_t b = base_vertex[v];
+      CHECK((b == t[0] || b == t[1] || b == t[2]));
+      CHECK(CGAL::to_double(cover.point(v).x()) == points[b].first.x());
+    }
+  }
 }

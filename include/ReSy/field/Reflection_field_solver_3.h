@@ -292,8 +292,8 @@ public:
    *         as value type, read at the edges of glued halfedges
    *
    * \returns also `ERROR_INVALID_ARGUMENT` for a gluing that names a halfedge that is not on the
-   * border, an edge glued in two ways, or a gluing that would merge edges it does not name (see
-   * `glue_triangle_soup()`); `ERROR_DEGENERATE_POLYGON` when it merges two vertices of one face
+   * border, an edge glued in two ways, or a gluing that would merge edges it does not name, such as
+   * two vertices of one face (see `glue_triangle_soup()`)
    */
   template <typename BorderGluingMap, typename SeamEdgeMap,
             typename NamedParameters = CGAL::parameters::Default_named_parameters>

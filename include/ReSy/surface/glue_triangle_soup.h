@@ -37,9 +37,8 @@ struct Edge_gluing
  * \returns `OK`; `ERROR_INDEX_OUT_OF_RANGE` for a point index past `cut.points`; `ERROR_INVALID_ARGUMENT`
  *          for an edge that is not a boundary edge of `cut`, an edge glued to itself, an edge glued
  *          in two different ways, or gluings that make two edges of `cut` one edge without naming
- *          them as a pair (a soup knows an edge by its two points only). The result is validated by `make_surface()`, which reports triangles
- *          whose vertices the gluing merged (`ERROR_DEGENERATE_POLYGON`) and edges left with three or more
- *          triangles (`ERROR_NON_MANIFOLD_EDGE`).
+ *          them as a pair (a soup knows an edge by its two points only; this includes every gluing that
+ *          merges two vertices of one triangle). Nothing else is checked: `make_surface()` validates the result.
  */
 Error_code glue_triangle_soup(const Triangle_soup& cut, const std::vector<Edge_gluing>& gluings, Triangle_soup& glued,
                               std::vector<std::uint32_t>& point_of, Error_detail* detail = nullptr);
