@@ -78,7 +78,7 @@ constexpr bool is_map_then_parameters()
  *   \cgalParamNBegin{geom_traits}
  *     \cgalParamDescription{an instance of a geometric traits class}
  *     \cgalParamType{a model of `ReflectionFieldTraits_3`}
- *     \cgalParamDefault{the \cgal kernel of the point type, from `CGAL::Kernel_traits`}
+ *     \cgalParamDefault{the CGAL kernel of the point type, from `CGAL::Kernel_traits`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_index_map, face_index_map}
  *     \cgalParamDescription{the numberings used by the locations of `design_elements`}

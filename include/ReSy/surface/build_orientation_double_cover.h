@@ -77,7 +77,7 @@ CoverPoint cover_point(const Point& p, const GeomTraits& traits)
  *   \cgalParamNBegin{geom_traits}
  *     \cgalParamDescription{the traits of the soup's points}
  *     \cgalParamType{a model of `ReflectionFieldTraits_3`}
- *     \cgalParamDefault{the \cgal kernel of the soup's point type}
+ *     \cgalParamDefault{the CGAL kernel of the soup's point type}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{the points of `cover` (written): copies of the soup's points if the types agree, else built from their coordinates as doubles}
