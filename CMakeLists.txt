@@ -34,12 +34,13 @@ find_package(Boost 1.74 REQUIRED)
 
 add_subdirectory(src)
 
-if(RESY_BUILD_DEMOS)
-  add_subdirectory(demo)
-endif()
-
+# Before demo/: the examples register their ctest tests there.
 if(RESY_BUILD_TESTS)
   enable_testing()
+endif()
+
+if(RESY_BUILD_DEMOS)
+  add_subdirectory(demo)
 endif()
 
 if(RESY_BUILD_PYTHON)
