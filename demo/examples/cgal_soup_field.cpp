@@ -6,6 +6,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cstdlib>
 #include <iostream>
@@ -31,6 +33,11 @@ int main()
     if(!CGAL::IO::write_polygon_soup(path, points, triangles))
       return EXIT_FAILURE;
   }
+
+  // A halfedge mesh cannot hold it: reading it as one fails.
+  CGAL::Surface_mesh<Kernel::Point_3> mesh;
+  const bool read_as_mesh = CGAL::IO::read_polygon_mesh(path, mesh);
+  std::cout << "read as a Surface_mesh: " << (read_as_mesh ? "yes" : "no, it is one-sided") << "\n";
 
   // The CGAL user's side.
   std::vector<Kernel::Point_3> points;
@@ -60,5 +67,5 @@ int main()
   }
   std::cout << singular.size() << " singularities, numerators sum to " << sum << ", N chi = "
             << n * report.euler_characteristic << "\n";
-  return report.euler_characteristic == 0 && sum == n * report.euler_characteristic ? EXIT_SUCCESS : EXIT_FAILURE;
+  return !read_as_mesh && report.euler_characteristic == 0 && sum == n * report.euler_characteristic ? EXIT_SUCCESS : EXIT_FAILURE;
 }
