@@ -10,7 +10,7 @@ private include directory of every layer). Each edge says how many #include line
 public headers (pub) and from sources or private headers (src), and whether the include goes to a
 private header. The last column checks the edge against the libraries: (top), internal and surface
 make resy_core, which every layer links; any other dependency must be listed in
-`RESY_LAYER_DEPENDS_<layer>` of src/CMakeLists.txt, and a public header must not include a
+the DEPENDS of `resy_layer(<layer> ...)` in src/CMakeLists.txt, and a public header must not include a
 private one. Exit status 1 when some edge is not backed (so CI can run it).
 """
 import os, re, sys
@@ -32,10 +32,15 @@ def layer_of_include(kind, target, private_layers):
 
 
 def declared_dependencies(root):
+    """the resy_<layer> targets each `resy_layer(<layer> ... DEPENDS ...)` of src/CMakeLists.txt links"""
     deps = defaultdict(set)
     path = os.path.join(root, 'src', 'CMakeLists.txt')
-    for m in re.finditer(r'set\(\s*RESY_LAYER_DEPENDS_(\w+)\s+([^)]*)\)', open(path).read()):
-        deps[m.group(1)] = {d[len('resy_'):] for d in m.group(2).split() if d.startswith('resy_')}
+    text = re.sub(r'#.*', '', open(path).read())
+    for m in re.finditer(r'^\s*resy_layer\(\s*(\w+)([^)]*)\)', text, re.M):
+        words = m.group(2).split()
+        if 'DEPENDS' in words:
+            linked = words[words.index('DEPENDS') + 1:]
+            deps[m.group(1)] = {d[len('resy_'):] for d in linked if d.startswith('resy_')}
     return deps
 
 
