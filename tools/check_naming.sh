@@ -10,12 +10,16 @@ build=${1:-build}
 tidy=$(command -v clang-tidy-14 || command -v clang-tidy)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# The public headers: top-level and every layer folder except internal/ (whose named-parameter tags
+# follow CGAL's lower-case enum convention on purpose).
+layers=$(cd include/ReSy && find . -mindepth 1 -maxdepth 1 -type d ! -name internal -printf '%f|' | sed 's/|$//')
+filter="--header-filter=.*/include/ReSy/([A-Za-z0-9_]+\\.h|($layers)/.*)"
 flags=(-std=c++17 "-I$PWD/include" "-I$PWD/$build/include" -isystem /usr/include/eigen3)
 
 mkdir -p "$work/include/ReSy"
 printf 'namespace ReSy {\nstruct BadName {};\ninline int badName() { return 0; }\n}\n' > "$work/include/ReSy/probe.h"
 printf '#include <ReSy/probe.h>\n' > "$work/probe.cpp"
-if "$tidy" --quiet --config-file=.clang-tidy "$work/probe.cpp" -- "${flags[@]}" "-I$work/include" >"$work/probe.log" 2>&1 ||
+if "$tidy" --quiet --config-file=.clang-tidy "$filter" "$work/probe.cpp" -- "${flags[@]}" "-I$work/include" >"$work/probe.log" 2>&1 ||
    [ "$(grep -c 'invalid case style' "$work/probe.log")" -ne 2 ]; then
   echo "check_naming: the checker does not flag the probe's two bad names:" >&2
   cat "$work/probe.log" >&2
@@ -24,7 +28,7 @@ fi
 
 find include/ReSy -name '*.h' ! -path 'include/ReSy/internal/*' | sort | sed 's|^include/\(.*\)$|#include <\1>|' > "$work/all.cpp"
 count=$(wc -l < "$work/all.cpp")
-if ! "$tidy" --quiet --config-file=.clang-tidy "$work/all.cpp" -- "${flags[@]}" >"$work/all.log" 2>&1; then
+if ! "$tidy" --quiet --config-file=.clang-tidy "$filter" "$work/all.cpp" -- "${flags[@]}" >"$work/all.log" 2>&1; then
   grep -E 'warning:|error:' "$work/all.log" | sort -u >&2 || cat "$work/all.log" >&2
   echo "check_naming: names in the public headers break the naming rules (.clang-tidy)" >&2
   exit 1
