@@ -32,8 +32,8 @@ std::string load()
   return a + " " + b + " " + c;
 }
 
-bool layout(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut, ReSy::Cover_layout_kind kind, const char* name,
-            bool self_intersections)
+bool layout(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut, ReSy::Cover_layout_kind kind,
+            const char* name, bool self_intersections)
 {
   ReSy::Cover_layout_options options;
   options.kind = kind;
@@ -42,8 +42,8 @@ bool layout(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut,
   ReSy::Error_detail detail;
   const auto t = Clock::now();
   const ReSy::Error_code code = ReSy::compute_cover_layout(cover, cut, options, l, &detail);
-  std::printf("  layout %-10s %7.3f s  faces %7zu  chi %5ld  tubes %4zu  stations %3zu  same surface %s%s%s\n", name, since(t),
-              l.soup.triangles.size(), l.topology.euler_characteristic, l.tubes.size(), l.stations.size(),
+  std::printf("  layout %-10s %7.3f s  faces %7zu  chi %5ld  tubes %4zu  stations %3zu  same surface %s%s%s\n", name,
+              since(t), l.soup.triangles.size(), l.topology.euler_characteristic, l.tubes.size(), l.stations.size(),
               l.matches_cover ? "yes" : "NO", self_intersections ? "  intersecting pairs " : "",
               self_intersections ? std::to_string(l.self_intersecting_pairs).c_str() : "");
   if(code != ReSy::Error_code::OK)
@@ -82,7 +82,9 @@ bool run(const char* shape, int resolution, int n, bool self_intersections)
   t = Clock::now();
   ReSy::Branched_cover cover;
   ReSy::Error_detail detail;
-  if(ReSy::compute_branched_cover(surface->surface_pointer(), matchings, cover, ReSy::Cover_options(), &detail) != ReSy::Error_code::OK) {
+  if(ReSy::compute_branched_cover(surface->surface_pointer(), matchings, cover, ReSy::Cover_options(), &detail) !=
+     ReSy::Error_code::OK)
+  {
     std::printf("  cover failed: %s\n", detail.message.c_str());
     return false;
   }
@@ -98,16 +100,19 @@ bool run(const char* shape, int resolution, int n, bool self_intersections)
   if(ReSy::compute_cover_cut_graph(cover.base, polygonal, polygon_options) != ReSy::Error_code::OK)
     return false;
   const double polygonal_seconds = since(t);
-  std::printf("  %zu triangles, %zu cones (%zu branch points), %zu refined edges\n", surface->number_of_faces(), matchings.cones.size(),
-              cover.riemann_hurwitz.branch_points, cover.base.split_edges);
-  std::printf("  field surface %.3f s, smoothest field %.3f s, matchings %.3f s, cover + topology report %.3f s\n", surface_seconds,
-              field_seconds, matching_seconds, cover_seconds);
+  std::printf("  %zu triangles, %zu cones (%zu branch points), %zu refined edges\n", surface->number_of_faces(),
+              matchings.cones.size(), cover.riemann_hurwitz.branch_points, cover.base.split_edges);
+  std::printf("  field surface %.3f s, smoothest field %.3f s, matchings %.3f s, cover + topology report %.3f s\n",
+              surface_seconds, field_seconds, matching_seconds, cover_seconds);
   std::printf("  cover: %zu faces, chi %ld (Riemann-Hurwitz %ld: %s), %zu components, %s\n", cover.number_of_faces(),
-              cover.topology.euler_characteristic, cover.riemann_hurwitz.predicted, cover.riemann_hurwitz.holds ? "holds" : "FAILS",
-              cover.topology.components, cover.topology.orientable == ReSy::Tristate::YES ? "orientable" : "non-orientable");
-  std::printf("  cut graph linear %.3f s (%zu groups, %zu paths, %zu loops), polygonal %.3f s (%zu paths, %s, %zu notes)\n",
-              linear_seconds, linear.groups.size(), linear.paths.size(), linear.generator_loops, polygonal_seconds,
-              polygonal.paths.size(), polygonal.all_involutions() ? "all involutions" : "NOT all involutions", polygonal.notes.size());
+              cover.topology.euler_characteristic, cover.riemann_hurwitz.predicted,
+              cover.riemann_hurwitz.holds ? "holds" : "FAILS", cover.topology.components,
+              cover.topology.orientable == ReSy::Tristate::YES ? "orientable" : "non-orientable");
+  std::printf(
+      "  cut graph linear %.3f s (%zu groups, %zu paths, %zu loops), polygonal %.3f s (%zu paths, %s, %zu notes)\n",
+      linear_seconds, linear.groups.size(), linear.paths.size(), linear.generator_loops, polygonal_seconds,
+      polygonal.paths.size(), polygonal.all_involutions() ? "all involutions" : "NOT all involutions",
+      polygonal.notes.size());
   const double pipeline = since(start);
   bool ok = layout(cover, linear, ReSy::Cover_layout_kind::COINCIDENT, "coincident", false);
   ok = layout(cover, linear, ReSy::Cover_layout_kind::DOCKING, "docking", self_intersections) && ok;

@@ -68,9 +68,10 @@ int attach_benchmark(int n)
   const auto t0 = std::chrono::steady_clock::now();
   const auto sphere = shape("sphere", n);
   const ReSy::Edge_loop loop = latitude(*sphere, n, n / 6);
-  std::printf("sphere n = %d: %zu triangles, loop of %zu vertices (built in %.2f s)\n", n, sphere->number_of_faces(), loop.vertices.size(),
-              seconds_since(t0));
-  std::printf("%-13s %8s %9s %6s %12s %9s %9s %9s\n", "part", "faces", "chi", "orient", "pairs after", "s total", "s nocount", "s control");
+  std::printf("sphere n = %d: %zu triangles, loop of %zu vertices (built in %.2f s)\n", n, sphere->number_of_faces(),
+              loop.vertices.size(), seconds_since(t0));
+  std::printf("%-13s %8s %9s %6s %12s %9s %9s %9s\n", "part", "faces", "chi", "orient", "pairs after", "s total",
+              "s nocount", "s control");
   for(const auto& name : ReSy::part_names()) {
     ReSy::Part_kind kind;
     ReSy::part_kind_from_name(name, kind);
@@ -91,9 +92,9 @@ int attach_benchmark(int n)
       if(mode == 0)
         report = r;
     }
-    std::printf("%-13s %8zu %9ld %6s %12ld %9.2f %9.2f %9.2f\n", name.c_str(), report.after.faces, report.after.euler_characteristic,
-                report.after.orientable == ReSy::Tristate::YES ? "yes" : "no", report.self_intersecting_pairs_after, seconds[0], seconds[1],
-                seconds[2]);
+    std::printf("%-13s %8zu %9ld %6s %12ld %9.2f %9.2f %9.2f\n", name.c_str(), report.after.faces,
+                report.after.euler_characteristic, report.after.orientable == ReSy::Tristate::YES ? "yes" : "no",
+                report.self_intersecting_pairs_after, seconds[0], seconds[1], seconds[2]);
   }
   return 0;
 }
@@ -109,7 +110,8 @@ ReSy::Triangle_soup attach_twice(ReSy::Part_kind kind, int n)
   const auto sphere = shape("sphere", n);
   ReSy::Triangle_soup once, twice;
   ReSy::Design_report report;
-  if(ReSy::attach_part(*sphere, latitude(*sphere, n, 3), kind, ReSy::Design_options(), once, report) != ReSy::Error_code::OK)
+  if(ReSy::attach_part(*sphere, latitude(*sphere, n, 3), kind, ReSy::Design_options(), once, report) !=
+     ReSy::Error_code::OK)
     std::exit(1);
   const auto s = make(once);
   if(ReSy::attach_part(*s, latitude(*s, n, n - 3), kind, ReSy::Design_options(), twice, report) != ReSy::Error_code::OK)
@@ -118,19 +120,26 @@ ReSy::Triangle_soup attach_twice(ReSy::Part_kind kind, int n)
 }
 
 // the same soup with the vertex orders of `section` (its seam as stored)
-std::shared_ptr<const ReSy::Surface> with_section(const ReSy::Surface& s, const ReSy::Section& section) { return make(section.applied_to(s.soup())); }
+std::shared_ptr<const ReSy::Surface> with_section(const ReSy::Surface& s, const ReSy::Section& section)
+{
+  return make(section.applied_to(s.soup()));
+}
 
 int fig14()
 {
   std::vector<Case> cases;
-  for(auto [kind, label] : {std::pair{ReSy::Part_kind::CROSS_CAP, "sphere + 2 cross-caps"}, std::pair{ReSy::Part_kind::CROSS_HANDLE, "sphere + 2 cross-handles"}}) {
+  for(auto [kind, label] : {std::pair{ReSy::Part_kind::CROSS_CAP, "sphere + 2 cross-caps"},
+                            std::pair{ReSy::Part_kind::CROSS_HANDLE, "sphere + 2 cross-handles"}})
+  {
     const auto base = make(attach_twice(kind, 16));
     ReSy::Section shortest;
     ReSy::orient_with_few_seams(base->connectivity(), shortest);
     cases.push_back({std::string(label) + ", short seam", with_section(*base, shortest)});
     ReSy::Section away;
     const std::size_t inside = ReSy::section_avoiding(*base, ReSy::faces_near_double_curve(*base, 2), away);
-    cases.push_back({std::string(label) + ", seam edited off the double curve (" + std::to_string(inside) + " seam edges left in it)", with_section(*base, away)});
+    cases.push_back({std::string(label) + ", seam edited off the double curve (" + std::to_string(inside) +
+                         " seam edges left in it)",
+                     with_section(*base, away)});
   }
   const auto klein = shape("klein-figure8", 16);
   cases.push_back({"klein-figure8 as generated", klein});
@@ -149,16 +158,18 @@ int fig14()
       options.measure_seam_distance = true;
       std::vector<std::vector<ReSy::Point_3d>> frames;
       ReSy::Smoothing_report report;
-      if(ReSy::smooth_surface(*c.surface, ReSy::Section(c.surface->number_of_faces()), options, frames, report) != ReSy::Error_code::OK)
+      if(ReSy::smooth_surface(*c.surface, ReSy::Section(c.surface->number_of_faces()), options, frames, report) !=
+         ReSy::Error_code::OK)
         return 1;
       const char* names[] = {"none", "reflect", "pressure"};
       for(std::size_t k : {std::size_t(0), std::size_t(10), std::size_t(20)}) {
         const auto& f = report.frames[k];
         const double d = f.seam_distance.bounding_diagonal;
-        std::printf("  %-8s frame %2zu: pairs %5ld  c->s mean %.4f max %.4f  s->c mean %.4f max %.4f  (%zu curve segments, %zu seam edges)\n",
+        std::printf("  %-8s frame %2zu: pairs %5ld  c->s mean %.4f max %.4f  s->c mean %.4f max %.4f  (%zu curve "
+                    "segments, %zu seam edges)\n",
                     names[static_cast<int>(term)], k, f.self_intersecting_pairs, f.seam_distance.curve_to_seam_mean / d,
-                    f.seam_distance.curve_to_seam_max / d, f.seam_distance.seam_to_curve_mean / d, f.seam_distance.seam_to_curve_max / d,
-                    f.seam_distance.curve_segments, f.seam_distance.seam_edges);
+                    f.seam_distance.curve_to_seam_max / d, f.seam_distance.seam_to_curve_mean / d,
+                    f.seam_distance.seam_to_curve_max / d, f.seam_distance.curve_segments, f.seam_distance.seam_edges);
       }
     }
   }

@@ -93,18 +93,21 @@ void run(const char* name, bool klein, int nu, int nv)
   ReSy::Singularity_report singularities;
   t = Clock::now();
   ReSy::compute_singularities(field, singularities);
-  std::printf("  singularities:                         %8.3f s  (%zu singular triangles, sum %ld = 4 chi, max residual %.2g)\n",
-              since(t), singularities.singularities.size(), singularities.numerator_sum, singularities.max_rounding_residual);
+  std::printf("  singularities:                         %8.3f s  (%zu singular triangles, sum %ld = 4 chi, max "
+              "residual %.2g)\n",
+              since(t), singularities.singularities.size(), singularities.numerator_sum,
+              singularities.max_rounding_residual);
 
   const auto F = static_cast<std::uint32_t>(soup.triangles.size());
   const std::vector<ReSy::Design_element> elements = {
-    ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 7, {0.3, 0.3, 0.4}), 1),
-    ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
-    ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
+      ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 7, {0.3, 0.3, 0.4}), 1),
+      ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
+      ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
   t = Clock::now();
   ReSy::compute_designed_field(surface, elements, options, field, report);
-  std::printf("  designed 4-field:                      %8.3f s  (assembly %.3f, factorization %.3f, solve %.3f, cg %ld)\n", since(t),
-              report.seconds_assembly, report.seconds_factorization, report.seconds_solve, report.linear_iterations);
+  std::printf(
+      "  designed 4-field:                      %8.3f s  (assembly %.3f, factorization %.3f, solve %.3f, cg %ld)\n",
+      since(t), report.seconds_assembly, report.seconds_factorization, report.seconds_solve, report.linear_iterations);
   t = Clock::now();
   ReSy::compute_singularities(field, singularities);
   std::printf("  singularities:                         %8.3f s  (%zu singular triangles, sum %ld)\n", since(t),
@@ -117,7 +120,7 @@ void run(const char* name, bool klein, int nu, int nv)
 int main(int argc, char** argv)
 {
   const bool small = argc > 1 && std::strcmp(argv[1], "--small") == 0;
-  run("torus grid", false, 250, 100);          // 50,000 triangles
+  run("torus grid", false, 250, 100); // 50,000 triangles
   if(!small)
     run("Klein bottle grid", true, 1000, 500); // 1,000,000 triangles
   return 0;

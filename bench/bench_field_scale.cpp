@@ -47,8 +47,8 @@ double cpu_now()
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-const char* stage_names[] = {"read", "surface", "assembly", "ordering", "factorization", "iterations", "singularities",
-                             "total", "designed", "ldlt", "cholmod"};
+const char* stage_names[] = {"read",          "surface", "assembly", "ordering", "factorization", "iterations",
+                             "singularities", "total",   "designed", "ldlt",     "cholmod"};
 constexpr int stage_count = sizeof(stage_names) / sizeof(stage_names[0]);
 
 struct Options
@@ -56,7 +56,7 @@ struct Options
   std::vector<int> resolutions{112, 224, 500};
   std::vector<std::string> shapes{"torus", "klein-figure8"};
   std::size_t ldlt_limit = 300000; // faces above which the plain SimplicialLDLT is skipped (minutes, GBs)
-  double tolerance = 0.;            // 0: the library default
+  double tolerance = 0.;           // 0: the library default
   bool designed = false;
 };
 
@@ -73,7 +73,7 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   if(ReSy::generate_shape(shape, generated, info, shape_options) != ReSy::Error_code::OK)
     return 1;
   const std::string path =
-    (std::filesystem::temp_directory_path() / ("bench_field_scale_" + std::to_string(getpid()) + ".off")).string();
+      (std::filesystem::temp_directory_path() / ("bench_field_scale_" + std::to_string(getpid()) + ".off")).string();
   if(ReSy::write_triangle_soup(path, generated) != ReSy::Error_code::OK)
     return 1;
   generated = ReSy::Triangle_soup();
@@ -114,7 +114,8 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   options.progress = nullptr;
   seconds[2] = cpu_assembly - c;
   const double factorization = cpu_factorization - cpu_assembly;
-  const double ordering_share = report.seconds_factorization > 0. ? report.seconds_ordering / report.seconds_factorization : 0.;
+  const double ordering_share =
+      report.seconds_factorization > 0. ? report.seconds_ordering / report.seconds_factorization : 0.;
   seconds[3] = ordering_share * factorization;
   seconds[4] = (1. - ordering_share) * factorization;
   seconds[5] = cpu_end - cpu_factorization;
@@ -129,9 +130,9 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   if(o.designed) {
     const auto F = static_cast<std::uint32_t>(faces);
     const std::vector<ReSy::Design_element> elements = {
-      ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 7, {0.3, 0.3, 0.4}), 1),
-      ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
-      ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
+        ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 7, {0.3, 0.3, 0.4}), 1),
+        ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
+        ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
     c = cpu_now();
     ReSy::compute_designed_field(field_surface, elements, options, field, report);
     seconds[8] = cpu_now() - c;
@@ -214,7 +215,9 @@ int main(int argc, char** argv)
     else if(arg == "--designed")
       o.designed = true;
     else {
-      std::fprintf(stderr, "usage: %s [--resolutions R,...] [--shapes S,...] [--no-ldlt-above F] [--tolerance T] [--designed]\n", argv[0]);
+      std::fprintf(
+          stderr, "usage: %s [--resolutions R,...] [--shapes S,...] [--no-ldlt-above F] [--tolerance T] [--designed]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -255,7 +258,8 @@ int main(int argc, char** argv)
       }
       for(double s : seconds)
         s < 0. ? std::printf(" %9s", "-") : std::printf(" %9.3f", s);
-      const double cpu = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+      const double cpu =
+          usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
       std::printf(" %8.2f %8.0f\n", cpu, usage.ru_maxrss / 1024.);
       std::fflush(stdout);
       rows.emplace_back(faces, seconds);

@@ -66,7 +66,8 @@ double direction_difference(const ReSy::Field_surface& surface, const Result& a,
     bool flips = false;
     for(std::uint32_t e = 0; e < surface.number_of_edges(); ++e)
       flips |= surface.edge_flips(e) && surface.vertex_component(surface.edge_vertices(e)[0]) == c;
-    const std::complex<double> phase = flips ? std::complex<double>(real >= 0. ? 1. : -1., 0.) : alpha / std::abs(alpha);
+    const std::complex<double> phase =
+        flips ? std::complex<double>(real >= 0. ? 1. : -1., 0.) : alpha / std::abs(alpha);
     double max_modulus = 0.;
     for(std::uint32_t v = 0; v < a.u.size(); ++v)
       if(surface.is_used_vertex(v) && surface.vertex_component(v) == c)
@@ -93,8 +94,9 @@ ReSy::Triangle_soup reversed(ReSy::Triangle_soup soup, std::uint32_t seed)
 int main(int argc, char** argv)
 {
   std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases;
-  for(const char* name : {"boy", "boy-bryant-kusner", "cross-cap", "cross-handle", "cylinder", "disk", "genus", "klein-bottle",
-                          "klein-figure8", "mobius", "mobius-knot", "roman", "sphere", "torus", "torus-knot"})
+  for(const char* name :
+      {"boy", "boy-bryant-kusner", "cross-cap", "cross-handle", "cylinder", "disk", "genus", "klein-bottle",
+       "klein-figure8", "mobius", "mobius-knot", "roman", "sphere", "torus", "torus-knot"})
     for(int resolution : {16, 40}) {
       ReSy::Triangle_soup soup;
       ReSy::Shape_info info;
@@ -130,7 +132,8 @@ int main(int argc, char** argv)
       const Result r = solve(surface, t);
       const bool same = r.singular == reference.singular;
       differing[t] += !same;
-      std::printf("  %-4s %3d %9.1e", same ? "yes" : "NO", r.iterations, direction_difference(*surface, r, reference, 4));
+      std::printf("  %-4s %3d %9.1e", same ? "yes" : "NO", r.iterations,
+                  direction_difference(*surface, r, reference, 4));
     }
     std::printf("\n");
     std::fflush(stdout);

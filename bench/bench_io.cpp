@@ -52,8 +52,8 @@ int main(int argc, char** argv)
     const char* extension;
     bool binary;
   };
-  const Case cases[] = {{"OFF", ".off", false}, {"OBJ", ".obj", false}, {"PLY ascii", ".ply", false},
-                        {"PLY binary", ".ply", true}};
+  const Case cases[] = {
+      {"OFF", ".off", false}, {"OBJ", ".obj", false}, {"PLY ascii", ".ply", false}, {"PLY binary", ".ply", true}};
   int failures = 0;
   for(const Case& c : cases) {
     const std::string path = directory + "/resy_bench_io" + (c.binary ? "_binary" : "") + c.extension;
@@ -67,8 +67,8 @@ int main(int argc, char** argv)
     start = std::chrono::steady_clock::now();
     const ReSy::Error_code read = ReSy::read_triangle_soup(path, back, report);
     const double read_seconds = seconds_since(start);
-    const bool exact = written == ReSy::Error_code::OK && read == ReSy::Error_code::OK &&
-                       back.points == soup.points && back.triangles == soup.triangles;
+    const bool exact = written == ReSy::Error_code::OK && read == ReSy::Error_code::OK && back.points == soup.points &&
+                       back.triangles == soup.triangles;
     failures += exact ? 0 : 1;
     std::printf("%-11s write %.3f s  read %.3f s  %s  %s\n", c.name, write_seconds, read_seconds,
                 ReSy::format_name(report.format), exact ? "exact" : "MISMATCH");

@@ -22,7 +22,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-bool run(const char* shape, int resolution, bool curvature, ReSy::Param_rounding rounding, int stiffening, double faces_per_cell)
+bool run(const char* shape, int resolution, bool curvature, ReSy::Param_rounding rounding, int stiffening,
+         double faces_per_cell)
 {
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
@@ -58,19 +59,22 @@ bool run(const char* shape, int resolution, bool curvature, ReSy::Param_rounding
   options.target_faces = static_cast<std::size_t>(static_cast<double>(surface->number_of_faces()) / faces_per_cell);
   ReSy::Seamless_map map;
   ReSy::Error_detail detail;
-  if(ReSy::compute_seamless_map(surface->surface(), ReSy::corner_geometry(surface->surface()), matchings, options, map, &detail) !=
-     ReSy::Error_code::OK) {
+  if(ReSy::compute_seamless_map(surface->surface(), ReSy::corner_geometry(surface->surface()), matchings, options, map,
+                                &detail) != ReSy::Error_code::OK)
+  {
     std::printf("%s: %s\n", shape, detail.message.c_str());
     return false;
   }
   const ReSy::Param_report& r = map.report;
-  std::printf("| %s %s | %zu | %s%s | %zu | %zu | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %zu | %zu/%zu | %zu | %zu | %zu | %ld | %.2f | %.2f..%.2f | %s |\n",
+  std::printf("| %s %s | %zu | %s%s | %zu | %zu | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %.2f | %zu | "
+              "%zu/%zu | %zu | %zu | %zu | %ld | %.2f | %.2f..%.2f | %s |\n",
               shape, curvature ? "curvature" : "smooth", surface->number_of_faces(),
-              rounding == ReSy::Param_rounding::GREEDY ? "greedy" : "batch", stiffening > 0 ? "+stiff" : "", matchings.cones.size(),
-              r.cut_edges, field_seconds, matching_seconds, r.seconds_setup, r.seconds_factorization, r.seconds_solve, r.seconds_rounding,
-              r.seconds_validity, r.seconds + matching_seconds, r.integer_variables, r.rounding_steps, r.rounding_retries,
-              r.flipped_triangles, r.winding_vertices, r.grid_points, r.grid_cells, r.max_conformal_distortion, r.min_area_ratio,
-              r.max_area_ratio, map.is_seamless() ? "yes" : "NO");
+              rounding == ReSy::Param_rounding::GREEDY ? "greedy" : "batch", stiffening > 0 ? "+stiff" : "",
+              matchings.cones.size(), r.cut_edges, field_seconds, matching_seconds, r.seconds_setup,
+              r.seconds_factorization, r.seconds_solve, r.seconds_rounding, r.seconds_validity,
+              r.seconds + matching_seconds, r.integer_variables, r.rounding_steps, r.rounding_retries,
+              r.flipped_triangles, r.winding_vertices, r.grid_points, r.grid_cells, r.max_conformal_distortion,
+              r.min_area_ratio, r.max_area_ratio, map.is_seamless() ? "yes" : "NO");
   std::fflush(stdout);
   return true;
 }
@@ -87,9 +91,12 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--faces-per-cell") == 0 && i + 1 < argc)
       faces_per_cell = std::atof(argv[++i]);
   }
-  std::printf("| mesh | faces | rounding | cones | cut edges | field s | matchings s | setup s | factor s | solve s | rounding s | "
-              "validity s | map total s | integers | steps/retries | flips | winding | grid points | cells | max conformal | "
-              "area ratio | seamless |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| mesh | faces | rounding | cones | cut edges | field s | matchings s | setup s | factor s | solve s | rounding "
+      "s | "
+      "validity s | map total s | integers | steps/retries | flips | winding | grid points | cells | max conformal | "
+      "area ratio | seamless "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   bool ok = true;
   for(int resolution : {50, 112}) {
     if(small && resolution > 50)

@@ -54,7 +54,8 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
     return false;
   const double field_seconds = since(t);
   ReSy::Remesh_options options;
-  options.param.target_faces = static_cast<std::size_t>(static_cast<double>(surface->number_of_faces()) / faces_per_cell);
+  options.param.target_faces =
+      static_cast<std::size_t>(static_cast<double>(surface->number_of_faces()) / faces_per_cell);
   ReSy::Polygon_soup out;
   ReSy::Seamless_map map;
   ReSy::Remesh_report r;
@@ -63,8 +64,8 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
   const double total = since(start) - r.seconds_distance;
   const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC; // all threads, distance included
   if(code != ReSy::Error_code::OK) {
-    std::printf("| %s | %zu | FAILED: %s (flipped triangles %zu) |\n", shape, surface->number_of_faces(), detail.message.c_str(),
-                map.report.flipped_triangles);
+    std::printf("| %s | %zu | FAILED: %s (flipped triangles %zu) |\n", shape, surface->number_of_faces(),
+                detail.message.c_str(), map.report.flipped_triangles);
     return false;
   }
   const ReSy::Grid_mesh_report& m = r.mesh;
@@ -73,11 +74,14 @@ bool run(const char* shape, int resolution, int n, double faces_per_cell)
   const long regular = n == 4 ? 4 : 6;
   for(std::size_t k = 0; k < m.output.interior_valence.size(); ++k)
     defect += (regular - static_cast<long>(k)) * static_cast<long>(m.output.interior_valence[k]);
-  const bool identities = m.topology_preserved && static_cast<long>(m.faces) == m.expected_faces && defect == regular * chi;
-  std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f | %zu | %zu | %zu | %zu | %zu | %.3f / %.3f | %s | %s |\n",
-              shape, surface->number_of_faces(), m.cones.size(), surface_seconds, field_seconds, r.seconds_map + r.seconds_matchings,
-              r.seconds_extraction, r.seconds_distance, total, cpu, map.report.flipped_triangles, m.faces, m.vertices, m.inverted_faces,
-              m.seam_edges, r.distance.max_distance, r.target_edge_length, identities ? "yes" : "NO", load().c_str());
+  const bool identities =
+      m.topology_preserved && static_cast<long>(m.faces) == m.expected_faces && defect == regular * chi;
+  std::printf("| %s | %zu | %zu | %.2f | %.2f | %.2f | %.3f | %.2f | %.2f | %.2f | %zu | %zu | %zu | %zu | %zu | %.3f "
+              "/ %.3f | %s | %s |\n",
+              shape, surface->number_of_faces(), m.cones.size(), surface_seconds, field_seconds,
+              r.seconds_map + r.seconds_matchings, r.seconds_extraction, r.seconds_distance, total, cpu,
+              map.report.flipped_triangles, m.faces, m.vertices, m.inverted_faces, m.seam_edges,
+              r.distance.max_distance, r.target_edge_length, identities ? "yes" : "NO", load().c_str());
   std::fflush(stdout);
   return identities;
 }
@@ -97,8 +101,11 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--n") == 0 && i + 1 < argc)
       n = std::atoi(argv[++i]);
   }
-  std::printf("N = %d, one cell per %.1f triangles; total = surface + field + map + extraction (the distance is extra)\n", n, faces_per_cell);
-  std::printf("| mesh | triangles | cones | surface s | field s | map s | extraction s | distance s | total s | CPU s (with distance) | flipped triangles | "
+  std::printf(
+      "N = %d, one cell per %.1f triangles; total = surface + field + map + extraction (the distance is extra)\n", n,
+      faces_per_cell);
+  std::printf("| mesh | triangles | cones | surface s | field s | map s | extraction s | distance s | total s | CPU s "
+              "(with distance) | flipped triangles | "
               "faces | vertices | inverted faces | seam edges | Hausdorff / edge | identities | load (1, 5, 15 min) |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   const int resolution = small ? 50 : 112;

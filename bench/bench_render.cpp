@@ -35,7 +35,9 @@ double peak_megabytes()
 class Projected_axis : public ReSy::Tangent_directions
 {
 public:
-  explicit Projected_axis(const ReSy::Surface& surface) : m_surface(&surface) {}
+  explicit Projected_axis(const ReSy::Surface& surface)
+    : m_surface(&surface)
+  {}
   int symmetry() const override { return 4; }
   bool directions(std::uint32_t face, const std::array<double, 3>&, std::vector<ReSy::Point_3d>& out) const override
   {
@@ -127,10 +129,12 @@ int main(int argc, char** argv)
   std::size_t points = 0;
   for(const auto& line : lines)
     points += line.points.size();
-  std::printf("streamlines       %7.3f s  (%zu lines, %zu points, separation 8 px)\n", seconds_since(t), lines.size(), points);
-  std::printf("picture total     %7.3f s  (%dx%d, supersampling %d, %zu visible triangles, %zu seam edges, surface on %.1f%%)\n",
-              drawing, report.width, report.height, report.supersampling, report.visible_triangles,
-              report.seam_edges, 100. * report.covered_fraction);
+  std::printf("streamlines       %7.3f s  (%zu lines, %zu points, separation 8 px)\n", seconds_since(t), lines.size(),
+              points);
+  std::printf("picture total     %7.3f s  (%dx%d, supersampling %d, %zu visible triangles, %zu seam edges, surface on "
+              "%.1f%%)\n",
+              drawing, report.width, report.height, report.supersampling, report.visible_triangles, report.seam_edges,
+              100. * report.covered_fraction);
   std::printf("peak memory       %7.0f MB\n", peak_megabytes());
   return 0;
 }

@@ -23,10 +23,7 @@
 
 namespace {
 
-double now()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 double peak_megabytes()
 {
@@ -46,7 +43,8 @@ ReSy::Triangle_soup make_grid(bool klein, int nu, int nv)
       const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
       if(klein) {
         const double c = 3 + std::cos(u / 2) * std::sin(v) - std::sin(u / 2) * std::sin(2 * v);
-        soup.points[i * nv + j] = {c * std::cos(u), c * std::sin(u), std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v)};
+        soup.points[i * nv + j] = {c * std::cos(u), c * std::sin(u),
+                                   std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v)};
       } else {
         const double r = 2 + 0.7 * std::cos(v);
         soup.points[i * nv + j] = {r * std::cos(u), r * std::sin(u), 0.7 * std::sin(v)};
@@ -93,9 +91,10 @@ int run_resy(const std::string& path)
   const double t2 = now();
   const auto report = ReSy::compute_topology_report(*surface);
   const double t3 = now();
-  std::cout << "resy  read " << t1 - t0 << " s, cover (connectivity + Surface_mesh of " << cover.cover().number_of_faces()
-            << " faces) " << t2 - t1 << " s, report " << t3 - t2 << " s, total " << t3 - t0 << " s, peak "
-            << peak_megabytes() << " MB; " << report.classification << ", chi " << report.euler_characteristic << "\n";
+  std::cout << "resy  read " << t1 - t0 << " s, cover (connectivity + Surface_mesh of "
+            << cover.cover().number_of_faces() << " faces) " << t2 - t1 << " s, report " << t3 - t2 << " s, total "
+            << t3 - t0 << " s, peak " << peak_megabytes() << " MB; " << report.classification << ", chi "
+            << report.euler_characteristic << "\n";
   return 0;
 }
 
@@ -115,7 +114,8 @@ int run_cgal(const std::string& path)
   const double t3 = now();
   std::cout << "cgal  read " << t1 - t0 << " s, orient_polygon_soup " << t2 - t1 << " s, polygon_soup_to_polygon_mesh "
             << t3 - t2 << " s, total " << t3 - t0 << " s, peak " << peak_megabytes() << " MB; "
-            << (orientable ? "orientable" : "not orientable: vertices duplicated") << ", " << points.size() << " vertices after\n";
+            << (orientable ? "orientable" : "not orientable: vertices duplicated") << ", " << points.size()
+            << " vertices after\n";
   return 0;
 }
 

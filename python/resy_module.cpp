@@ -38,8 +38,9 @@ PyObject* resy_error = nullptr;
 
 [[noreturn]] void raise(ReSy::Error_code code, const std::string& what, const std::string& message = std::string())
 {
-  const std::string text = (what.empty() ? "" : what + ": ") + (message.empty() ? ReSy::get_error_message(code) : message) +
-                           " [" + ReSy::get_error_name(code) + "]";
+  const std::string text = (what.empty() ? "" : what + ": ") +
+                           (message.empty() ? ReSy::get_error_message(code) : message) + " [" +
+                           ReSy::get_error_name(code) + "]";
   PyErr_SetString(resy_error, text.c_str());
   throw py::error_already_set();
 }
@@ -61,7 +62,8 @@ ReSy::Triangle_soup to_soup(const Points& points, const Triangles& triangles)
     for(int k = 0; k < 3; ++k) {
       const std::int64_t i = t(f, k);
       if(i < 0 || i >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
-        raise(ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, "triangles", "triangle " + std::to_string(f) + " has index " + std::to_string(i));
+        raise(ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, "triangles",
+              "triangle " + std::to_string(f) + " has index " + std::to_string(i));
       soup.triangles[f][k] = static_cast<std::uint32_t>(i);
     }
   return soup;
@@ -193,7 +195,8 @@ std::shared_ptr<const ReSy::Field_surface> field_surface(const Points& points, c
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
   ReSy::Error_detail detail;
-  if(const auto code = ReSy::make_field_surface(to_surface(points, triangles), surface, &detail); code != ReSy::Error_code::OK)
+  if(const auto code = ReSy::make_field_surface(to_surface(points, triangles), surface, &detail);
+     code != ReSy::Error_code::OK)
     raise(code, "surface", detail.message);
   return surface;
 }
@@ -205,7 +208,8 @@ py::dict smoothest_field(const Points& points, const Triangles& triangles, int n
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   ReSy::Error_detail detail;
-  if(const auto code = ReSy::compute_smoothest_field(surface, field_options(n, weights, boundary, tolerance), field, report, &detail);
+  if(const auto code =
+         ReSy::compute_smoothest_field(surface, field_options(n, weights, boundary, tolerance), field, report, &detail);
      code != ReSy::Error_code::OK)
     raise(code, "smoothest field", detail.message);
   return field_dict(field, report);
@@ -233,11 +237,13 @@ py::dict designed_field(const Points& points, const Triangles& triangles, const 
     design.push_back(design_element(e.cast<py::dict>()));
   for(const auto& e : design)
     if(e.location.index >= surface->number_of_vertices())
-      raise(ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, "elements", "vertex " + std::to_string(e.location.index) + " does not exist");
+      raise(ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, "elements",
+            "vertex " + std::to_string(e.location.index) + " does not exist");
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   ReSy::Error_detail detail;
-  if(const auto code = ReSy::compute_designed_field(surface, design, field_options(n, weights, boundary, 1e-8), field, report, &detail);
+  if(const auto code = ReSy::compute_designed_field(surface, design, field_options(n, weights, boundary, 1e-8), field,
+                                                    report, &detail);
      code != ReSy::Error_code::OK)
     raise(code, "designed field", detail.message);
   return field_dict(field, report);
@@ -293,44 +299,60 @@ PYBIND11_MODULE(resy, m)
   m.attr("Error") = py::handle(resy_error);
   m.attr("__version__") = RESY_PROJECT_VERSION;
 
-  m.def("read_soup", [](const std::string& path) {
-    ReSy::Triangle_soup soup;
-    ReSy::Read_report report;
-    if(const auto code = ReSy::read_triangle_soup(path, soup, report); code != ReSy::Error_code::OK)
-      raise(code, path, (report.error.line > 0 ? "line " + std::to_string(report.error.line) + ": " : std::string()) + report.error.message);
-    return to_arrays(soup);
-  }, py::arg("path"), "reads OFF, OBJ, PLY or STL exactly as stored; returns (points, triangles)");
-  m.def("generate", [](const std::string& shape, int resolution) {
-    ReSy::Triangle_soup soup;
-    ReSy::Shape_info info;
-    ReSy::Shape_options options;
-    options.resolution = resolution;
-    if(const auto code = ReSy::generate_shape(shape, soup, info, options); code != ReSy::Error_code::OK)
-      raise(code, shape, "unknown shape or resolution outside [4, 4096]");
-    return to_arrays(soup);
-  }, py::arg("shape"), py::arg("resolution") = 32, "a canonical surface (klein-figure8, boy, mobius, ...); returns (points, triangles)");
+  m.def(
+      "read_soup",
+      [](const std::string& path) {
+        ReSy::Triangle_soup soup;
+        ReSy::Read_report report;
+        if(const auto code = ReSy::read_triangle_soup(path, soup, report); code != ReSy::Error_code::OK)
+          raise(code, path,
+                (report.error.line > 0 ? "line " + std::to_string(report.error.line) + ": " : std::string()) +
+                    report.error.message);
+        return to_arrays(soup);
+      },
+      py::arg("path"), "reads OFF, OBJ, PLY or STL exactly as stored; returns (points, triangles)");
+  m.def(
+      "generate",
+      [](const std::string& shape, int resolution) {
+        ReSy::Triangle_soup soup;
+        ReSy::Shape_info info;
+        ReSy::Shape_options options;
+        options.resolution = resolution;
+        if(const auto code = ReSy::generate_shape(shape, soup, info, options); code != ReSy::Error_code::OK)
+          raise(code, shape, "unknown shape or resolution outside [4, 4096]");
+        return to_arrays(soup);
+      },
+      py::arg("shape"), py::arg("resolution") = 32,
+      "a canonical surface (klein-figure8, boy, mobius, ...); returns (points, triangles)");
   m.def("shape_names", &ReSy::shape_names);
-  m.def("topology_report", [](const Points& p, const Triangles& t) { return report_dict(ReSy::compute_topology_report(*to_surface(p, t))); },
-        py::arg("points"), py::arg("triangles"), "the report of `resy info --json`: chi, orientability (from the double cover), seams, ...");
-  m.def("orient", [](const Points& p, const Triangles& t) {
-    const auto surface = to_surface(p, t);
-    ReSy::Section section;
-    const auto report = ReSy::orient_with_few_seams(surface->connectivity(), section);
-    py::dict d;
-    d["triangles"] = to_arrays(section.applied_to(surface->soup()))[1];
-    d["seam_edges_before"] = report.seam_edges_before;
-    d["seam_edges_after"] = report.seam_edges_after;
-    d["reversed_faces"] = report.reversed_faces;
-    return d;
-  }, py::arg("points"), py::arg("triangles"), "vertex orders with a short seam (nothing cut or welded)");
+  m.def(
+      "topology_report",
+      [](const Points& p, const Triangles& t) { return report_dict(ReSy::compute_topology_report(*to_surface(p, t))); },
+      py::arg("points"), py::arg("triangles"),
+      "the report of `resy info --json`: chi, orientability (from the double cover), seams, ...");
+  m.def(
+      "orient",
+      [](const Points& p, const Triangles& t) {
+        const auto surface = to_surface(p, t);
+        ReSy::Section section;
+        const auto report = ReSy::orient_with_few_seams(surface->connectivity(), section);
+        py::dict d;
+        d["triangles"] = to_arrays(section.applied_to(surface->soup()))[1];
+        d["seam_edges_before"] = report.seam_edges_before;
+        d["seam_edges_after"] = report.seam_edges_after;
+        d["reversed_faces"] = report.reversed_faces;
+        return d;
+      },
+      py::arg("points"), py::arg("triangles"), "vertex orders with a short seam (nothing cut or welded)");
   m.def("smoothest_field", &smoothest_field, py::arg("points"), py::arg("triangles"), py::arg("n") = 4,
         py::arg("weights") = "cotan", py::arg("boundary") = "free", py::arg("tolerance") = 1e-8,
         "the smoothest N-ReSy field: first direction per vertex (V,3), representatives, singularities");
-  m.def("designed_field", &designed_field, py::arg("points"), py::arg("triangles"), py::arg("elements"), py::arg("n") = 4,
-        py::arg("weights") = "cotan", py::arg("boundary") = "free",
-        "a designed field; elements: dicts {'vertex': v, 'direction': (x, y, z)} or {'vertex': v, 'index_numerator': k}");
+  m.def(
+      "designed_field", &designed_field, py::arg("points"), py::arg("triangles"), py::arg("elements"), py::arg("n") = 4,
+      py::arg("weights") = "cotan", py::arg("boundary") = "free",
+      "a designed field; elements: dicts {'vertex': v, 'direction': (x, y, z)} or {'vertex': v, 'index_numerator': k}");
   m.def("render", &render, py::arg("points"), py::arg("triangles"), py::arg("path"), py::arg("width") = 800,
-        py::arg("height") = 800, py::arg("seams") = true, py::arg("boundary") = true, py::arg("singularities") = py::none(),
-        py::arg("azimuth") = 30., py::arg("elevation") = 25.,
+        py::arg("height") = 800, py::arg("seams") = true, py::arg("boundary") = true,
+        py::arg("singularities") = py::none(), py::arg("azimuth") = 30., py::arg("elevation") = 25.,
         "a PNG with two-sided shading (orange/blue), the seam (green), boundary and singularity dots");
 }

@@ -41,7 +41,8 @@ std::string unique_suffix()
 
 } // namespace
 
-Atomic_file::Atomic_file(std::string path) : m_path(std::move(path))
+Atomic_file::Atomic_file(std::string path)
+  : m_path(std::move(path))
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -89,7 +90,8 @@ Error_code Atomic_file::commit(Error_detail* detail)
   std::filesystem::rename(m_temporary, m_target, ec);
   if(ec) {
     discard();
-    return internal::fail(Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot rename the written file into place: " + ec.message());
+    return internal::fail(Error_code::ERROR_CANNOT_WRITE_FILE, detail,
+                          "cannot rename the written file into place: " + ec.message());
   }
   m_done = true;
   return Error_code::OK;

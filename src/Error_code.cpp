@@ -18,7 +18,8 @@ const char* get_error_message(Error_code code)
   case Error_code::ERROR_EMPTY_MESH: return "the mesh has no faces";
   case Error_code::ERROR_SIZE_LIMIT: return "a count exceeds the reader's memory bound";
   case Error_code::ERROR_NON_MANIFOLD_EDGE: return "an edge has three or more faces (run 'resy repair' to split it)";
-  case Error_code::ERROR_NON_MANIFOLD_VERTEX: return "a vertex has several fans of faces (run 'resy repair' to split it)";
+  case Error_code::ERROR_NON_MANIFOLD_VERTEX:
+    return "a vertex has several fans of faces (run 'resy repair' to split it)";
   case Error_code::ERROR_CANNOT_WRITE_FILE: return "cannot write the output file";
   case Error_code::ERROR_INVALID_ARGUMENT: return "invalid argument";
   case Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM: return "the linear system could not be solved";

@@ -108,7 +108,8 @@ private:
     while(!m_stop) {
       if(m_active && !m_announced) {
         const auto generation = m_generation;
-        const auto deadline = m_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_delay));
+        const auto deadline =
+            m_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_delay));
         if(!m_wake.wait_until(lock, deadline, [&] { return m_stop || m_generation != generation; }))
           announce();
       } else
@@ -135,7 +136,9 @@ void progress(const std::string& what) { Progress::instance().begin(what); }
 
 void progress_end() { Progress::instance().end(); }
 
-Progress_silence::Progress_silence() : m_previous(Progress::instance().set_enabled(false)) {}
+Progress_silence::Progress_silence()
+  : m_previous(Progress::instance().set_enabled(false))
+{}
 
 Progress_silence::~Progress_silence() { Progress::instance().set_enabled(m_previous); }
 

@@ -91,7 +91,8 @@ ReSy::Error_code load_mesh(const std::string& path, ReSy::Triangle_soup& soup, R
     ReSy::Mesh_format format = ReSy::Mesh_format::UNKNOWN;
     if(!parse_stream_format(state().stream_format, format)) {
       report = ReSy::Read_report();
-      fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, "<stdin>", "a mesh read from standard input needs --format off|obj|ply|stl");
+      fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, "<stdin>",
+           "a mesh read from standard input needs --format off|obj|ply|stl");
       return ReSy::Error_code::ERROR_UNKNOWN_FORMAT;
     }
     const std::string data = read_standard_input();
@@ -115,7 +116,9 @@ bool make_cli_surface(ReSy::Triangle_soup soup, const std::string& name, std::sh
 {
   progress("building the surface of " + name);
   ReSy::Error_detail detail;
-  if(const auto error = ReSy::make_surface(std::move(soup), surface, requirements, &detail); error != ReSy::Error_code::OK) {
+  if(const auto error = ReSy::make_surface(std::move(soup), surface, requirements, &detail);
+     error != ReSy::Error_code::OK)
+  {
     exit_code = fail(error, name, detail.message);
     return false;
   }
@@ -145,8 +148,9 @@ bool load_surface(const std::string& path, std::shared_ptr<const ReSy::Surface>&
     ReSy::Repair_report local_repair;
     ReSy::Repair_report& r = repaired ? *repaired : local_repair;
     if(const auto error = ReSy::repair_triangle_soup(soup, r, load.repair_options); error != ReSy::Error_code::OK) {
-      exit_code = fail(error, name, error == ReSy::Error_code::ERROR_EMPTY_MESH ? "no triangle survives the repair"
-                                                                               : ReSy::get_error_message(error));
+      exit_code = fail(error, name,
+                       error == ReSy::Error_code::ERROR_EMPTY_MESH ? "no triangle survives the repair"
+                                                                   : ReSy::get_error_message(error));
       return false;
     }
     if(!r.is_unchanged() || report.dropped_degenerate_polygons > 0) {
@@ -293,8 +297,8 @@ void collect_paths(const po::variables_map& vm, const char* name, std::vector<st
 } // namespace
 
 bool parse(const std::vector<std::string>& args, const po::options_description& options,
-           const po::positional_options_description& positional, po::variables_map& vm,
-           const std::string& command, int& exit_code)
+           const po::positional_options_description& positional, po::variables_map& vm, const std::string& command,
+           int& exit_code)
 {
   Cli_state& s = state();
   s = Cli_state();
@@ -409,7 +413,8 @@ std::string diagnose(const ReSy::Topology_report& r)
   if(r.faces == 0)
     return "empty mesh";
   if(r.nonmanifold_edges > 0) {
-    s << "non-manifold: " << r.nonmanifold_edges << " edges have 3 or more faces, so no orientation double cover exists; "
+    s << "non-manifold: " << r.nonmanifold_edges
+      << " edges have 3 or more faces, so no orientation double cover exists; "
       << "run 'resy repair' to split them";
     return s.str();
   }
@@ -422,8 +427,10 @@ std::string diagnose(const ReSy::Topology_report& r)
   else
     s << "orientable and consistently oriented";
   if(r.nonmanifold_vertices > 0)
-    s << "; " << r.nonmanifold_vertices << " non-manifold vertices (their triangles form several fans: the topology counts "
-      << "each fan on its own, but fields need one tangent plane per vertex, so 'resy field' refuses them; 'resy repair', "
+    s << "; " << r.nonmanifold_vertices
+      << " non-manifold vertices (their triangles form several fans: the topology counts "
+      << "each fan on its own, but fields need one tangent plane per vertex, so 'resy field' refuses them; 'resy "
+         "repair', "
       << "or 'resy field --repair', splits them)";
   if(r.degenerate_faces > 0)
     s << "; " << r.degenerate_faces << " degenerate faces ('resy repair' drops them)";
@@ -432,7 +439,9 @@ std::string diagnose(const ReSy::Topology_report& r)
 
 std::string to_text(const ReSy::Topology_report& r)
 {
-  auto yes_no = [](ReSy::Tristate t) { return t == ReSy::Tristate::YES ? "yes" : t == ReSy::Tristate::NO ? "no" : "unknown"; };
+  auto yes_no = [](ReSy::Tristate t) {
+    return t == ReSy::Tristate::YES ? "yes" : t == ReSy::Tristate::NO ? "no" : "unknown";
+  };
   std::ostringstream s;
   s << "classification:       " << r.classification << "\n"
     << "vertices/edges/faces: " << r.vertices << " / " << r.edges << " / " << r.faces << "\n"
@@ -450,15 +459,16 @@ std::string to_text(const ReSy::Topology_report& r)
   if(components.size() > 1)
     for(std::size_t i = 0; i < std::min(components.size(), listed); ++i) {
       const auto& c = components[i];
-      s << "  component " << i << ": " << c.classification << " (chi " << c.euler_characteristic << ", "
-        << c.faces << " faces, " << c.boundary_loops << " boundary loops)\n";
+      s << "  component " << i << ": " << c.classification << " (chi " << c.euler_characteristic << ", " << c.faces
+        << " faces, " << c.boundary_loops << " boundary loops)\n";
     }
   if(components.size() > listed) {
     std::vector<std::pair<std::string, std::size_t>> kinds; // in order of first appearance
     std::size_t faces = 0;
     for(std::size_t i = listed; i < components.size(); ++i) {
       faces += components[i].faces;
-      auto it = std::find_if(kinds.begin(), kinds.end(), [&](const auto& k) { return k.first == components[i].classification; });
+      auto it = std::find_if(kinds.begin(), kinds.end(),
+                             [&](const auto& k) { return k.first == components[i].classification; });
       if(it == kinds.end())
         kinds.emplace_back(components[i].classification, 1);
       else

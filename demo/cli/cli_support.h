@@ -61,7 +61,7 @@ constexpr const char* standard_stream = "-";
 struct Load_options
 {
   ReSy::Read_options read;
-  bool repair = false;                ///< run `repair_triangle_soup()` on the soup before building the surface
+  bool repair = false; ///< run `repair_triangle_soup()` on the soup before building the surface
   ReSy::Repair_options repair_options;
 };
 
@@ -119,8 +119,8 @@ bool check_outputs(const std::vector<std::string>& inputs, const std::vector<std
  * (`resy export`'s edge groups may share one file: it writes them together).
  */
 bool parse(const std::vector<std::string>& args, const po::options_description& options,
-           const po::positional_options_description& positional, po::variables_map& vm,
-           const std::string& command, int& exit_code);
+           const po::positional_options_description& positional, po::variables_map& vm, const std::string& command,
+           int& exit_code);
 
 /// the topology report as JSON, with the keys of architecture.md section 4
 Json to_json(const ReSy::Topology_report& report);

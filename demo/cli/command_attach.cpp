@@ -15,12 +15,14 @@ namespace {
 
 void add_design_options(po::options_description& options)
 {
-  options.add_options()("keep", po::value<std::string>()->default_value("b"), "the side to keep: b (default: side a, the smaller, is replaced) or a")(
-    "collar", po::value<int>()->default_value(ReSy::Design_options().collar_rings), "rings around each glued loop that are relaxed")(
-    "iterations", po::value<int>()->default_value(ReSy::Design_options().relaxation_iterations), "relaxation steps")(
-    "control", "self-intersection control: shorten or reject steps that make a pair outside the allowed set")(
-    "allowed", po::value<std::string>(), "a file of input face ids that may intersect (besides the new part)")(
-    "no-count", "do not count intersecting pairs before and after");
+  options.add_options()("keep", po::value<std::string>()->default_value("b"),
+                        "the side to keep: b (default: side a, the smaller, is replaced) or a")(
+      "collar", po::value<int>()->default_value(ReSy::Design_options().collar_rings),
+      "rings around each glued loop that are relaxed")(
+      "iterations", po::value<int>()->default_value(ReSy::Design_options().relaxation_iterations), "relaxation steps")(
+      "control", "self-intersection control: shorten or reject steps that make a pair outside the allowed set")(
+      "allowed", po::value<std::string>(), "a file of input face ids that may intersect (besides the new part)")(
+      "no-count", "do not count intersecting pairs before and after");
 }
 
 bool read_design_options(const po::variables_map& vm, ReSy::Design_options& options, int& code)
@@ -44,11 +46,15 @@ int run_attach(const std::vector<std::string>& args)
 {
   po::options_description options("resy attach [MESH] --loop L [--loop L2] --part P -o OUT [options]");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "loop", po::value<std::vector<std::string>>(), "a separating loop (loop file); twice for a tube between two holes")(
-    "part", po::value<std::string>(), "disk, mobius, cross-cap, handle, cross-handle, klein-bottle (with two loops: handle or cross-handle, or tube)")(
-    "twisted", "two loops: glue the tube so that it reverses the orientation (a cross-handle)")(
-    "direction", po::value<std::string>()->default_value("best"), "one loop: best, forward or backward (the part's boundary along the loop)")(
-    "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json", "print one JSON object on stdout");
+      "loop", po::value<std::vector<std::string>>(),
+      "a separating loop (loop file); twice for a tube between two holes")(
+      "part", po::value<std::string>(),
+      "disk, mobius, cross-cap, handle, cross-handle, klein-bottle (with two loops: handle or cross-handle, or tube)")(
+      "twisted", "two loops: glue the tube so that it reverses the orientation (a cross-handle)")(
+      "direction", po::value<std::string>()->default_value("best"),
+      "one loop: best, forward or backward (the part's boundary along the loop)")(
+      "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json",
+                                                                              "print one JSON object on stdout");
   add_design_options(options);
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -70,7 +76,8 @@ int run_attach(const std::vector<std::string>& args)
   if(tube ? (part_name != "handle" && part_name != "cross-handle" && part_name != "crosshandle" && part_name != "tube")
           : !ReSy::part_kind_from_name(part_name, kind))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--part",
-                tube ? "with two loops the part is handle, cross-handle or tube" : "one of disk, mobius, cross-cap, handle, cross-handle, klein-bottle");
+                tube ? "with two loops the part is handle, cross-handle or tube"
+                     : "one of disk, mobius, cross-cap, handle, cross-handle, klein-bottle");
   ReSy::Design_options design;
   if(!read_design_options(vm, design, code))
     return code;
@@ -78,8 +85,9 @@ int run_attach(const std::vector<std::string>& args)
   const std::string direction = vm["direction"].as<std::string>();
   if(direction != "best" && direction != "forward" && direction != "backward")
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--direction", "best, forward or backward");
-  design.direction = direction == "forward" ? ReSy::Gluing_direction::FORWARD
-                     : direction == "backward" ? ReSy::Gluing_direction::BACKWARD : ReSy::Gluing_direction::BEST;
+  design.direction = direction == "forward"    ? ReSy::Gluing_direction::FORWARD
+                     : direction == "backward" ? ReSy::Gluing_direction::BACKWARD
+                                               : ReSy::Gluing_direction::BEST;
   std::vector<std::string> inputs{path};
   inputs.insert(inputs.end(), loop_paths.begin(), loop_paths.end());
   if(vm.count("allowed"))
@@ -97,8 +105,9 @@ int run_attach(const std::vector<std::string>& args)
   ReSy::Triangle_soup result;
   ReSy::Design_report report;
   ReSy::Error_detail detail;
-  const ReSy::Error_code status = tube ? ReSy::attach_tube(*surface, loops[0], loops[1], design, result, report, &detail)
-                                       : ReSy::attach_part(*surface, loops[0], kind, design, result, report, &detail);
+  const ReSy::Error_code status = tube
+                                      ? ReSy::attach_tube(*surface, loops[0], loops[1], design, result, report, &detail)
+                                      : ReSy::attach_part(*surface, loops[0], kind, design, result, report, &detail);
   if(status != ReSy::Error_code::OK)
     return fail(status, path.empty() ? builtin_mesh_name : path, detail.message);
   if(!design_cli::write_mesh(output, result, code))
@@ -113,13 +122,14 @@ int run_attach(const std::vector<std::string>& args)
     const Json r = design_cli::to_json(report);
     merge_into(j, r);
     print_json(j);
-  }
-  else
-    std::cout << report.part << " attached: " << design_cli::topology_change(report.before, report.after) << "\nwrote " << output << "\n";
+  } else
+    std::cout << report.part << " attached: " << design_cli::topology_change(report.before, report.after) << "\nwrote "
+              << output << "\n";
   return 0;
 }
 
-const Registration registration({"attach", "replace one side of a separating loop by a canonical part, or join two holes by a tube", run_attach});
+const Registration registration(
+    {"attach", "replace one side of a separating loop by a canonical part, or join two holes by a tube", run_attach});
 
 } // namespace
 } // namespace resy_cli

@@ -37,16 +37,11 @@ bool ends_with(const std::string& s, const std::string& suffix)
 const char* kind_name(ReSy::Cover_path_kind k)
 {
   switch(k) {
-  case ReSy::Cover_path_kind::GROUP:
-    return "group";
-  case ReSy::Cover_path_kind::CLOSING:
-    return "closing";
-  case ReSy::Cover_path_kind::LOOP:
-    return "loop";
-  case ReSy::Cover_path_kind::PARALLEL:
-    return "parallel";
-  case ReSy::Cover_path_kind::BOUNDARY:
-    return "boundary";
+  case ReSy::Cover_path_kind::GROUP: return "group";
+  case ReSy::Cover_path_kind::CLOSING: return "closing";
+  case ReSy::Cover_path_kind::LOOP: return "loop";
+  case ReSy::Cover_path_kind::PARALLEL: return "parallel";
+  case ReSy::Cover_path_kind::BOUNDARY: return "boundary";
   }
   return "?";
 }
@@ -62,10 +57,12 @@ const char* group_name(ReSy::Cover_group_kind k)
  * (faces from the visibility buffer), combined channel by channel. Shading is linear in the
  * intensity, so the result is the layer colours lit once.
  */
-ReSy::Error_code draw_picture(const std::string& path, const ReSy::Cover_layout& layout, int size, ReSy::Error_detail& detail)
+ReSy::Error_code draw_picture(const std::string& path, const ReSy::Cover_layout& layout, int size,
+                              ReSy::Error_detail& detail)
 {
   std::shared_ptr<const ReSy::Surface> surface;
-  if(const auto e = ReSy::make_surface(layout.soup, surface, ReSy::Surface_requirements(), &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::make_surface(layout.soup, surface, ReSy::Surface_requirements(), &detail);
+     e != ReSy::Error_code::OK)
     return e;
   const ReSy::Section section = ReSy::display_section(*surface);
   ReSy::Render_options options;
@@ -95,8 +92,14 @@ Json cut_json(const ReSy::Cover_cut_graph& cut)
 {
   Json paths = Json::array();
   for(const auto& p : cut.paths)
-    paths.push_back({{"kind", kind_name(p.kind)}, {"edges", p.edges.size()}, {"closed", p.closed}, {"one_sided", p.one_sided},
-                     {"group", p.group}, {"jump", p.jump}, {"transpositions", p.transpositions}, {"fixed_sheets", p.fixed_sheets},
+    paths.push_back({{"kind", kind_name(p.kind)},
+                     {"edges", p.edges.size()},
+                     {"closed", p.closed},
+                     {"one_sided", p.one_sided},
+                     {"group", p.group},
+                     {"jump", p.jump},
+                     {"transpositions", p.transpositions},
+                     {"fixed_sheets", p.fixed_sheets},
                      {"longest_cycle", p.longest_cycle}});
   return paths;
 }
@@ -109,15 +112,20 @@ Json report_json(const ReSy::Surface& base, const ReSy::Branched_cover& cover, c
   j["n"] = cover.n;
   j["base"] = to_json(ReSy::compute_topology_report(base));
   j["cover"] = to_json(cover.topology);
-  j["riemann_hurwitz"] = {{"predicted", rh.predicted}, {"branching", rh.branching},   {"holds", rh.holds},
-                          {"measured", rh.measured},   {"branch_points", rh.branch_points}, {"lifts_hold", rh.lifts_hold}};
+  j["riemann_hurwitz"] = {
+      {"predicted", rh.predicted}, {"branching", rh.branching},         {"holds", rh.holds},
+      {"measured", rh.measured},   {"branch_points", rh.branch_points}, {"lifts_hold", rh.lifts_hold}};
   j["refined_edges"] = cover.base.split_edges;
   j["layout"] = layout_name;
   j["cut_paths"] = cut_json(cut);
   Json groups = Json::array();
   for(const auto& g : cut.groups)
-    groups.push_back({{"kind", group_name(g.kind)}, {"cones", g.cones}, {"index_numerators", g.numerators}, {"paths", g.paths},
-                      {"polygon", g.polygon}, {"inside_faces", g.inside_faces}});
+    groups.push_back({{"kind", group_name(g.kind)},
+                      {"cones", g.cones},
+                      {"index_numerators", g.numerators},
+                      {"paths", g.paths},
+                      {"polygon", g.polygon},
+                      {"inside_faces", g.inside_faces}});
   j["groups"] = groups;
   j["ungrouped"] = cut.ungrouped;
   j["generator_loops"] = cut.generator_loops;
@@ -129,12 +137,17 @@ Json report_json(const ReSy::Surface& base, const ReSy::Branched_cover& cover, c
   j["docking_stations"] = layout.stations.size();
   Json stations = Json::array();
   for(const auto& s : layout.stations)
-    stations.push_back({{"layers", s.layers}, {"holes", s.holes}, {"euler_characteristic", s.euler_characteristic},
-                        {"orientable", s.orientable}, {"genus", s.genus}, {"faces", s.faces}});
+    stations.push_back({{"layers", s.layers},
+                        {"holes", s.holes},
+                        {"euler_characteristic", s.euler_characteristic},
+                        {"orientable", s.orientable},
+                        {"genus", s.genus},
+                        {"faces", s.faces}});
   j["stations"] = stations;
   j["layout_topology"] = to_json(layout.topology);
   j["matches_cover"] = layout.matches_cover;
-  j["self_intersecting_pairs"] = layout.self_intersections_counted ? Json(layout.self_intersecting_pairs) : Json(nullptr);
+  j["self_intersecting_pairs"] =
+      layout.self_intersections_counted ? Json(layout.self_intersecting_pairs) : Json(nullptr);
   return j;
 }
 
@@ -149,9 +162,12 @@ int check_arguments(const po::variables_map& vm, const std::string& path, ReSy::
   else if(name == "pairwise")
     kind = ReSy::Cover_layout_kind::PAIRWISE;
   else
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--layout", "must be coincident, docking or pairwise, not '" + name + "'");
-  if(vm.count("symmetry") && (vm["symmetry"].as<int>() < 1 || vm["symmetry"].as<int>() > ReSy::Field_options::max_symmetry))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N", "must be in [1, " + std::to_string(ReSy::Field_options::max_symmetry) + "]");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--layout",
+                "must be coincident, docking or pairwise, not '" + name + "'");
+  if(vm.count("symmetry") &&
+     (vm["symmetry"].as<int>() < 1 || vm["symmetry"].as<int>() > ReSy::Field_options::max_symmetry))
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N",
+                "must be in [1, " + std::to_string(ReSy::Field_options::max_symmetry) + "]");
   if(!std::isfinite(vm["offset"].as<double>()))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--offset", "must be a finite number");
   if(!(vm["spacing"].as<double>() >= 0. && std::isfinite(vm["spacing"].as<double>())))
@@ -165,10 +181,12 @@ int check_arguments(const po::variables_map& vm, const std::string& path, ReSy::
         return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, out, "the output would overwrite an input");
       const bool output = std::string(key) == "output";
       if(output ? !ends_with(out, ".obj") && !ends_with(out, ".ply") : !ends_with(out, ".png"))
-        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out, output ? "the cover is written as .obj or .ply" : "the picture is written as .png");
+        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out,
+                    output ? "the cover is written as .obj or .ply" : "the picture is written as .png");
     }
   if(vm.count("output") && vm.count("picture") && vm["output"].as<std::string>() == vm["picture"].as<std::string>())
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(), "--output and --picture are the same file");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(),
+                "--output and --picture are the same file");
   return 0;
 }
 
@@ -176,16 +194,18 @@ int run_cover(const std::vector<std::string>& args)
 {
   po::options_description options("resy cover [MESH] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "field", po::value<std::string>(), "a field file written by resy field (instead of the smoothest field)")(
-    "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
-    "layout", po::value<std::string>()->default_value("coincident"), "coincident, docking or pairwise")(
-    "offset", po::value<double>()->default_value(0.), "coincident: move layer i by i * D along the section normal")(
-    "spacing", po::value<double>()->default_value(0.), "docking, pairwise: distance between layers (0: automatic)")(
-    "output,o", po::value<std::string>(), "write the layout (.obj with a group per layer and a .mtl, or .ply with face colours)")(
-    "picture", po::value<std::string>(), "draw the layout with one colour per layer (.png)")(
-    "size", po::value<int>()->default_value(800), "picture size in pixels")(
-    "no-self-intersections", "do not count the intersecting triangle pairs of the layout")(
-    "no-refine", "refuse (instead of splitting) edges whose two ends are branch points")("json", "print one JSON object on stdout");
+      "field", po::value<std::string>(), "a field file written by resy field (instead of the smoothest field)")(
+      "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
+      "layout", po::value<std::string>()->default_value("coincident"), "coincident, docking or pairwise")(
+      "offset", po::value<double>()->default_value(0.), "coincident: move layer i by i * D along the section normal")(
+      "spacing", po::value<double>()->default_value(0.), "docking, pairwise: distance between layers (0: automatic)")(
+      "output,o", po::value<std::string>(),
+      "write the layout (.obj with a group per layer and a .mtl, or .ply with face colours)")(
+      "picture", po::value<std::string>(), "draw the layout with one colour per layer (.png)")(
+      "size", po::value<int>()->default_value(800),
+      "picture size in pixels")("no-self-intersections", "do not count the intersecting triangle pairs of the layout")(
+      "no-refine", "refuse (instead of splitting) edges whose two ends are branch points")(
+      "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -219,7 +239,8 @@ int run_cover(const std::vector<std::string>& args)
   ReSy::Cover_options cover_options;
   cover_options.refine_adjacent_branch_points = !vm.count("no-refine");
   ReSy::Branched_cover cover;
-  if(const auto e = ReSy::compute_branched_cover(surface->surface_pointer(), matchings, cover, cover_options, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::compute_branched_cover(surface->surface_pointer(), matchings, cover, cover_options, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, mesh_name, detail.message);
   const double seconds_cover = seconds_since(clock);
   clock = Clock::now();
@@ -235,14 +256,16 @@ int run_cover(const std::vector<std::string>& args)
     return fail(e, mesh_name, detail.message + "; nothing written");
   const double seconds_layout = seconds_since(clock);
   if(vm.count("output"))
-    if(const auto e = ReSy::write_cover_layout(vm["output"].as<std::string>(), layout, &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_cover_layout(vm["output"].as<std::string>(), layout, &detail);
+       e != ReSy::Error_code::OK)
       return fail(e, vm["output"].as<std::string>(), detail.message);
   if(vm.count("picture"))
-    if(const auto e = draw_picture(vm["picture"].as<std::string>(), layout, vm["size"].as<int>(), detail); e != ReSy::Error_code::OK)
+    if(const auto e = draw_picture(vm["picture"].as<std::string>(), layout, vm["size"].as<int>(), detail);
+       e != ReSy::Error_code::OK)
       return fail(e, vm["picture"].as<std::string>(), detail.message);
   if(!cover.riemann_hurwitz.holds)
-    std::cerr << "resy cover: warning: Riemann-Hurwitz does not hold (predicted " << cover.riemann_hurwitz.predicted << ", measured "
-              << cover.riemann_hurwitz.measured << ")\n";
+    std::cerr << "resy cover: warning: Riemann-Hurwitz does not hold (predicted " << cover.riemann_hurwitz.predicted
+              << ", measured " << cover.riemann_hurwitz.measured << ")\n";
   if(vm.count("json")) {
     Json j = report_json(surface->surface(), cover, cut, layout, vm["layout"].as<std::string>());
     j["mesh"] = mesh_name;
@@ -257,17 +280,22 @@ int run_cover(const std::vector<std::string>& args)
     print_json(j);
   } else {
     const ReSy::Riemann_hurwitz& rh = cover.riemann_hurwitz;
-    std::cout << "mesh:      " << mesh_name << " (chi " << matchings.euler_characteristic << "), N = " << cover.n << ", field " << source << "\n"
-              << "cover:     " << cover.topology.classification << ", chi " << cover.topology.euler_characteristic << " ("
-              << (rh.holds ? "=" : "!=") << " Riemann-Hurwitz " << rh.predicted << ", " << rh.branch_points << " branch points)\n"
-              << "cut graph: " << cut.groups.size() << " groups, " << cut.paths.size() << " paths, " << cut.essential_loops << " loops\n"
-              << "layout:    " << vm["layout"].as<std::string>() << ", " << layout.tubes.size() << " tubes, " << layout.stations.size()
-              << " docking stations, " << (layout.matches_cover ? "same surface as the cover" : "NOT the cover") << "\n";
+    std::cout << "mesh:      " << mesh_name << " (chi " << matchings.euler_characteristic << "), N = " << cover.n
+              << ", field " << source << "\n"
+              << "cover:     " << cover.topology.classification << ", chi " << cover.topology.euler_characteristic
+              << " (" << (rh.holds ? "=" : "!=") << " Riemann-Hurwitz " << rh.predicted << ", " << rh.branch_points
+              << " branch points)\n"
+              << "cut graph: " << cut.groups.size() << " groups, " << cut.paths.size() << " paths, "
+              << cut.essential_loops << " loops\n"
+              << "layout:    " << vm["layout"].as<std::string>() << ", " << layout.tubes.size() << " tubes, "
+              << layout.stations.size() << " docking stations, "
+              << (layout.matches_cover ? "same surface as the cover" : "NOT the cover") << "\n";
   }
   return 0;
 }
 
-const Registration registration({"cover", "branched covering space of a field: layers, tubes, docking stations", run_cover});
+const Registration registration({"cover", "branched covering space of a field: layers, tubes, docking stations",
+                                 run_cover});
 
 } // namespace
 } // namespace resy_cli

@@ -15,11 +15,13 @@ int run_cut_handle(const std::vector<std::string>& args)
 {
   po::options_description options("resy cut-handle [MESH] --loop L -o OUT [options]");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "loop", po::value<std::string>(), "a two-sided non-separating loop (loop file)")(
-    "collar", po::value<int>()->default_value(ReSy::Design_options().collar_rings), "rings around each cap that are relaxed")(
-    "iterations", po::value<int>()->default_value(ReSy::Design_options().relaxation_iterations), "relaxation steps")(
-    "control", "self-intersection control on the relaxation")("no-count", "do not count intersecting pairs")(
-    "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json", "print one JSON object on stdout");
+      "loop", po::value<std::string>(), "a two-sided non-separating loop (loop file)")(
+      "collar", po::value<int>()->default_value(ReSy::Design_options().collar_rings),
+      "rings around each cap that are relaxed")(
+      "iterations", po::value<int>()->default_value(ReSy::Design_options().relaxation_iterations), "relaxation steps")(
+      "control", "self-intersection control on the relaxation")("no-count", "do not count intersecting pairs")(
+      "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json",
+                                                                              "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -30,7 +32,8 @@ int run_cut_handle(const std::vector<std::string>& args)
     std::cerr << "resy cut-handle: --loop and --output are required\n" << options;
     return usage_exit_code;
   }
-  const std::string path = vm["mesh"].as<std::string>(), output = vm["output"].as<std::string>(), loop_path = vm["loop"].as<std::string>();
+  const std::string path = vm["mesh"].as<std::string>(), output = vm["output"].as<std::string>(),
+                    loop_path = vm["loop"].as<std::string>();
   if(!design_cli::check_mesh_output(output, {path, loop_path}, code))
     return code;
   ReSy::Design_options design;
@@ -48,7 +51,8 @@ int run_cut_handle(const std::vector<std::string>& args)
   ReSy::Triangle_soup result;
   ReSy::Design_report report;
   ReSy::Error_detail detail;
-  if(const auto status = ReSy::cut_handle(*surface, loop, design, result, report, &detail); status != ReSy::Error_code::OK)
+  if(const auto status = ReSy::cut_handle(*surface, loop, design, result, report, &detail);
+     status != ReSy::Error_code::OK)
     return fail(status, path.empty() ? builtin_mesh_name : path, detail.message);
   if(!design_cli::write_mesh(output, result, code))
     return code;
@@ -60,13 +64,15 @@ int run_cut_handle(const std::vector<std::string>& args)
     const Json r = design_cli::to_json(report);
     merge_into(j, r);
     print_json(j);
-  }
-  else
-    std::cout << "handle cut: " << design_cli::topology_change(report.before, report.after) << "\nwrote " << output << "\n";
+  } else
+    std::cout << "handle cut: " << design_cli::topology_change(report.before, report.after) << "\nwrote " << output
+              << "\n";
   return 0;
 }
 
-const Registration registration({"cut-handle", "cut a two-sided non-separating loop and cap both sides (handle removal)", run_cut_handle});
+const Registration registration({"cut-handle",
+                                 "cut a two-sided non-separating loop and cap both sides (handle removal)",
+                                 run_cut_handle});
 
 } // namespace
 } // namespace resy_cli

@@ -109,7 +109,8 @@ std::string row(const std::string& name, const std::string& value, const std::st
 
 std::string figure(const std::string& file, const std::string& caption)
 {
-  return "<figure><img src=\"" + file + "\" alt=\"" + escape_html(caption) + "\"><figcaption>" + caption + "</figcaption></figure>\n";
+  return "<figure><img src=\"" + file + "\" alt=\"" + escape_html(caption) + "\"><figcaption>" + caption +
+         "</figcaption></figure>\n";
 }
 
 void Demo_run::record(const std::string& key, const Stage_result& r, bool optional)
@@ -196,7 +197,8 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
     return;
   }
   // 2. Orientation: a short seam instead of the stored one. The rest works on the oriented copy.
-  const auto orientation = run_stage("orientation with a short seam", "orient", with(mesh, {"--json", "-o", in_out("oriented.off")}));
+  const auto orientation =
+      run_stage("orientation with a short seam", "orient", with(mesh, {"--json", "-o", in_out("oriented.off")}));
   run.record("orientation", orientation);
   field_mesh = orientation.exit_code == 0 ? in_out("oriented.off") : mesh;
   // 3. Fields: the smoothest N-ReSy field and, where the tool has it, the curvature-aligned one.
@@ -210,48 +212,60 @@ void run_pipeline(const Demo_settings& settings, Demo_run& run, std::string& fie
     std::cerr << "resy demo: [skip] curvature-aligned field (principal directions need an even N)\n";
     run.skip("curvature_field", "principal directions are a 2-field: resy field --method curvature needs an even N");
   } else if(have_field && command_help("field").find("curvature") != std::string::npos) {
-    curvature = run_stage("curvature-aligned " + N + "-ReSy field", "field",
-                          with(field_mesh, {"--json", "-N", N, "--method", "curvature", "-o", in_out("field_curvature.txt")}));
+    curvature =
+        run_stage("curvature-aligned " + N + "-ReSy field", "field",
+                  with(field_mesh, {"--json", "-N", N, "--method", "curvature", "-o", in_out("field_curvature.txt")}));
     run.record("curvature_field", curvature);
   } else if(have_field)
     std::cerr << "resy demo: [skip] curvature-aligned field (not available in this build)\n";
   // 4. Field topology: streamlines and separatrices, where the tool has them.
   if(have_field)
-    run.record("streamlines", run_stage("streamlines and separatrices", "streamlines",
-                                        with(field_mesh, {"--json", "--field", in_out("field_smooth.txt"), "-o",
-                                                          in_out("streamlines.obj"), "--separatrices", in_out("separatrices.obj")})));
+    run.record("streamlines",
+               run_stage("streamlines and separatrices", "streamlines",
+                         with(field_mesh, {"--json", "--field", in_out("field_smooth.txt"), "-o",
+                                           in_out("streamlines.obj"), "--separatrices", in_out("separatrices.obj")})));
   // 5. Pictures, with the chosen axis up.
-  auto picture = [&](const std::string& key, const std::string& file, const std::string& caption, std::vector<std::string> extra) {
-    std::vector<std::string> a = with(field_mesh, {"--json", "-o", in_out(file), "--size", settings.size, "--up", settings.up});
+  auto picture = [&](const std::string& key, const std::string& file, const std::string& caption,
+                     std::vector<std::string> extra) {
+    std::vector<std::string> a =
+        with(field_mesh, {"--json", "-o", in_out(file), "--size", settings.size, "--up", settings.up});
     a.insert(a.end(), extra.begin(), extra.end());
     const auto r = run_stage("picture: " + file, "render", a);
     run.record(key, r);
     if(r.ran && r.exit_code == 0)
       run.pictures.emplace_back(file, caption);
   };
-  picture("picture_surface", "surface.png",
-          "The surface with two-sided shading: orange is the side the shown copy of each triangle faces, blue the other. "
-          "On a one-sided surface both colours appear and meet at the seam (green); black lines are boundary edges.",
-          {"--seams", "--boundary"});
-  picture("picture_surface_back", "surface_back.png", "The same from the opposite side.", {"--seams", "--boundary", "--view", "210,-25"});
+  picture(
+      "picture_surface", "surface.png",
+      "The surface with two-sided shading: orange is the side the shown copy of each triangle faces, blue the other. "
+      "On a one-sided surface both colours appear and meet at the seam (green); black lines are boundary edges.",
+      {"--seams", "--boundary"});
+  picture("picture_surface_back", "surface_back.png", "The same from the opposite side.",
+          {"--seams", "--boundary", "--view", "210,-25"});
   if(!have_field)
     return;
   picture("picture_field", "field.png",
-          "Evenly spaced streamlines of the smoothest " + N + "-ReSy field, with its singularities: red dots have positive index, "
-          "blue dots negative; the dot size grows with |index|. Lines cross the seam without a kink: the field does not see it.",
+          "Evenly spaced streamlines of the smoothest " + N +
+              "-ReSy field, with its singularities: red dots have positive index, "
+              "blue dots negative; the dot size grows with |index|. Lines cross the seam without a kink: the field "
+              "does not see it.",
           {"--field", in_out("field_smooth.txt"), "-N", N, "--streamlines", "--singularities", "--seams"});
-  picture("picture_lic", "field_lic.png", "Line integral convolution of the same field: the texture is smeared along the field's directions.",
+  picture("picture_lic", "field_lic.png",
+          "Line integral convolution of the same field: the texture is smeared along the field's directions.",
           {"--field", in_out("field_smooth.txt"), "-N", N, "--lic", "--singularities"});
   if(curvature.ran && curvature.exit_code == 0)
-    picture("picture_curvature", "field_curvature.png", "Streamlines of the curvature-aligned field and its singularities.",
+    picture("picture_curvature", "field_curvature.png",
+            "Streamlines of the curvature-aligned field and its singularities.",
             {"--field", in_out("field_curvature.txt"), "-N", N, "--streamlines", "--singularities"});
-  const auto hatch = run_stage("pen-and-ink hatching", "hatch",
-                               with(field_mesh, {"--json", "--field", in_out("field_smooth.txt"), "-N", N, "-o", in_out("hatching.svg"),
-                                                 "--preview", in_out("hatching.png"), "--size", settings.size, "--up", settings.up}));
+  const auto hatch = run_stage(
+      "pen-and-ink hatching", "hatch",
+      with(field_mesh, {"--json", "--field", in_out("field_smooth.txt"), "-N", N, "-o", in_out("hatching.svg"),
+                        "--preview", in_out("hatching.png"), "--size", settings.size, "--up", settings.up}));
   run.record("hatching", hatch);
   if(hatch.ran && hatch.exit_code == 0)
-    run.pictures.emplace_back("hatching.svg", "Pen-and-ink illustration: hatching strokes along the field, denser where the surface is "
-                                              "darker, with silhouettes and hidden lines removed (SVG, prints crisp).");
+    run.pictures.emplace_back("hatching.svg",
+                              "Pen-and-ink illustration: hatching strokes along the field, denser where the surface is "
+                              "darker, with silhouettes and hidden lines removed (SVG, prints crisp).");
   // 6.-8. Optional stages on the field: map, quads, synthesis, cover, viewer (demo_stages_extra.cpp).
   run_extra_stages(settings, run, field_mesh);
 }
@@ -275,25 +289,32 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
   const std::string N = std::to_string(n);
   const bool poincare_hopf = report.value("poincare_hopf_holds", false);
   std::ostringstream html;
-  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ReSy demo: " << escape_html(number(t["classification"]))
+  html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>ReSy demo: "
+       << escape_html(number(t["classification"]))
        << "</title>\n<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}"
-          "figure{display:inline-block;width:48%;margin:0 1% 1.5em 0;vertical-align:top}figure img{width:100%;border:1px solid #ddd}"
-          "figcaption{font-size:90%;color:#444}table{border-collapse:collapse;margin:1em 0}th,td{border-bottom:1px solid #ddd;"
-          "padding:.3em .8em;text-align:left;vertical-align:top}th{white-space:nowrap}td:last-child{color:#555;font-size:90%}"
+          "figure{display:inline-block;width:48%;margin:0 1% 1.5em 0;vertical-align:top}figure "
+          "img{width:100%;border:1px solid #ddd}"
+          "figcaption{font-size:90%;color:#444}table{border-collapse:collapse;margin:1em 0}th,td{border-bottom:1px "
+          "solid #ddd;"
+          "padding:.3em "
+          ".8em;text-align:left;vertical-align:top}th{white-space:nowrap}td:last-child{color:#555;font-size:90%}"
           ".ok{color:#070}.bad{color:#a00}</style></head><body>\n";
   html << "<h1>ReSy demo: " << escape_html(number(t["classification"])) << "</h1>\n<p>Input: <code>"
-       << escape_html(report["mesh"].get<std::string>()) << "</code>. " << escape_html(report["summary"].get<std::string>()) << "</p>\n";
+       << escape_html(report["mesh"].get<std::string>()) << "</code>. "
+       << escape_html(report["summary"].get<std::string>()) << "</p>\n";
   if(report.contains("field_mesh"))
-    html << "<p>Fields, streamlines and pictures belong to <code>" << escape_html(report["field_mesh"].get<std::string>())
-         << "</code> (their files are bound to it by its fingerprint). Pictures are drawn with " << escape_html(settings.up)
-         << " up (" << escape_html(settings.up_reason) << ").</p>\n";
+    html << "<p>Fields, streamlines and pictures belong to <code>"
+         << escape_html(report["field_mesh"].get<std::string>())
+         << "</code> (their files are bound to it by its fingerprint). Pictures are drawn with "
+         << escape_html(settings.up) << " up (" << escape_html(settings.up_reason) << ").</p>\n";
   if(!run.failed.empty() || !run.failed_optional.empty()) {
     html << "<h2 class=\"bad\">Stages that failed</h2>\n<ul class=\"bad\" id=\"failed-stages\">\n";
     for(const auto* keys : {&run.failed, &run.failed_optional})
       for(const auto& key : *keys) {
         const Json& s = stages[key];
         html << "<li><b>" << escape_html(key) << "</b>" << (keys == &run.failed ? "" : " (optional)") << " (exit code "
-             << s.value("exit_code", 0) << "): " << escape_html(s.value("message", std::string("see report.json"))) << "</li>\n";
+             << s.value("exit_code", 0) << "): " << escape_html(s.value("message", std::string("see report.json")))
+             << "</li>\n";
       }
     html << "</ul>\n";
   }
@@ -302,28 +323,36 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
     html << figure(file, caption);
   if(stages.contains("topology") && !stages["topology"].value("failed", false))
     html << "<h2>Topology</h2>\n<table>\n"
-         << row("classification", number(t["classification"]), "the surface's name in the classification of compact surfaces")
+         << row("classification", number(t["classification"]),
+                "the surface's name in the classification of compact surfaces")
          << row("Euler characteristic", number(t["euler_characteristic"]), "&chi; = V &minus; E + F")
          << row("orientable", number(t["orientable"]),
-                "decided on the orientation double cover (each triangle twice, once per vertex order): orientable exactly when the "
+                "decided on the orientation double cover (each triangle twice, once per vertex order): orientable "
+                "exactly when the "
                 "cover falls apart into two copies; independent of how the triangles were stored")
-         << row("vertices / edges / faces", number(t["vertices"]) + " / " + number(t["edges"]) + " / " + number(t["faces"]), "")
-         << row("components", number(t["components"]), "")
-         << row("boundary loops", number(t["boundary_loops"]), "")
-         << row("seam edges as stored", number(t["seam_edges"]), "edges whose two triangles traverse them in the same direction")
-         << row("non-manifold edges / vertices", number(t["nonmanifold_edges"]) + " / " + number(t["nonmanifold_vertices"]),
+         << row("vertices / edges / faces",
+                number(t["vertices"]) + " / " + number(t["edges"]) + " / " + number(t["faces"]), "")
+         << row("components", number(t["components"]), "") << row("boundary loops", number(t["boundary_loops"]), "")
+         << row("seam edges as stored", number(t["seam_edges"]),
+                "edges whose two triangles traverse them in the same direction")
+         << row("non-manifold edges / vertices",
+                number(t["nonmanifold_edges"]) + " / " + number(t["nonmanifold_vertices"]),
                 "edges with three or more triangles have no double cover, vertices with several fans no tangent plane "
                 "('resy repair' or 'resy demo --repair' splits them)")
          << row("self-intersecting pairs", number(t["self_intersecting_pairs"]),
-                "pairs of triangles sharing no vertex that intersect, by exact predicates; embedded: " + number(t["embedded"]))
+                "pairs of triangles sharing no vertex that intersect, by exact predicates; embedded: " +
+                    number(t["embedded"]))
          << row("diagnosis", number(t["diagnosis"]), "") << "</table>\n";
   if(run.succeeded("orientation")) {
     const Json& o = stages["orientation"];
     html << "<h2>Orientation</h2>\n<table>\n"
          << row("seam edges", number(o["seam_edges_before"]) + " stored -> " + number(o["seam_edges_after"]),
-                "a <em>section</em> picks one copy of each triangle; the seam is where the picked copies are not neighbours in the "
-                "cover. Orientable surfaces get no seam; a non-orientable one keeps one that no choice removes. Nothing is cut.")
-         << row("reversed triangles", number(o["reversed_faces"]), "written to oriented.off with their vertex order reversed")
+                "a <em>section</em> picks one copy of each triangle; the seam is where the picked copies are not "
+                "neighbours in the "
+                "cover. Orientable surfaces get no seam; a non-orientable one keeps one that no choice removes. "
+                "Nothing is cut.")
+         << row("reversed triangles", number(o["reversed_faces"]),
+                "written to oriented.off with their vertex order reversed")
          << "</table>\n";
   }
   if(run.succeeded("smoothest_field")) {
@@ -333,22 +362,31 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
     if(f.contains("component_eigenvalues") && f["component_eigenvalues"].size() > 1)
       for(const auto& lambda : f["component_eigenvalues"])
         per_component += (per_component.empty() ? "per component: " : ", ") + number(lambda);
-    html << "<h2>The smoothest " << N << "-ReSy field</h2>\n<p>An N-ReSy field assigns to every point N directions that form a "
-         << "regular star; it needs no orientation, so it lives on one-sided surfaces. It is stored as one value per vertex in the "
-         << "frame of one lift of the vertex to the double cover, and transported across a seam by a rotation composed with a "
-         << "reflection. A <em>singularity</em> is a triangle around which the directions turn by k/N of a full turn: its index is "
-         << "k/N with the integer k computed exactly. Poincar&eacute;&ndash;Hopf: the indices add up to &chi;, so the numerators add "
+    html << "<h2>The smoothest " << N
+         << "-ReSy field</h2>\n<p>An N-ReSy field assigns to every point N directions that form a "
+         << "regular star; it needs no orientation, so it lives on one-sided surfaces. It is stored as one value per "
+            "vertex in the "
+         << "frame of one lift of the vertex to the double cover, and transported across a seam by a rotation composed "
+            "with a "
+         << "reflection. A <em>singularity</em> is a triangle around which the directions turn by k/N of a full turn: "
+            "its index is "
+         << "k/N with the integer k computed exactly. Poincar&eacute;&ndash;Hopf: the indices add up to &chi;, so the "
+            "numerators add "
          << "up to N&chi;.</p>\n<table>\n"
          << row("singularities", std::to_string(f["singularities"].size()), "triangles with nonzero index")
          << row("index numerators sum", number(f["index_sum_numerator"]),
-                std::string("<span class=\"") + (poincare_hopf ? "ok\">= N&chi;: Poincar&eacute;&ndash;Hopf holds" : "bad\">differs from N&chi;") + "</span>")
+                std::string("<span class=\"") +
+                    (poincare_hopf ? "ok\">= N&chi;: Poincar&eacute;&ndash;Hopf holds" : "bad\">differs from N&chi;") +
+                    "</span>")
          << "<tr id=\"smallest-eigenvalue\"><th>smallest eigenvalue</th><td data-value=\""
          << (std::isfinite(smallest) ? Json(smallest).dump() : std::string("null")) << "\">"
          << escape_html(number(std::isfinite(smallest) ? Json(smallest) : Json(nullptr))) << "</td><td>"
          << "of the connection Laplacian, the energy of the smoothest field: 0 only for a parallel field"
-         << (per_component.empty() ? std::string() : "; " + escape_html(per_component) + " (each component has its own field)")
+         << (per_component.empty() ? std::string()
+                                   : "; " + escape_html(per_component) + " (each component has its own field)")
          << "</td></tr>\n"
-         << row("solver", number(f["iterations"]) + " iterations, residual " + number(f["residual"]), "inverse iteration on one factorization")
+         << row("solver", number(f["iterations"]) + " iterations, residual " + number(f["residual"]),
+                "inverse iteration on one factorization")
          << row("time", number(f["seconds"]) + " s", "") << "</table>\n";
   }
   html << extra_html_sections(run, settings);
@@ -356,8 +394,8 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
   std::vector<std::string> files;
   std::error_code ec;
   for(const auto& entry : std::filesystem::directory_iterator(settings.out, ec))
-    if(entry.is_regular_file() && entry.path().filename().string()[0] != '.' && entry.path().filename() != "index.html" &&
-       entry.path().filename() != "report.json")
+    if(entry.is_regular_file() && entry.path().filename().string()[0] != '.' &&
+       entry.path().filename() != "index.html" && entry.path().filename() != "report.json")
       files.push_back(entry.path().filename().string());
   std::sort(files.begin(), files.end());
   for(const auto& file : files)
@@ -373,25 +411,28 @@ std::string summary_line(const Demo_run& run, const Demo_settings& settings, Jso
   const Json t = stages.contains("topology") ? stages["topology"] : Json::object();
   std::ostringstream summary;
   summary << "resy demo: " << number(t["classification"]) << " (chi " << number(t["euler_characteristic"]) << ", "
-          << (t["orientable"].is_boolean() ? (t["orientable"].get<bool>() ? "orientable" : "non-orientable") : "orientability unknown")
+          << (t["orientable"].is_boolean() ? (t["orientable"].get<bool>() ? "orientable" : "non-orientable")
+                                           : "orientability unknown")
           << ")";
   if(run.succeeded("orientation"))
-    summary << ", seam " << number(stages["orientation"]["seam_edges_before"]) << " -> " << number(stages["orientation"]["seam_edges_after"])
-            << " edges";
+    summary << ", seam " << number(stages["orientation"]["seam_edges_before"]) << " -> "
+            << number(stages["orientation"]["seam_edges_after"]) << " edges";
   if(run.succeeded("smoothest_field")) {
     const Json& f = stages["smoothest_field"];
     const long sum = f.value("index_sum_numerator", 0L), chi = f.value("euler_characteristic", 0L);
     const long turning = f.value("boundary_turning_sum", 0L);
     const bool poincare_hopf = sum == settings.n * chi + turning;
-    summary << ", " << settings.n << "-ReSy field with " << f["singularities"].size() << " singularities (index numerators sum to " << sum
-            << (poincare_hopf ? " = N chi" : " != N chi") << (turning != 0 ? " + boundary turning" : "") << ")";
+    summary << ", " << settings.n << "-ReSy field with " << f["singularities"].size()
+            << " singularities (index numerators sum to " << sum << (poincare_hopf ? " = N chi" : " != N chi")
+            << (turning != 0 ? " + boundary turning" : "") << ")";
     report["poincare_hopf_holds"] = poincare_hopf;
   }
   summary << extra_summary(run);
   if(!run.failed.empty())
     summary << ", " << run.failed.size() << " stages FAILED (" << run.failed.front() << " first)";
   if(!run.failed_optional.empty())
-    summary << ", " << run.failed_optional.size() << " optional stages failed (" << run.failed_optional.front() << " first)";
+    summary << ", " << run.failed_optional.size() << " optional stages failed (" << run.failed_optional.front()
+            << " first)";
   summary << ", " << run.pictures.size() << " pictures; open " << (settings.out / "index.html").string() << " ("
           << static_cast<int>(seconds + 0.5) << " s)";
   return summary.str();
@@ -400,10 +441,11 @@ std::string summary_line(const Demo_run& run, const Demo_settings& settings, Jso
 /// the files the demo writes in its folder (an input among them would be overwritten)
 std::vector<std::string> demo_files()
 {
-  std::vector<std::string> files = {"repaired.off", "oriented.off", "field_smooth.txt", "field_smooth_glyphs.obj",
-                                                 "field_curvature.txt", "streamlines.obj", "separatrices.obj", "surface.png",
-                                                 "surface_back.png", "field.png", "field_lic.png", "field_curvature.png",
-                                                 "hatching.svg", "hatching.png", "report.json", "index.html"};
+  std::vector<std::string> files = {
+      "repaired.off",        "oriented.off",    "field_smooth.txt", "field_smooth_glyphs.obj",
+      "field_curvature.txt", "streamlines.obj", "separatrices.obj", "surface.png",
+      "surface_back.png",    "field.png",       "field_lic.png",    "field_curvature.png",
+      "hatching.svg",        "hatching.png",    "report.json",      "index.html"};
   files.insert(files.end(), extra_demo_files().begin(), extra_demo_files().end());
   return files;
 }
@@ -412,12 +454,14 @@ int run_demo(const std::vector<std::string>& args)
 {
   po::options_description options("resy demo [MESH] [--out DIR] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "out", po::value<std::string>()->default_value("resy-demo"), "output folder (created)")(
-    "symmetry,N", po::value<int>()->default_value(4), "symmetry order N of the fields")(
-    "size", po::value<std::string>()->default_value("700x700"), "picture size WIDTHxHEIGHT")(
-    "up", po::value<std::string>()->default_value("auto"), "the axis drawn upwards: x, y, z, or auto (guessed from the bounding box)")(
-    "repair", "repair the mesh first ('resy repair': merge equal points, drop degenerate faces, split non-manifold parts)")(
-    "json", "print report.json on stdout instead of the summary line");
+      "out", po::value<std::string>()->default_value("resy-demo"),
+      "output folder (created)")("symmetry,N", po::value<int>()->default_value(4), "symmetry order N of the fields")(
+      "size", po::value<std::string>()->default_value("700x700"),
+      "picture size WIDTHxHEIGHT")("up", po::value<std::string>()->default_value("auto"),
+                                   "the axis drawn upwards: x, y, z, or auto (guessed from the bounding box)")(
+      "repair",
+      "repair the mesh first ('resy repair': merge equal points, drop degenerate faces, split non-manifold parts)")(
+      "json", "print report.json on stdout instead of the summary line");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -439,7 +483,8 @@ int run_demo(const std::vector<std::string>& args)
   for(const std::string& file : demo_files())
     if(!settings.mesh.empty() && same_file(settings.mesh, (settings.out / file).string()))
       return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, settings.mesh,
-                  "the demo writes " + file + " in " + settings.out.string() + ": it would overwrite its input (choose another --out)");
+                  "the demo writes " + file + " in " + settings.out.string() +
+                      ": it would overwrite its input (choose another --out)");
   std::error_code fs_error;
   std::filesystem::create_directories(settings.out, fs_error);
   if(fs_error)
@@ -452,9 +497,11 @@ int run_demo(const std::vector<std::string>& args)
     Progress_silence quiet; // the demo's own stage lines are its progress
     if(settings.up == "auto") {
       // the axis is needed before the pictures: guess it from the input's bounding box
-      const auto probe = run_stage("bounding box for --up auto", "info", settings.mesh.empty() ? std::vector<std::string>{"--json"}
-                                                                                                : std::vector<std::string>{settings.mesh, "--json"});
-      settings.up = guess_up(probe.json.is_object() ? probe.json.value("bounding_box", Json()) : Json(), settings.up_reason);
+      const auto probe = run_stage("bounding box for --up auto", "info",
+                                   settings.mesh.empty() ? std::vector<std::string>{"--json"}
+                                                         : std::vector<std::string>{settings.mesh, "--json"});
+      settings.up =
+          guess_up(probe.json.is_object() ? probe.json.value("bounding_box", Json()) : Json(), settings.up_reason);
     } else
       settings.up_reason = "--up " + settings.up;
     run_pipeline(settings, run, field_mesh);
@@ -484,10 +531,12 @@ int run_demo(const std::vector<std::string>& args)
   }
 
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::write_file_atomically((settings.out / "report.json").string(), report.dump(2) + "\n", &detail);
+  if(const auto e =
+         ReSy::write_file_atomically((settings.out / "report.json").string(), report.dump(2) + "\n", &detail);
      e != ReSy::Error_code::OK)
     return fail(e, (settings.out / "report.json").string(), detail.message);
-  if(const auto e = ReSy::write_file_atomically((settings.out / "index.html").string(), html_page(report, run, settings, seconds), &detail);
+  if(const auto e = ReSy::write_file_atomically((settings.out / "index.html").string(),
+                                                html_page(report, run, settings, seconds), &detail);
      e != ReSy::Error_code::OK)
     return fail(e, (settings.out / "index.html").string(), detail.message);
 
@@ -502,7 +551,8 @@ int run_demo(const std::vector<std::string>& args)
   return run.first_failure_code >= 10 ? run.first_failure_code : internal_exit_code;
 }
 
-const Registration registration({"demo", "the main job: every stage on one surface, pictures and index.html", run_demo});
+const Registration registration({"demo", "the main job: every stage on one surface, pictures and index.html",
+                                 run_demo});
 
 } // namespace
 } // namespace resy_cli

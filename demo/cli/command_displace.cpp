@@ -22,7 +22,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 /// the displaced surface in one colour (both sides alike, so only the geometry shows), with the
 /// seam of the map's section (refined with the surface) in green
-bool draw_picture(const po::variables_map& vm, const ReSy::Triangle_soup& soup, const ReSy::Corner_uv_map& map, int& exit_code)
+bool draw_picture(const po::variables_map& vm, const ReSy::Triangle_soup& soup, const ReSy::Corner_uv_map& map,
+                  int& exit_code)
 {
   const std::string path = vm["picture"].as<std::string>();
   std::shared_ptr<const ReSy::Surface> surface;
@@ -52,13 +53,16 @@ int run_displace(const std::vector<std::string>& args)
   options.add_options()("help,h", "show this help");
   add_map_options(options);
   add_pattern_options(options, "pseudo");
-  options.add_options()("amplitude", po::value<double>(), "largest displacement in mesh units (default: 0.15 grid cells)")(
-    "levels", po::value<int>()->default_value(2), "1-to-4 splits before displacing, in [0, 6]")(
-    "seam-band", po::value<int>()->default_value(0), "fade the height to 0 over R rings of edges around the seam (ordinary patterns)")(
-    "section", po::value<std::string>()->default_value("map"),
-    "ordinary patterns: the section whose normals are used, 'map' (the seam where the map reflects) or 'display' (a short seam)")(
-    "output,o", po::value<std::string>(), "the displaced mesh (.obj, .off or .ply)")(
-    "picture", po::value<std::string>(), "draw the displaced surface with the seam (.png)")("json", "print one JSON object on stdout");
+  options.add_options()("amplitude", po::value<double>(),
+                        "largest displacement in mesh units (default: 0.15 grid cells)")(
+      "levels", po::value<int>()->default_value(2), "1-to-4 splits before displacing, in [0, 6]")(
+      "seam-band", po::value<int>()->default_value(0),
+      "fade the height to 0 over R rings of edges around the seam (ordinary patterns)")(
+      "section", po::value<std::string>()->default_value("map"),
+      "ordinary patterns: the section whose normals are used, 'map' (the seam where the map reflects) or 'display' (a "
+      "short seam)")("output,o", po::value<std::string>(), "the displaced mesh (.obj, .off or .ply)")(
+      "picture", po::value<std::string>(),
+      "draw the displaced surface with the seam (.png)")("json", "print one JSON object on stdout");
   add_picture_options(options);
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -69,7 +73,8 @@ int run_displace(const std::vector<std::string>& args)
   const auto start = Clock::now();
   if(!vm.count("output"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-o", "give the mesh to write (-o OUT.obj)");
-  const std::string output = vm["output"].as<std::string>(), picture = vm.count("picture") ? vm["picture"].as<std::string>() : "";
+  const std::string output = vm["output"].as<std::string>(),
+                    picture = vm.count("picture") ? vm["picture"].as<std::string>() : "";
   if(!has_suffix(output, {".obj", ".OBJ", ".off", ".OFF", ".ply", ".PLY"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the displaced mesh is written as .obj, .off or .ply");
   if(!picture.empty() && !has_suffix(picture, {".png", ".PNG"}))
@@ -94,8 +99,10 @@ int run_displace(const std::vector<std::string>& args)
     return code;
   ReSy::Displacement_options displacement;
   const auto& box = loaded.surface->bounding_box();
-  const double diagonal = std::sqrt((box[3] - box[0]) * (box[3] - box[0]) + (box[4] - box[1]) * (box[4] - box[1]) + (box[5] - box[2]) * (box[5] - box[2]));
-  displacement.amplitude = vm.count("amplitude") ? vm["amplitude"].as<double>() : (loaded.scale > 0. ? 0.15 / loaded.scale : 0.01 * diagonal);
+  const double diagonal = std::sqrt((box[3] - box[0]) * (box[3] - box[0]) + (box[4] - box[1]) * (box[4] - box[1]) +
+                                    (box[5] - box[2]) * (box[5] - box[2]));
+  displacement.amplitude = vm.count("amplitude") ? vm["amplitude"].as<double>()
+                                                 : (loaded.scale > 0. ? 0.15 / loaded.scale : 0.01 * diagonal);
   displacement.levels = vm["levels"].as<int>();
   displacement.seam_band = vm["seam-band"].as<int>();
   ReSy::Section display;
@@ -107,7 +114,8 @@ int run_displace(const std::vector<std::string>& args)
   ReSy::Displacement_report report;
   ReSy::Corner_uv_map displaced_map;
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::displace_surface(*loaded.surface, loaded.map, pattern, displacement, displaced, report, &detail, &displaced_map);
+  if(const auto e = ReSy::displace_surface(*loaded.surface, loaded.map, pattern, displacement, displaced, report,
+                                           &detail, &displaced_map);
      e != ReSy::Error_code::OK)
     return fail(e, "--pattern " + pattern.name(), detail.message);
   if(const auto e = ReSy::write_triangle_soup(output, displaced); e != ReSy::Error_code::OK)
@@ -143,18 +151,19 @@ int run_displace(const std::vector<std::string>& args)
     j["seconds"] = seconds_since(start);
     print_json(j);
   } else {
-    std::cout << "mesh:      " << loaded.mesh_name << " (" << report.input_faces << " faces) -> " << report.output_faces << " faces, "
-              << report.levels << " levels\n"
+    std::cout << "mesh:      " << loaded.mesh_name << " (" << report.input_faces << " faces) -> " << report.output_faces
+              << " faces, " << report.levels << " levels\n"
               << "pattern:   " << pattern.name() << (report.pseudo_scalar ? " (pseudo-scalar)" : "") << ", amplitude "
               << report.amplitude << ", seam band " << report.seam_band << "\n"
               << "check:     corners of a vertex agree to " << report.max_corner_gap << "; topology "
-              << (report.same_topology ? "kept" : "CHANGED") << " (" << report.output_topology.classification << ", chi "
-              << report.output_topology.euler_characteristic << ")\n";
+              << (report.same_topology ? "kept" : "CHANGED") << " (" << report.output_topology.classification
+              << ", chi " << report.output_topology.euler_characteristic << ")\n";
   }
   return 0;
 }
 
-const Registration registration({"displace", "geometry synthesis: displacement along the section's normal by a height pattern",
+const Registration registration({"displace",
+                                 "geometry synthesis: displacement along the section's normal by a height pattern",
                                  run_displace});
 
 } // namespace

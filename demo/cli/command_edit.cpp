@@ -49,16 +49,18 @@ int run_edit(const std::vector<std::string>& args)
 {
   po::options_description options("resy edit [MESH] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "field", po::value<std::string>(), "field file written by 'resy field' (default: the smoothest field)")(
-    "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
-    "cancel", po::value<std::vector<std::size_t>>()->multitoken(), "cancel singularities I and J (opposite indices)")(
-    "move", po::value<std::size_t>(), "move singularity I (index +-1/N) ...")(
-    "to", po::value<std::string>(), "... to the surface point nearest to X,Y,Z")(
-    "reduce", "cancel all close pairs of opposite singularities (noise)")(
-    "max-distance", po::value<double>()->default_value(0.), "--reduce: pair distance threshold (0: 4 mean edge lengths)")(
-    "rings", po::value<int>()->default_value(ReSy::Edit_options().initial_rings), "initial dilation of the region")(
-    "max-rings", po::value<int>()->default_value(ReSy::Edit_options().max_rings), "largest dilation tried")(
-    "output,o", po::value<std::string>(), "write the edited field (text format)")("json", "print one JSON object on stdout");
+      "field", po::value<std::string>(), "field file written by 'resy field' (default: the smoothest field)")(
+      "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
+      "cancel", po::value<std::vector<std::size_t>>()->multitoken(), "cancel singularities I and J (opposite indices)")(
+      "move", po::value<std::size_t>(), "move singularity I (index +-1/N) ...")(
+      "to", po::value<std::string>(), "... to the surface point nearest to X,Y,Z")(
+      "reduce", "cancel all close pairs of opposite singularities (noise)")(
+      "max-distance", po::value<double>()->default_value(0.),
+      "--reduce: pair distance threshold (0: 4 mean edge lengths)")(
+      "rings", po::value<int>()->default_value(ReSy::Edit_options().initial_rings), "initial dilation of the region")(
+      "max-rings", po::value<int>()->default_value(ReSy::Edit_options().max_rings),
+      "largest dilation tried")("output,o", po::value<std::string>(),
+                                "write the edited field (text format)")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -70,7 +72,8 @@ int run_edit(const std::vector<std::string>& args)
   const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
   const int operations = (vm.count("cancel") ? 1 : 0) + (vm.count("move") ? 1 : 0) + (vm.count("reduce") ? 1 : 0);
   if(operations != 1)
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "edit", "give exactly one of --cancel I J, --move I --to X,Y,Z, --reduce");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "edit",
+                "give exactly one of --cancel I J, --move I --to X,Y,Z, --reduce");
   if(vm.count("cancel") && vm["cancel"].as<std::vector<std::size_t>>().size() != 2)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--cancel", "needs two singularity indices");
   ReSy::Point_3d target{0., 0., 0.};
@@ -116,9 +119,9 @@ int run_edit(const std::vector<std::string>& args)
     reduction_options.max_distance = vm["max-distance"].as<double>();
     reduction_options.edit = edit_options;
     error = ReSy::reduce_singularities(field, reduction_options, result, reduction);
-    reason = "cancelled " + std::to_string(reduction.cancellations) + " pairs or clusters: " +
-             std::to_string(reduction.singularities_before) + " -> " + std::to_string(reduction.singularities_after) +
-             " singular triangles";
+    reason = "cancelled " + std::to_string(reduction.cancellations) +
+             " pairs or clusters: " + std::to_string(reduction.singularities_before) + " -> " +
+             std::to_string(reduction.singularities_after) + " singular triangles";
   }
   if(error != ReSy::Error_code::OK)
     return fail(error, operation, reason);
@@ -167,9 +170,11 @@ int run_edit(const std::vector<std::string>& args)
   } else {
     std::cout << "mesh:                 " << mesh_name << "\n"
               << "field:                " << source << ", N = " << n << "\n"
-              << operation << ":" << std::string(operation.size() < 21 ? 21 - operation.size() : 1, ' ') << reason << "\n"
+              << operation << ":" << std::string(operation.size() < 21 ? 21 - operation.size() : 1, ' ') << reason
+              << "\n"
               << "singular triangles:   " << before.singularities.size() << " -> " << after.singularities.size()
-              << ", index sum " << before.numerator_sum << "/" << n << " -> " << after.numerator_sum << "/" << n << "\n";
+              << ", index sum " << before.numerator_sum << "/" << n << " -> " << after.numerator_sum << "/" << n
+              << "\n";
     if(success && vm.count("output"))
       std::cout << "wrote " << vm["output"].as<std::string>() << "\n";
   }
@@ -180,7 +185,9 @@ int run_edit(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"edit", "topological editing: cancel a singularity pair, move a singularity, reduce noise", run_edit});
+const Registration registration({"edit",
+                                 "topological editing: cancel a singularity pair, move a singularity, reduce noise",
+                                 run_edit});
 
 } // namespace
 } // namespace resy_cli

@@ -27,22 +27,27 @@ int run_field(const std::vector<std::string>& args)
 {
   po::options_description options("resy field [MESH] -N n [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "symmetry,N", po::value<int>(), "symmetry order N >= 1 (default 4, or the constraint file's 'symmetry')")(
-    "method", po::value<std::string>()->default_value("smooth"), "smooth (smallest eigenvector), design (constraints) or curvature (aligned with principal directions; N even)")(
-    "constraints", po::value<std::string>(), "design elements file (doc/field_file_format.md), for --method design")(
-    "boundary", po::value<std::string>()->default_value("free"), "free, or aligned (one direction along the boundary)")(
-    "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
-    "tolerance", po::value<double>()->default_value(ReSy::Field_options().tolerance), "relative eigen-residual")(
-    "max-iterations", po::value<int>()->default_value(ReSy::Field_options().max_iterations), "eigensolver iteration cap")(
-    "block-size", po::value<int>()->default_value(ReSy::Field_options().block_size), "eigensolver block size (1..32)")(
-    "solver", po::value<std::string>()->default_value("auto"), "auto, direct (LDLT) or iterative (conjugate gradients)")(
-    "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
-    "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
-    "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
-    "repair", "repair the mesh first, as 'resy repair' does (merge equal points, drop degenerate faces, split non-manifold parts)")(
-    "repaired-mesh", po::value<std::string>(), "with --repair: also write the repaired mesh, the one the field belongs to")(
-    "format", po::value<std::string>(), "the format of a mesh read from - (standard input): off, obj, ply or stl")(
-    "json", "print one JSON object on stdout");
+      "symmetry,N", po::value<int>(), "symmetry order N >= 1 (default 4, or the constraint file's 'symmetry')")(
+      "method", po::value<std::string>()->default_value("smooth"),
+      "smooth (smallest eigenvector), design (constraints) or curvature (aligned with principal directions; N even)")(
+      "constraints", po::value<std::string>(), "design elements file (doc/field_file_format.md), for --method design")(
+      "boundary", po::value<std::string>()->default_value("free"),
+      "free, or aligned (one direction along the boundary)")(
+      "weights", po::value<std::string>()->default_value("cotan"), "cotan (clamped) or uniform edge weights")(
+      "tolerance", po::value<double>()->default_value(ReSy::Field_options().tolerance), "relative eigen-residual")(
+      "max-iterations", po::value<int>()->default_value(ReSy::Field_options().max_iterations),
+      "eigensolver iteration cap")("block-size", po::value<int>()->default_value(ReSy::Field_options().block_size),
+                                   "eigensolver block size (1..32)")(
+      "solver", po::value<std::string>()->default_value("auto"),
+      "auto, direct (LDLT) or iterative (conjugate gradients)")(
+      "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
+      "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
+      "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
+      "repair", "repair the mesh first, as 'resy repair' does (merge equal points, drop degenerate faces, split "
+                "non-manifold parts)")("repaired-mesh", po::value<std::string>(),
+                                       "with --repair: also write the repaired mesh, the one the field belongs to")(
+      "format", po::value<std::string>(), "the format of a mesh read from - (standard input): off, obj, ply or stl")(
+      "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -58,12 +63,15 @@ int run_field(const std::vector<std::string>& args)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method",
                 "must be 'smooth', 'design' or 'curvature', not '" + method + "'");
   if(boundary != "free" && boundary != "aligned")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary", "must be 'free' or 'aligned', not '" + boundary + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--boundary",
+                "must be 'free' or 'aligned', not '" + boundary + "'");
   if(weights != "cotan" && weights != "uniform")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights", "must be 'cotan' or 'uniform', not '" + weights + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights",
+                "must be 'cotan' or 'uniform', not '" + weights + "'");
   const std::string solver = vm["solver"].as<std::string>();
   if(solver != "auto" && solver != "direct" && solver != "iterative")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--solver", "must be 'auto', 'direct' or 'iterative', not '" + solver + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--solver",
+                "must be 'auto', 'direct' or 'iterative', not '" + solver + "'");
   if(method == "design" && !vm.count("constraints"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method design", "needs --constraints FILE");
   if(method != "design" && vm.count("constraints"))
@@ -74,7 +82,8 @@ int run_field(const std::vector<std::string>& args)
     if(ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
       return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, g, "glyphs are written as .obj or .ply");
   }
-  if(vm.count("symmetry") && (vm["symmetry"].as<int>() < 1 || vm["symmetry"].as<int>() > ReSy::Field_options::max_symmetry))
+  if(vm.count("symmetry") &&
+     (vm["symmetry"].as<int>() < 1 || vm["symmetry"].as<int>() > ReSy::Field_options::max_symmetry))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N",
                 "the symmetry order must be between 1 and " + std::to_string(ReSy::Field_options::max_symmetry));
   if(!(vm["glyph-length"].as<double>() > 0.))
@@ -120,8 +129,9 @@ int run_field(const std::vector<std::string>& args)
       return;
     last_progress = elapsed;
     if(std::string(p.stage) == "iterations")
-      std::cerr << "resy field: eigensolver iteration " << p.iteration << ", residual " << p.residual << " (" << std::fixed
-                << std::setprecision(1) << elapsed << " s)" << std::defaultfloat << std::setprecision(6) << std::endl;
+      std::cerr << "resy field: eigensolver iteration " << p.iteration << ", residual " << p.residual << " ("
+                << std::fixed << std::setprecision(1) << elapsed << " s)" << std::defaultfloat << std::setprecision(6)
+                << std::endl;
     else
       std::cerr << "resy field: " << p.stage << " done (" << std::fixed << std::setprecision(1) << elapsed << " s)"
                 << std::defaultfloat << std::setprecision(6) << std::endl;
@@ -132,12 +142,15 @@ int run_field(const std::vector<std::string>& args)
     const std::string file = vm["constraints"].as<std::string>();
     int file_symmetry = 0;
     ReSy::Error_detail text;
-    if(const auto error = ReSy::read_design_elements(file, *surface, elements, file_symmetry, text); error != ReSy::Error_code::OK)
-      return fail(error, file, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
+    if(const auto error = ReSy::read_design_elements(file, *surface, elements, file_symmetry, text);
+       error != ReSy::Error_code::OK)
+      return fail(error, file,
+                  (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message);
     if(file_symmetry > 0) {
       if(vm.count("symmetry") && file_symmetry != field_options.n)
         return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, file,
-                    "the file says 'symmetry " + std::to_string(file_symmetry) + "' but -N is " + std::to_string(field_options.n));
+                    "the file says 'symmetry " + std::to_string(file_symmetry) + "' but -N is " +
+                        std::to_string(field_options.n));
       field_options.n = file_symmetry;
     }
   }
@@ -164,8 +177,9 @@ int run_field(const std::vector<std::string>& args)
   ReSy::Singularity_report singularities;
   ReSy::compute_singularities(field, singularities);
   if(singularities.inexact_faces > 0)
-    std::cerr << "resy field: warning: " << singularities.inexact_faces << " triangle indices were far from integers (max residual "
-              << singularities.max_rounding_residual << ")\n";
+    std::cerr << "resy field: warning: " << singularities.inexact_faces
+              << " triangle indices were far from integers (max residual " << singularities.max_rounding_residual
+              << ")\n";
 
   if(vm.count("output")) {
     const std::string out = vm["output"].as<std::string>();
@@ -230,10 +244,11 @@ int run_field(const std::vector<std::string>& args)
     j["output"] = vm.count("output") ? Json(vm["output"].as<std::string>()) : Json(nullptr);
     j["glyphs"] = vm.count("glyphs") ? Json(vm["glyphs"].as<std::string>()) : Json(nullptr);
     if(load.repair) {
-      j["repair"] = {{"changes", changes_to_json(repaired)},
-                     {"topology_changed", repaired.topology_changed},
-                     {"topology_change", repaired.topology_change},
-                     {"repaired_mesh", vm.count("repaired-mesh") ? Json(vm["repaired-mesh"].as<std::string>()) : Json(nullptr)}};
+      j["repair"] = {
+          {"changes", changes_to_json(repaired)},
+          {"topology_changed", repaired.topology_changed},
+          {"topology_change", repaired.topology_change},
+          {"repaired_mesh", vm.count("repaired-mesh") ? Json(vm["repaired-mesh"].as<std::string>()) : Json(nullptr)}};
     }
     j["seconds_assembly"] = report.seconds_assembly;
     j["seconds_factorization"] = report.seconds_factorization;
@@ -247,8 +262,8 @@ int run_field(const std::vector<std::string>& args)
               << "field:                N = " << n << ", " << method << ", boundary " << boundary << "\n"
               << "energy:               " << report.energy << "\n";
     if(std::isfinite(report.eigenvalue))
-      std::cout << "eigenvalue:           " << report.eigenvalue << " (" << report.iterations << " iterations, residual "
-                << report.residual << ")\n";
+      std::cout << "eigenvalue:           " << report.eigenvalue << " (" << report.iterations
+                << " iterations, residual " << report.residual << ")\n";
     std::cout << "singular triangles:   " << singularities.singularities.size() << ", index sum "
               << fraction(singularities.numerator_sum, n) << " (N chi = " << n * singularities.euler_characteristic;
     if(surface->number_of_boundary_loops() > 0)
@@ -262,7 +277,8 @@ int run_field(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"field", "N-ReSy direction field: smoothest or designed, with its singularities", run_field});
+const Registration registration({"field", "N-ReSy direction field: smoothest or designed, with its singularities",
+                                 run_field});
 
 } // namespace
 } // namespace resy_cli

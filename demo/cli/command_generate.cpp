@@ -23,12 +23,13 @@ int run_generate(const std::vector<std::string>& args)
   const ReSy::Shape_options defaults;
   po::options_description options("resy generate SHAPE -o OUT [options]\nshapes: " + joined_shape_names());
   options.add_options()("help,h", "show this help")("shape", po::value<std::string>()->required(), "shape name")(
-    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
-    "format", po::value<std::string>(), "the format written to -: off, obj, ply or ply-binary")(
-    "resolution,r", po::value<int>()->default_value(defaults.resolution), "grid subdivisions (4..4096)")(
-    "genus", po::value<int>()->default_value(defaults.genus), "genus of the 'genus' shape")(
-    "p", po::value<int>()->default_value(defaults.p), "knot parameter p (torus-knot, mobius-knot)")(
-    "q", po::value<int>()->default_value(defaults.q), "knot parameter q")("json", "print one JSON object on stdout");
+      "output,o", po::value<std::string>()->required(),
+      "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
+      "format", po::value<std::string>(), "the format written to -: off, obj, ply or ply-binary")(
+      "resolution,r", po::value<int>()->default_value(defaults.resolution), "grid subdivisions (4..4096)")(
+      "genus", po::value<int>()->default_value(defaults.genus), "genus of the 'genus' shape")(
+      "p", po::value<int>()->default_value(defaults.p), "knot parameter p (torus-knot, mobius-knot)")(
+      "q", po::value<int>()->default_value(defaults.q), "knot parameter q")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("shape", 1);
   po::variables_map vm;
@@ -81,13 +82,16 @@ int run_generate(const std::vector<std::string>& args)
     print_json(j);
   } else {
     human_out(output) << "wrote " << output << ": " << info.name << ", " << soup.triangles.size() << " triangles, "
-              << report.classification << " (chi " << report.euler_characteristic << ")"
-              << (info.pinch_points ? ", " + std::to_string(info.pinch_points) + " pinch points" : std::string()) << "\n";
+                      << report.classification << " (chi " << report.euler_characteristic << ")"
+                      << (info.pinch_points ? ", " + std::to_string(info.pinch_points) + " pinch points"
+                                            : std::string())
+                      << "\n";
   }
   return 0;
 }
 
-const Registration registration({"generate", "canonical surfaces: sphere, torus, mobius, klein-bottle, boy, ...", run_generate});
+const Registration registration({"generate", "canonical surfaces: sphere, torus, mobius, klein-bottle, boy, ...",
+                                 run_generate});
 
 } // namespace
 } // namespace resy_cli

@@ -16,18 +16,20 @@ namespace {
 int run_hatch(const std::vector<std::string>& args)
 {
   po::options_description options(
-    "resy hatch [MESH] --field FIELD|smooth -o OUT.svg [options]\n"
-    "Pen-and-ink drawing (after Hertzmann & Zorin): hatches along every line family of the field,\n"
-    "evenly spaced (Jobard-Lefer) and denser in shadow, none in highlights, with visible silhouettes\n"
-    "and boundaries; hidden parts are removed against a depth buffer");
-  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output drawing (.svg), required")(
-    "preview", po::value<std::string>()->default_value(""), "also write the drawing rasterized to this .png");
+      "resy hatch [MESH] --field FIELD|smooth -o OUT.svg [options]\n"
+      "Pen-and-ink drawing (after Hertzmann & Zorin): hatches along every line family of the field,\n"
+      "evenly spaced (Jobard-Lefer) and denser in shadow, none in highlights, with visible silhouettes\n"
+      "and boundaries; hidden parts are removed against a depth buffer");
+  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""),
+                                                    "output drawing (.svg), required")(
+      "preview", po::value<std::string>()->default_value(""), "also write the drawing rasterized to this .png");
   add_surface_options(options);
   add_field_options(options);
   add_picture_options(options);
-  options.add_options()("separation", po::value<double>()->default_value(6.), "hatch spacing in shadow, pixels, in [2, 200]")(
-    "hatch-width", po::value<double>()->default_value(0.6), "hatch pen width in pixels")(
-    "seams", "draw the seam in green")("json", "print one JSON object on stdout");
+  options.add_options()("separation", po::value<double>()->default_value(6.),
+                        "hatch spacing in shadow, pixels, in [2, 200]")(
+      "hatch-width", po::value<double>()->default_value(0.6),
+      "hatch pen width in pixels")("seams", "draw the seam in green")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -69,7 +71,8 @@ int run_hatch(const std::vector<std::string>& args)
   const ReSy::Reflection_field_directions directions(loaded.field);
   ReSy::Vector_drawing drawing;
   ReSy::Hatching_report report;
-  if(const auto error = ReSy::hatch_surface(renderer, directions, hatching, drawing, &report); error != ReSy::Error_code::OK)
+  if(const auto error = ReSy::hatch_surface(renderer, directions, hatching, drawing, &report);
+     error != ReSy::Error_code::OK)
     return fail(error, "hatch");
   if(const auto error = ReSy::write_svg(output, drawing); error != ReSy::Error_code::OK)
     return fail(error, output, "cannot write the drawing (missing directory or no permission?)");

@@ -33,7 +33,8 @@ bool expand_folders(const std::vector<std::string>& names, std::vector<std::stri
       return false;
     }
     if(found.empty()) {
-      exit_code = fail(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE, name, "the folder holds no .off, .obj, .ply or .stl file");
+      exit_code =
+          fail(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE, name, "the folder holds no .off, .obj, .ply or .stl file");
       return false;
     }
     std::sort(found.begin(), found.end());
@@ -113,12 +114,14 @@ int report_one(const std::string& path, bool json, bool check_intersections)
       text.replace(at, old_line.size(), "diagnosis:            " + diagnosis + "\n");
     std::cout << "mesh:                 " << display_name(path) << "\n" << text;
     if(read.ignored_trailing_records > 0 || read.ignored_trailing_bytes > 0)
-      std::cout << "ignored after the data: " << read.ignored_trailing_records << " records, " << read.ignored_trailing_bytes
-                << " bytes\n";
+      std::cout << "ignored after the data: " << read.ignored_trailing_records << " records, "
+                << read.ignored_trailing_bytes << " bytes\n";
     if(check_intersections)
-      std::cout << "self-intersections:   " << intersections.intersecting_pairs << " pairs of triangles sharing no vertex; "
-                << (embedded ? "embedded" : "not embedded")
-                << (closed_nonorientable && intersections.intersecting_pairs == 0 ? " (a closed non-orientable surface never is)" : "")
+      std::cout << "self-intersections:   " << intersections.intersecting_pairs
+                << " pairs of triangles sharing no vertex; " << (embedded ? "embedded" : "not embedded")
+                << (closed_nonorientable && intersections.intersecting_pairs == 0
+                        ? " (a closed non-orientable surface never is)"
+                        : "")
                 << "\n";
   }
   return 0;
@@ -127,11 +130,13 @@ int report_one(const std::string& path, bool json, bool check_intersections)
 int run_info(const std::vector<std::string>& args)
 {
   po::options_description options("resy info [MESH...|FOLDER] [options]; without MESH the built-in Klein bottle");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::vector<std::string>>(),
-                                                    "input meshes (OFF, OBJ, PLY, STL), folders of them, or - (standard input, with --format)")(
-    "format", po::value<std::string>(), "the format of a mesh read from -: off, obj, ply or stl")(
-    "json", "print one JSON object on stdout (one line per mesh when there are several)")(
-    "self-intersections", "count intersecting triangle pairs (exact predicates) and report whether the surface is embedded");
+  options.add_options()("help,h", "show this help")(
+      "mesh", po::value<std::vector<std::string>>(),
+      "input meshes (OFF, OBJ, PLY, STL), folders of them, or - (standard input, with --format)")(
+      "format", po::value<std::string>(), "the format of a mesh read from -: off, obj, ply or stl")(
+      "json", "print one JSON object on stdout (one line per mesh when there are several)")(
+      "self-intersections",
+      "count intersecting triangle pairs (exact predicates) and report whether the surface is embedded");
   po::positional_options_description positional;
   positional.add("mesh", -1);
   po::variables_map vm;
@@ -139,7 +144,8 @@ int run_info(const std::vector<std::string>& args)
   if(!parse(args, options, positional, vm, "info", code))
     return code;
   std::vector<std::string> meshes;
-  if(!expand_folders(vm.count("mesh") ? vm["mesh"].as<std::vector<std::string>>() : std::vector<std::string>{""}, meshes, code))
+  if(!expand_folders(vm.count("mesh") ? vm["mesh"].as<std::vector<std::string>>() : std::vector<std::string>{""},
+                     meshes, code))
     return code;
   const bool json = vm.count("json") > 0;
   const bool several = meshes.size() > 1;

@@ -18,7 +18,8 @@ namespace {
 bool split_index(const std::string& text, std::size_t count, std::size_t& index, std::string& rest)
 {
   const auto colon = text.find(':');
-  if(colon == std::string::npos || colon == 0 || text.substr(0, colon).find_first_not_of("0123456789") != std::string::npos)
+  if(colon == std::string::npos || colon == 0 ||
+     text.substr(0, colon).find_first_not_of("0123456789") != std::string::npos)
     return false;
   index = std::stoul(text.substr(0, colon));
   rest = text.substr(colon + 1);
@@ -71,7 +72,10 @@ bool load_component(const std::string& item, ReSy::Link_component& component, in
         code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, item, "shape keys are resolution=, p=, q=, genus=");
         return false;
       }
-      (key == "resolution" ? options.resolution : key == "p" ? options.p : key == "q" ? options.q : options.genus) = value;
+      (key == "resolution" ? options.resolution
+       : key == "p"        ? options.p
+       : key == "q"        ? options.q
+                           : options.genus) = value;
     }
   }
   ReSy::Shape_info info;
@@ -85,12 +89,16 @@ bool load_component(const std::string& item, ReSy::Link_component& component, in
 
 int run_link(const std::vector<std::string>& args)
 {
-  po::options_description options("resy link A B ... -o OUT [options]   (A: a mesh file or shape:NAME[:resolution=R,p=P,q=Q])");
+  po::options_description options(
+      "resy link A B ... -o OUT [options]   (A: a mesh file or shape:NAME[:resolution=R,p=P,q=Q])");
   options.add_options()("help,h", "show this help")("items", po::value<std::vector<std::string>>(), "the components")(
-    "transform", po::value<std::vector<std::string>>(), "I:rx,ry,rz,tx,ty,tz[,s]: rotate component I (degrees about x, y, z), scale, translate")(
-    "core", po::value<std::vector<std::string>>(), "I:LOOP: the core curve of component I is this loop file on its mesh")(
-    "no-count", "do not count intersecting pairs")("output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")(
-    "json", "print one JSON object on stdout");
+      "transform", po::value<std::vector<std::string>>(),
+      "I:rx,ry,rz,tx,ty,tz[,s]: rotate component I (degrees about x, y, z), scale, translate")(
+      "core", po::value<std::vector<std::string>>(),
+      "I:LOOP: the core curve of component I is this loop file on its mesh")("no-count",
+                                                                             "do not count intersecting pairs")(
+      "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json",
+                                                                              "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("items", -1);
   po::variables_map vm;
@@ -116,7 +124,8 @@ int run_link(const std::vector<std::string>& args)
       std::string rest;
       std::vector<double> v;
       if(!split_index(t, items.size(), index, rest) || !parse_numbers(rest, v) || (v.size() != 6 && v.size() != 7))
-        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--transform " + t, "expected I:rx,ry,rz,tx,ty,tz[,s] with I a component index");
+        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--transform " + t,
+                    "expected I:rx,ry,rz,tx,ty,tz[,s] with I a component index");
       auto& x = components[index].transform;
       x.rotation_degrees = {v[0], v[1], v[2]};
       x.translation = {v[3], v[4], v[5]};
@@ -127,7 +136,8 @@ int run_link(const std::vector<std::string>& args)
       std::size_t index = 0;
       std::string loop_path;
       if(!split_index(c, items.size(), index, loop_path))
-        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--core " + c, "expected I:LOOP with I a component index");
+        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--core " + c,
+                    "expected I:LOOP with I a component index");
       std::shared_ptr<const ReSy::Surface> surface;
       if(!make_cli_surface(components[index].soup, items[index], surface, code))
         return code;
@@ -141,7 +151,8 @@ int run_link(const std::vector<std::string>& args)
   ReSy::Triangle_soup scene;
   ReSy::Link_report report;
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::assemble_link(components, scene, report, vm.count("no-count") == 0, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::assemble_link(components, scene, report, vm.count("no-count") == 0, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, output, detail.message);
   if(!design_cli::write_mesh(output, scene, code))
     return code;
@@ -158,24 +169,32 @@ int run_link(const std::vector<std::string>& args)
   j["parts"] = list;
   Json links = Json::array();
   for(const auto& e : report.linking_numbers)
-    links.push_back({{"first", e.first}, {"second", e.second}, {"linking_number", e.linking_number}, {"gauss_integral", e.gauss_integral}, {"residual", e.residual}});
+    links.push_back({{"first", e.first},
+                     {"second", e.second},
+                     {"linking_number", e.linking_number},
+                     {"gauss_integral", e.gauss_integral},
+                     {"residual", e.residual}});
   j["linking_numbers"] = links;
-  j["self_intersecting_pairs"] = report.self_intersecting_pairs >= 0 ? Json(report.self_intersecting_pairs) : Json(nullptr);
-  j["pairs_between_components"] = report.pairs_between_components >= 0 ? Json(report.pairs_between_components) : Json(nullptr);
+  j["self_intersecting_pairs"] =
+      report.self_intersecting_pairs >= 0 ? Json(report.self_intersecting_pairs) : Json(nullptr);
+  j["pairs_between_components"] =
+      report.pairs_between_components >= 0 ? Json(report.pairs_between_components) : Json(nullptr);
   const Json info = to_json(report.topology);
   merge_into(j, info);
   if(vm.count("json"))
     print_json(j);
   else {
     for(const auto& e : report.linking_numbers)
-      std::cout << "linking number of " << components[e.first].name << " and " << components[e.second].name << ": " << e.linking_number
-                << " (Gauss integral " << e.gauss_integral << ")\n";
+      std::cout << "linking number of " << components[e.first].name << " and " << components[e.second].name << ": "
+                << e.linking_number << " (Gauss integral " << e.gauss_integral << ")\n";
     std::cout << "wrote " << output << " (" << report.topology.classification << ")\n";
   }
   return 0;
 }
 
-const Registration registration({"link", "put several surfaces into one scene (knots and links) with the linking numbers of their core curves", run_link});
+const Registration registration(
+    {"link", "put several surfaces into one scene (knots and links) with the linking numbers of their core curves",
+     run_link});
 
 } // namespace
 } // namespace resy_cli

@@ -34,7 +34,8 @@ bool read_points(const std::string& path, std::vector<ReSy::Point_3d>& points, i
       char* end = nullptr;
       const double v = std::strtod(w.c_str(), &end);
       if(!end || *end != '\0') {
-        exit_code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path, "line " + std::to_string(number) + ": '" + w + "' is not a number");
+        exit_code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path,
+                         "line " + std::to_string(number) + ": '" + w + "' is not a number");
         return false;
       }
       x.push_back(v);
@@ -42,7 +43,8 @@ bool read_points(const std::string& path, std::vector<ReSy::Point_3d>& points, i
     if(x.empty())
       continue;
     if(x.size() != 3) {
-      exit_code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path, "line " + std::to_string(number) + ": a point needs x y z");
+      exit_code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path,
+                       "line " + std::to_string(number) + ": a point needs x y z");
       return false;
     }
     points.push_back({x[0], x[1], x[2]});
@@ -52,14 +54,16 @@ bool read_points(const std::string& path, std::vector<ReSy::Point_3d>& points, i
 
 int run_loop(const std::vector<std::string>& args)
 {
-  po::options_description options("resy loop [MESH] --points FILE | --vertices a,b,c,... | --loop L [-o LOOP] [options]");
+  po::options_description options(
+      "resy loop [MESH] --points FILE | --vertices a,b,c,... | --loop L [-o LOOP] [options]");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "points", po::value<std::string>(), "a file of points x y z, one per line: each snaps to the nearest vertex")(
-    "vertices", po::value<std::string>(), "vertex ids in loop order (ids that are not adjacent are joined by shortest paths)")(
-    "loop", po::value<std::string>(), "classify an existing loop file")(
-    "exact", "refuse consecutive ids that share no edge instead of joining them")(
-    "output,o", po::value<std::string>(), "write the loop file (the viewer's RESY_LOOP 1 format)")(
-    "json", "print one JSON object on stdout");
+      "points", po::value<std::string>(), "a file of points x y z, one per line: each snaps to the nearest vertex")(
+      "vertices", po::value<std::string>(),
+      "vertex ids in loop order (ids that are not adjacent are joined by shortest paths)")(
+      "loop", po::value<std::string>(),
+      "classify an existing loop file")("exact", "refuse consecutive ids that share no edge instead of joining them")(
+      "output,o", po::value<std::string>(),
+      "write the loop file (the viewer's RESY_LOOP 1 format)")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -96,14 +100,12 @@ int run_loop(const std::vector<std::string>& args)
     if(!read_points(vm["points"].as<std::string>(), points, code))
       return code;
     status = ReSy::make_loop_from_points(*surface, points, loop, loop_options, &build, &detail);
-  }
-  else if(vm.count("vertices")) {
+  } else if(vm.count("vertices")) {
     std::vector<std::uint32_t> ids;
     if(!design_cli::parse_ids(vm["vertices"].as<std::string>(), ids))
       return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--vertices", "expected comma-separated vertex ids");
     status = ReSy::make_loop_from_vertices(*surface, ids, loop, loop_options, &build, &detail);
-  }
-  else if(!design_cli::read_loop(vm["loop"].as<std::string>(), *surface, loop, code))
+  } else if(!design_cli::read_loop(vm["loop"].as<std::string>(), *surface, loop, code))
     return code;
   if(status != ReSy::Error_code::OK)
     return fail(status, path.empty() ? builtin_mesh_name : path, "refused loop: " + detail.message);
@@ -112,7 +114,8 @@ int run_loop(const std::vector<std::string>& args)
     return fail(e, path.empty() ? builtin_mesh_name : path, "refused loop: " + detail.message);
   if(!output.empty()) {
     const std::string comment = std::string("made by resy loop: ") + ReSy::loop_kind_name(report.kind) + " loop of " +
-                                std::to_string(loop.vertices.size()) + " vertices; consecutive vertices share an edge, and the last joins the first";
+                                std::to_string(loop.vertices.size()) +
+                                " vertices; consecutive vertices share an edge, and the last joins the first";
     if(const auto e = ReSy::write_loop_file(output, *surface, loop, comment, &detail); e != ReSy::Error_code::OK)
       return fail(e, output, detail.message);
   }
@@ -139,12 +142,12 @@ int run_loop(const std::vector<std::string>& args)
     j["snapped"] = snapped;
     j["loop"] = loop.vertices;
     print_json(j);
-  }
-  else {
-    std::cout << ReSy::loop_kind_name(report.kind) << " loop of " << report.vertices << " vertices, length " << report.length;
+  } else {
+    std::cout << ReSy::loop_kind_name(report.kind) << " loop of " << report.vertices << " vertices, length "
+              << report.length;
     if(report.separating)
-      std::cout << "; side a: " << report.side_a_faces << " triangles (chi " << report.side_a_euler_characteristic << "), side b: "
-                << report.side_b_faces << " (chi " << report.side_b_euler_characteristic << ")";
+      std::cout << "; side a: " << report.side_a_faces << " triangles (chi " << report.side_a_euler_characteristic
+                << "), side b: " << report.side_b_faces << " (chi " << report.side_b_euler_characteristic << ")";
     std::cout << "\n";
     if(!output.empty())
       std::cout << "wrote " << output << "\n";
@@ -152,7 +155,9 @@ int run_loop(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"loop", "make a closed edge loop (from vertices or points) and report whether it is two-sided and separating", run_loop});
+const Registration registration(
+    {"loop", "make a closed edge loop (from vertices or points) and report whether it is two-sided and separating",
+     run_loop});
 
 } // namespace
 } // namespace resy_cli

@@ -14,11 +14,14 @@ namespace {
 int run_orient(const std::vector<std::string>& args)
 {
   po::options_description options("resy orient [MESH] -o OUT [options]");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (- for standard input)")(
-    "output,o", po::value<std::string>()->required(), "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
-    "format", po::value<std::string>(), "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
-    "passes", po::value<int>()->default_value(ReSy::Orientation_options().max_improvement_passes), "local improvement passes")(
-    "json", "print one JSON object on stdout");
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""),
+                                                    "input mesh (- for standard input)")(
+      "output,o", po::value<std::string>()->required(),
+      "output mesh (.off, .obj, .ply, or - for standard output with --format)")(
+      "format", po::value<std::string>(),
+      "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
+      "passes", po::value<int>()->default_value(ReSy::Orientation_options().max_improvement_passes),
+      "local improvement passes")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -59,14 +62,15 @@ int run_orient(const std::vector<std::string>& args)
     j["seam_length_after"] = report.seam_length_after;
     j["reversed_faces"] = report.reversed_faces;
     j["improvement_passes"] = report.improvement_passes;
-    j["orientable"] = topology.orientable == ReSy::Tristate::UNKNOWN ? Json(nullptr) : Json(topology.orientable == ReSy::Tristate::YES);
+    j["orientable"] = topology.orientable == ReSy::Tristate::UNKNOWN ? Json(nullptr)
+                                                                     : Json(topology.orientable == ReSy::Tristate::YES);
     j["classification"] = topology.classification;
     print_json(j);
   } else {
-    human_out(output) << "seam edges: " << report.seam_edges_before << " as stored -> " << report.seam_edges_after << " (length "
-              << report.seam_length_before << " -> " << report.seam_length_after << "), " << report.reversed_faces
-              << " faces reversed\n"
-              << "wrote " << output << " (" << topology.classification << ")\n";
+    human_out(output) << "seam edges: " << report.seam_edges_before << " as stored -> " << report.seam_edges_after
+                      << " (length " << report.seam_length_before << " -> " << report.seam_length_after << "), "
+                      << report.reversed_faces << " faces reversed\n"
+                      << "wrote " << output << " (" << topology.classification << ")\n";
   }
   return 0;
 }

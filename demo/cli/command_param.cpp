@@ -32,7 +32,8 @@ ReSy::Error_code draw_picture(const std::string& path, const ReSy::Surface& surf
                               const ReSy::Face_matchings& matchings, int size, ReSy::Error_detail& detail)
 {
   std::vector<ReSy::Grid_line_segment> segments;
-  if(const auto e = ReSy::compute_grid_lines(surface, ReSy::corner_geometry(surface), map, segments, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::compute_grid_lines(surface, ReSy::corner_geometry(surface), map, segments, &detail);
+     e != ReSy::Error_code::OK)
     return e;
   const ReSy::Section section = ReSy::display_section(surface);
   ReSy::Render_options options;
@@ -53,7 +54,8 @@ ReSy::Error_code draw_picture(const std::string& path, const ReSy::Surface& surf
   for(std::uint32_t v : matchings.cones) {
     ReSy::Render_marker marker;
     marker.position = surface.points()[v];
-    marker.color = matchings.vertex_numerator[v] > 0 ? ReSy::Color_rgba8{220, 30, 30, 255} : ReSy::Color_rgba8{30, 60, 220, 255};
+    marker.color =
+        matchings.vertex_numerator[v] > 0 ? ReSy::Color_rgba8{220, 30, 30, 255} : ReSy::Color_rgba8{30, 60, 220, 255};
     marker.radius = 4.;
     renderer.add_marker(marker);
   }
@@ -101,7 +103,8 @@ Json report_json(const std::string& mesh, const std::string& method, const ReSy:
   j["uv_area_exact"] = r.uv_area_exact;
   j["grid_cells"] = r.grid_cells;
   j["grid_points"] = r.grid_points;
-  j["max_conformal_distortion"] = std::isfinite(r.max_conformal_distortion) ? Json(r.max_conformal_distortion) : Json(nullptr);
+  j["max_conformal_distortion"] =
+      std::isfinite(r.max_conformal_distortion) ? Json(r.max_conformal_distortion) : Json(nullptr);
   j["min_area_ratio"] = r.min_area_ratio;
   j["max_area_ratio"] = r.max_area_ratio;
   j["energy"] = r.energy;
@@ -118,18 +121,22 @@ Json report_json(const std::string& mesh, const std::string& method, const ReSy:
 int run_param(const std::vector<std::string>& args)
 {
   po::options_description options("resy param [MESH] [options]; without MESH the built-in Klein bottle");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (closed)")(
-    "field", po::value<std::string>(), "a field file written by resy field (instead of computing one)")(
-    "symmetry,N", po::value<int>(), "symmetry order: 4 (quads) or 6 (triangles); default 4")(
-    "method", po::value<std::string>()->default_value("smooth"), "field to compute: smooth or curvature")(
-    "scale", po::value<double>(), "grid lines per unit length")(
-    "faces", po::value<std::size_t>(), "wanted number of grid cells (default: one per 8 triangles)")(
-    "rounding", po::value<std::string>()->default_value("greedy"), "greedy or batch")(
-    "batch-threshold", po::value<double>()->default_value(0.1), "batch: round at once what is this close to an integer")(
-    "stiffening", po::value<int>()->default_value(5), "at most K re-solves stiffening flipped triangles (integers kept)")(
-    "output,o", po::value<std::string>(), "write the mesh with one vt per corner (.obj)")(
-    "picture", po::value<std::string>(), "draw the grid lines on the surface (.png)")(
-    "size", po::value<int>()->default_value(800), "picture size in pixels")("json", "print one JSON object on stdout");
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""),
+                                                    "input mesh (closed)")(
+      "field", po::value<std::string>(), "a field file written by resy field (instead of computing one)")(
+      "symmetry,N", po::value<int>(), "symmetry order: 4 (quads) or 6 (triangles); default 4")(
+      "method", po::value<std::string>()->default_value("smooth"),
+      "field to compute: smooth or curvature")("scale", po::value<double>(), "grid lines per unit length")(
+      "faces", po::value<std::size_t>(), "wanted number of grid cells (default: one per 8 triangles)")(
+      "rounding", po::value<std::string>()->default_value("greedy"),
+      "greedy or batch")("batch-threshold", po::value<double>()->default_value(0.1),
+                         "batch: round at once what is this close to an integer")(
+      "stiffening", po::value<int>()->default_value(5),
+      "at most K re-solves stiffening flipped triangles (integers kept)")(
+      "output,o", po::value<std::string>(), "write the mesh with one vt per corner (.obj)")(
+      "picture", po::value<std::string>(),
+      "draw the grid lines on the surface (.png)")("size", po::value<int>()->default_value(800),
+                                                   "picture size in pixels")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -141,9 +148,11 @@ int run_param(const std::vector<std::string>& args)
   const std::string mesh_name = path.empty() ? builtin_mesh_name : path;
   const std::string method = vm["method"].as<std::string>(), rounding = vm["rounding"].as<std::string>();
   if(method != "smooth" && method != "curvature")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method", "must be 'smooth' or 'curvature', not '" + method + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method",
+                "must be 'smooth' or 'curvature', not '" + method + "'");
   if(rounding != "greedy" && rounding != "batch")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--rounding", "must be 'greedy' or 'batch', not '" + rounding + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--rounding",
+                "must be 'greedy' or 'batch', not '" + rounding + "'");
   if(vm.count("symmetry") && vm["symmetry"].as<int>() != 4 && vm["symmetry"].as<int>() != 6)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N", "seamless maps are made for N = 4 or N = 6");
   if(vm.count("scale") && vm.count("faces"))
@@ -159,11 +168,14 @@ int run_param(const std::vector<std::string>& args)
       const std::string out = vm[key].as<std::string>();
       if(out == path || (vm.count("field") && out == vm["field"].as<std::string>()))
         return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, out, "the output would overwrite an input");
-      if(std::string(key) == "output" ? !ends_with(out, ".obj") && !ends_with(out, ".OBJ") : !ends_with(out, ".png") && !ends_with(out, ".PNG"))
-        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out, std::string(key) == "output" ? "the map is written as .obj" : "the picture is written as .png");
+      if(std::string(key) == "output" ? !ends_with(out, ".obj") && !ends_with(out, ".OBJ")
+                                      : !ends_with(out, ".png") && !ends_with(out, ".PNG"))
+        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out,
+                    std::string(key) == "output" ? "the map is written as .obj" : "the picture is written as .png");
     }
   if(vm.count("output") && vm.count("picture") && vm["output"].as<std::string>() == vm["picture"].as<std::string>())
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(), "--output and --picture are the same file");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(),
+                "--output and --picture are the same file");
 
   std::shared_ptr<const ReSy::Field_surface> surface;
   if(!load_field_surface(path, surface, code))
@@ -176,7 +188,8 @@ int run_param(const std::vector<std::string>& args)
     ReSy::Curvature_field_options curvature;
     curvature.field.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
     ReSy::Curvature_field_report curvature_report;
-    if(const auto e = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail);
+       e != ReSy::Error_code::OK)
       return fail(e, mesh_name, detail.message);
   } else if(!load_or_compute_field(vm, surface, field, source, code)) {
     return code;
@@ -200,11 +213,13 @@ int run_param(const std::vector<std::string>& args)
   param.stiffening_iterations = vm["stiffening"].as<int>();
   ReSy::Seamless_map map;
   const ReSy::Surface& base = surface->surface();
-  if(const auto e = ReSy::compute_seamless_map(base, ReSy::corner_geometry(base), matchings, param, map, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::compute_seamless_map(base, ReSy::corner_geometry(base), matchings, param, map, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, mesh_name, detail.message);
   const bool seamless = map.is_seamless();
   if(seamless && vm.count("output"))
-    if(const auto e = ReSy::write_param_obj(vm["output"].as<std::string>(), base, map, &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_param_obj(vm["output"].as<std::string>(), base, map, &detail);
+       e != ReSy::Error_code::OK)
       return fail(e, vm["output"].as<std::string>(), detail.message);
   if(seamless && vm.count("picture"))
     if(const auto e = draw_picture(vm["picture"].as<std::string>(), base, map, matchings, vm["size"].as<int>(), detail);
@@ -224,23 +239,25 @@ int run_param(const std::vector<std::string>& args)
     j["seconds"] = seconds_since(start);
     print_json(j);
   } else {
-    std::cout << "mesh:        " << mesh_name << " (" << surface->number_of_faces() << " faces, chi " << matchings.euler_characteristic
-              << "), N = " << matchings.n << ", field " << source << "\n"
-              << "cones:       " << matchings.cones.size() << ", cut edges " << r.cut_edges << " (" << r.reflection_transitions
-              << " with reflections)\n"
+    std::cout << "mesh:        " << mesh_name << " (" << surface->number_of_faces() << " faces, chi "
+              << matchings.euler_characteristic << "), N = " << matchings.n << ", field " << source << "\n"
+              << "cones:       " << matchings.cones.size() << ", cut edges " << r.cut_edges << " ("
+              << r.reflection_transitions << " with reflections)\n"
               << "rounding:    " << r.integer_variables << " integer variables, " << r.rounding_steps << " steps, "
               << r.rounding_retries << " retries\n"
-              << "map:         " << (seamless ? "exactly seamless" : "NOT seamless") << ", uv area " << r.uv_area_exact << ", "
-              << r.grid_points << " grid points, " << r.flipped_triangles << " flipped triangles\n";
+              << "map:         " << (seamless ? "exactly seamless" : "NOT seamless") << ", uv area " << r.uv_area_exact
+              << ", " << r.grid_points << " grid points, " << r.flipped_triangles << " flipped triangles\n";
   }
   if(!seamless)
     return fail(ReSy::Error_code::ERROR_NOT_CONVERGED, mesh_name,
-                "the rounding did not reach an exactly seamless map (constraint residual " + std::to_string(r.constraint_residual) +
-                  ", seamless error " + std::to_string(r.seamless_error) + "); nothing written");
+                "the rounding did not reach an exactly seamless map (constraint residual " +
+                    std::to_string(r.constraint_residual) + ", seamless error " + std::to_string(r.seamless_error) +
+                    "); nothing written");
   return 0;
 }
 
-const Registration registration({"param", "seamless integer-grid map with reflection transitions (quads or triangles)", run_param});
+const Registration registration({"param", "seamless integer-grid map with reflection transitions (quads or triangles)",
+                                 run_param});
 
 } // namespace
 } // namespace resy_cli

@@ -52,19 +52,25 @@ bool from_param_file(const po::variables_map& vm, const std::string& path, Remes
   ReSy::Param_obj obj;
   ReSy::Error_detail detail;
   if(const auto e = ReSy::read_param_obj(file, obj, &detail); e != ReSy::Error_code::OK)
-    return (code = fail(e, file, (detail.line > 0 ? "line " + std::to_string(detail.line) + ": " : std::string()) + detail.message), false);
+    return (code =
+                fail(e, file,
+                     (detail.line > 0 ? "line " + std::to_string(detail.line) + ": " : std::string()) + detail.message),
+            false);
   if(!path.empty()) {
     // MESH beside --param must be the mesh the map was made for
     std::shared_ptr<const ReSy::Surface> mesh;
     if(!load_surface(path, mesh, code))
       return false;
     if(mesh->triangles() != obj.soup.triangles || mesh->points() != obj.soup.points)
-      return (code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, file, "the map was made for another mesh than " + path), false);
+      return (
+          code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, file, "the map was made for another mesh than " + path),
+          false);
   }
   if(!make_cli_surface(obj.soup, file, r.surface, code, ReSy::Surface_requirements::manifold()))
     return false;
   const auto clock = Clock::now();
-  if(const auto e = ReSy::seamless_map_from_corners(*r.surface, obj.n, obj.scale, obj.section, obj.corner_uv, r.map, &detail);
+  if(const auto e =
+         ReSy::seamless_map_from_corners(*r.surface, obj.n, obj.scale, obj.section, obj.corner_uv, r.map, &detail);
      e != ReSy::Error_code::OK)
     return (code = fail(e, file, detail.message), false);
   r.report.seconds_map = seconds_since(clock);
@@ -72,7 +78,8 @@ bool from_param_file(const po::variables_map& vm, const std::string& path, Remes
   r.source = file;
   ReSy::Grid_mesh_options options;
   const auto extraction = Clock::now();
-  if(const auto e = ReSy::extract_grid_mesh(*r.surface, ReSy::corner_geometry(*r.surface), r.map, options, r.output, r.report.mesh, &detail);
+  if(const auto e = ReSy::extract_grid_mesh(*r.surface, ReSy::corner_geometry(*r.surface), r.map, options, r.output,
+                                            r.report.mesh, &detail);
      e != ReSy::Error_code::OK)
     return (code = fail(e, file, detail.message), false);
   r.report.seconds_extraction = seconds_since(extraction);
@@ -83,7 +90,8 @@ bool from_param_file(const po::variables_map& vm, const std::string& path, Remes
   ReSy::star_subdivision(r.output, star);
   ReSy::Surface_distance_options distance_options;
   distance_options.spacing = r.report.target_edge_length / 8.;
-  if(const auto e = ReSy::one_sided_hausdorff_distance(star, r.surface->soup(), distance_options, r.report.distance, &detail);
+  if(const auto e =
+         ReSy::one_sided_hausdorff_distance(star, r.surface->soup(), distance_options, r.report.distance, &detail);
      e != ReSy::Error_code::OK)
     return (code = fail(e, file, detail.message), false);
   r.report.seconds_distance = seconds_since(distance);
@@ -91,7 +99,8 @@ bool from_param_file(const po::variables_map& vm, const std::string& path, Remes
 }
 
 // a field (computed or read), then the whole pipeline of remesh_surface()
-bool from_field(const po::variables_map& vm, const std::string& path, const std::string& mesh_name, Remeshed& r, int& code)
+bool from_field(const po::variables_map& vm, const std::string& path, const std::string& mesh_name, Remeshed& r,
+                int& code)
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
   if(!load_field_surface(path, surface, code))
@@ -106,13 +115,16 @@ bool from_field(const po::variables_map& vm, const std::string& path, const std:
     ReSy::Curvature_field_options curvature;
     curvature.field.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
     ReSy::Curvature_field_report curvature_report;
-    if(const auto e = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::compute_curvature_aligned_field(surface, curvature, field, curvature_report, &detail);
+       e != ReSy::Error_code::OK)
       return (code = fail(e, mesh_name, detail.message), false);
   } else if(!load_or_compute_field(vm, surface, field, r.source, code)) {
     return false;
   }
   if(field.symmetry() != 4 && field.symmetry() != 6)
-    return (code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, r.source, "remeshing needs N = 4 (quads) or N = 6 (triangles)"), false);
+    return (code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, r.source,
+                        "remeshing needs N = 4 (quads) or N = 6 (triangles)"),
+            false);
   r.seconds_field = seconds_since(clock);
   ReSy::Remesh_options options;
   if(vm.count("scale"))
@@ -121,7 +133,9 @@ bool from_field(const po::variables_map& vm, const std::string& path, const std:
     options.param.target_faces = vm["faces"].as<std::size_t>();
   options.param.stiffening_iterations = vm["stiffening"].as<int>();
   options.measure_distance = !vm.count("no-distance");
-  if(const auto e = ReSy::remesh_surface(*surface, field, options, r.output, r.map, r.report, &detail); e != ReSy::Error_code::OK) {
+  if(const auto e = ReSy::remesh_surface(*surface, field, options, r.output, r.map, r.report, &detail);
+     e != ReSy::Error_code::OK)
+  {
     if(r.map.report.flipped_triangles > 0)
       std::cerr << "resy remesh: the map has " << r.map.report.flipped_triangles << " flipped triangles ("
                 << r.map.report.winding_vertices << " winding vertices); try another --faces or --scale\n";
@@ -137,7 +151,8 @@ ReSy::Error_code draw_picture(const std::string& path, const Remeshed& r, int si
   ReSy::Triangle_soup star;
   ReSy::star_subdivision(r.output, star);
   std::shared_ptr<const ReSy::Surface> shown;
-  if(const auto e = ReSy::make_surface(std::move(star), shown, ReSy::Surface_requirements(), &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::make_surface(std::move(star), shown, ReSy::Surface_requirements(), &detail);
+     e != ReSy::Error_code::OK)
     return e;
   const ReSy::Section section = ReSy::display_section(*shown);
   ReSy::Render_options options;
@@ -206,9 +221,11 @@ Json report_json(const std::string& mesh, const Remeshed& r)
   j["boundary_valences"] = histogram(m.output.boundary_valence);
   Json cones = Json::array();
   for(const auto& c : m.cones)
-    cones.push_back({{"vertex", c.vertex}, {"index_numerator", c.index_numerator},
-                     {"output_vertex", c.output_vertex == ReSy::Surface::invalid ? Json(nullptr) : Json(c.output_vertex)},
-                     {"valence", c.valence}});
+    cones.push_back(
+        {{"vertex", c.vertex},
+         {"index_numerator", c.index_numerator},
+         {"output_vertex", c.output_vertex == ReSy::Surface::invalid ? Json(nullptr) : Json(c.output_vertex)},
+         {"valence", c.valence}});
   j["cones"] = cones;
   const bool measured = r.report.distance.samples > 0;
   j["hausdorff_distance"] = measured ? Json(r.report.distance.max_distance) : Json(nullptr);
@@ -240,11 +257,13 @@ int check_options(const po::variables_map& vm, const std::string& path)
 {
   const std::string method = vm["method"].as<std::string>();
   if(method != "smooth" && method != "curvature")
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method", "must be 'smooth' or 'curvature', not '" + method + "'");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--method",
+                "must be 'smooth' or 'curvature', not '" + method + "'");
   if(vm.count("symmetry") && vm["symmetry"].as<int>() != 4 && vm["symmetry"].as<int>() != 6)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-N", "remeshing needs N = 4 (quads) or N = 6 (triangles)");
   if(vm.count("param") && (vm.count("field") || vm.count("symmetry") || vm.count("scale") || vm.count("faces")))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--param", "the map file fixes the field, N and the scale: give none of them");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--param",
+                "the map file fixes the field, N and the scale: give none of them");
   if(vm.count("scale") && vm.count("faces"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--scale", "give --scale or --faces, not both");
   if(vm.count("scale") && !(vm["scale"].as<double>() > 0. && std::isfinite(vm["scale"].as<double>())))
@@ -264,29 +283,36 @@ int check_options(const po::variables_map& vm, const std::string& path)
         if(out == in)
           return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, out, "the output would overwrite an input");
       const bool mesh = std::string(key) == "output";
-      if(mesh ? !ends_with_any(out, {".obj", ".OBJ", ".off", ".OFF", ".ply", ".PLY"}) : !ends_with_any(out, {".png", ".PNG"}))
-        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out, mesh ? "the mesh is written as .obj, .off or .ply" : "the picture is written as .png");
+      if(mesh ? !ends_with_any(out, {".obj", ".OBJ", ".off", ".OFF", ".ply", ".PLY"})
+              : !ends_with_any(out, {".png", ".PNG"}))
+        return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, out,
+                    mesh ? "the mesh is written as .obj, .off or .ply" : "the picture is written as .png");
     }
   if(vm.count("output") && vm.count("picture") && vm["output"].as<std::string>() == vm["picture"].as<std::string>())
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(), "--output and --picture are the same file");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, vm["output"].as<std::string>(),
+                "--output and --picture are the same file");
   return 0;
 }
 
 int run_remesh(const std::vector<std::string>& args)
 {
-  po::options_description options("resy remesh [MESH] [options]; without MESH (and without --param) the built-in Klein bottle");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (closed)")(
-    "param", po::value<std::string>(), "the OBJ written by resy param -o (mesh and exact map); MESH optional, then checked")(
-    "field", po::value<std::string>(), "a field file written by resy field (instead of computing one)")(
-    "symmetry,N", po::value<int>(), "4 (quads) or 6 (triangles); default 4")(
-    "method", po::value<std::string>()->default_value("smooth"), "field to compute: smooth or curvature")(
-    "scale", po::value<double>(), "grid lines per unit length (edge length 1/H)")(
-    "faces", po::value<std::size_t>(), "wanted number of faces (default: one cell per 8 input triangles)")(
-    "stiffening", po::value<int>()->default_value(5), "at most K re-solves of the map stiffening flipped triangles")(
-    "output,o", po::value<std::string>(), "write the polygon mesh (.obj, .off or .ply; quads stay quads)")(
-    "picture", po::value<std::string>(), "draw the result with its seam (.png)")(
-    "no-distance", "skip the Hausdorff distance to the input (the slowest check at 50k triangles)")(
-    "size", po::value<int>()->default_value(800), "picture size in pixels")("json", "print one JSON object on stdout");
+  po::options_description options(
+      "resy remesh [MESH] [options]; without MESH (and without --param) the built-in Klein bottle");
+  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""),
+                                                    "input mesh (closed)")(
+      "param", po::value<std::string>(),
+      "the OBJ written by resy param -o (mesh and exact map); MESH optional, then checked")(
+      "field", po::value<std::string>(), "a field file written by resy field (instead of computing one)")(
+      "symmetry,N", po::value<int>(), "4 (quads) or 6 (triangles); default 4")(
+      "method", po::value<std::string>()->default_value("smooth"), "field to compute: smooth or curvature")(
+      "scale", po::value<double>(), "grid lines per unit length (edge length 1/H)")(
+      "faces", po::value<std::size_t>(), "wanted number of faces (default: one cell per 8 input triangles)")(
+      "stiffening", po::value<int>()->default_value(5), "at most K re-solves of the map stiffening flipped triangles")(
+      "output,o", po::value<std::string>(), "write the polygon mesh (.obj, .off or .ply; quads stay quads)")(
+      "picture", po::value<std::string>(), "draw the result with its seam (.png)")(
+      "no-distance", "skip the Hausdorff distance to the input (the slowest check at 50k triangles)")(
+      "size", po::value<int>()->default_value(800), "picture size in pixels")("json",
+                                                                              "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -295,7 +321,8 @@ int run_remesh(const std::vector<std::string>& args)
     return code;
   const auto start = Clock::now();
   const std::string path = vm["mesh"].as<std::string>();
-  const std::string mesh_name = vm.count("param") ? vm["param"].as<std::string>() : (path.empty() ? builtin_mesh_name : path);
+  const std::string mesh_name =
+      vm.count("param") ? vm["param"].as<std::string>() : (path.empty() ? builtin_mesh_name : path);
   if(const int e = check_options(vm, path); e != 0)
     return e;
   Remeshed r;
@@ -303,11 +330,13 @@ int run_remesh(const std::vector<std::string>& args)
     return code;
   ReSy::Error_detail detail;
   if(vm.count("output"))
-    if(const auto e = ReSy::write_polygon_soup(vm["output"].as<std::string>(), r.output, ReSy::Write_options(), &detail);
+    if(const auto e =
+           ReSy::write_polygon_soup(vm["output"].as<std::string>(), r.output, ReSy::Write_options(), &detail);
        e != ReSy::Error_code::OK)
       return fail(e, vm["output"].as<std::string>(), detail.message);
   if(vm.count("picture"))
-    if(const auto e = draw_picture(vm["picture"].as<std::string>(), r, vm["size"].as<int>(), detail); e != ReSy::Error_code::OK)
+    if(const auto e = draw_picture(vm["picture"].as<std::string>(), r, vm["size"].as<int>(), detail);
+       e != ReSy::Error_code::OK)
       return fail(e, vm["picture"].as<std::string>(), detail.message);
   const ReSy::Grid_mesh_report& m = r.report.mesh;
   if(vm.count("json")) {
@@ -318,22 +347,25 @@ int run_remesh(const std::vector<std::string>& args)
     print_json(j);
   } else {
     const ReSy::Topology_report& t = m.output.topology;
-    std::cout << "mesh:        " << mesh_name << " (" << r.surface->number_of_faces() << " triangles), N = " << r.map.n << ", "
-              << r.source << "\n"
-              << "result:      " << m.faces << (r.map.n == 4 ? " quads" : " triangles") << " (the uv area promises " << m.expected_faces_exact
-              << "), " << m.vertices << " vertices, " << m.edges << " edges, " << m.seam_edges << " seam edges as stored\n"
+    std::cout << "mesh:        " << mesh_name << " (" << r.surface->number_of_faces() << " triangles), N = " << r.map.n
+              << ", " << r.source << "\n"
+              << "result:      " << m.faces << (r.map.n == 4 ? " quads" : " triangles") << " (the uv area promises "
+              << m.expected_faces_exact << "), " << m.vertices << " vertices, " << m.edges << " edges, " << m.seam_edges
+              << " seam edges as stored\n"
               << "topology:    " << t.classification << ", chi " << t.euler_characteristic
               << (m.topology_preserved ? " (preserved)" : " (CHANGED)") << "\n"
               << "distance:    ";
     if(r.report.distance.samples > 0)
-      std::cout << "Hausdorff " << r.report.distance.max_distance << " to the input (edge length " << r.report.target_edge_length << ")\n";
+      std::cout << "Hausdorff " << r.report.distance.max_distance << " to the input (edge length "
+                << r.report.target_edge_length << ")\n";
     else
       std::cout << "not measured\n";
   }
   return 0;
 }
 
-const Registration registration({"remesh", "quad or triangle mesh along a seamless map, never cut open (polygon soup)", run_remesh});
+const Registration registration({"remesh", "quad or triangle mesh along a seamless map, never cut open (polygon soup)",
+                                 run_remesh});
 
 } // namespace
 } // namespace resy_cli

@@ -17,24 +17,27 @@ namespace {
 po::options_description render_options()
 {
   po::options_description options(
-    "resy render [MESH] -o OUT.png [options]\n"
-    "Two-sided shading of the chosen section: the side its vertex order points to is warm (orange),\n"
-    "the other side cool (blue); a one-sided surface shows both, and the colour flips across the seam");
-  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""), "output picture (.png), required");
+      "resy render [MESH] -o OUT.png [options]\n"
+      "Two-sided shading of the chosen section: the side its vertex order points to is warm (orange),\n"
+      "the other side cool (blue); a one-sided surface shows both, and the colour flips across the seam");
+  options.add_options()("help,h", "show this help")("output,o", po::value<std::string>()->default_value(""),
+                                                    "output picture (.png), required");
   add_surface_options(options);
   add_field_options(options);
-  options.add_options()("singularities", "mark the field's singularities (red: positive index, blue: negative; size by |index|)")(
-    "streamlines", "draw evenly spaced streamlines of every line family of the field")(
-    "lic", "line integral convolution texture of the field")(
-    "separation", po::value<double>()->default_value(12.), "streamline spacing in pixels, in [2, 200]")(
-    "lic-length", po::value<double>()->default_value(10.), "LIC kernel half-length in pixels, in [1, 200]");
+  options.add_options()("singularities",
+                        "mark the field's singularities (red: positive index, blue: negative; size by |index|)")(
+      "streamlines", "draw evenly spaced streamlines of every line family of the field")(
+      "lic", "line integral convolution texture of the field")("separation", po::value<double>()->default_value(12.),
+                                                               "streamline spacing in pixels, in [2, 200]")(
+      "lic-length", po::value<double>()->default_value(10.), "LIC kernel half-length in pixels, in [1, 200]");
   add_picture_options(options);
   options.add_options()("seams", "draw the seam edges (green)")("boundary", "draw the boundary edges (black)")(
-    "nonmanifold", "draw edges with three or more triangles (red)")("flat", "one normal per triangle")(
-    "transparent", "transparent background instead of white")(
-    "line-width", po::value<double>()->default_value(3.), "seam/boundary width in pixels, in [0.5, 64]")(
-    "supersampling", po::value<int>()->default_value(2), "samples per pixel along each axis, in [1, 8]")(
-    "threads", po::value<int>()->default_value(0), "worker threads (0: all cores)")("json", "print one JSON object on stdout");
+      "nonmanifold", "draw edges with three or more triangles (red)")("flat", "one normal per triangle")(
+      "transparent", "transparent background instead of white")("line-width", po::value<double>()->default_value(3.),
+                                                                "seam/boundary width in pixels, in [0.5, 64]")(
+      "supersampling", po::value<int>()->default_value(2), "samples per pixel along each axis, in [1, 8]")(
+      "threads", po::value<int>()->default_value(0),
+      "worker threads (0: all cores)")("json", "print one JSON object on stdout");
   return options;
 }
 
@@ -73,7 +76,8 @@ bool draw_field(const po::variables_map& vm, const Loaded_field& loaded, ReSy::S
 }
 
 void print_report(const po::variables_map& vm, const std::string& name, const ReSy::Render_options& render,
-                  const ReSy::Render_report& report, const Loaded_field& loaded, std::size_t streamlines, double seconds)
+                  const ReSy::Render_report& report, const Loaded_field& loaded, std::size_t streamlines,
+                  double seconds)
 {
   const std::string output = vm["output"].as<std::string>();
   if(vm.count("json")) {
@@ -102,11 +106,12 @@ void print_report(const po::variables_map& vm, const std::string& name, const Re
     j["seconds"] = seconds;
     print_json(j);
   } else {
-    std::cout << "wrote " << output << " (" << report.width << "x" << report.height << ", " << report.visible_triangles << " of "
-              << report.triangles << " triangles visible, " << report.seam_edges << " seam edges"
+    std::cout << "wrote " << output << " (" << report.width << "x" << report.height << ", " << report.visible_triangles
+              << " of " << report.triangles << " triangles visible, " << report.seam_edges << " seam edges"
               << (render.draw_seams ? " drawn" : "") << ", " << report.boundary_edges << " boundary edges"
-              << (render.draw_boundary ? " drawn" : "") << ", surface on " << std::lround(100. * report.covered_fraction)
-              << "% of the picture, " << std::lround(100. * report.front_fraction) << "% of it front side)\n";
+              << (render.draw_boundary ? " drawn" : "") << ", surface on "
+              << std::lround(100. * report.covered_fraction) << "% of the picture, "
+              << std::lround(100. * report.front_fraction) << "% of it front side)\n";
   }
 }
 
@@ -146,7 +151,8 @@ int run_render(const std::vector<std::string>& args)
 
   const bool wants_field = vm.count("singularities") || vm.count("streamlines") || vm.count("lic");
   if(wants_field && vm["field"].as<std::string>().empty())
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "render", "--singularities, --streamlines and --lic need --field FILE|smooth");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "render",
+                "--singularities, --streamlines and --lic need --field FILE|smooth");
   const double separation = vm["separation"].as<double>(), lic_length = vm["lic-length"].as<double>();
   if(!(separation >= 2. && separation <= 200.))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--separation", "must be in [2, 200]");

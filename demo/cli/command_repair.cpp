@@ -17,14 +17,17 @@ namespace {
 int run_repair(const std::vector<std::string>& args)
 {
   po::options_description options("resy repair [MESH] -o OUT [options]; without MESH the built-in Klein bottle");
-  options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh (OFF, OBJ, PLY, STL, or - for standard input with --format)")(
-    "output,o", po::value<std::string>(), "output mesh (OFF, OBJ or PLY, or - for standard output with --format)")(
-    "format", po::value<std::string>(), "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
-    "weld-tolerance", po::value<double>()->default_value(0.),
-    "merge points closer than T x bounding-box diagonal (0: only exactly equal points)")(
-    "drop-unreferenced", "also drop points that no triangle uses")(
-    "keep-nonmanifold-vertices", "split only what non-manifold edges need, keep other multi-fan vertices")(
-    "json", "print one JSON object on stdout");
+  options.add_options()("help,h",
+                        "show this help")("mesh", po::value<std::string>()->default_value(""),
+                                          "input mesh (OFF, OBJ, PLY, STL, or - for standard input with --format)")(
+      "output,o", po::value<std::string>(), "output mesh (OFF, OBJ or PLY, or - for standard output with --format)")(
+      "format", po::value<std::string>(),
+      "the format of a mesh read from or written to -: off, obj, ply (ply-binary for output)")(
+      "weld-tolerance", po::value<double>()->default_value(0.),
+      "merge points closer than T x bounding-box diagonal (0: only exactly equal points)")(
+      "drop-unreferenced", "also drop points that no triangle uses")(
+      "keep-nonmanifold-vertices", "split only what non-manifold edges need, keep other multi-fan vertices")(
+      "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -60,8 +63,9 @@ int run_repair(const std::vector<std::string>& args)
   if(soup.triangles.empty())
     return fail(ReSy::Error_code::ERROR_EMPTY_MESH, name,
                 read.dropped_degenerate_polygons > 0
-                  ? "no polygon left: all " + std::to_string(read.dropped_degenerate_polygons) + " polygons are degenerate"
-                  : "the mesh has no polygon");
+                    ? "no polygon left: all " + std::to_string(read.dropped_degenerate_polygons) +
+                          " polygons are degenerate"
+                    : "the mesh has no polygon");
 
   ReSy::Repair_report report;
   progress("repairing " + name);
@@ -129,7 +133,8 @@ int run_repair(const std::vector<std::string>& args)
     if(report.weld_distance > 0.)
       s << "weld distance:        " << report.weld_distance << " (largest merge " << report.max_merge_distance << ")\n";
     s << "topology:             "
-      << (report.topology_changed ? "CHANGED: " + report.topology_change : "unchanged (" + report.after.classification + ")")
+      << (report.topology_changed ? "CHANGED: " + report.topology_change
+                                  : "unchanged (" + report.after.classification + ")")
       << "\n--- result ---\n"
       << to_text(report.after);
     human_out(output) << s.str();
@@ -137,7 +142,9 @@ int run_repair(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"repair", "merge duplicate points, drop degenerate/duplicate faces, split non-manifold parts", run_repair});
+const Registration registration({"repair",
+                                 "merge duplicate points, drop degenerate/duplicate faces, split non-manifold parts",
+                                 run_repair});
 
 } // namespace
 } // namespace resy_cli

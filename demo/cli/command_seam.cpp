@@ -17,23 +17,29 @@ namespace {
 
 int run_seam(const std::vector<std::string>& args)
 {
-  po::options_description options("resy seam [MESH] --flip-faces a,b,... | --flip-region FILE | --flip-side LOOP:a|b | --flip-ball X,Y,Z,R -o OUT");
+  po::options_description options(
+      "resy seam [MESH] --flip-faces a,b,... | --flip-region FILE | --flip-side LOOP:a|b | --flip-ball X,Y,Z,R -o OUT");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "flip-faces", po::value<std::string>(), "face ids whose vertex orders are reversed")(
-    "flip-region", po::value<std::string>(), "a file of face ids (one or more per line, # comments)")(
-    "flip-side", po::value<std::string>(), "LOOP:a or LOOP:b: the faces on that side of a separating loop")(
-    "flip-ball", po::value<std::string>(), "X,Y,Z,R: the faces whose centroid is within R of (X,Y,Z)")(
-    "avoid", po::value<std::string>(), "double-curve:R or a face file: choose vertex orders whose seam avoids that region")(
-    "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json", "print one JSON object on stdout");
+      "flip-faces", po::value<std::string>(), "face ids whose vertex orders are reversed")(
+      "flip-region", po::value<std::string>(), "a file of face ids (one or more per line, # comments)")(
+      "flip-side", po::value<std::string>(), "LOOP:a or LOOP:b: the faces on that side of a separating loop")(
+      "flip-ball", po::value<std::string>(), "X,Y,Z,R: the faces whose centroid is within R of (X,Y,Z)")(
+      "avoid", po::value<std::string>(),
+      "double-curve:R or a face file: choose vertex orders whose seam avoids that region")(
+      "output,o", po::value<std::string>(), "output mesh (.off, .obj, .ply)")("json",
+                                                                              "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
   int code = 0;
   if(!parse(args, options, positional, vm, "seam", code))
     return code;
-  const int regions = static_cast<int>(vm.count("flip-faces") + vm.count("flip-region") + vm.count("flip-side") + vm.count("flip-ball") + vm.count("avoid"));
+  const int regions = static_cast<int>(vm.count("flip-faces") + vm.count("flip-region") + vm.count("flip-side") +
+                                       vm.count("flip-ball") + vm.count("avoid"));
   if(regions != 1 || !vm.count("output")) {
-    std::cerr << "resy seam: give one region (--flip-faces, --flip-region, --flip-side, --flip-ball or --avoid) and --output\n" << options;
+    std::cerr << "resy seam: give one region (--flip-faces, --flip-region, --flip-side, --flip-ball or --avoid) and "
+                 "--output\n"
+              << options;
     return usage_exit_code;
   }
   const std::string path = vm["mesh"].as<std::string>(), output = vm["output"].as<std::string>();
@@ -122,14 +128,14 @@ int run_seam(const std::vector<std::string>& args)
     const Json info = to_json(topology);
     merge_into(j, info);
     print_json(j);
-  }
-  else
+  } else
     std::cout << report.flipped_faces << " faces reversed; seam edges as stored " << report.seam_edges_before << " -> "
               << report.seam_edges_after << "\nwrote " << output << " (" << topology.classification << ")\n";
   return 0;
 }
 
-const Registration registration({"seam", "seam editing: reverse the stored vertex orders of a region (the seam moves by its boundary)", run_seam});
+const Registration registration(
+    {"seam", "seam editing: reverse the stored vertex orders of a region (the seam moves by its boundary)", run_seam});
 
 } // namespace
 } // namespace resy_cli

@@ -72,7 +72,8 @@ const char* reason(int status)
   }
 }
 
-Response error_response(int status, const std::string& message, const std::string& error = std::string(), std::size_t line = 0)
+Response error_response(int status, const std::string& message, const std::string& error = std::string(),
+                        std::size_t line = 0)
 {
   Json j;
   j["ok"] = false;
@@ -118,7 +119,8 @@ bool send_all(int fd, const char* data, std::size_t size)
 void send_response(int fd, const Response& r)
 {
   std::ostringstream head;
-  head << "HTTP/1.1 " << r.status << " " << reason(r.status) << "\r\nContent-Type: " << r.type << "\r\nContent-Length: " << r.body.size()
+  head << "HTTP/1.1 " << r.status << " " << reason(r.status) << "\r\nContent-Type: " << r.type
+       << "\r\nContent-Length: " << r.body.size()
        << "\r\nConnection: close\r\nCache-Control: no-store\r\nX-Content-Type-Options: nosniff\r\n\r\n";
   const std::string h = head.str();
   if(send_all(fd, h.data(), h.size()) && !r.head_only)
@@ -152,8 +154,9 @@ bool read_request(int fd, const Server& server, Request& request, Response& erro
   if(!line.empty() && line.back() == '\r')
     line.pop_back();
   std::istringstream first(line);
-  if(!(first >> request.method >> request.target >> version) || version.rfind("HTTP/1.", 0) != 0 || request.target.empty() ||
-     request.target[0] != '/') {
+  if(!(first >> request.method >> request.target >> version) || version.rfind("HTTP/1.", 0) != 0 ||
+     request.target.empty() || request.target[0] != '/')
+  {
     error = error_response(400, "malformed request line");
     return false;
   }
@@ -196,7 +199,8 @@ bool read_request(int fd, const Server& server, Request& request, Response& erro
     return false;
   }
   if(length > server.max_body) {
-    error = error_response(413, "the body has " + std::to_string(length) + " bytes; the limit is " + std::to_string(server.max_body));
+    error = error_response(413, "the body has " + std::to_string(length) + " bytes; the limit is " +
+                                    std::to_string(server.max_body));
     return false;
   }
   request.body = data.substr(head_end + 4);
@@ -226,7 +230,8 @@ bool percent_decode(const std::string& in, std::string& out)
       out += in[i];
       continue;
     }
-    if(i + 2 >= in.size() || !std::isxdigit(static_cast<unsigned char>(in[i + 1])) || !std::isxdigit(static_cast<unsigned char>(in[i + 2])))
+    if(i + 2 >= in.size() || !std::isxdigit(static_cast<unsigned char>(in[i + 1])) ||
+       !std::isxdigit(static_cast<unsigned char>(in[i + 2])))
       return false;
     out += static_cast<char>(std::stoi(in.substr(i + 1, 2), nullptr, 16));
     i += 2;
@@ -236,10 +241,14 @@ bool percent_decode(const std::string& in, std::string& out)
 
 std::string content_type(const fs::path& p)
 {
-  static const std::map<std::string, std::string> types = {
-    {".html", "text/html; charset=utf-8"}, {".js", "text/javascript; charset=utf-8"}, {".css", "text/css; charset=utf-8"},
-    {".json", "application/json"},         {".txt", "text/plain; charset=utf-8"},      {".png", "image/png"},
-    {".svg", "image/svg+xml"},             {".obj", "text/plain; charset=utf-8"}};
+  static const std::map<std::string, std::string> types = {{".html", "text/html; charset=utf-8"},
+                                                           {".js", "text/javascript; charset=utf-8"},
+                                                           {".css", "text/css; charset=utf-8"},
+                                                           {".json", "application/json"},
+                                                           {".txt", "text/plain; charset=utf-8"},
+                                                           {".png", "image/png"},
+                                                           {".svg", "image/svg+xml"},
+                                                           {".obj", "text/plain; charset=utf-8"}};
   const auto it = types.find(p.extension().string());
   return it == types.end() ? "application/octet-stream" : it->second;
 }
@@ -285,16 +294,20 @@ Response compute_field(const Server& server, const Request& request)
   std::vector<ReSy::Design_element> elements;
   int symmetry = 0;
   ReSy::Error_detail text;
-  if(const auto e = ReSy::read_design_elements(in, *server.surface, elements, symmetry, text); e != ReSy::Error_code::OK)
-    return error_response(400, (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message,
+  if(const auto e = ReSy::read_design_elements(in, *server.surface, elements, symmetry, text);
+     e != ReSy::Error_code::OK)
+    return error_response(400,
+                          (text.line > 0 ? "line " + std::to_string(text.line) + ": " : std::string()) + text.message,
                           ReSy::get_error_name(e), text.line);
   ReSy::Field_options options;
   options.n = symmetry > 0 ? symmetry : server.default_n;
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::compute_designed_field(server.surface, elements, options, field, report, &detail); e != ReSy::Error_code::OK)
-    return error_response(422, detail.message.empty() ? ReSy::get_error_message(e) : detail.message, ReSy::get_error_name(e));
+  if(const auto e = ReSy::compute_designed_field(server.surface, elements, options, field, report, &detail);
+     e != ReSy::Error_code::OK)
+    return error_response(422, detail.message.empty() ? ReSy::get_error_message(e) : detail.message,
+                          ReSy::get_error_name(e));
   Json j;
   if(const auto e = viewer_field_layers(field, server.field_options, j); e != ReSy::Error_code::OK)
     return error_response(500, "cannot trace the streamlines", ReSy::get_error_name(e));
@@ -305,8 +318,11 @@ Response compute_field(const Server& server, const Request& request)
   ReSy::compute_singularities(field, singularities);
   std::ostringstream field_text;
   ReSy::write_reflection_field(field_text, field, &singularities);
-  const bool saved = !ec && write_file_atomically((server.root / "design" / "constraints.txt").string(), request.body) == ReSy::Error_code::OK &&
-                     write_file_atomically((server.root / "design" / "field.txt").string(), field_text.str()) == ReSy::Error_code::OK;
+  const bool saved =
+      !ec &&
+      write_file_atomically((server.root / "design" / "constraints.txt").string(), request.body) ==
+          ReSy::Error_code::OK &&
+      write_file_atomically((server.root / "design" / "field.txt").string(), field_text.str()) == ReSy::Error_code::OK;
   j["ok"] = true;
   j["design_elements"] = elements.size();
   j["constrained_vertices"] = report.constrained_vertices;
@@ -325,12 +341,14 @@ Response route(const Server& server, const Request& request)
   const auto host = request.headers.find("host");
   const std::string port = ":" + std::to_string(server.port);
   if(host != request.headers.end() && host->second != "127.0.0.1" + port && host->second != "localhost" + port)
-    return error_response(403, "unexpected Host '" + host->second.substr(0, 100) + "'; use http://127.0.0.1" + port + "/");
+    return error_response(403,
+                          "unexpected Host '" + host->second.substr(0, 100) + "'; use http://127.0.0.1" + port + "/");
   if(request.method == "POST" && request.headers.count("x-resy-request") == 0)
     return error_response(403, "POST needs the header X-ReSy-Request (sent by the viewer page)");
   if(request.method == "POST")
-    return request.path == "/api/field" ? compute_field(server, request)
-                                        : error_response(404, "unknown route: POST " + request.path + " (the one POST route is /api/field)");
+    return request.path == "/api/field"
+               ? compute_field(server, request)
+               : error_response(404, "unknown route: POST " + request.path + " (the one POST route is /api/field)");
   if(request.method != "GET" && request.method != "HEAD")
     return error_response(405, "method " + request.method + " is not allowed (GET, HEAD, POST /api/field)");
   if(request.path.rfind("/api/", 0) == 0)
@@ -352,8 +370,8 @@ void handle_connection(int fd, Server& server)
   for(auto& c : target) // the log shows what was asked, not control characters
     if(!std::isprint(static_cast<unsigned char>(c)))
       c = '?';
-  std::cerr << "resy serve: " << (request.method.empty() ? "-" : request.method.substr(0, 16)) << " " << (target.empty() ? "-" : target)
-            << " -> " << response.status << "\n";
+  std::cerr << "resy serve: " << (request.method.empty() ? "-" : request.method.substr(0, 16)) << " "
+            << (target.empty() ? "-" : target) << " -> " << response.status << "\n";
   send_response(fd, response);
   // Let the client read the reply before the socket closes: closing with unread input (a refused
   // body) would reset the connection. Drain for at most a second and a bounded number of bytes.
@@ -380,11 +398,13 @@ bool open_folder(const std::string& dir, Server& server, int& code)
   try {
     manifest = Json::parse(manifest_file);
   } catch(const std::exception&) {
-    code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, (server.root / "view.json").string(), "missing or malformed; write the folder with 'resy view -o DIR'");
+    code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, (server.root / "view.json").string(),
+                "missing or malformed; write the folder with 'resy view -o DIR'");
     return false;
   }
   if(manifest.value("format", "") != "resy-view") {
-    code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, (server.root / "view.json").string(), "not a resy view manifest");
+    code =
+        fail(ReSy::Error_code::ERROR_MALFORMED_FILE, (server.root / "view.json").string(), "not a resy view manifest");
     return false;
   }
   if(manifest.contains("n") && manifest["n"].is_number_integer() && manifest["n"].get<int>() > 0)
@@ -420,7 +440,8 @@ int open_listener(int port, int& bound_port)
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK); // 127.0.0.1 only
   socklen_t size = sizeof address;
   if(::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(fd, 16) != 0 ||
-     ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size) != 0) {
+     ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &size) != 0)
+  {
     ::close(fd);
     return -1;
   }
@@ -432,9 +453,9 @@ int run_serve(const std::vector<std::string>& args)
 {
   po::options_description options("resy serve DIR [options]: serve a folder written by 'resy view' on 127.0.0.1");
   options.add_options()("help,h", "show this help")("dir", po::value<std::string>(), "the folder")(
-    "port", po::value<int>()->default_value(8018), "TCP port on 127.0.0.1 (0: any free port, printed)")(
-    "max-body", po::value<std::size_t>()->default_value(1 << 20), "largest accepted request body in bytes")(
-    "json", "print one JSON object (url, port, folder) on stdout when listening");
+      "port", po::value<int>()->default_value(8018), "TCP port on 127.0.0.1 (0: any free port, printed)")(
+      "max-body", po::value<std::size_t>()->default_value(1 << 20), "largest accepted request body in bytes")(
+      "json", "print one JSON object (url, port, folder) on stdout when listening");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
@@ -453,16 +474,20 @@ int run_serve(const std::vector<std::string>& args)
   int bound = 0;
   const int listener = open_listener(port, bound);
   if(listener < 0)
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--port", "cannot listen on 127.0.0.1:" + std::to_string(port) + ": " + std::strerror(errno));
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--port",
+                "cannot listen on 127.0.0.1:" + std::to_string(port) + ": " + std::strerror(errno));
 
-  struct sigaction action{}, old_int{}, old_term{}, old_pipe{};
+  struct sigaction action
+  {
+  }, old_int{}, old_term{}, old_pipe{};
   action.sa_handler = on_stop_signal;
   sigemptyset(&action.sa_mask);
   action.sa_flags = 0; // no SA_RESTART: a blocked accept or recv returns EINTR
   stop_requested = 0;
   ::sigaction(SIGINT, &action, &old_int);
   ::sigaction(SIGTERM, &action, &old_term);
-  struct sigaction ignore{};
+  struct sigaction ignore
+  {};
   ignore.sa_handler = SIG_IGN;
   ::sigaction(SIGPIPE, &ignore, &old_pipe);
 
@@ -499,7 +524,9 @@ int run_serve(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"serve", "serve a 'resy view' folder on 127.0.0.1 and recompute designed fields for it", run_serve});
+const Registration registration({"serve",
+                                 "serve a 'resy view' folder on 127.0.0.1 and recompute designed fields for it",
+                                 run_serve});
 
 } // namespace
 } // namespace resy_cli

@@ -56,47 +56,47 @@ bool parse_allowed(const std::string& text, const ReSy::Surface& surface, std::v
   return true;
 }
 
-std::string html_page(const std::string& title, const std::vector<std::string>& pictures, const ReSy::Smoothing_report& report)
+std::string html_page(const std::string& title, const std::vector<std::string>& pictures,
+                      const ReSy::Smoothing_report& report)
 {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << title << "</title>\n"
-    << "<style>body{font-family:sans-serif;margin:1em}img{max-width:100%;border:1px solid #ccc}td,th{padding:0 .6em;text-align:right}"
-       "tr.on{background:#fe8}</style></head><body>\n<h1>" << title << "</h1>\n"
-    << "<p><button id=\"play\">play</button> <input id=\"slider\" type=\"range\" min=\"0\" max=\"" << pictures.size() - 1
-    << "\" value=\"0\"> frame <span id=\"number\">0</span></p>\n<p><img id=\"frame\" src=\"" << pictures.front() << "\" alt=\"frame\"></p>\n"
-    << "<table><tr><th>frame</th><th>intersecting pairs</th><th>outside the allowed set</th><th>halvings</th><th>rejected</th>"
+    << "<style>body{font-family:sans-serif;margin:1em}img{max-width:100%;border:1px solid #ccc}td,th{padding:0 "
+       ".6em;text-align:right}"
+       "tr.on{background:#fe8}</style></head><body>\n<h1>"
+    << title << "</h1>\n"
+    << "<p><button id=\"play\">play</button> <input id=\"slider\" type=\"range\" min=\"0\" max=\""
+    << pictures.size() - 1 << "\" value=\"0\"> frame <span id=\"number\">0</span></p>\n<p><img id=\"frame\" src=\""
+    << pictures.front() << "\" alt=\"frame\"></p>\n"
+    << "<table><tr><th>frame</th><th>intersecting pairs</th><th>outside the allowed "
+       "set</th><th>halvings</th><th>rejected</th>"
        "<th>double curve to seam (max)</th></tr>\n";
   for(std::size_t k = 0; k < report.frames.size(); ++k) {
     const auto& f = report.frames[k];
     h << "<tr id=\"row" << k << "\"><td>" << k << "</td><td>" << f.self_intersecting_pairs << "</td><td>"
-      << (f.pairs_outside_allowed >= 0 ? std::to_string(f.pairs_outside_allowed) : "-") << "</td><td>" << f.halvings << "</td><td>"
-      << (f.rejected ? "yes" : "") << "</td><td>" << (f.seam_distance.curve_segments ? std::to_string(f.seam_distance.curve_to_seam_max) : "-")
-      << "</td></tr>\n";
+      << (f.pairs_outside_allowed >= 0 ? std::to_string(f.pairs_outside_allowed) : "-") << "</td><td>" << f.halvings
+      << "</td><td>" << (f.rejected ? "yes" : "") << "</td><td>"
+      << (f.seam_distance.curve_segments ? std::to_string(f.seam_distance.curve_to_seam_max) : "-") << "</td></tr>\n";
   }
   h << "</table>\n<script>\nconst pictures = [";
   for(std::size_t k = 0; k < pictures.size(); ++k)
     h << (k ? "," : "") << "\"" << pictures[k] << "\"";
   h << "];\nconst slider = document.getElementById('slider'), img = document.getElementById('frame');\n"
-       "let timer = null;\nfunction show(k){ slider.value = k; img.src = pictures[k]; document.getElementById('number').textContent = k;\n"
+       "let timer = null;\nfunction show(k){ slider.value = k; img.src = pictures[k]; "
+       "document.getElementById('number').textContent = k;\n"
        "  document.querySelectorAll('tr.on').forEach(r => r.classList.remove('on'));\n"
        "  const row = document.getElementById('row' + k); if(row) row.classList.add('on'); }\n"
        "slider.oninput = () => show(+slider.value);\n"
        "document.getElementById('play').onclick = () => { if(timer){ clearInterval(timer); timer = null; return; }\n"
-       "  timer = setInterval(() => show((+slider.value + 1) % pictures.length), 250); };\nshow(0);\n</script>\n</body></html>\n";
+       "  timer = setInterval(() => show((+slider.value + 1) % pictures.length), 250); "
+       "};\nshow(0);\n</script>\n</body></html>\n";
   return h.str();
 }
 
 // Writes every frame's mesh (and picture, when `width` > 0) and lists them as JSON.
-bool write_frames(const ReSy::Surface& input,
-                  const std::vector<std::vector<ReSy::Point_3d>>& frames,
-                  const ReSy::Smoothing_report& report,
-                  const std::string& prefix,
-                  int width,
-                  int height,
-                  bool measured,
-                  Json& list,
-                  std::vector<std::string>& picture_names,
-                  int& code)
+bool write_frames(const ReSy::Surface& input, const std::vector<std::vector<ReSy::Point_3d>>& frames,
+                  const ReSy::Smoothing_report& report, const std::string& prefix, int width, int height, bool measured,
+                  Json& list, std::vector<std::string>& picture_names, int& code)
 {
   for(std::size_t k = 0; k < frames.size(); ++k) {
     ReSy::Triangle_soup soup{frames[k], input.triangles()};
@@ -136,10 +136,14 @@ bool write_frames(const ReSy::Surface& input,
                {"rejected", f.rejected},
                {"area", f.area}};
     if(measured)
-      frame["double_curve_to_seam"] = {{"curve_segments", f.seam_distance.curve_segments}, {"seam_edges", f.seam_distance.seam_edges},
-                                       {"curve_to_seam_max", f.seam_distance.curve_to_seam_max}, {"curve_to_seam_mean", f.seam_distance.curve_to_seam_mean},
-                                       {"seam_to_curve_max", f.seam_distance.seam_to_curve_max}, {"seam_to_curve_mean", f.seam_distance.seam_to_curve_mean},
-                                       {"hausdorff", f.seam_distance.hausdorff}, {"bounding_diagonal", f.seam_distance.bounding_diagonal}};
+      frame["double_curve_to_seam"] = {{"curve_segments", f.seam_distance.curve_segments},
+                                       {"seam_edges", f.seam_distance.seam_edges},
+                                       {"curve_to_seam_max", f.seam_distance.curve_to_seam_max},
+                                       {"curve_to_seam_mean", f.seam_distance.curve_to_seam_mean},
+                                       {"seam_to_curve_max", f.seam_distance.seam_to_curve_max},
+                                       {"seam_to_curve_mean", f.seam_distance.seam_to_curve_mean},
+                                       {"hausdorff", f.seam_distance.hausdorff},
+                                       {"bounding_diagonal", f.seam_distance.bounding_diagonal}};
     list.push_back(frame);
   }
   return true;
@@ -149,16 +153,21 @@ int run_smooth(const std::vector<std::string>& args)
 {
   po::options_description options("resy smooth [MESH] --frames K --tau T -o PREFIX [options]");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "frames", po::value<int>()->default_value(10), "frames after the first")("tau", po::value<double>()->default_value(1e-3), "time step")(
-    "steps", po::value<int>()->default_value(1), "steps per frame")("weights", po::value<std::string>()->default_value("cotan"), "cotan or uniform")(
-    "seam-term", po::value<std::string>()->default_value("none"), "none, reflect or pressure (experimental, uses the stored orders)")(
-    "seam-weight", po::value<double>()->default_value(1.), "factor of the seam term")(
-    "control", "self-intersection control (needs --allowed)")(
-    "allowed", po::value<std::string>(), "seam:R, double-curve:R (rings around them) or a file of face ids")(
-    "keep-area", po::value<bool>()->default_value(true), "scale back to the initial area after each step")(
-    "measure", "the distance between the double curve and the seam in every frame")(
-    "size", po::value<std::string>()->default_value("360x360"), "picture size WxH")("no-pictures", "write the meshes only")(
-    "output,o", po::value<std::string>(), "PREFIX (a folder: FOLDER/frame, the viewer's names)")("json", "print one JSON object on stdout");
+      "frames", po::value<int>()->default_value(10),
+      "frames after the first")("tau", po::value<double>()->default_value(1e-3),
+                                "time step")("steps", po::value<int>()->default_value(1), "steps per frame")(
+      "weights", po::value<std::string>()->default_value("cotan"),
+      "cotan or uniform")("seam-term", po::value<std::string>()->default_value("none"),
+                          "none, reflect or pressure (experimental, uses the stored orders)")(
+      "seam-weight", po::value<double>()->default_value(1.),
+      "factor of the seam term")("control", "self-intersection control (needs --allowed)")(
+      "allowed", po::value<std::string>(), "seam:R, double-curve:R (rings around them) or a file of face ids")(
+      "keep-area", po::value<bool>()->default_value(true), "scale back to the initial area after each step")(
+      "measure", "the distance between the double curve and the seam in every frame")(
+      "size", po::value<std::string>()->default_value("360x360"), "picture size WxH")("no-pictures",
+                                                                                      "write the meshes only")(
+      "output,o", po::value<std::string>(),
+      "PREFIX (a folder: FOLDER/frame, the viewer's names)")("json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -180,17 +189,22 @@ int run_smooth(const std::vector<std::string>& args)
   smoothing.steps_per_frame = vm["steps"].as<int>();
   const std::string weights = vm["weights"].as<std::string>(), term = vm["seam-term"].as<std::string>();
   if((weights != "cotan" && weights != "uniform") || (term != "none" && term != "reflect" && term != "pressure"))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights/--seam-term", "weights cotan|uniform, seam term none|reflect|pressure");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--weights/--seam-term",
+                "weights cotan|uniform, seam term none|reflect|pressure");
   smoothing.weights = weights == "cotan" ? ReSy::Smoothing_weights::COTANGENT : ReSy::Smoothing_weights::UNIFORM;
-  smoothing.seam_term = term == "none" ? ReSy::Seam_term::NONE : term == "reflect" ? ReSy::Seam_term::REFLECT : ReSy::Seam_term::PRESSURE;
+  smoothing.seam_term = term == "none"      ? ReSy::Seam_term::NONE
+                        : term == "reflect" ? ReSy::Seam_term::REFLECT
+                                            : ReSy::Seam_term::PRESSURE;
   smoothing.seam_weight = vm["seam-weight"].as<double>();
   smoothing.control = vm.count("control") > 0;
   smoothing.preserve_area = vm["keep-area"].as<bool>();
   smoothing.measure_seam_distance = vm.count("measure") > 0;
   if(smoothing.control && !vm.count("allowed"))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--control", "needs --allowed seam:R, double-curve:R or a face file");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--control",
+                "needs --allowed seam:R, double-curve:R or a face file");
   double width = 0., height = 0.;
-  if(!parse_pair(vm["size"].as<std::string>(), 'x', width, height) || width < 16 || height < 16 || width > 4096 || height > 4096)
+  if(!parse_pair(vm["size"].as<std::string>(), 'x', width, height) || width < 16 || height < 16 || width > 4096 ||
+     height > 4096)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size", "expected WxH in [16, 4096]");
   const bool pictures = vm.count("no-pictures") == 0;
   std::vector<std::string> inputs{path};
@@ -199,7 +213,8 @@ int run_smooth(const std::vector<std::string>& args)
   for(int k = 0; k <= std::max(0, smoothing.frames); ++k)
     for(const char* ext : {".obj", ".png"})
       if(ReSy::check_output_path(frame_name(prefix, k, ext), inputs) != ReSy::Error_code::OK)
-        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, frame_name(prefix, k, ext), "the output would overwrite an input");
+        return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, frame_name(prefix, k, ext),
+                    "the output would overwrite an input");
 
   std::shared_ptr<const ReSy::Surface> surface;
   if(!load_surface(path, surface, code))
@@ -210,7 +225,8 @@ int run_smooth(const std::vector<std::string>& args)
   std::vector<std::vector<ReSy::Point_3d>> frames;
   ReSy::Smoothing_report report;
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::smooth_surface(*surface, stored, smoothing, frames, report, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::smooth_surface(*surface, stored, smoothing, frames, report, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, path.empty() ? builtin_mesh_name : path, detail.message);
 
   Json list = Json::array();
@@ -222,7 +238,8 @@ int run_smooth(const std::vector<std::string>& args)
   if(pictures) {
     page = prefix + ".html";
     const std::string title = "resy smooth: " + (path.empty() ? std::string(builtin_mesh_name) : base_name(path));
-    if(const auto e = ReSy::write_text_atomically(page, html_page(title, picture_names, report), &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_text_atomically(page, html_page(title, picture_names, report), &detail);
+       e != ReSy::Error_code::OK)
       return fail(e, page, detail.message);
   }
   if(vm.count("json")) {
@@ -240,13 +257,15 @@ int run_smooth(const std::vector<std::string>& args)
     merge_into(j, info); // every frame has these: the triangles never change
     j["seconds"] = report.seconds;
     print_json(j);
-  }
-  else
-    std::cout << "wrote " << frames.size() << " frames " << frame_name(prefix, 0, ".obj") << " ..." << (page.empty() ? "" : ", " + page) << "\n";
+  } else
+    std::cout << "wrote " << frames.size() << " frames " << frame_name(prefix, 0, ".obj") << " ..."
+              << (page.empty() ? "" : ", " + page) << "\n";
   return 0;
 }
 
-const Registration registration({"smooth", "a Laplacian smoothing animation with per-frame self-intersection counts (and an HTML page)", run_smooth});
+const Registration registration(
+    {"smooth", "a Laplacian smoothing animation with per-frame self-intersection counts (and an HTML page)",
+     run_smooth});
 
 } // namespace
 } // namespace resy_cli

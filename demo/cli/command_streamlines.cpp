@@ -25,9 +25,9 @@ struct Timings
 };
 
 void print_report(const po::variables_map& vm, const std::string& mesh_name, const ReSy::Field_surface& surface,
-                  const ReSy::Reflection_field& field, const std::string& source, const std::vector<ReSy::Streamline>& lines,
-                  const ReSy::Singularity_report& singularities, const std::vector<ReSy::Separatrix>& separatrices,
-                  const Timings& seconds)
+                  const ReSy::Reflection_field& field, const std::string& source,
+                  const std::vector<ReSy::Streamline>& lines, const ReSy::Singularity_report& singularities,
+                  const std::vector<ReSy::Separatrix>& separatrices, const Timings& seconds)
 {
   std::map<std::string, std::size_t> stops;
   double total_length = 0.;
@@ -102,17 +102,17 @@ int run_streamlines(const std::vector<std::string>& args)
 {
   po::options_description options("resy streamlines [MESH] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "field", po::value<std::string>(), "field file written by 'resy field' (default: the smoothest field)")(
-    "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
-    "lines", po::value<std::size_t>()->default_value(200), "number of streamlines (one per family and seed)")(
-    "seed", po::value<std::uint32_t>()->default_value(1), "seed of the order in which triangles seed lines")(
-    "step", po::value<double>()->default_value(0.), "integration step (0: a quarter of the mean edge length)")(
-    "max-length", po::value<double>()->default_value(0.), "length limit per direction (0: 10 sqrt(area))")(
-    "through-singular", "do not stop at singular triangles")(
-    "separatrices", po::value<std::string>(), "also write the separatrices of every singularity (.obj)")(
-    "output,o", po::value<std::string>(), "write the streamlines (.obj polylines)")(
-    "segments", "write every polyline as 2-point 'l' lines, one per segment (MeshLab and meshio drop longer ones)")(
-    "json", "print one JSON object on stdout");
+      "field", po::value<std::string>(), "field file written by 'resy field' (default: the smoothest field)")(
+      "symmetry,N", po::value<int>(), "symmetry order of the smoothest field (default 4)")(
+      "lines", po::value<std::size_t>()->default_value(200), "number of streamlines (one per family and seed)")(
+      "seed", po::value<std::uint32_t>()->default_value(1), "seed of the order in which triangles seed lines")(
+      "step", po::value<double>()->default_value(0.), "integration step (0: a quarter of the mean edge length)")(
+      "max-length", po::value<double>()->default_value(0.),
+      "length limit per direction (0: 10 sqrt(area))")("through-singular", "do not stop at singular triangles")(
+      "separatrices", po::value<std::string>(), "also write the separatrices of every singularity (.obj)")(
+      "output,o", po::value<std::string>(), "write the streamlines (.obj polylines)")(
+      "segments", "write every polyline as 2-point 'l' lines, one per segment (MeshLab and meshio drop longer ones)")(
+      "json", "print one JSON object on stdout");
   po::positional_options_description positional;
   positional.add("mesh", 1);
   po::variables_map vm;
@@ -125,7 +125,8 @@ int run_streamlines(const std::vector<std::string>& args)
   if(vm["step"].as<double>() < 0. || vm["max-length"].as<double>() < 0.)
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--step/--max-length", "must not be negative");
   if(!vm.count("output") && !vm.count("json") && !vm.count("separatrices"))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "streamlines", "nothing to do: give -o FILE, --separatrices FILE or --json");
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "streamlines",
+                "nothing to do: give -o FILE, --separatrices FILE or --json");
 
   std::shared_ptr<const ReSy::Field_surface> surface;
   if(!load_field_surface(path, surface, code))
@@ -151,7 +152,8 @@ int run_streamlines(const std::vector<std::string>& args)
   ReSy::Singularity_report singularities;
   ReSy::compute_singularities(field, singularities);
   if(vm.count("separatrices"))
-    if(const auto e = ReSy::trace_separatrices(field, singularities, line_options, separatrices); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::trace_separatrices(field, singularities, line_options, separatrices);
+       e != ReSy::Error_code::OK)
       return fail(e, "separatrices");
   const double seconds_trace = std::chrono::duration<double>(std::chrono::steady_clock::now() - trace_start).count();
 
@@ -162,7 +164,8 @@ int run_streamlines(const std::vector<std::string>& args)
   }
   if(vm.count("separatrices")) {
     const std::string out = vm["separatrices"].as<std::string>();
-    if(const auto e = ReSy::write_separatrices_obj(out, separatrices, field.symmetry(), vm.count("segments") > 0); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_separatrices_obj(out, separatrices, field.symmetry(), vm.count("segments") > 0);
+       e != ReSy::Error_code::OK)
       return fail(e, out);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -171,7 +174,8 @@ int run_streamlines(const std::vector<std::string>& args)
   return 0;
 }
 
-const Registration registration({"streamlines", "streamlines and separatrices of an N-ReSy field as OBJ polylines", run_streamlines});
+const Registration registration({"streamlines", "streamlines and separatrices of an N-ReSy field as OBJ polylines",
+                                 run_streamlines});
 
 } // namespace
 } // namespace resy_cli

@@ -22,14 +22,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-bool draw_picture(const po::variables_map& vm, const ReSy::Surface& surface, const ReSy::Stripe_pattern& pattern, int& exit_code)
+bool draw_picture(const po::variables_map& vm, const ReSy::Surface& surface, const ReSy::Stripe_pattern& pattern,
+                  int& exit_code)
 {
   const std::string path = vm["picture"].as<std::string>();
   ReSy::Stripe_render_options options;
   if(!read_picture_options(vm, options.render, exit_code))
     return false;
   ReSy::Image image;
-  if(const auto e = ReSy::render_stripes(surface, ReSy::display_section(surface), pattern, options, image); e != ReSy::Error_code::OK) {
+  if(const auto e = ReSy::render_stripes(surface, ReSy::display_section(surface), pattern, options, image);
+     e != ReSy::Error_code::OK)
+  {
     exit_code = fail(e, path);
     return false;
   }
@@ -44,11 +47,15 @@ int run_stripes(const std::vector<std::string>& args)
 {
   po::options_description options("resy stripes [MESH] [options]; without MESH the built-in Klein bottle");
   options.add_options()("help,h", "show this help")("mesh", po::value<std::string>()->default_value(""), "input mesh")(
-    "field", po::value<std::string>(), "a line field (N = 2) written by 'resy field -N 2'; default: the smoothest one")(
-    "frequency", po::value<double>()->default_value(0.), "stripes per unit length (0: one per 8 mean edge lengths, at most a quarter period per edge)")(
-    "output,o", po::value<std::string>(), "the stripe curves as OBJ polylines")(
-    "phases", po::value<std::string>(), "the surface with one vt per corner (phase / 2 pi), its .mtl and a stripe tile (.obj)")(
-    "picture", po::value<std::string>(), "draw the stripes on the surface (.png)")("json", "print one JSON object on stdout");
+      "field", po::value<std::string>(),
+      "a line field (N = 2) written by 'resy field -N 2'; default: the smoothest one")(
+      "frequency", po::value<double>()->default_value(0.),
+      "stripes per unit length (0: one per 8 mean edge lengths, at most a quarter period per edge)")(
+      "output,o", po::value<std::string>(), "the stripe curves as OBJ polylines")(
+      "phases", po::value<std::string>(),
+      "the surface with one vt per corner (phase / 2 pi), its .mtl and a stripe tile (.obj)")(
+      "picture", po::value<std::string>(), "draw the stripes on the surface (.png)")("json",
+                                                                                     "print one JSON object on stdout");
   add_picture_options(options);
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -61,15 +68,18 @@ int run_stripes(const std::vector<std::string>& args)
   const std::string phases = vm.count("phases") ? vm["phases"].as<std::string>() : "";
   const std::string picture = vm.count("picture") ? vm["picture"].as<std::string>() : "";
   if(output.empty() && phases.empty() && picture.empty() && !vm.count("json"))
-    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-o", "give an output (-o OUT.obj, --phases P.obj or --picture P.png)");
-  for(const auto& [path, suffix] : {std::pair<std::string, const char*>{output, ".obj"}, {phases, ".obj"}, {picture, ".png"}})
+    return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-o",
+                "give an output (-o OUT.obj, --phases P.obj or --picture P.png)");
+  for(const auto& [path, suffix] :
+      {std::pair<std::string, const char*>{output, ".obj"}, {phases, ".obj"}, {picture, ".png"}})
     if(!path.empty() && !has_suffix(path, {suffix}))
       return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, path, std::string("expected a ") + suffix + " file");
   std::vector<std::string> outputs{output, phases, picture};
   if(!phases.empty())
     for(const char* suffix : {".mtl", "_texture.png"})
       outputs.push_back(phases.substr(0, phases.size() - 4) + suffix);
-  if(!outputs_are_new(outputs, {vm["mesh"].as<std::string>(), vm.count("field") ? vm["field"].as<std::string>() : ""}, code))
+  if(!outputs_are_new(outputs, {vm["mesh"].as<std::string>(), vm.count("field") ? vm["field"].as<std::string>() : ""},
+                      code))
     return code;
   const double frequency = vm["frequency"].as<double>();
   if(!(frequency >= 0.) || !std::isfinite(frequency))
@@ -93,7 +103,8 @@ int run_stripes(const std::vector<std::string>& args)
     field_options.n = 2;
     ReSy::Field_report field_report;
     ReSy::Error_detail field_detail;
-    if(const auto e = ReSy::compute_smoothest_field(surface, field_options, field, field_report, &field_detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::compute_smoothest_field(surface, field_options, field, field_report, &field_detail);
+       e != ReSy::Error_code::OK)
       return fail(e, "smoothest line field", field_detail.message);
   }
   const double seconds_field = seconds_since(clock);
@@ -107,7 +118,8 @@ int run_stripes(const std::vector<std::string>& args)
   ReSy::Stripe_pattern pattern;
   ReSy::Stripe_report report;
   ReSy::Error_detail detail;
-  if(const auto e = ReSy::compute_stripe_pattern(field, stripe_options, pattern, report, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::compute_stripe_pattern(field, stripe_options, pattern, report, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, mesh_name, detail.message);
   std::vector<ReSy::Stripe_polyline> lines;
   ReSy::compute_stripe_lines(surface->surface(), pattern, lines);
@@ -115,7 +127,8 @@ int run_stripes(const std::vector<std::string>& args)
     if(const auto e = ReSy::write_stripe_lines_obj(output, lines, &detail); e != ReSy::Error_code::OK)
       return fail(e, output, detail.message);
   if(!phases.empty())
-    if(const auto e = ReSy::write_stripe_phases_obj(phases, surface->surface(), pattern, &detail); e != ReSy::Error_code::OK)
+    if(const auto e = ReSy::write_stripe_phases_obj(phases, surface->surface(), pattern, &detail);
+       e != ReSy::Error_code::OK)
       return fail(e, phases, detail.message);
   if(!picture.empty() && !draw_picture(vm, surface->surface(), pattern, code))
     return code;
@@ -156,17 +169,18 @@ int run_stripes(const std::vector<std::string>& args)
     j["seconds"] = seconds_since(start);
     print_json(j);
   } else {
-    std::cout << "mesh:     " << mesh_name << " (" << report.faces << " faces), line field " << source << " with " << half_index
-              << " half-index singular triangles\n"
-              << "stripes:  frequency " << report.frequency << ", eigenvalue " << report.eigenvalue << " (" << report.iterations
-              << " iterations)\n"
+    std::cout << "mesh:     " << mesh_name << " (" << report.faces << " faces), line field " << source << " with "
+              << half_index << " half-index singular triangles\n"
+              << "stripes:  frequency " << report.frequency << ", eigenvalue " << report.eigenvalue << " ("
+              << report.iterations << " iterations)\n"
               << "faces:    " << report.regular_faces << " regular, " << report.branch_faces << " with a branch point, "
               << report.field_singular_faces << " at field singularities; " << lines.size() << " stripe curves\n";
   }
   return 0;
 }
 
-const Registration registration({"stripes", "stripe patterns along a line field (no global map, no orientation)", run_stripes});
+const Registration registration({"stripes", "stripe patterns along a line field (no global map, no orientation)",
+                                 run_stripes});
 
 } // namespace
 } // namespace resy_cli

@@ -27,11 +27,12 @@ int run_texture(const std::vector<std::string>& args)
   add_map_options(options);
   add_pattern_options(options, "checker");
   options.add_options()("output,o", po::value<std::string>(), "the picture (.png)")(
-    "obj", po::value<std::string>(), "also write an OBJ with one vt per corner, its .mtl and the tile PNG (other viewers)")(
-    "export-tile-size", po::value<int>()->default_value(512), "pixels per side of the exported tile PNG")(
-    "no-seams", "do not draw the map's seam (green)")("samples", po::value<int>()->default_value(16),
-                                                     "points per edge where the colour jump is measured")(
-    "json", "print one JSON object on stdout");
+      "obj", po::value<std::string>(),
+      "also write an OBJ with one vt per corner, its .mtl and the tile PNG (other viewers)")(
+      "export-tile-size", po::value<int>()->default_value(512),
+      "pixels per side of the exported tile PNG")("no-seams", "do not draw the map's seam (green)")(
+      "samples", po::value<int>()->default_value(16),
+      "points per edge where the colour jump is measured")("json", "print one JSON object on stdout");
   add_picture_options(options);
   po::positional_options_description positional;
   positional.add("mesh", 1);
@@ -42,7 +43,8 @@ int run_texture(const std::vector<std::string>& args)
   const auto start = Clock::now();
   if(!vm.count("output"))
     return fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "-o", "give the picture to write (-o OUT.png)");
-  const std::string output = vm["output"].as<std::string>(), obj = vm.count("obj") ? vm["obj"].as<std::string>() : std::string();
+  const std::string output = vm["output"].as<std::string>(),
+                    obj = vm.count("obj") ? vm["obj"].as<std::string>() : std::string();
   if(!has_suffix(output, {".png", ".PNG"}))
     return fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "the picture is written as .png");
   if(!obj.empty() && !has_suffix(obj, {".obj", ".OBJ"}))
@@ -54,7 +56,9 @@ int run_texture(const std::vector<std::string>& args)
   if(!obj.empty())
     for(const char* suffix : {".mtl", "_texture.png"})
       outputs.push_back(obj.substr(0, obj.size() - 4) + suffix);
-  if(!outputs_are_new(outputs, {vm["mesh"].as<std::string>(), vm.count("param") ? vm["param"].as<std::string>() : "", tile_input}, code))
+  if(!outputs_are_new(
+         outputs, {vm["mesh"].as<std::string>(), vm.count("param") ? vm["param"].as<std::string>() : "", tile_input},
+         code))
     return code;
   ReSy::Texture_options texture;
   if(!read_picture_options(vm, texture.render, code))
@@ -72,21 +76,24 @@ int run_texture(const std::vector<std::string>& args)
     return code;
   ReSy::Error_detail detail;
   ReSy::Pattern_jump_report jumps;
-  if(const auto e = ReSy::measure_pattern_jumps(*loaded.surface, loaded.map, pattern, samples, jumps, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::measure_pattern_jumps(*loaded.surface, loaded.map, pattern, samples, jumps, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, "--samples", detail.message);
   if(jumps.max_color_jump > max_allowed_jump)
     return fail(ReSy::Error_code::ERROR_NOT_CONVERGED, pattern.name(),
-                "the pattern jumps by " + std::to_string(jumps.max_color_jump) + " across edge " + std::to_string(jumps.worst_edge) +
-                  ": it would be drawn torn; nothing written");
+                "the pattern jumps by " + std::to_string(jumps.max_color_jump) + " across edge " +
+                    std::to_string(jumps.worst_edge) + ": it would be drawn torn; nothing written");
   ReSy::Image image;
   ReSy::Texture_report report;
-  if(const auto e = ReSy::render_texture(*loaded.surface, loaded.map, pattern, texture, image, &report, &detail); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::render_texture(*loaded.surface, loaded.map, pattern, texture, image, &report, &detail);
+     e != ReSy::Error_code::OK)
     return fail(e, loaded.mesh_name, detail.message);
   if(const auto e = ReSy::write_png(output, image); e != ReSy::Error_code::OK)
     return fail(e, output);
   ReSy::Textured_obj_files files;
   if(!obj.empty())
-    if(const auto e = ReSy::write_textured_obj(obj, *loaded.surface, loaded.map, pattern, vm["export-tile-size"].as<int>(), &files, &detail);
+    if(const auto e = ReSy::write_textured_obj(obj, *loaded.surface, loaded.map, pattern,
+                                               vm["export-tile-size"].as<int>(), &files, &detail);
        e != ReSy::Error_code::OK)
       return fail(e, obj, detail.message);
   if(vm.count("json")) {
@@ -112,17 +119,18 @@ int run_texture(const std::vector<std::string>& args)
     j["seconds"] = seconds_since(start);
     print_json(j);
   } else {
-    std::cout << "mesh:     " << loaded.mesh_name << " (" << loaded.surface->number_of_faces() << " faces), N = " << loaded.map.n << ", map "
-              << loaded.source << " (" << loaded.check.cut_edges << " cut edges, " << loaded.check.reflection_transitions
-              << " reflecting)\n"
-              << "pattern:  " << pattern.name() << (has_tile && tile.symmetrized ? " (symmetrized)" : "") << ", largest colour jump across a cut edge "
-              << jumps.max_color_jump << "\n"
+    std::cout << "mesh:     " << loaded.mesh_name << " (" << loaded.surface->number_of_faces()
+              << " faces), N = " << loaded.map.n << ", map " << loaded.source << " (" << loaded.check.cut_edges
+              << " cut edges, " << loaded.check.reflection_transitions << " reflecting)\n"
+              << "pattern:  " << pattern.name() << (has_tile && tile.symmetrized ? " (symmetrized)" : "")
+              << ", largest colour jump across a cut edge " << jumps.max_color_jump << "\n"
               << "picture:  " << output << (obj.empty() ? "" : ", textured mesh " + obj) << "\n";
   }
   return 0;
 }
 
-const Registration registration({"texture", "a p4m / p6m pattern through a seamless map (picture, textured OBJ)", run_texture});
+const Registration registration({"texture", "a p4m / p6m pattern through a seamless map (picture, textured OBJ)",
+                                 run_texture});
 
 } // namespace
 } // namespace resy_cli

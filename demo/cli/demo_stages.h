@@ -56,7 +56,10 @@ struct Demo_run
   /// under `failed_optional_stages`, but leaves the demo's exit code to the core stages
   void record_optional(const std::string& key, const Stage_result& r) { record(key, r, true); }
   void skip(const std::string& key, const std::string& reason) { skipped[key] = reason; }
-  bool succeeded(const std::string& key) const { return stages.contains(key) && stages[key].value("exit_code", 1) == 0; }
+  bool succeeded(const std::string& key) const
+  {
+    return stages.contains(key) && stages[key].value("exit_code", 1) == 0;
+  }
 
 private:
   void record(const std::string& key, const Stage_result& r, bool optional);

@@ -34,7 +34,8 @@ inline bool read_loop(const std::string& path, const ReSy::Surface& surface, ReS
   ReSy::Loop_build_report build;
   const ReSy::Error_code code = ReSy::read_loop_file(path, surface, loop, &build, &detail);
   if(code != ReSy::Error_code::OK) {
-    exit_code = fail(code, path, detail.line > 0 ? "line " + std::to_string(detail.line) + ": " + detail.message : detail.message);
+    exit_code = fail(code, path,
+                     detail.line > 0 ? "line " + std::to_string(detail.line) + ": " + detail.message : detail.message);
     return false;
   }
   return true;
@@ -45,7 +46,8 @@ inline bool check_mesh_output(const std::string& output, const std::vector<std::
 {
   const auto format = ReSy::format_from_extension(output);
   if(format == ReSy::Mesh_format::UNKNOWN || format == ReSy::Mesh_format::STL_ASCII) {
-    exit_code = fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "write .off, .obj or .ply (STL cannot keep the indices)");
+    exit_code =
+        fail(ReSy::Error_code::ERROR_UNKNOWN_FORMAT, output, "write .off, .obj or .ply (STL cannot keep the indices)");
     return false;
   }
   ReSy::Error_detail detail;
@@ -115,7 +117,8 @@ inline bool read_id_file(const std::string& path, std::vector<std::uint32_t>& id
   for(std::size_t number = 1; std::getline(in, line); ++number) {
     std::vector<std::uint32_t> more;
     if(!parse_ids(line.substr(0, line.find('#')), more)) {
-      exit_code = fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path, "line " + std::to_string(number) + ": not a list of ids");
+      exit_code =
+          fail(ReSy::Error_code::ERROR_MALFORMED_FILE, path, "line " + std::to_string(number) + ": not a list of ids");
       return false;
     }
     ids.insert(ids.end(), more.begin(), more.end());
@@ -125,9 +128,12 @@ inline bool read_id_file(const std::string& path, std::vector<std::uint32_t>& id
 
 inline std::string topology_change(const ReSy::Topology_report& before, const ReSy::Topology_report& after)
 {
-  auto name = [](ReSy::Tristate t) { return t == ReSy::Tristate::YES ? "orientable" : t == ReSy::Tristate::NO ? "non-orientable" : "unknown"; };
-  return "chi " + std::to_string(before.euler_characteristic) + " -> " + std::to_string(after.euler_characteristic) + ", " +
-         name(before.orientable) + " -> " + name(after.orientable) + ", " + before.classification + " -> " + after.classification;
+  auto name = [](ReSy::Tristate t) {
+    return t == ReSy::Tristate::YES ? "orientable" : t == ReSy::Tristate::NO ? "non-orientable" : "unknown";
+  };
+  return "chi " + std::to_string(before.euler_characteristic) + " -> " + std::to_string(after.euler_characteristic) +
+         ", " + name(before.orientable) + " -> " + name(after.orientable) + ", " + before.classification + " -> " +
+         after.classification;
 }
 
 /// the design report: the result's `info` keys at the top level, the input's under `before`
@@ -144,12 +150,17 @@ inline Json to_json(const ReSy::Design_report& r)
   j["removed_faces"] = r.removed_faces;
   j["removed_euler_characteristic"] = r.removed_euler_characteristic;
   j["added_faces"] = r.added_faces;
-  j["placement"] = {{"shift", r.placement_shift},       {"reversed", r.placement_reversed}, {"mirrored", r.placement_mirrored},
-                    {"rms", r.placement_rms},           {"scale", r.placement_scale},       {"halvings", r.placement_halvings}};
+  j["placement"] = {{"shift", r.placement_shift},       {"reversed", r.placement_reversed},
+                    {"mirrored", r.placement_mirrored}, {"rms", r.placement_rms},
+                    {"scale", r.placement_scale},       {"halvings", r.placement_halvings}};
   j["collar_vertices"] = r.collar_vertices;
-  j["relaxation"] = {{"iterations", r.relaxation_iterations}, {"halvings", r.relaxation_halvings}, {"rejected", r.relaxation_rejected}};
-  j["self_intersecting_pairs_before"] = r.self_intersecting_pairs_before >= 0 ? Json(r.self_intersecting_pairs_before) : Json(nullptr);
-  j["self_intersecting_pairs"] = r.self_intersecting_pairs_after >= 0 ? Json(r.self_intersecting_pairs_after) : Json(nullptr);
+  j["relaxation"] = {{"iterations", r.relaxation_iterations},
+                     {"halvings", r.relaxation_halvings},
+                     {"rejected", r.relaxation_rejected}};
+  j["self_intersecting_pairs_before"] =
+      r.self_intersecting_pairs_before >= 0 ? Json(r.self_intersecting_pairs_before) : Json(nullptr);
+  j["self_intersecting_pairs"] =
+      r.self_intersecting_pairs_after >= 0 ? Json(r.self_intersecting_pairs_after) : Json(nullptr);
   j["pairs_outside_allowed"] = r.pairs_outside_allowed >= 0 ? Json(r.pairs_outside_allowed) : Json(nullptr);
   j["before"] = resy_cli::to_json(r.before);
   const Json after = resy_cli::to_json(r.after);

@@ -20,7 +20,8 @@ bool make_cli_field_surface(const std::shared_ptr<const ReSy::Surface>& surface,
   return true;
 }
 
-bool load_field_surface(const std::string& path, std::shared_ptr<const ReSy::Field_surface>& field_surface, int& exit_code)
+bool load_field_surface(const std::string& path, std::shared_ptr<const ReSy::Field_surface>& field_surface,
+                        int& exit_code)
 {
   std::shared_ptr<const ReSy::Surface> surface;
   return load_surface(path, surface, exit_code) &&
@@ -40,7 +41,8 @@ bool read_field_file(const std::string& path, const std::shared_ptr<const ReSy::
     return false;
   }
   if(!info.has_fingerprint) // an old file: accepted, but the user should know what was not checked
-    std::cerr << "resy: " << path << ": warning: a field file of format version 1 has no fingerprint of its mesh; only the "
+    std::cerr << "resy: " << path
+              << ": warning: a field file of format version 1 has no fingerprint of its mesh; only the "
               << "vertex and face counts were checked (write it again with 'resy field' to bind it to its mesh)\n";
   return true;
 }
@@ -55,7 +57,7 @@ bool load_or_compute_field(const po::variables_map& vm, const std::shared_ptr<co
     if(vm.count("symmetry") && vm["symmetry"].as<int>() != field.symmetry()) {
       exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, source,
                        "the field has N = " + std::to_string(field.symmetry()) + " but -N is " +
-                         std::to_string(vm["symmetry"].as<int>()));
+                           std::to_string(vm["symmetry"].as<int>()));
       return false;
     }
     return true;
@@ -65,7 +67,9 @@ bool load_or_compute_field(const po::variables_map& vm, const std::shared_ptr<co
   options.n = vm.count("symmetry") ? vm["symmetry"].as<int>() : 4;
   ReSy::Field_report report;
   ReSy::Error_detail detail;
-  if(const auto error = ReSy::compute_smoothest_field(surface, options, field, report, &detail); error != ReSy::Error_code::OK) {
+  if(const auto error = ReSy::compute_smoothest_field(surface, options, field, report, &detail);
+     error != ReSy::Error_code::OK)
+  {
     exit_code = fail(error, "smoothest field", detail.message);
     return false;
   }

@@ -19,10 +19,11 @@ void add_surface_options(po::options_description& options)
 {
   options.add_options()("mesh", po::value<std::string>()->default_value(""),
                         "input mesh (OFF, OBJ, PLY, STL); without it the built-in Klein bottle")(
-    "shape", po::value<std::string>()->default_value(""), "draw a generated shape instead (resy generate names: boy, mobius, ...)")(
-    "resolution", po::value<int>()->default_value(48), "resolution of --shape")(
-    "section", po::value<std::string>()->default_value("display"),
-    "which copy of each triangle is shown: 'display' (short seam; closed orientable parts outside out) or 'stored'");
+      "shape", po::value<std::string>()->default_value(""),
+      "draw a generated shape instead (resy generate names: boy, mobius, ...)")(
+      "resolution", po::value<int>()->default_value(48), "resolution of --shape")(
+      "section", po::value<std::string>()->default_value("display"),
+      "which copy of each triangle is shown: 'display' (short seam; closed orientable parts outside out) or 'stored'");
 }
 
 bool turn_up_to_z(const std::string& up, ReSy::Triangle_soup& soup)
@@ -55,7 +56,8 @@ bool load_surface(const po::variables_map& vm, std::shared_ptr<const ReSy::Surfa
       std::string names;
       for(const auto& n : ReSy::shape_names())
         names += (names.empty() ? "" : ", ") + n;
-      exit_code = fail(code, "--shape " + shape, "unknown shape or resolution outside [4, 4096] (shapes: " + names + ")");
+      exit_code =
+          fail(code, "--shape " + shape, "unknown shape or resolution outside [4, 4096] (shapes: " + names + ")");
       return false;
     }
     name = "shape:" + shape;
@@ -92,22 +94,26 @@ bool choose_section(const po::variables_map& vm, const ReSy::Surface& surface, R
 
 bool load_shown_surface(const po::variables_map& vm, Shown_surface& shown, int& exit_code)
 {
-  return load_surface(vm, shown.surface, shown.name, exit_code) && choose_section(vm, *shown.surface, shown.section, exit_code);
+  return load_surface(vm, shown.surface, shown.name, exit_code) &&
+         choose_section(vm, *shown.surface, shown.section, exit_code);
 }
 
 void add_picture_options(po::options_description& options)
 {
-  options.add_options()("size", po::value<std::string>()->default_value("800x800"), "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
-    "view", po::value<std::string>()->default_value("30,25"), "AZIMUTH,ELEVATION of the eye in degrees (about the --up axis)")(
-    "up", po::value<std::string>()->default_value("z"), "the axis drawn upwards: x, y or z (scans are often y-up)")(
-    "orthographic", "parallel projection");
+  options.add_options()("size", po::value<std::string>()->default_value("800x800"),
+                        "WIDTHxHEIGHT in pixels, each in [1, 16384]")(
+      "view", po::value<std::string>()->default_value("30,25"),
+      "AZIMUTH,ELEVATION of the eye in degrees (about the --up axis)")(
+      "up", po::value<std::string>()->default_value("z"),
+      "the axis drawn upwards: x, y or z (scans are often y-up)")("orthographic", "parallel projection");
 }
 
 bool read_picture_options(const po::variables_map& vm, ReSy::Render_options& render, int& exit_code)
 {
   double w = 0., h = 0., az = 0., el = 0.;
-  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 || h < 1 ||
-     w > 16384 || h > 16384) {
+  if(!parse_pair(vm["size"].as<std::string>(), 'x', w, h) || w != std::floor(w) || h != std::floor(h) || w < 1 ||
+     h < 1 || w > 16384 || h > 16384)
+  {
     exit_code = fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, "--size " + vm["size"].as<std::string>(),
                      "expected WIDTHxHEIGHT, integers in [1, 16384]");
     return false;
@@ -135,9 +141,10 @@ bool has_suffix(const std::string& path, std::initializer_list<const char*> suff
 
 void add_field_options(po::options_description& options)
 {
-  options.add_options()("field", po::value<std::string>()->default_value(""),
-                        "direction field: a file written by 'resy field', or 'smooth' to compute the smoothest field here")(
-    "symmetry,N", po::value<int>()->default_value(4), "N of --field smooth");
+  options.add_options()(
+      "field", po::value<std::string>()->default_value(""),
+      "direction field: a file written by 'resy field', or 'smooth' to compute the smoothest field here")(
+      "symmetry,N", po::value<int>()->default_value(4), "N of --field smooth");
 }
 
 bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::Surface>& mesh, Loaded_field& loaded,
@@ -155,8 +162,10 @@ bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::S
     options.n = vm["symmetry"].as<int>();
     ReSy::Field_report report;
     if(const auto error = ReSy::compute_smoothest_field(surface, options, loaded.field, report, &detail);
-       error != ReSy::Error_code::OK) {
-      exit_code = fail(error, "--field smooth", detail.message.empty() ? ReSy::get_error_message(error) : detail.message);
+       error != ReSy::Error_code::OK)
+    {
+      exit_code =
+          fail(error, "--field smooth", detail.message.empty() ? ReSy::get_error_message(error) : detail.message);
       return false;
     }
     loaded.source = "smooth (N = " + std::to_string(options.n) + ")";
@@ -165,14 +174,16 @@ bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::S
       return false;
     loaded.source = source;
   }
-  if(const auto error = ReSy::compute_singularities(loaded.field, loaded.singularities); error != ReSy::Error_code::OK) {
+  if(const auto error = ReSy::compute_singularities(loaded.field, loaded.singularities); error != ReSy::Error_code::OK)
+  {
     exit_code = fail(error, "--field", "cannot compute the singularities");
     return false;
   }
   return true;
 }
 
-bool load_shown_surface_and_field(const po::variables_map& vm, Shown_surface& shown, Loaded_field& loaded, int& exit_code)
+bool load_shown_surface_and_field(const po::variables_map& vm, Shown_surface& shown, Loaded_field& loaded,
+                                  int& exit_code)
 {
   return load_shown_surface(vm, shown, exit_code) &&
          (vm["field"].as<std::string>().empty() || load_field(vm, shown.surface, loaded, exit_code));

@@ -71,7 +71,8 @@ bool load_field(const po::variables_map& vm, const std::shared_ptr<const ReSy::S
                 int& exit_code);
 
 /// `load_shown_surface()`, then the field of `--field` (`load_field()`) when one is given
-bool load_shown_surface_and_field(const po::variables_map& vm, Shown_surface& shown, Loaded_field& loaded, int& exit_code);
+bool load_shown_surface_and_field(const po::variables_map& vm, Shown_surface& shown, Loaded_field& loaded,
+                                  int& exit_code);
 
 /// parses "AxB" (for example `--size 800x600`) into two integers; false if malformed
 bool parse_pair(const std::string& text, char separator, double& a, double& b);

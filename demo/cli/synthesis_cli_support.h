@@ -21,9 +21,9 @@ struct Loaded_map
   ReSy::Corner_uv_map map;
   ReSy::Uv_map_check check;
   std::string mesh_name;
-  std::string source;        ///< "file" (read back exactly from --param) or "computed" (resy param's defaults)
-  std::string param_path;    ///< --param, or empty
-  double scale = 0.;         ///< grid lines per unit length
+  std::string source;     ///< "file" (read back exactly from --param) or "computed" (resy param's defaults)
+  std::string param_path; ///< --param, or empty
+  double scale = 0.;      ///< grid lines per unit length
   double seconds = 0.;
 };
 
@@ -39,8 +39,8 @@ bool load_map(const po::variables_map& vm, const std::string& command, Loaded_ma
 void add_pattern_options(po::options_description& options, const std::string& default_pattern);
 
 /// the pattern of the options for N = `n`; `tile` is set when it is a user tile
-bool make_cli_pattern(const po::variables_map& vm, int n, ReSy::Lattice_pattern& pattern, ReSy::Tile_report& tile, bool& has_tile,
-                      int& exit_code);
+bool make_cli_pattern(const po::variables_map& vm, int n, ReSy::Lattice_pattern& pattern, ReSy::Tile_report& tile,
+                      bool& has_tile, int& exit_code);
 
 /// the JSON keys of the map: mesh, param, map_source, n, scale, vertices, faces, cut_edges,
 /// reflection_transitions, seam_edges, flipped_triangles
@@ -64,10 +64,11 @@ struct Synthesis_demo_stage
  * the stages that make the textured Klein bottle, the displaced surface and the striped surface
  * of `resy demo` (as doc/fig/synthesis_*.png): `resy param` (N = 4, about 300 quads) on `mesh`
  * (empty: the built-in Klein bottle), `resy texture` through that map, `resy displace` with the
- * pseudo-scalar pattern (1 level: 4 triangles per input triangle, 37 k on the Klein bottle) and `resy stripes`. `folder` is the demo
- * folder, `size` the picture size (WxH).
+ * pseudo-scalar pattern (1 level: 4 triangles per input triangle, 37 k on the Klein bottle) and `resy stripes`.
+ * `folder` is the demo folder, `size` the picture size (WxH).
  */
-std::vector<Synthesis_demo_stage> synthesis_demo_stages(const std::string& mesh, const std::string& folder, const std::string& size);
+std::vector<Synthesis_demo_stage> synthesis_demo_stages(const std::string& mesh, const std::string& folder,
+                                                        const std::string& size);
 
 } // namespace resy_cli
 

@@ -129,14 +129,19 @@ Surface_buffers surface_buffers(const ReSy::Surface& surface, const ReSy::Sectio
     b.index[3 * f + 1] = corner_vertex[reversed ? 2 : 1];
     b.index[3 * f + 2] = corner_vertex[reversed ? 1 : 2];
   }
-  const auto of_base = [&](std::uint32_t v) { return buffer_of_base[v] != none ? buffer_of_base[v] : add_vertex(v, {0., 0., 0.}); };
+  const auto of_base = [&](std::uint32_t v) {
+    return buffer_of_base[v] != none ? buffer_of_base[v] : add_vertex(v, {0., 0., 0.});
+  };
   for(const std::uint32_t f : degenerate) // zero-area triangles keep the face numbering
     for(int k = 0; k < 3; ++k)
       b.index[3 * f + k] = of_base(triangles[f][0]);
   const auto& connectivity = surface.connectivity();
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
     const std::uint32_t degree = connectivity.edge_degree(e);
-    auto* list = degree == 1 ? &b.boundary : degree >= 3 ? &b.nonmanifold : section.is_seam_edge(connectivity, e) ? &b.seam : nullptr;
+    auto* list = degree == 1                             ? &b.boundary
+                 : degree >= 3                           ? &b.nonmanifold
+                 : section.is_seam_edge(connectivity, e) ? &b.seam
+                                                         : nullptr;
     if(!list)
       continue;
     const auto [u, v] = connectivity.edge_vertices(e);
@@ -153,7 +158,8 @@ std::string data_script(const Json& data) { return "RESY_VIEW.add(" + data.dump(
 bool relative_inside(const fs::path& dir, const fs::path& path, fs::path& relative)
 {
   std::error_code ec;
-  const fs::path a = fs::weakly_canonical(fs::absolute(dir, ec), ec), b = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  const fs::path a = fs::weakly_canonical(fs::absolute(dir, ec), ec),
+                 b = fs::weakly_canonical(fs::absolute(path, ec), ec);
   relative = b.lexically_relative(a);
   return !relative.empty() && *relative.begin() != "..";
 }
@@ -164,7 +170,8 @@ ReSy::Error_code check_inputs(const std::string& dir, const std::string& web, co
 {
   std::vector<std::string> outputs(std::begin(generated_files), std::end(generated_files));
   std::error_code ec;
-  for(auto it = fs::recursive_directory_iterator(web, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+  for(auto it = fs::recursive_directory_iterator(web, ec); !ec && it != fs::recursive_directory_iterator();
+      it.increment(ec))
     if(it->is_regular_file(ec))
       outputs.push_back(it->path().lexically_relative(web).generic_string());
   for(const auto& input : options.inputs) {
@@ -174,7 +181,8 @@ ReSy::Error_code check_inputs(const std::string& dir, const std::string& web, co
     const std::string r = relative.generic_string();
     if(r.rfind("data/", 0) == 0 || std::find(outputs.begin(), outputs.end(), r) != outputs.end())
       return ReSy::internal::fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, detail,
-                                  "the input " + input + " is a file the viewer writes (" + r + "); choose another folder");
+                                  "the input " + input + " is a file the viewer writes (" + r +
+                                      "); choose another folder");
   }
   return ReSy::Error_code::OK;
 }
@@ -182,7 +190,9 @@ ReSy::Error_code check_inputs(const std::string& dir, const std::string& web, co
 ReSy::Error_code copy_web_assets(const fs::path& web, const fs::path& dir, ReSy::Error_detail* detail)
 {
   std::error_code ec;
-  for(auto it = fs::recursive_directory_iterator(web, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+  for(auto it = fs::recursive_directory_iterator(web, ec); !ec && it != fs::recursive_directory_iterator();
+      it.increment(ec))
+  {
     if(!it->is_regular_file(ec))
       continue;
     const fs::path target = dir / it->path().lexically_relative(web);
@@ -191,10 +201,12 @@ ReSy::Error_code copy_web_assets(const fs::path& web, const fs::path& dir, ReSy:
     std::ostringstream content;
     content << in.rdbuf();
     if(!in || write_file_atomically(target.string(), content.str()) != ReSy::Error_code::OK)
-      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot copy " + it->path().string() + " to " + target.string());
+      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail,
+                                  "cannot copy " + it->path().string() + " to " + target.string());
   }
   if(ec)
-    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE, detail, "cannot list " + web.string() + ": " + ec.message());
+    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE, detail,
+                                "cannot list " + web.string() + ": " + ec.message());
   return ReSy::Error_code::OK;
 }
 
@@ -229,9 +241,9 @@ Json soup_buffers(const ReSy::Triangle_soup& soup, const std::vector<std::array<
 
 /// reads `folder/prefix_NNNN.obj` for N = 0, 1, ... while they exist; writes one data script per
 /// frame and returns the sequence entry of the manifest (null when there is no frame 0)
-ReSy::Error_code write_sequence(const fs::path& dir, const fs::path& folder, const std::string& prefix, const std::string& label,
-                                const ReSy::Surface& surface, const Surface_buffers& b, std::size_t max_frames, Json& entry,
-                                ReSy::Error_detail* detail)
+ReSy::Error_code write_sequence(const fs::path& dir, const fs::path& folder, const std::string& prefix,
+                                const std::string& label, const ReSy::Surface& surface, const Surface_buffers& b,
+                                std::size_t max_frames, Json& entry, ReSy::Error_detail* detail)
 {
   entry = nullptr;
   Json files = Json::array(), kinds = Json::array();
@@ -278,7 +290,8 @@ ReSy::Error_code write_sequence(const fs::path& dir, const fs::path& folder, con
 bool has_assets(const fs::path& folder)
 {
   std::error_code ec;
-  return !folder.empty() && fs::is_regular_file(folder / "index.html", ec) && fs::is_regular_file(folder / "lib" / "three.min.js", ec);
+  return !folder.empty() && fs::is_regular_file(folder / "index.html", ec) &&
+         fs::is_regular_file(folder / "lib" / "three.min.js", ec);
 }
 
 } // namespace
@@ -335,14 +348,16 @@ std::string find_web_assets()
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if(!ec) {
-    for(const fs::path& candidate : {exe.parent_path() / "web", exe.parent_path().parent_path() / "share" / "resy" / "web"})
+    for(const fs::path& candidate :
+        {exe.parent_path() / "web", exe.parent_path().parent_path() / "share" / "resy" / "web"})
       if(has_assets(candidate))
         return candidate.string();
   }
   return std::string();
 }
 
-ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const Viewer_field_options& options, Json& layers)
+ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const Viewer_field_options& options,
+                                     Json& layers)
 {
   const int n = field.symmetry();
   ReSy::Singularity_report singularities;
@@ -385,7 +400,8 @@ ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const 
       const auto& p = line.points[last];
       const auto far = [&](std::size_t k) {
         const auto& q = line.points[k];
-        return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]) >= spacing2;
+        return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]) + (q[2] - p[2]) * (q[2] - p[2]) >=
+               spacing2;
       };
       while(j + 1 < line.points.size() && !far(j))
         ++j;
@@ -399,7 +415,10 @@ ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const 
   layers["buffers"]["streamlines"] = packed_points(segments);
 
   const std::size_t used = surface.number_of_used_vertices();
-  const std::size_t stride = options.max_glyph_vertices == 0 ? 0 : std::max<std::size_t>(1, (used + options.max_glyph_vertices - 1) / options.max_glyph_vertices);
+  const std::size_t stride =
+      options.max_glyph_vertices == 0
+          ? 0
+          : std::max<std::size_t>(1, (used + options.max_glyph_vertices - 1) / options.max_glyph_vertices);
   const double length = options.glyph_length * surface.mean_edge_length();
   segments.clear();
   std::size_t glyph_vertices = 0;
@@ -418,8 +437,8 @@ ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const 
   return ReSy::Error_code::OK;
 }
 
-bool read_viewer_soup(const std::string& path, const std::string& name, const std::string& label, Viewer_soup_layer& layer,
-                      int& exit_code)
+bool read_viewer_soup(const std::string& path, const std::string& name, const std::string& label,
+                      Viewer_soup_layer& layer, int& exit_code)
 {
   layer = Viewer_soup_layer();
   layer.name = name;
@@ -427,7 +446,9 @@ bool read_viewer_soup(const std::string& path, const std::string& name, const st
   layer.source = path;
   ReSy::Read_report read;
   if(const auto e = ReSy::read_triangle_soup(path, layer.soup, read); e != ReSy::Error_code::OK) {
-    exit_code = fail(e, path, (read.error.line > 0 ? "line " + std::to_string(read.error.line) + ": " : std::string()) + read.error.message);
+    exit_code = fail(e, path,
+                     (read.error.line > 0 ? "line " + std::to_string(read.error.line) + ": " : std::string()) +
+                         read.error.message);
     return false;
   }
   if(read.format == ReSy::Mesh_format::OBJ && read.triangulated_polygons > 0) {
@@ -485,7 +506,8 @@ struct Page_writer
   ReSy::Error_code write(const std::string& name, const std::string& content) const
   {
     if(write_file_atomically((out / name).string(), content) != ReSy::Error_code::OK)
-      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot write " + (out / name).string());
+      return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail,
+                                  "cannot write " + (out / name).string());
     return ReSy::Error_code::OK;
   }
   /// a data script loaded at start
@@ -506,10 +528,14 @@ struct Page_writer
   {
     Json object;
     object["name"] = "surface";
-    object["buffers"] = {{"positions", packed("f32", b.positions, 3)},   {"normals", packed("i8", b.normals, 3)},
-                         {"index", packed("u32", b.index, 1)},           {"base_vertex", packed("u32", b.base_vertex, 1)},
-                         {"reversed_bits", packed("u8", b.reversed_bits, 1)}, {"seam", packed("u32", b.seam, 1)},
-                         {"boundary", packed("u32", b.boundary, 1)},     {"nonmanifold", packed("u32", b.nonmanifold, 1)}};
+    object["buffers"] = {{"positions", packed("f32", b.positions, 3)},
+                         {"normals", packed("i8", b.normals, 3)},
+                         {"index", packed("u32", b.index, 1)},
+                         {"base_vertex", packed("u32", b.base_vertex, 1)},
+                         {"reversed_bits", packed("u8", b.reversed_bits, 1)},
+                         {"seam", packed("u32", b.seam, 1)},
+                         {"boundary", packed("u32", b.boundary, 1)},
+                         {"nonmanifold", packed("u32", b.nonmanifold, 1)}};
     layer("surface", "surface (orange: front of the shown copy, blue: back)", true);
     layer("seam", "seam (green)", true, b.seam.size() / 2);
     layer("boundary", "boundary (black)", true, b.boundary.size() / 2);
@@ -524,8 +550,10 @@ struct Page_writer
     if(const auto e = viewer_field_layers(field, options, object); e != ReSy::Error_code::OK)
       return ReSy::internal::fail(e, detail, "cannot trace the streamlines of the field");
     object["name"] = "field";
-    field_summary = {{"n", object["n"]}, {"singularities", object["singularities"].size()},
-                     {"index_sum_numerator", object["index_sum_numerator"]}, {"streamlines", object["streamlines"]},
+    field_summary = {{"n", object["n"]},
+                     {"singularities", object["singularities"].size()},
+                     {"index_sum_numerator", object["index_sum_numerator"]},
+                     {"streamlines", object["streamlines"]},
                      {"glyph_vertices", object["glyph_vertices"]}};
     layer("streamlines", "streamlines", true);
     layer("glyphs", "glyphs (N directions per vertex)", false);
@@ -536,9 +564,13 @@ struct Page_writer
   ReSy::Error_code soup_layer(const Viewer_soup_layer& soup)
   {
     layer(soup.name, soup.label, true);
-    soups.push_back({{"name", soup.name}, {"source", soup.source}, {"vertices", soup.soup.points.size()},
-                     {"faces", soup.soup.triangles.size()}, {"edges", soup.edges.size()}});
-    return data("data/soup_" + soup.name + ".js", {{"name", soup.name}, {"buffers", soup_buffers(soup.soup, soup.edges)}});
+    soups.push_back({{"name", soup.name},
+                     {"source", soup.source},
+                     {"vertices", soup.soup.points.size()},
+                     {"faces", soup.soup.triangles.size()},
+                     {"edges", soup.edges.size()}});
+    return data("data/soup_" + soup.name + ".js",
+                {{"name", soup.name}, {"buffers", soup_buffers(soup.soup, soup.edges)}});
   }
 
   Json manifest(const ReSy::Surface& surface, const Surface_buffers& b, const Viewer_options& options) const
@@ -555,7 +587,8 @@ struct Page_writer
     m["used_vertices"] = surface.number_of_used_vertices();
     m["faces"] = surface.number_of_faces();
     m["edges"] = connectivity.number_of_edges();
-    m["euler_characteristic"] = static_cast<long>(surface.number_of_used_vertices()) - static_cast<long>(connectivity.number_of_edges()) +
+    m["euler_characteristic"] = static_cast<long>(surface.number_of_used_vertices()) -
+                                static_cast<long>(connectivity.number_of_edges()) +
                                 static_cast<long>(surface.number_of_faces());
     m["buffer_vertices"] = b.base_vertex.size();
     m["seam_edges"] = b.seam.size() / 2;
@@ -564,11 +597,13 @@ struct Page_writer
     m["bounding_box"] = {box[0], box[1], box[2], box[3], box[4], box[5]};
     m["n"] = field_summary.is_null() ? Json(0) : field_summary["n"];
     m["field"] = field_summary;
-    m["field_options"] = {{"streamlines", options.field.streamlines}, {"streamline_length", options.field.streamline_length},
-                          {"max_glyph_vertices", options.field.max_glyph_vertices}, {"glyph_length", options.field.glyph_length}};
-    m["colors"] = {{"front", "#ec9646"},       {"back", "#508cd4"},        {"seam", "#00a03c"},
-                   {"boundary", "#141414"},    {"nonmanifold", "#dc143c"}, {"streamlines", "#202020"},
-                   {"glyphs", "#303030"},      {"positive", "#c81e1e"},    {"negative", "#1e50c8"}};
+    m["field_options"] = {{"streamlines", options.field.streamlines},
+                          {"streamline_length", options.field.streamline_length},
+                          {"max_glyph_vertices", options.field.max_glyph_vertices},
+                          {"glyph_length", options.field.glyph_length}};
+    m["colors"] = {{"front", "#ec9646"},    {"back", "#508cd4"},        {"seam", "#00a03c"},
+                   {"boundary", "#141414"}, {"nonmanifold", "#dc143c"}, {"streamlines", "#202020"},
+                   {"glyphs", "#303030"},   {"positive", "#c81e1e"},    {"negative", "#1e50c8"}};
     m["layers"] = layers;
     m["soups"] = soups;
     m["sequences"] = sequences;
@@ -581,7 +616,8 @@ std::uintmax_t folder_bytes(const fs::path& dir)
 {
   std::error_code ec;
   std::uintmax_t bytes = 0;
-  for(auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+  for(auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+      it.increment(ec))
     if(it->is_regular_file(ec))
       bytes += it->file_size(ec);
   return bytes;
@@ -597,10 +633,12 @@ ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<cons
   const std::string web = options.web_folder.empty() ? find_web_assets() : options.web_folder;
   if(!has_assets(web))
     return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE, detail,
-                                "no viewer assets (index.html and lib/three.min.js) found" + (web.empty() ? std::string() : " in " + web) +
-                                  "; build ReSy with Debian's libjs-three installed, or set RESY_WEB_DIR");
+                                "no viewer assets (index.html and lib/three.min.js) found" +
+                                    (web.empty() ? std::string() : " in " + web) +
+                                    "; build ReSy with Debian's libjs-three installed, or set RESY_WEB_DIR");
   if(field && !field->is_empty() &&
-     (field->surface().number_of_vertices() != surface->number_of_vertices() || field->surface().number_of_faces() != surface->number_of_faces()))
+     (field->surface().number_of_vertices() != surface->number_of_vertices() ||
+      field->surface().number_of_faces() != surface->number_of_faces()))
     return ReSy::internal::fail(ReSy::Error_code::ERROR_INVALID_ARGUMENT, detail, "the field belongs to another mesh");
   if(const auto e = check_inputs(dir, web, options, detail); e != ReSy::Error_code::OK)
     return e;
@@ -608,7 +646,8 @@ ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<cons
   std::error_code ec;
   fs::create_directories(page.out / "data", ec);
   if(ec)
-    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot create " + (page.out / "data").string() + ": " + ec.message());
+    return ReSy::internal::fail(ReSy::Error_code::ERROR_CANNOT_WRITE_FILE, detail,
+                                "cannot create " + (page.out / "data").string() + ": " + ec.message());
 
   const Surface_buffers b = surface_buffers(*surface, ReSy::display_section(*surface));
   if(const auto e = page.surface_layers(b); e != ReSy::Error_code::OK)
@@ -620,14 +659,18 @@ ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<cons
     if(const auto e = page.soup_layer(soup); e != ReSy::Error_code::OK)
       return e;
   const fs::path frames_folder = options.frames_folder.empty() ? page.out : fs::path(options.frames_folder);
-  for(const auto& [prefix, label] : {std::pair<std::string, std::string>{"frame", "frames"}, {"layout", "cover layouts"}}) {
+  for(const auto& [prefix, label] :
+      {std::pair<std::string, std::string>{"frame", "frames"}, {"layout", "cover layouts"}}) {
     Json entry;
-    if(const auto e = write_sequence(page.out, frames_folder, prefix, label, *surface, b, options.max_frames, entry, detail); e != ReSy::Error_code::OK)
+    if(const auto e =
+           write_sequence(page.out, frames_folder, prefix, label, *surface, b, options.max_frames, entry, detail);
+       e != ReSy::Error_code::OK)
       return e;
     if(!entry.is_null())
       page.sequences.push_back(entry);
   }
-  if(const auto e = ReSy::write_triangle_soup((page.out / "mesh.ply").string(), surface->soup(), {true, 17}); e != ReSy::Error_code::OK)
+  if(const auto e = ReSy::write_triangle_soup((page.out / "mesh.ply").string(), surface->soup(), {true, 17});
+     e != ReSy::Error_code::OK)
     return ReSy::internal::fail(e, detail, "cannot write " + (page.out / "mesh.ply").string());
   const Json manifest = page.manifest(*surface, b, options);
   if(const auto e = page.write("scene.js", "RESY_VIEW.scene(" + manifest.dump() + ");\n"); e != ReSy::Error_code::OK)
@@ -640,7 +683,8 @@ ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<cons
   report = Json::object();
   report["output"] = dir;
   report["index"] = (page.out / "index.html").string();
-  for(const char* key : {"vertices", "faces", "euler_characteristic", "buffer_vertices", "seam_edges", "boundary_edges", "nonmanifold_edges", "n", "field", "soups"})
+  for(const char* key : {"vertices", "faces", "euler_characteristic", "buffer_vertices", "seam_edges", "boundary_edges",
+                         "nonmanifold_edges", "n", "field", "soups"})
     report[key] = manifest[key];
   report["sequences"] = Json::array();
   for(const auto& s : page.sequences)

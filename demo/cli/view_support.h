@@ -37,22 +37,22 @@ struct Viewer_soup_layer
 /// What the field layers of the page show (also used by `resy serve` for recomputed fields).
 struct Viewer_field_options
 {
-  std::size_t streamlines = 400;            ///< lines traced with `ReSy::trace_streamlines`
-  double streamline_length = 0.15;          ///< length limit per direction, as a fraction of sqrt(surface area)
-  std::size_t max_glyph_vertices = 50000;   ///< glyphs at every k-th vertex so that at most this many carry them
-  double glyph_length = 0.4;                ///< glyph length as a fraction of the mean edge length
+  std::size_t streamlines = 400;          ///< lines traced with `ReSy::trace_streamlines`
+  double streamline_length = 0.15;        ///< length limit per direction, as a fraction of sqrt(surface area)
+  std::size_t max_glyph_vertices = 50000; ///< glyphs at every k-th vertex so that at most this many carry them
+  double glyph_length = 0.4;              ///< glyph length as a fraction of the mean edge length
 };
 
 /// Knobs of `write_viewer()`.
 struct Viewer_options
 {
-  std::string title;                        ///< the page title (default: the mesh name)
-  std::string mesh_name;                    ///< reported in the page
+  std::string title;     ///< the page title (default: the mesh name)
+  std::string mesh_name; ///< reported in the page
   Viewer_field_options field;
-  std::vector<Viewer_soup_layer> soups;     ///< extra layers (`--cover`, `--remesh`)
+  std::vector<Viewer_soup_layer> soups; ///< extra layers (`--cover`, `--remesh`)
   /// where to look for `frame_NNNN.obj` and `layout_NNNN.obj` sequences (empty: the output folder)
   std::string frames_folder;
-  std::size_t max_frames = 1000;            ///< frames read per sequence
+  std::size_t max_frames = 1000; ///< frames read per sequence
   /// input files of the run: none of the files the viewer writes may be one of them
   std::vector<std::string> inputs;
   /// the folder with index.html, viewer.js, viewer.css and lib/ (empty: `find_web_assets()`)
@@ -75,11 +75,8 @@ std::string find_web_assets();
  * `ERROR_INVALID_ARGUMENT` (an output would overwrite an input, or the field belongs to another
  * surface), or the error of reading a frame; `detail` says which file
  */
-ReSy::Error_code write_viewer(const std::string& dir,
-                              const std::shared_ptr<const ReSy::Surface>& surface,
-                              const ReSy::Reflection_field* field,
-                              const Viewer_options& options,
-                              Json& report,
+ReSy::Error_code write_viewer(const std::string& dir, const std::shared_ptr<const ReSy::Surface>& surface,
+                              const ReSy::Reflection_field* field, const Viewer_options& options, Json& report,
                               ReSy::Error_detail* detail = nullptr);
 
 /*!
@@ -89,7 +86,8 @@ ReSy::Error_code write_viewer(const std::string& dir,
  * stores it in `data/field.js`; `resy serve` returns it for a recomputed field.
  * \returns `OK` or the error of the streamline tracer
  */
-ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const Viewer_field_options& options, Json& layers);
+ReSy::Error_code viewer_field_layers(const ReSy::Reflection_field& field, const Viewer_field_options& options,
+                                     Json& layers);
 
 /// reads an OBJ (or any mesh format) as an extra soup layer; the polygon edges are taken from the
 /// OBJ `f` records. Prints `resy: FILE: problem` and returns false on failure

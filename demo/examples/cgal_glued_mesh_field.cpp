@@ -32,8 +32,8 @@ int main()
     for(int j = 0; j < nv; ++j) {
       const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
       const double r = 2 + std::cos(u / 2) * std::sin(v) - std::sin(u / 2) * std::sin(2 * v);
-      vertex.push_back(mesh.add_vertex(Kernel::Point_3(r * std::cos(u), r * std::sin(u),
-                                                       std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v))));
+      vertex.push_back(mesh.add_vertex(Kernel::Point_3(
+          r * std::cos(u), r * std::sin(u), std::sin(u / 2) * std::sin(v) + std::cos(u / 2) * std::sin(2 * v))));
     }
   auto at = [&](int i, int j) { return vertex[static_cast<std::size_t>(i * nv + (j % nv + nv) % nv)]; };
   for(int i = 0; i < nu; ++i)
@@ -69,9 +69,10 @@ int main()
   const int n = 4;
   if(ReSy::compute_reflection_field(mesh, glued, seam, directions,
                                     ReSy::parameters::symmetry_order(n)
-                                      .singularity_output_iterator(std::back_inserter(singular))
-                                      .singularity_report(report)
-                                      .error_detail(detail)) != ReSy::Error_code::OK) {
+                                        .singularity_output_iterator(std::back_inserter(singular))
+                                        .singularity_report(report)
+                                        .error_detail(detail)) != ReSy::Error_code::OK)
+  {
     std::cerr << detail.message << "\n";
     return EXIT_FAILURE;
   }
@@ -80,8 +81,9 @@ int main()
     sum += s.index_numerator;
   // The two copies of a glued vertex hold the same N directions (up to the N-fold symmetry).
   const Kernel::Vector_3 a = directions[at(nu, 1)], b = directions[at(0, nv - 1)];
-  std::cout << mesh.number_of_faces() << " faces, " << border_over.size() << " glued edges; chi = "
-            << report.euler_characteristic << ", " << singular.size() << " singularities, numerators sum to " << sum
-            << "; the copies of a glued vertex: " << a << " and " << b << "\n";
+  std::cout << mesh.number_of_faces() << " faces, " << border_over.size()
+            << " glued edges; chi = " << report.euler_characteristic << ", " << singular.size()
+            << " singularities, numerators sum to " << sum << "; the copies of a glued vertex: " << a << " and " << b
+            << "\n";
   return report.euler_characteristic == 0 && sum == n * report.euler_characteristic ? EXIT_SUCCESS : EXIT_FAILURE;
 }

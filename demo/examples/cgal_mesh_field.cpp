@@ -32,9 +32,10 @@ int main()
   ReSy::Error_detail detail;
   if(ReSy::compute_reflection_field(mesh, directions,
                                     ReSy::parameters::symmetry_order(n)
-                                      .vertex_normal_map(normals)
-                                      .singularity_output_iterator(std::back_inserter(singular))
-                                      .error_detail(detail)) != ReSy::Error_code::OK) {
+                                        .vertex_normal_map(normals)
+                                        .singularity_output_iterator(std::back_inserter(singular))
+                                        .error_detail(detail)) != ReSy::Error_code::OK)
+  {
     std::cerr << detail.message << "\n";
     return EXIT_FAILURE;
   }
@@ -55,10 +56,12 @@ int main()
      ReSy::Error_code::OK)
     return EXIT_FAILURE;
   const Mesh::Halfedge_index h = mesh.halfedge(v0); // its target is v0
-  const std::size_t element = solver.add_design_element(solver.regular_element(v0, mesh.point(mesh.source(h)) - mesh.point(v0)));
+  const std::size_t element =
+      solver.add_design_element(solver.regular_element(v0, mesh.point(mesh.source(h)) - mesh.point(v0)));
   for(int round = 0; round < 2; ++round) {
     if(round == 1)
-      solver.set_design_element(element, solver.regular_element(v0, mesh.point(mesh.target(mesh.next(h))) - mesh.point(v0)));
+      solver.set_design_element(element,
+                                solver.regular_element(v0, mesh.point(mesh.target(mesh.next(h))) - mesh.point(v0)));
     singular.clear();
     if(solver.solve(directions, ReSy::parameters::singularity_output_iterator(std::back_inserter(singular))) !=
        ReSy::Error_code::OK)
@@ -66,8 +69,8 @@ int main()
     sum = 0;
     for(const Singular_point& s : singular)
       sum += s.index_numerator;
-    std::cout << "designed field " << round << ": direction at vertex " << v0 << " " << directions[v0] << ", numerators sum to "
-              << sum << ", " << solver.number_of_factorizations() << " factorization(s)\n";
+    std::cout << "designed field " << round << ": direction at vertex " << v0 << " " << directions[v0]
+              << ", numerators sum to " << sum << ", " << solver.number_of_factorizations() << " factorization(s)\n";
     ok = ok && sum == n * 2;
   }
   return ok && solver.number_of_factorizations() == 1 ? EXIT_SUCCESS : EXIT_FAILURE;

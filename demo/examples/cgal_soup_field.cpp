@@ -51,10 +51,11 @@ int main()
   const int n = 4;
   if(ReSy::compute_reflection_field(points, polygons, CGAL::make_property_map(directions),
                                     ReSy::parameters::symmetry_order(n)
-                                      .vertex_normal_map(CGAL::make_property_map(normals))
-                                      .singularity_output_iterator(std::back_inserter(singular))
-                                      .singularity_report(report)
-                                      .error_detail(detail)) != ReSy::Error_code::OK) {
+                                        .vertex_normal_map(CGAL::make_property_map(normals))
+                                        .singularity_output_iterator(std::back_inserter(singular))
+                                        .singularity_report(report)
+                                        .error_detail(detail)) != ReSy::Error_code::OK)
+  {
     std::cerr << detail.message << "\n";
     return EXIT_FAILURE;
   }
@@ -65,7 +66,8 @@ int main()
     std::cout << "triangle " << s.face << " at " << s.point << ": index " << s.index_numerator << "/" << n << "\n";
     sum += s.index_numerator;
   }
-  std::cout << singular.size() << " singularities, numerators sum to " << sum << ", N chi = "
-            << n * report.euler_characteristic << "\n";
-  return !read_as_mesh && report.euler_characteristic == 0 && sum == n * report.euler_characteristic ? EXIT_SUCCESS : EXIT_FAILURE;
+  std::cout << singular.size() << " singularities, numerators sum to " << sum
+            << ", N chi = " << n * report.euler_characteristic << "\n";
+  return !read_as_mesh && report.euler_characteristic == 0 && sum == n * report.euler_characteristic ? EXIT_SUCCESS
+                                                                                                     : EXIT_FAILURE;
 }

@@ -29,6 +29,7 @@ int main()
   const auto base_face = double_cover.base_face_map();
   const auto reversed = double_cover.reversed_map();
   const auto f = *cover.faces().begin();
-  std::cout << "cover face " << f << " is triangle " << get(base_face, f) << (get(reversed, f) ? " reversed\n" : " as stored\n");
+  std::cout << "cover face " << f << " is triangle " << get(base_face, f)
+            << (get(reversed, f) ? " reversed\n" : " as stored\n");
   return chi == 0 && cover.is_valid(false) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

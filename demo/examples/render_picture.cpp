@@ -25,7 +25,8 @@ int main(int argc, char** argv)
   ReSy::Image image;
   ReSy::Render_report report;
   if(ReSy::render_surface(*surface, section, options, image, &report) != ReSy::Error_code::OK ||
-     ReSy::write_png(output, image) != ReSy::Error_code::OK) {
+     ReSy::write_png(output, image) != ReSy::Error_code::OK)
+  {
     std::cerr << "cannot render " << output << "\n";
     return EXIT_FAILURE;
   }

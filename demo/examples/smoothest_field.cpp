@@ -40,6 +40,7 @@ int main()
   for(const auto& s : singularities.singularities)
     std::cout << "triangle " << s.face << ": index " << s.index_numerator << "/" << options.n << "\n";
   std::cout << singularities.singularities.size() << " singularities, numerators sum to " << singularities.numerator_sum
-            << ", N chi = " << options.n * singularities.euler_characteristic << " (eigenvalue " << report.eigenvalue << ")\n";
+            << ", N chi = " << options.n * singularities.euler_characteristic << " (eigenvalue " << report.eigenvalue
+            << ")\n";
   return singularities.numerator_sum == options.n * singularities.euler_characteristic ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -21,9 +21,10 @@ edges (the matchings renumber it), which is why the map gets both.
 
 \cgalRefines `WritablePropertyMap`
 
-\cgalHasModel `CGAL::Pointer_property_map<ReSy::Cover_face_label>::type` (from `CGAL::make_property_map(std::vector<ReSy::Cover_face_label>&)`), key `std::size_t`
-\cgalHasModel `CGAL::Surface_mesh<P>::Property_map<Face_index, ReSy::Cover_face_label>`, key `Face_index`
-\cgalHasModel any `boost::associative_property_map` over a map from the key type to `ReSy::Cover_face_label`
+\cgalHasModel `CGAL::Pointer_property_map<ReSy::Cover_face_label>::type` (from
+`CGAL::make_property_map(std::vector<ReSy::Cover_face_label>&)`), key `std::size_t` \cgalHasModel
+`CGAL::Surface_mesh<P>::Property_map<Face_index, ReSy::Cover_face_label>`, key `Face_index` \cgalHasModel any
+`boost::associative_property_map` over a map from the key type to `ReSy::Cover_face_label`
 */
 class CoverLayer
 {

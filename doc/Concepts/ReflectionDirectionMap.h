@@ -21,8 +21,8 @@ serves for the `vertex_normal_map` output.
 
 \cgalRefines `WritablePropertyMap`
 
-\cgalHasModel `CGAL::Pointer_property_map<Vector_3>::type` (from `CGAL::make_property_map(std::vector<Vector_3>&)`), key `std::size_t`
-\cgalHasModel `CGAL::Surface_mesh<P>::Property_map<Vertex_index, Vector_3>`, key `Vertex_index`
+\cgalHasModel `CGAL::Pointer_property_map<Vector_3>::type` (from `CGAL::make_property_map(std::vector<Vector_3>&)`), key
+`std::size_t` \cgalHasModel `CGAL::Surface_mesh<P>::Property_map<Vertex_index, Vector_3>`, key `Vertex_index`
 \cgalHasModel any `boost::associative_property_map` over a map from the key type to `Vector_3`
 
 The archetype is `archetype::Direction_map` in `test/field/test_field_concept_archetypes.cpp`.

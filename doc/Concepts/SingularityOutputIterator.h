@@ -27,5 +27,4 @@ triangle number) for soups; `Point_3` is the traits' point type (`ReflectionFiel
 The archetype is `archetype::Singularity_output` in `test/field/test_field_concept_archetypes.cpp`.
 */
 class SingularityOutputIterator
-{
-};
+{};

@@ -18,21 +18,21 @@ namespace ReSy {
 enum class Error_code
 {
   OK = 0,
-  ERROR_CANNOT_OPEN_FILE,        ///< missing or unreadable file
-  ERROR_UNKNOWN_FORMAT,          ///< the file extension names no supported format
-  ERROR_MALFORMED_FILE,          ///< a token or header that does not parse
-  ERROR_TRUNCATED_FILE,          ///< the file ends before the data its header announces
-  ERROR_NON_FINITE_COORDINATE,   ///< NaN or infinite vertex coordinate
-  ERROR_INDEX_OUT_OF_RANGE,      ///< a polygon refers to a vertex that does not exist
-  ERROR_DEGENERATE_POLYGON,      ///< a polygon with a repeated vertex or fewer than 3 vertices
-  ERROR_EMPTY_MESH,              ///< no polygon at all
-  ERROR_SIZE_LIMIT,              ///< a count beyond the reader's memory bound
-  ERROR_NON_MANIFOLD_EDGE,       ///< an edge with three or more faces: no double cover exists
-  ERROR_NON_MANIFOLD_VERTEX,     ///< a vertex whose faces form several fans (where one tangent plane is needed)
-  ERROR_CANNOT_WRITE_FILE,       ///< the output file could not be written
-  ERROR_INVALID_ARGUMENT,        ///< an argument outside its documented range
+  ERROR_CANNOT_OPEN_FILE,           ///< missing or unreadable file
+  ERROR_UNKNOWN_FORMAT,             ///< the file extension names no supported format
+  ERROR_MALFORMED_FILE,             ///< a token or header that does not parse
+  ERROR_TRUNCATED_FILE,             ///< the file ends before the data its header announces
+  ERROR_NON_FINITE_COORDINATE,      ///< NaN or infinite vertex coordinate
+  ERROR_INDEX_OUT_OF_RANGE,         ///< a polygon refers to a vertex that does not exist
+  ERROR_DEGENERATE_POLYGON,         ///< a polygon with a repeated vertex or fewer than 3 vertices
+  ERROR_EMPTY_MESH,                 ///< no polygon at all
+  ERROR_SIZE_LIMIT,                 ///< a count beyond the reader's memory bound
+  ERROR_NON_MANIFOLD_EDGE,          ///< an edge with three or more faces: no double cover exists
+  ERROR_NON_MANIFOLD_VERTEX,        ///< a vertex whose faces form several fans (where one tangent plane is needed)
+  ERROR_CANNOT_WRITE_FILE,          ///< the output file could not be written
+  ERROR_INVALID_ARGUMENT,           ///< an argument outside its documented range
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, ///< a factorization or solve failed
-  ERROR_NOT_CONVERGED            ///< an iterative method did not reach its tolerance
+  ERROR_NOT_CONVERGED               ///< an iterative method did not reach its tolerance
 };
 
 /*!

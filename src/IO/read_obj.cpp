@@ -14,11 +14,8 @@ namespace {
 
 // `v`, `v/vt`, `v//vn` or `v/vt/vn`; returns the 0-based position index. Negative indices count back
 // from the last vertex read so far; positive ones may refer forward (resolved at the end).
-std::uint32_t resolve_vertex_reference(const char* first,
-                                       const char* last,
-                                       std::size_t vertices_so_far,
-                                       std::size_t max_vertices,
-                                       std::size_t line)
+std::uint32_t resolve_vertex_reference(const char* first, const char* last, std::size_t vertices_so_far,
+                                       std::size_t max_vertices, std::size_t line)
 {
   const char* slash = std::find(first, last, '/');
   bool negative = false;
@@ -43,12 +40,12 @@ std::uint32_t resolve_vertex_reference(const char* first,
   if(status == Number_status::OUT_OF_RANGE || magnitude == 0)
     throw_read_failure(Error_code::ERROR_INDEX_OUT_OF_RANGE, line,
                        "vertex reference " + quoted(first, last) +
-                         (magnitude == 0 ? " (OBJ indices start at 1)" : " is too large"));
+                           (magnitude == 0 ? " (OBJ indices start at 1)" : " is too large"));
   if(negative) {
     if(magnitude > vertices_so_far)
       throw_read_failure(Error_code::ERROR_INDEX_OUT_OF_RANGE, line,
                          "relative vertex reference " + quoted(first, last) + " but only " +
-                           std::to_string(vertices_so_far) + " vertices precede it");
+                             std::to_string(vertices_so_far) + " vertices precede it");
     return static_cast<std::uint32_t>(vertices_so_far - magnitude);
   }
   if(magnitude > max_vertices)
@@ -80,15 +77,13 @@ void read_obj(const char* data, std::size_t size, Soup_builder& builder)
       double xyz[3];
       for(int k = 0; k < 3; ++k) {
         if(!cursor.token_on_line(first, last))
-          throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line,
-                             "vertex record with fewer than 3 coordinates");
+          throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line, "vertex record with fewer than 3 coordinates");
         switch(parse_double(first, last, xyz[k])) {
-        case Number_status::OK:
-          break;
+        case Number_status::OK: break;
         case Number_status::NON_FINITE:
           throw_read_failure(Error_code::ERROR_NON_FINITE_COORDINATE, line,
                              "vertex " + std::to_string(builder.number_of_points() + 1) + " has the coordinate " +
-                               quoted(first, last));
+                                 quoted(first, last));
         default:
           throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line, "malformed coordinate " + quoted(first, last));
         }
@@ -97,8 +92,8 @@ void read_obj(const char* data, std::size_t size, Soup_builder& builder)
     } else {
       polygon.clear();
       while(cursor.token_on_line(first, last))
-        polygon.push_back(resolve_vertex_reference(first, last, builder.number_of_points(),
-                                                   builder.max_vertices(), line));
+        polygon.push_back(
+            resolve_vertex_reference(first, last, builder.number_of_points(), builder.max_vertices(), line));
       builder.add_polygon(polygon.data(), polygon.size(), line);
     }
     cursor.skip_line(); // the w coordinate, vertex colours

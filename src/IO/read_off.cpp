@@ -33,16 +33,14 @@ void check_off_keyword(const char* first, const char* last, std::size_t line)
     throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line,
                        "only 3-dimensional OFF is supported, not " + quoted(first, last));
   if(!prefix.empty())
-    throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line,
-                       "unknown OFF header " + quoted(first, last));
+    throw_read_failure(Error_code::ERROR_MALFORMED_FILE, line, "unknown OFF header " + quoted(first, last));
 }
 
 std::uint64_t parse_count(const char* first, const char* last, const char* what, std::size_t line)
 {
   std::uint64_t value = 0;
   switch(parse_unsigned(first, last, value)) {
-  case Number_status::OK:
-    return value;
+  case Number_status::OK: return value;
   case Number_status::OUT_OF_RANGE:
     throw_read_failure(Error_code::ERROR_SIZE_LIMIT, line,
                        std::string("the ") + what + " " + quoted(first, last) + " is too large");
@@ -110,8 +108,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
   if(cursor.token_on_line(first, last)) { // the edge count, which nobody needs
     std::uint64_t edges = 0;
     if(parse_unsigned(first, last, edges) == Number_status::MALFORMED)
-      throw_read_failure(Error_code::ERROR_MALFORMED_FILE, header_line,
-                         "malformed edge count " + quoted(first, last));
+      throw_read_failure(Error_code::ERROR_MALFORMED_FILE, header_line, "malformed edge count " + quoted(first, last));
   }
   if(cursor.token_on_line(first, last)) {
     std::size_t more = 1;
@@ -119,21 +116,21 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
       ++more;
     throw_read_failure(Error_code::ERROR_MALFORMED_FILE, header_line,
                        "the line of the counts holds " + std::to_string(more) +
-                         " more values after the vertex, face and edge counts: OFF needs each vertex and each face "
-                         "on its own line");
+                           " more values after the vertex, face and edge counts: OFF needs each vertex and each face "
+                           "on its own line");
   }
   cursor.skip_line();
 
   const std::uint64_t number_of_vertices = counts[0], number_of_faces = counts[1];
   if(number_of_vertices > builder.max_vertices())
-    throw_read_failure(Error_code::ERROR_SIZE_LIMIT, header_line,
-                       "the header announces " + std::to_string(number_of_vertices) +
-                         " vertices, more than Read_options::max_vertices = " +
-                         std::to_string(builder.max_vertices()));
+    throw_read_failure(
+        Error_code::ERROR_SIZE_LIMIT, header_line,
+        "the header announces " + std::to_string(number_of_vertices) +
+            " vertices, more than Read_options::max_vertices = " + std::to_string(builder.max_vertices()));
   if(number_of_faces > builder.max_faces())
     throw_read_failure(Error_code::ERROR_SIZE_LIMIT, header_line,
                        "the header announces " + std::to_string(number_of_faces) +
-                         " faces, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
+                           " faces, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
   // "0 0 0\n" and "3 0 1 2\n" are the shortest records: never reserve more than the file can hold
   builder.reserve(std::min<std::uint64_t>(number_of_vertices, cursor.remaining() / 6 + 1),
                   std::min<std::uint64_t>(number_of_faces, cursor.remaining() / 8 + 1));
@@ -142,17 +139,16 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
     cursor.skip_whitespace();
     if(cursor.at_end())
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, cursor.line(),
-                         "the file ends after " + std::to_string(i) + " of " +
-                           std::to_string(number_of_vertices) + " vertices" + crowded.hint());
+                         "the file ends after " + std::to_string(i) + " of " + std::to_string(number_of_vertices) +
+                             " vertices" + crowded.hint());
     const std::size_t line = cursor.line();
     double xyz[3];
     for(int k = 0; k < 3; ++k) {
       if(!cursor.token_on_line(first, last))
-        throw_read_failure(cursor.at_end() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
-                           line, "vertex " + std::to_string(i) + " has fewer than 3 coordinates");
+        throw_read_failure(cursor.at_end() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE, line,
+                           "vertex " + std::to_string(i) + " has fewer than 3 coordinates");
       switch(parse_double(first, last, xyz[k])) {
-      case Number_status::OK:
-        break;
+      case Number_status::OK: break;
       case Number_status::NON_FINITE:
         throw_read_failure(Error_code::ERROR_NON_FINITE_COORDINATE, line,
                            "vertex " + std::to_string(i) + " has the coordinate " + quoted(first, last));
@@ -172,7 +168,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
     if(cursor.at_end())
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, cursor.line(),
                          "the file ends after " + std::to_string(f) + " of " + std::to_string(number_of_faces) +
-                           " faces" + crowded.hint());
+                             " faces" + crowded.hint());
     const std::size_t line = cursor.line();
     cursor.token_on_line(first, last);
     std::uint64_t n = 0;
@@ -183,9 +179,9 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
     polygon.clear();
     for(std::uint64_t k = 0; k < n; ++k) {
       if(!cursor.token_on_line(first, last))
-        throw_read_failure(cursor.at_end() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
-                           line, "face " + std::to_string(f) + " announces " + std::to_string(n) +
-                                   " vertices but lists " + std::to_string(k));
+        throw_read_failure(cursor.at_end() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE, line,
+                           "face " + std::to_string(f) + " announces " + std::to_string(n) + " vertices but lists " +
+                               std::to_string(k));
       bool negative = false;
       std::uint64_t index = 0;
       const Number_status index_status = parse_signed(first, last, negative, index);
@@ -195,7 +191,7 @@ void read_off(const char* data, std::size_t size, Soup_builder& builder)
       if(index_status == Number_status::OUT_OF_RANGE || (negative && index != 0) || index >= number_of_vertices)
         throw_read_failure(Error_code::ERROR_INDEX_OUT_OF_RANGE, line,
                            "face " + std::to_string(f) + " refers to vertex " + quoted(first, last) +
-                             " but there are " + std::to_string(number_of_vertices) + " vertices");
+                               " but there are " + std::to_string(number_of_vertices) + " vertices");
       polygon.push_back(static_cast<std::uint32_t>(index));
     }
     builder.add_polygon(polygon.data(), polygon.size(), line);

@@ -53,12 +53,12 @@ bool parse_type(std::string_view name, Ply_scalar& type)
   };
   // the PLY names and the sized aliases of later writers; int64/uint64 are a common extension
   static const Entry entries[] = {
-    {"char", Ply_scalar::INT8},      {"int8", Ply_scalar::INT8},       {"uchar", Ply_scalar::UINT8},
-    {"uint8", Ply_scalar::UINT8},    {"short", Ply_scalar::INT16},     {"int16", Ply_scalar::INT16},
-    {"ushort", Ply_scalar::UINT16},  {"uint16", Ply_scalar::UINT16},   {"int", Ply_scalar::INT32},
-    {"int32", Ply_scalar::INT32},    {"uint", Ply_scalar::UINT32},     {"uint32", Ply_scalar::UINT32},
-    {"float", Ply_scalar::FLOAT32},  {"float32", Ply_scalar::FLOAT32}, {"double", Ply_scalar::FLOAT64},
-    {"float64", Ply_scalar::FLOAT64}, {"int64", Ply_scalar::INT64},    {"uint64", Ply_scalar::UINT64}};
+      {"char", Ply_scalar::INT8},       {"int8", Ply_scalar::INT8},       {"uchar", Ply_scalar::UINT8},
+      {"uint8", Ply_scalar::UINT8},     {"short", Ply_scalar::INT16},     {"int16", Ply_scalar::INT16},
+      {"ushort", Ply_scalar::UINT16},   {"uint16", Ply_scalar::UINT16},   {"int", Ply_scalar::INT32},
+      {"int32", Ply_scalar::INT32},     {"uint", Ply_scalar::UINT32},     {"uint32", Ply_scalar::UINT32},
+      {"float", Ply_scalar::FLOAT32},   {"float32", Ply_scalar::FLOAT32}, {"double", Ply_scalar::FLOAT64},
+      {"float64", Ply_scalar::FLOAT64}, {"int64", Ply_scalar::INT64},     {"uint64", Ply_scalar::UINT64}};
   for(const Entry& e : entries)
     if(name == e.name) {
       type = e.type;
@@ -308,10 +308,10 @@ Ply_layout find_layout(const Ply_header& header, const Soup_builder& builder)
       layout.coordinate[k] = static_cast<std::size_t>(it - e.properties.begin());
     }
     if(e.count > builder.max_vertices())
-      throw_read_failure(Error_code::ERROR_SIZE_LIMIT, e.line,
-                         "the header announces " + std::to_string(e.count) +
-                           " vertices, more than Read_options::max_vertices = " +
-                           std::to_string(builder.max_vertices()));
+      throw_read_failure(
+          Error_code::ERROR_SIZE_LIMIT, e.line,
+          "the header announces " + std::to_string(e.count) +
+              " vertices, more than Read_options::max_vertices = " + std::to_string(builder.max_vertices()));
   }
   if(layout.face != nullptr) {
     const Ply_element& e = *layout.face;
@@ -319,15 +319,14 @@ Ply_layout find_layout(const Ply_header& header, const Soup_builder& builder)
       return p.name == "vertex_indices" || p.name == "vertex_index";
     });
     if(it == e.properties.end() || !it->is_list)
-      throw_read_failure(Error_code::ERROR_MALFORMED_FILE, e.line,
-                         "the face element has no vertex_indices list");
+      throw_read_failure(Error_code::ERROR_MALFORMED_FILE, e.line, "the face element has no vertex_indices list");
     if(!is_integral(it->type))
       throw_read_failure(Error_code::ERROR_MALFORMED_FILE, e.line, "vertex indices must have an integer type");
     layout.indices = static_cast<std::size_t>(it - e.properties.begin());
     if(e.count > builder.max_faces())
       throw_read_failure(Error_code::ERROR_SIZE_LIMIT, e.line,
                          "the header announces " + std::to_string(e.count) +
-                           " faces, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
+                             " faces, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
   }
   return layout;
 }
@@ -337,15 +336,14 @@ Ply_layout find_layout(const Ply_header& header, const Soup_builder& builder)
 {
   throw_read_failure(Error_code::ERROR_INDEX_OUT_OF_RANGE, line,
                      "face " + std::to_string(face) + " refers to vertex " + (negative ? "-" : "") +
-                       std::to_string(magnitude) + " but there are " + std::to_string(vertices) + " vertices");
+                         std::to_string(magnitude) + " but there are " + std::to_string(vertices) + " vertices");
 }
 
 [[noreturn]] void fail_inside(Error_code code, const Ply_element& e, std::uint64_t i, std::size_t line,
                               const std::string& what)
 {
-  throw_read_failure(code, line,
-                     what + " in element '" + e.name + "' (" + std::to_string(i) + " of " +
-                       std::to_string(e.count) + ")");
+  throw_read_failure(
+      code, line, what + " in element '" + e.name + "' (" + std::to_string(i) + " of " + std::to_string(e.count) + ")");
 }
 
 void read_binary_body(const Ply_header& header, const Ply_layout& layout, const unsigned char* p,
@@ -365,16 +363,16 @@ void read_binary_body(const Ply_header& header, const Ply_layout& layout, const 
       continue;
     if(e.count > remaining / minimum)
       throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, 0,
-                         "element '" + e.name + "' announces " + std::to_string(e.count) +
-                           " instances of at least " + std::to_string(minimum) + " bytes, but only " +
-                           std::to_string(remaining) + " bytes remain");
+                         "element '" + e.name + "' announces " + std::to_string(e.count) + " instances of at least " +
+                             std::to_string(minimum) + " bytes, but only " + std::to_string(remaining) +
+                             " bytes remain");
     remaining -= e.count * minimum;
   }
   std::uint64_t triangles = 0;
   if(layout.face != nullptr) {
     const Ply_property& list = layout.face->properties[layout.indices];
     triangles = std::min<std::uint64_t>(layout.face->count, static_cast<std::uint64_t>(end - p) /
-                                                              (size_of(list.count_type) + 3 * size_of(list.type)));
+                                                                (size_of(list.count_type) + 3 * size_of(list.type)));
   }
   builder.reserve(number_of_vertices, triangles);
 
@@ -516,7 +514,7 @@ void read_ascii_body(const Ply_header& header, const Ply_layout& layout, const c
 void read_ply(const char* data, std::size_t size, Soup_builder& builder, Mesh_format& format)
 {
   const Ply_header header = read_header(data, size);
-  format = header.encoding == Ply_encoding::ASCII  ? Mesh_format::PLY_ASCII
+  format = header.encoding == Ply_encoding::ASCII    ? Mesh_format::PLY_ASCII
            : header.encoding == Ply_encoding::LITTLE ? Mesh_format::PLY_BINARY_LITTLE_ENDIAN
                                                      : Mesh_format::PLY_BINARY_BIG_ENDIAN;
   const Ply_layout layout = find_layout(header, builder);

@@ -132,11 +132,11 @@ std::size_t read_binary_stl(const unsigned char* data, std::size_t size, Soup_bu
   if(n > builder.max_faces())
     throw_read_failure(Error_code::ERROR_SIZE_LIMIT, 0,
                        "the header announces " + std::to_string(n) +
-                         " triangles, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
+                           " triangles, more than Read_options::max_faces = " + std::to_string(builder.max_faces()));
   if(n > (size - stl_header_size) / stl_record_size)
     throw_read_failure(Error_code::ERROR_TRUNCATED_FILE, 0,
                        "the header announces " + std::to_string(n) + " triangles but the file holds " +
-                         std::to_string((size - stl_header_size) / stl_record_size));
+                           std::to_string((size - stl_header_size) / stl_record_size));
   builder.reserve(0, n);
   Corner_table table(n); // closed meshes have about n / 2 vertices; the table grows if needed
   for(std::uint64_t t = 0; t < n; ++t) {
@@ -282,8 +282,8 @@ void read_stl(const char* data, std::size_t size, Soup_builder& builder, bool al
     }
   }
   format = binary ? Mesh_format::STL_BINARY : Mesh_format::STL_ASCII;
-  const std::size_t corners = binary ? read_binary_stl(bytes, size, builder, soup)
-                                     : read_ascii_stl(data, size, builder, soup);
+  const std::size_t corners =
+      binary ? read_binary_stl(bytes, size, builder, soup) : read_ascii_stl(data, size, builder, soup);
   builder.report().stl_merged_points = corners - soup.points.size();
 }
 

@@ -190,9 +190,8 @@ void Soup_builder::process(const std::uint32_t* v, std::size_t n, std::size_t li
   for(std::size_t i = 0; i < n; ++i)
     if(v[i] >= number_of_points)
       throw_read_failure(Error_code::ERROR_INDEX_OUT_OF_RANGE, line,
-                         "polygon " + std::to_string(ordinal) + " refers to vertex " +
-                           std::to_string(v[i]) + " (0-based) but there are " +
-                           std::to_string(number_of_points) + " vertices");
+                         "polygon " + std::to_string(ordinal) + " refers to vertex " + std::to_string(v[i]) +
+                             " (0-based) but there are " + std::to_string(number_of_points) + " vertices");
 
   bool degenerate = n < 3;
   if(!degenerate && n <= 8) {
@@ -232,8 +231,7 @@ void Soup_builder::process(const std::uint32_t* v, std::size_t n, std::size_t li
     // the shorter diagonal gives the better-shaped pair; both pairs keep the quad's direction
     const auto& points = m_soup.points;
     auto squared_distance = [&](std::uint32_t a, std::uint32_t b) {
-      const double dx = points[a][0] - points[b][0], dy = points[a][1] - points[b][1],
-                   dz = points[a][2] - points[b][2];
+      const double dx = points[a][0] - points[b][0], dy = points[a][1] - points[b][1], dz = points[a][2] - points[b][2];
       return dx * dx + dy * dy + dz * dz;
     };
     if(squared_distance(v[0], v[2]) <= squared_distance(v[1], v[3])) {
@@ -253,15 +251,14 @@ void Soup_builder::finish()
 {
   std::size_t offset = 0;
   for(std::size_t k = 0; k < m_deferred_sizes.size(); ++k) {
-    process(m_deferred_indices.data() + offset, m_deferred_sizes[k], m_deferred_lines[k],
-            m_first_deferred_polygon + k);
+    process(m_deferred_indices.data() + offset, m_deferred_sizes[k], m_deferred_lines[k], m_first_deferred_polygon + k);
     offset += m_deferred_sizes[k];
   }
   if(m_soup.triangles.empty())
     throw_read_failure(Error_code::ERROR_EMPTY_MESH, 0,
                        m_report.dropped_degenerate_polygons > 0
-                         ? "every polygon of the file is degenerate and was dropped"
-                         : "the file has no faces");
+                           ? "every polygon of the file is degenerate and was dropped"
+                           : "the file has no faces");
 }
 
 } // namespace internal

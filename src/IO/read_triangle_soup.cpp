@@ -67,12 +67,8 @@ Error_code fail(Error_code code, std::size_t line, std::string message, Triangle
 
 } // namespace
 
-Error_code read_triangle_soup_from_buffer(const char* data,
-                                          std::size_t size,
-                                          Mesh_format format,
-                                          Triangle_soup& soup,
-                                          Read_report& report,
-                                          const Read_options& options)
+Error_code read_triangle_soup_from_buffer(const char* data, std::size_t size, Mesh_format format, Triangle_soup& soup,
+                                          Read_report& report, const Read_options& options)
 {
   soup = Triangle_soup();
   report = Read_report();
@@ -103,8 +99,7 @@ Error_code read_triangle_soup_from_buffer(const char* data,
       internal::read_stl(data, size, builder, format == Mesh_format::STL_ASCII, report.format);
       break;
     case Mesh_format::UNKNOWN:
-    default:
-      return fail(Error_code::ERROR_UNKNOWN_FORMAT, 0, "unknown mesh format", soup, report);
+    default: return fail(Error_code::ERROR_UNKNOWN_FORMAT, 0, "unknown mesh format", soup, report);
     }
     builder.finish();
   } catch(const internal::Read_failure& failure) {
@@ -117,17 +112,15 @@ Error_code read_triangle_soup_from_buffer(const char* data,
   return Error_code::OK;
 }
 
-Error_code read_triangle_soup(const std::string& path,
-                              Triangle_soup& soup,
-                              Read_report& report,
+Error_code read_triangle_soup(const std::string& path, Triangle_soup& soup, Read_report& report,
                               const Read_options& options)
 {
   soup = Triangle_soup();
   report = Read_report();
   const Mesh_format format = format_from_extension(path);
   if(format == Mesh_format::UNKNOWN)
-    return fail(Error_code::ERROR_UNKNOWN_FORMAT, 0, "unknown file extension (use .off, .obj, .ply or .stl)",
-                soup, report);
+    return fail(Error_code::ERROR_UNKNOWN_FORMAT, 0, "unknown file extension (use .off, .obj, .ply or .stl)", soup,
+                report);
 
   // fopen accepts directories on Linux, and their "size" is meaningless
   std::error_code ec;

@@ -23,8 +23,16 @@ namespace {
 class Output_file
 {
 public:
-  explicit Output_file(std::FILE* file) : m_file(file) { m_buffer.resize(1 << 20); }
-  explicit Output_file(std::ostream& stream) : m_stream(&stream) { m_buffer.resize(1 << 20); }
+  explicit Output_file(std::FILE* file)
+    : m_file(file)
+  {
+    m_buffer.resize(1 << 20);
+  }
+  explicit Output_file(std::ostream& stream)
+    : m_stream(&stream)
+  {
+    m_buffer.resize(1 << 20);
+  }
   ~Output_file()
   {
     if(m_file != nullptr)

@@ -17,17 +17,19 @@ namespace {
 // the local index (0, 1, 2) of vertex v in triangle t
 std::uint32_t local_index(const Triangle_indices& t, std::uint32_t v) { return t[0] == v ? 0u : (t[1] == v ? 1u : 2u); }
 
-Error_code check_inputs(const Surface& surface, const Corner_geometry& geometry, const Face_matchings& m, Error_detail* detail)
+Error_code check_inputs(const Surface& surface, const Corner_geometry& geometry, const Face_matchings& m,
+                        Error_detail* detail)
 {
   if(const Error_code code = surface.check(Surface_requirements::manifold(), detail); code != Error_code::OK)
     return code;
   if(m.n < 1 || m.face_angle.size() != surface.number_of_faces() || m.matching.size() != surface.number_of_edges() ||
      m.vertex_numerator.size() != surface.number_of_vertices())
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the face matchings do not belong to this surface");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the face matchings do not belong to this surface");
   if(geometry.corners.size() != surface.number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           std::to_string(geometry.corners.size()) + " corner triples for " +
-                            std::to_string(surface.number_of_faces()) + " triangles");
+                              std::to_string(surface.number_of_faces()) + " triangles");
   return check_corner_geometry(surface, geometry, 1e-9, detail);
 }
 
@@ -65,7 +67,8 @@ std::uint32_t first_collapsed_edge(const Surface& surface, int n, const std::vec
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
     const std::uint32_t side = connectivity.sides_begin(e)[0], f = side / 3, k = side % 3;
     for(int j = 0; j < n; ++j) {
-      const std::uint32_t a = vertex_of_corner[3 * (n * f + j) + k], b = vertex_of_corner[3 * (n * f + j) + (k + 1) % 3];
+      const std::uint32_t a = vertex_of_corner[3 * (n * f + j) + k],
+                          b = vertex_of_corner[3 * (n * f + j) + (k + 1) % 3];
       pairs[j] = {std::min(a, b), std::max(a, b)};
     }
     std::sort(pairs.begin(), pairs.end());
@@ -102,10 +105,12 @@ Error_code compute_branched_cover(const std::shared_ptr<const Surface>& surface,
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no surface");
   if(const Error_code code = check_inputs(*surface, geometry, matchings, detail); code != Error_code::OK)
     return code;
-  const std::vector<std::uint32_t> split =
-    options.refine_adjacent_branch_points ? internal::edges_between_branch_points(*surface, matchings) : std::vector<std::uint32_t>();
+  const std::vector<std::uint32_t> split = options.refine_adjacent_branch_points
+                                               ? internal::edges_between_branch_points(*surface, matchings)
+                                               : std::vector<std::uint32_t>();
   Cover_base base;
-  if(const Error_code code = internal::make_cover_base(surface, geometry, matchings, split, base, detail); code != Error_code::OK)
+  if(const Error_code code = internal::make_cover_base(surface, geometry, matchings, split, base, detail);
+     code != Error_code::OK)
     return code;
   const Surface& s = *base.surface;
   const Face_matchings& m = base.matchings;
@@ -116,9 +121,9 @@ Error_code compute_branched_cover(const std::shared_ptr<const Surface>& surface,
     const auto ends = s.connectivity().edge_vertices(e);
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           "the branch points " + std::to_string(ends.first) + " and " + std::to_string(ends.second) +
-                            " share edge " + std::to_string(e) +
-                            ": its cover edges join the same cover vertices, so the cover is no simplicial complex "
-                            "(allow the refinement of edges between branch points)");
+                              " share edge " + std::to_string(e) +
+                              ": its cover edges join the same cover vertices, so the cover is no simplicial complex "
+                              "(allow the refinement of edges between branch points)");
   }
   const std::size_t F = s.number_of_faces();
   cover.n = n;
@@ -141,7 +146,8 @@ Error_code compute_branched_cover(const std::shared_ptr<const Surface>& surface,
       cover.sheet[c] = static_cast<std::uint32_t>(j);
       cover.direction[c] = face_frame_direction(base.geometry, f, m.face_angle[f] + internal::two_pi * j / n);
     }
-  if(const Error_code code = make_surface(cover.soup, cover.surface, Surface_requirements(), detail); code != Error_code::OK)
+  if(const Error_code code = make_surface(cover.soup, cover.surface, Surface_requirements(), detail);
+     code != Error_code::OK)
     return code;
   cover.topology = compute_topology_report(*cover.surface);
   Riemann_hurwitz& rh = cover.riemann_hurwitz;
@@ -156,7 +162,8 @@ Error_code compute_branched_cover(const std::shared_ptr<const Surface>& surface,
   rh.lifts_hold = true;
   for(std::uint32_t v = 0; v < s.number_of_vertices(); ++v)
     if(s.number_of_fans(v) > 0)
-      rh.lifts_hold = rh.lifts_hold && lifts[v] == static_cast<std::uint32_t>(on_boundary[v] ? n : gcd_with(m.vertex_numerator[v], n));
+      rh.lifts_hold = rh.lifts_hold &&
+                      lifts[v] == static_cast<std::uint32_t>(on_boundary[v] ? n : gcd_with(m.vertex_numerator[v], n));
   cover.base = std::move(base);
   return Error_code::OK;
 }

@@ -59,7 +59,10 @@ std::vector<std::array<int, 3>> children_of(const std::array<bool, 3>& marked)
   return {};
 }
 
-Point_3d midpoint(const Point_3d& a, const Point_3d& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])}; }
+Point_3d midpoint(const Point_3d& a, const Point_3d& b)
+{
+  return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};
+}
 
 // the angle of the 3D direction `d` in the face frame of triangle `f` of `geometry`
 double frame_angle(const Corner_geometry& geometry, std::uint32_t f, const Vector_3d& d)
@@ -141,9 +144,9 @@ Error_code make_cover_base(const std::shared_ptr<const Surface>& surface, const 
   for(std::uint32_t v = 0; v < refined_surface->number_of_vertices(); ++v)
     if(base.matchings.vertex_numerator[v] != (v < V ? matchings.vertex_numerator[v] : 0))
       return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                  "refining the edges between branch points changed the index of vertex " + std::to_string(v) + " from " +
-                    std::to_string(v < V ? matchings.vertex_numerator[v] : 0) + "/" + std::to_string(n) + " to " +
-                    std::to_string(base.matchings.vertex_numerator[v]) + "/" + std::to_string(n));
+                  "refining the edges between branch points changed the index of vertex " + std::to_string(v) +
+                      " from " + std::to_string(v < V ? matchings.vertex_numerator[v] : 0) + "/" + std::to_string(n) +
+                      " to " + std::to_string(base.matchings.vertex_numerator[v]) + "/" + std::to_string(n));
   base.input_vertex.assign(refined_surface->number_of_vertices(), Cover_base::invalid);
   std::iota(base.input_vertex.begin(), base.input_vertex.begin() + V, 0u);
   base.surface = std::move(refined_surface);

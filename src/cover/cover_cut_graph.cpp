@@ -19,7 +19,12 @@ bool Cover_cut_graph::all_involutions() const
 namespace internal {
 
 Cut_builder::Cut_builder(const Cover_base& b, Cover_cut_graph& c)
-  : base(b), surface(*b.surface), matchings(b.matchings), n(b.matchings.n), graph(*b.surface, b.geometry), cut(c)
+  : base(b)
+  , surface(*b.surface)
+  , matchings(b.matchings)
+  , n(b.matchings.n)
+  , graph(*b.surface, b.geometry)
+  , cut(c)
 {
   const std::size_t V = surface.number_of_vertices(), E = surface.number_of_edges();
   branch.assign(V, 0);
@@ -38,7 +43,8 @@ Cut_builder::Cut_builder(const Cover_base& b, Cover_cut_graph& c)
 namespace {
 
 // appends the cone nearest to `from` (by path length) among `candidate`, or returns false
-bool extend_nearest(const Base_graph& graph, std::uint32_t from, const std::vector<std::uint8_t>& candidate, std::uint32_t& next)
+bool extend_nearest(const Base_graph& graph, std::uint32_t from, const std::vector<std::uint8_t>& candidate,
+                    std::uint32_t& next)
 {
   const std::vector<std::uint8_t> none(candidate.size(), 0);
   const Vertex_path path = graph.shortest_path(from, candidate, none);
@@ -96,7 +102,8 @@ void Cut_builder::group_cones()
         ++count;
       }
     while(count >= size) {
-      std::vector<std::uint32_t> members{static_cast<std::uint32_t>(std::find(same.begin(), same.end(), 1) - same.begin())};
+      std::vector<std::uint32_t> members{
+          static_cast<std::uint32_t>(std::find(same.begin(), same.end(), 1) - same.begin())};
       same[members.back()] = 0;
       std::uint32_t next = 0;
       while(members.size() < size && extend_nearest(graph, members.back(), same, next)) {
@@ -145,7 +152,8 @@ namespace {
 // the shortest path from `a` to one of `targets` avoiding `blocked` (then only the branch points,
 // then nothing); records it as routed edges of `kind` for group `g`
 bool route(Cut_builder& b, std::uint32_t a, const std::vector<std::uint8_t>& targets, int kind, int g,
-           std::vector<std::uint8_t> blocked, Vertex_path* out = nullptr, const std::vector<std::uint8_t>* clear = nullptr)
+           std::vector<std::uint8_t> blocked, Vertex_path* out = nullptr,
+           const std::vector<std::uint8_t>* clear = nullptr)
 {
   Vertex_path path = clear ? b.graph.shortest_path(a, targets, *clear) : Vertex_path();
   if(path.empty())
@@ -195,7 +203,8 @@ std::vector<std::uint8_t> obstacles(const Cut_builder& b, bool boundary)
 {
   std::vector<std::uint8_t> blocked(b.branch);
   for(std::size_t v = 0; v < blocked.size(); ++v)
-    blocked[v] = blocked[v] || b.cut_vertex[v] || (boundary && b.graph.is_boundary_vertex(static_cast<std::uint32_t>(v)));
+    blocked[v] =
+        blocked[v] || b.cut_vertex[v] || (boundary && b.graph.is_boundary_vertex(static_cast<std::uint32_t>(v)));
   return blocked;
 }
 
@@ -214,8 +223,10 @@ void Cut_builder::route_groups(bool polygonal)
       target[cones[t + 1]] = 1;
       Vertex_path piece;
       const std::vector<std::uint8_t> blocked = obstacles(*this, true);
-      const std::vector<std::uint8_t> clear = polygonal ? with_clearance(*this, blocked, cones) : std::vector<std::uint8_t>();
-      if(!route(*this, cones[t], target, int(Cover_path_kind::GROUP), int(g), blocked, &piece, polygonal ? &clear : nullptr)) {
+      const std::vector<std::uint8_t> clear =
+          polygonal ? with_clearance(*this, blocked, cones) : std::vector<std::uint8_t>();
+      if(!route(*this, cones[t], target, int(Cover_path_kind::GROUP), int(g), blocked, &piece,
+                polygonal ? &clear : nullptr)) {
         cut.notes.push_back("group " + std::to_string(g) + ": cones " + std::to_string(cones[t]) + " and " +
                             std::to_string(cones[t + 1]) + " are not connected");
         complete = false;
@@ -235,7 +246,8 @@ void Cut_builder::route_groups(bool polygonal)
       for(std::uint32_t v = 0; v < V; ++v)
         target[v] = graph.is_boundary_vertex(v) ? 1 : 0;
       if(!route(*this, cones.back(), target, int(Cover_path_kind::BOUNDARY), int(g), obstacles(*this, false)))
-        cut.notes.push_back("group " + std::to_string(g) + ": its residues do not sum to 0 mod N and no boundary is reachable");
+        cut.notes.push_back("group " + std::to_string(g) +
+                            ": its residues do not sum to 0 mod N and no boundary is reachable");
     }
     for(std::uint32_t v : cones)
       cut_vertex[v] = 1;
@@ -342,7 +354,8 @@ void Cut_builder::close_polygon(std::size_t g)
       }
     }
     if(inside.empty()) {
-      cut.notes.push_back("group " + std::to_string(g) + ": no closing path bounds a disk without other cones; left linear");
+      cut.notes.push_back("group " + std::to_string(g) +
+                          ": no closing path bounds a disk without other cones; left linear");
       return;
     }
     for(std::uint32_t e : closing.edges)
@@ -399,7 +412,8 @@ bool Cut_builder::drop_touched_polygons()
     group_inside[g].clear();
     cut.groups[g].polygon = false;
     cut.groups[g].inside_faces = 0;
-    cut.notes.push_back("group " + std::to_string(g) + ": a generator loop or another group's path meets its polygon; left linear");
+    cut.notes.push_back("group " + std::to_string(g) +
+                        ": a generator loop or another group's path meets its polygon; left linear");
     dropped = true;
   }
   return dropped;

@@ -22,7 +22,7 @@ constexpr Dihedral_element reflection{0, 1}; // s: j -> -j
 // loop is one node; group nodes are entered but not passed through unless nothing else is left.
 struct Contracted_tree
 {
-  std::vector<std::uint32_t> node_of;   // per vertex
+  std::vector<std::uint32_t> node_of; // per vertex
   std::vector<std::uint8_t> leaf, boundary;
   std::vector<std::uint32_t> parent_edge, parent_node;
   std::vector<std::uint8_t> visited;
@@ -132,7 +132,8 @@ void Cut_builder::build_loops()
     if(c.is_boundary_edge(e))
       take(e);
   for(std::uint32_t e = 0; e < E; ++e)
-    if((edge_group[e] >= 0 || chain_group[e] >= 0) && !edge_in_a[e] && joined.find(c.edge_vertices(e).first) != joined.find(c.edge_vertices(e).second))
+    if((edge_group[e] >= 0 || chain_group[e] >= 0) && !edge_in_a[e] &&
+       joined.find(c.edge_vertices(e).first) != joined.find(c.edge_vertices(e).second))
       take(e);
   Contracted_tree t = contracted_nodes(graph, group_vertices, edge_in_a);
   const std::size_t K = t.leaf.size();
@@ -142,7 +143,10 @@ void Cut_builder::build_loops()
   for(int pass = 0; pass < 3; ++pass)
     for(std::uint32_t x = 0; x < K; ++x)
       if(!t.visited[x] && t.member_offsets[x + 1] > t.member_offsets[x] &&
-         (pass == 0 ? t.boundary[x] != 0 : pass == 1 ? !t.leaf[x] : true)) {
+         (pass == 0   ? t.boundary[x] != 0
+          : pass == 1 ? !t.leaf[x]
+                      : true))
+      {
         t.visited[x] = 1;
         t.root_of[x] = x;
         grow(graph, t, x, in_tree);
@@ -243,10 +247,11 @@ Error_code Cut_builder::compute_gauge(Error_detail* detail)
       cut.gauge[f] = compose(reflection, cut.gauge[f], n);
   update_jumps();
   for(std::uint32_t e = 0; e < E; ++e)
-    if(c.edge_degree(e) == 2 && !in_gauge_cut[e] && edge_kind[e] != int(Cover_path_kind::CLOSING) && cut.jump[e] != identity)
+    if(c.edge_degree(e) == 2 && !in_gauge_cut[e] && edge_kind[e] != int(Cover_path_kind::CLOSING) &&
+       cut.jump[e] != identity)
       return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                   "the cut leaves a region with a non-trivial monodromy: the jump across edge " + std::to_string(e) +
-                    " is not the identity");
+                      " is not the identity");
   return Error_code::OK;
 }
 

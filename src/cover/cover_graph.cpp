@@ -12,7 +12,8 @@
 namespace ReSy {
 namespace internal {
 
-Base_graph::Base_graph(const Surface& surface, const Corner_geometry& geometry) : m_surface(&surface)
+Base_graph::Base_graph(const Surface& surface, const Corner_geometry& geometry)
+  : m_surface(&surface)
 {
   const Soup_connectivity& c = surface.connectivity();
   const std::size_t V = surface.number_of_vertices(), E = c.number_of_edges();
@@ -85,7 +86,8 @@ Vertex_path Base_graph::shortest_path(std::uint32_t source, const std::vector<st
   return path;
 }
 
-std::vector<std::pair<double, std::uint32_t>> Base_graph::nearest(std::uint32_t source, const std::vector<std::uint8_t>& target,
+std::vector<std::pair<double, std::uint32_t>> Base_graph::nearest(std::uint32_t source,
+                                                                  const std::vector<std::uint8_t>& target,
                                                                   std::size_t count) const
 {
   using Item = std::pair<double, std::uint32_t>;
@@ -126,7 +128,8 @@ const std::vector<std::uint32_t>& Base_graph::fan(std::uint32_t v) const
   return m_fan;
 }
 
-std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t in, std::uint32_t a_in, std::uint32_t out)
+std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t in, std::uint32_t a_in,
+                         std::uint32_t out)
 {
   const Surface& s = graph.surface();
   const std::uint32_t b_in = face_across(s, in, a_in);
@@ -155,7 +158,8 @@ std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t
 }
 
 std::vector<std::uint32_t> side_faces(const Base_graph& graph, const std::vector<std::uint32_t>& vertices,
-                                      const std::vector<std::uint32_t>& edges, const std::vector<std::uint32_t>& side_a, bool closed)
+                                      const std::vector<std::uint32_t>& edges, const std::vector<std::uint32_t>& side_a,
+                                      bool closed)
 {
   const Surface& s = graph.surface();
   std::set<std::uint32_t> out(side_a.begin(), side_a.end());

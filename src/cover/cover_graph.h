@@ -89,7 +89,8 @@ inline std::uint32_t face_across(const Surface& surface, std::uint32_t e, std::u
  * the face of `out` reached from `a_in` (the face of `in` on side A) walking around `v` away from
  * the other face of `in`
  */
-std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t in, std::uint32_t a_in, std::uint32_t out);
+std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t in, std::uint32_t a_in,
+                         std::uint32_t out);
 
 /*!
  * the faces that touch the path `vertices`/`edges` on side A (`side_a[i]` the face of `edges[i]` on
@@ -97,7 +98,8 @@ std::uint32_t carry_side(const Base_graph& graph, std::uint32_t v, std::uint32_t
  * fan between the two path edges on side A; sorted
  */
 std::vector<std::uint32_t> side_faces(const Base_graph& graph, const std::vector<std::uint32_t>& vertices,
-                                      const std::vector<std::uint32_t>& edges, const std::vector<std::uint32_t>& side_a, bool closed);
+                                      const std::vector<std::uint32_t>& edges, const std::vector<std::uint32_t>& side_a,
+                                      bool closed);
 
 /// side A carried along an open path from `a0`, the face of its first edge on side A (empty if it cannot be)
 std::vector<std::uint32_t> carry_along(const Base_graph& graph, const std::vector<std::uint32_t>& vertices,

@@ -40,8 +40,8 @@ Layout_frame layout_frame(const Surface& base, const Cover_layout_options& optio
   return frame;
 }
 
-void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piece_kind piece, int layer, std::uint32_t part,
-                     std::uint32_t cover_face)
+void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piece_kind piece, int layer,
+                     std::uint32_t part, std::uint32_t cover_face)
 {
   layout.soup.triangles.push_back(t);
   layout.face_piece.push_back(static_cast<std::uint8_t>(piece));
@@ -65,10 +65,12 @@ Error_code finish_layout(const Branched_cover& cover, const Cover_layout_options
   if(!layout.matches_cover)
     return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                 "the layout glued by index has chi " + std::to_string(a.euler_characteristic) + ", " +
-                  std::to_string(a.components) + " components, " + (a.orientable == Tristate::YES ? "orientable" : "non-orientable") +
-                  ", " + std::to_string(a.nonmanifold_edges) + " non-manifold edges and " + std::to_string(a.nonmanifold_vertices) +
-                  " non-manifold vertices; the cover has chi " + std::to_string(b.euler_characteristic) + ", " +
-                  std::to_string(b.components) + " components, " + (b.orientable == Tristate::YES ? "orientable" : "non-orientable"));
+                    std::to_string(a.components) + " components, " +
+                    (a.orientable == Tristate::YES ? "orientable" : "non-orientable") + ", " +
+                    std::to_string(a.nonmanifold_edges) + " non-manifold edges and " +
+                    std::to_string(a.nonmanifold_vertices) + " non-manifold vertices; the cover has chi " +
+                    std::to_string(b.euler_characteristic) + ", " + std::to_string(b.components) + " components, " +
+                    (b.orientable == Tristate::YES ? "orientable" : "non-orientable"));
   return Error_code::OK;
 }
 
@@ -92,7 +94,8 @@ void coincident_layout(const Branched_cover& cover, const Cover_cut_graph& cut, 
   for(std::uint32_t c = 0; c < cover.number_of_faces(); ++c) {
     const std::uint32_t f = cover.base_face[c];
     const int layer = cut.layer_of(c);
-    add_layout_face(layout, cover.soup.triangles[c], Cover_piece_kind::LAYER, layer, static_cast<std::uint32_t>(layer), c);
+    add_layout_face(layout, cover.soup.triangles[c], Cover_piece_kind::LAYER, layer, static_cast<std::uint32_t>(layer),
+                    c);
     if(options.offset == 0.)
       continue;
     const auto& t = base.triangles()[f];
@@ -156,12 +159,13 @@ std::vector<std::uint8_t> docking_region(const Surface& s, const Cover_cut_graph
 
 struct Docking_pieces
 {
-  std::vector<std::uint32_t> code;        // per cover face: its layer i (< N), or N + station piece
-  std::vector<std::vector<int>> layers;   // per station piece: its layers
-  std::vector<std::uint32_t> first_face;  // per station piece
+  std::vector<std::uint32_t> code;       // per cover face: its layer i (< N), or N + station piece
+  std::vector<std::vector<int>> layers;  // per station piece: its layers
+  std::vector<std::uint32_t> first_face; // per station piece
 };
 
-Docking_pieces docking_pieces(const Branched_cover& cover, const Cover_cut_graph& cut, const std::vector<std::uint8_t>& region)
+Docking_pieces docking_pieces(const Branched_cover& cover, const Cover_cut_graph& cut,
+                              const std::vector<std::uint8_t>& region)
 {
   const std::uint32_t n = static_cast<std::uint32_t>(cover.n);
   const std::size_t C = cover.number_of_faces();
@@ -223,8 +227,8 @@ Topology_report piece_topology(const Branched_cover& cover, const Docking_pieces
 // or station (code b >= N), from the layer's copy of the edge to the piece's; the strips of
 // neighbouring edges share their columns (new vertices keyed by cover vertex, layer, piece, step)
 template <typename Vertex>
-void add_collars(const Branched_cover& cover, const Docking_pieces& pieces, int segments, const std::vector<std::uint32_t>& part,
-                 Vertex& vertex, Cover_layout& layout)
+void add_collars(const Branched_cover& cover, const Docking_pieces& pieces, int segments,
+                 const std::vector<std::uint32_t>& part, Vertex& vertex, Cover_layout& layout)
 {
   const std::uint32_t n = static_cast<std::uint32_t>(cover.n);
   const Soup_connectivity& cc = cover.surface->connectivity();
@@ -245,7 +249,8 @@ void add_collars(const Branched_cover& cover, const Docking_pieces& pieces, int 
       std::vector<std::uint32_t> current = to;
       if(s < segments)
         for(int k = 0; k < 2; ++k) {
-          const std::array<std::uint32_t, 4> key{k == 0 ? ends.first : ends.second, a, b, static_cast<std::uint32_t>(s)};
+          const std::array<std::uint32_t, 4> key{k == 0 ? ends.first : ends.second, a, b,
+                                                 static_cast<std::uint32_t>(s)};
           const auto found = ring.find(key);
           if(found != ring.end()) {
             current[k] = found->second;
@@ -253,10 +258,13 @@ void add_collars(const Branched_cover& cover, const Docking_pieces& pieces, int 
           }
           current[k] = static_cast<std::uint32_t>(layout.soup.points.size());
           ring.emplace(key, current[k]);
-          layout.soup.points.push_back(lerp(layout.soup.points[from[k]], layout.soup.points[to[k]], double(s) / segments));
+          layout.soup.points.push_back(
+              lerp(layout.soup.points[from[k]], layout.soup.points[to[k]], double(s) / segments));
         }
-      add_layout_face(layout, {previous[0], previous[1], current[1]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
-      add_layout_face(layout, {previous[0], current[1], current[0]}, Cover_piece_kind::COLLAR, -1, part[b - n], Cover_layout::invalid);
+      add_layout_face(layout, {previous[0], previous[1], current[1]}, Cover_piece_kind::COLLAR, -1, part[b - n],
+                      Cover_layout::invalid);
+      add_layout_face(layout, {previous[0], current[1], current[0]}, Cover_piece_kind::COLLAR, -1, part[b - n],
+                      Cover_layout::invalid);
       previous = current;
     }
   }
@@ -322,7 +330,8 @@ void docking_layout(const Branched_cover& cover, const Cover_cut_graph& cut, con
       const auto& layers = pieces.layers[code - n];
       const auto& acc = station_layer[{w, code}];
       const double centre = 0.5 * (layers.front() + layers.back());
-      p = add(add(p, offset[code - n]), scale(frame.stack, (acc.first / acc.second - centre) * 0.5 * frame.spacing / n));
+      p = add(add(p, offset[code - n]),
+              scale(frame.stack, (acc.first / acc.second - centre) * 0.5 * frame.spacing / n));
     }
     layout.soup.points.push_back(p);
     return id;
@@ -349,26 +358,24 @@ void docking_layout(const Branched_cover& cover, const Cover_cut_graph& cut, con
 } // namespace
 } // namespace internal
 
-Error_code compute_cover_layout(const Branched_cover& cover, const Cover_cut_graph& cut, const Cover_layout_options& options,
-                                Cover_layout& layout, Error_detail* detail)
+Error_code compute_cover_layout(const Branched_cover& cover, const Cover_cut_graph& cut,
+                                const Cover_layout_options& options, Cover_layout& layout, Error_detail* detail)
 {
   layout = Cover_layout();
-  if(!cover.surface || !cover.base.surface || cut.n != cover.n || cut.gauge.size() != cover.base.surface->number_of_faces())
+  if(!cover.surface || !cover.base.surface || cut.n != cover.n ||
+     cut.gauge.size() != cover.base.surface->number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the cut graph does not belong to this cover");
-  if(options.tube_segments < 1 || !(options.slit_width > 0. && options.slit_width < 0.5) || !std::isfinite(options.offset) ||
-     !(options.spacing >= 0. && std::isfinite(options.spacing)))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "layout options out of range (tube_segments >= 1, 0 < slit_width < 0.5, finite offset, spacing >= 0)");
+  if(options.tube_segments < 1 || !(options.slit_width > 0. && options.slit_width < 0.5) ||
+     !std::isfinite(options.offset) || !(options.spacing >= 0. && std::isfinite(options.spacing)))
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "layout options out of range (tube_segments >= 1, 0 < slit_width < 0.5, finite offset, spacing >= 0)");
   layout.kind = options.kind;
   layout.n = cover.n;
   layout.sealed_openings = internal::sealed_openings(cut);
   switch(options.kind) {
-  case Cover_layout_kind::COINCIDENT:
-    internal::coincident_layout(cover, cut, options, layout);
-    break;
-  case Cover_layout_kind::DOCKING:
-    internal::docking_layout(cover, cut, options, layout);
-    break;
+  case Cover_layout_kind::COINCIDENT: internal::coincident_layout(cover, cut, options, layout); break;
+  case Cover_layout_kind::DOCKING: internal::docking_layout(cover, cut, options, layout); break;
   case Cover_layout_kind::PAIRWISE:
     if(const Error_code code = internal::pairwise_layout(cover, cut, options, layout, detail); code != Error_code::OK)
       return code;

@@ -95,7 +95,8 @@ Error_code Cut_builder::split_paths(Error_detail* detail)
       const std::uint32_t out = next_edge(v, e);
       a = out == cover_invalid ? cover_invalid : carry_side(graph, v, e, a, out);
       if(a == cover_invalid)
-        return fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the cut path through vertex " + std::to_string(v) + " cannot be followed");
+        return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                    "the cut path through vertex " + std::to_string(v) + " cannot be followed");
       e = out;
     }
     if(closed)
@@ -107,13 +108,15 @@ Error_code Cut_builder::split_paths(Error_detail* detail)
       if(i == 0)
         jump = el;
       else if(!same_action(el, jump, n))
-        return fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the jump changes along the cut path at edge " + std::to_string(f));
+        return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                    "the jump changes along the cut path at edge " + std::to_string(f));
     }
     for(int j = 0; j < n; ++j)
       p.jump.push_back(apply(jump, j, n));
     cycle_statistics(p);
     // the group it was routed for, if any of its edges was
-    p.kind = edge_kind[p.edges.front()] == edge_source_none ? Cover_path_kind::LOOP : Cover_path_kind(edge_kind[p.edges.front()]);
+    p.kind = edge_kind[p.edges.front()] == edge_source_none ? Cover_path_kind::LOOP
+                                                            : Cover_path_kind(edge_kind[p.edges.front()]);
     for(std::uint32_t f : p.edges)
       if(edge_group[f] >= 0) {
         p.group = edge_group[f];
@@ -142,7 +145,8 @@ namespace {
 
 std::size_t non_involutions(const Cover_cut_graph& cut)
 {
-  return static_cast<std::size_t>(std::count_if(cut.paths.begin(), cut.paths.end(), [](const Cover_cut_path& p) { return !p.is_involution(); }));
+  return static_cast<std::size_t>(
+      std::count_if(cut.paths.begin(), cut.paths.end(), [](const Cover_cut_path& p) { return !p.is_involution(); }));
 }
 
 } // namespace
@@ -156,7 +160,7 @@ bool Cut_builder::flip_strip(const Cover_cut_path& loop, bool side_b)
       side[t] = face_across(surface, loop.edges[t], side[t]);
   const std::vector<std::uint32_t> strip = side_faces(graph, loop.vertices, loop.edges, side, true);
   std::vector<std::uint8_t> in_strip(surface.number_of_faces(), 0), on_loop(surface.number_of_edges(), 0),
-    loop_vertex(surface.number_of_vertices(), 0);
+      loop_vertex(surface.number_of_vertices(), 0);
   for(std::uint32_t f : strip)
     in_strip[f] = 1;
   for(std::uint32_t e : loop.edges)
@@ -187,7 +191,8 @@ bool Cut_builder::flip_strip(const Cover_cut_path& loop, bool side_b)
   update_jumps();
   bool improved = split_paths(nullptr) == Error_code::OK && non_involutions(cut) < before;
   for(std::uint32_t e : loop.edges)
-    improved = improved && cut.path_of_edge[e] != Cover_cut_graph::invalid && cut.paths[cut.path_of_edge[e]].is_involution();
+    improved =
+        improved && cut.path_of_edge[e] != Cover_cut_graph::invalid && cut.paths[cut.path_of_edge[e]].is_involution();
   if(!improved) {
     cut.gauge = gauge;
     edge_kind = kinds;

@@ -27,7 +27,10 @@ struct Layer_vertices
   std::unordered_map<std::uint64_t, std::uint32_t> id;
   std::unordered_map<std::uint32_t, Vec3> slit_offset; // by layout vertex
 
-  Layer_vertices(const Branched_cover& c, const Cover_cut_graph& g) : cover(c), cut(g), node(c.base.surface->number_of_vertices(), 0)
+  Layer_vertices(const Branched_cover& c, const Cover_cut_graph& g)
+    : cover(c)
+    , cut(g)
+    , node(c.base.surface->number_of_vertices(), 0)
   {
     const std::vector<std::uint8_t> boundary = boundary_vertices(*c.base.surface);
     for(const auto& p : cut.paths)
@@ -38,7 +41,8 @@ struct Layer_vertices
   /// the cover face over base face f on layer `layer`
   std::uint32_t cover_face(std::uint32_t f, int layer) const
   {
-    return static_cast<std::uint32_t>(cover.n) * f + static_cast<std::uint32_t>(apply(inverse(cut.gauge[f], cover.n), layer, cover.n));
+    return static_cast<std::uint32_t>(cover.n) * f +
+           static_cast<std::uint32_t>(apply(inverse(cut.gauge[f], cover.n), layer, cover.n));
   }
   /// the layout vertex of corner k of base face f on its layer (created at the layer's place)
   std::uint32_t of(Cover_layout& layout, const Layout_frame& frame, std::uint32_t f, int layer, int k)
@@ -110,8 +114,8 @@ struct Ring
   std::vector<std::uint8_t> open_after; ///< no tube face between positions k and k+1 (a path's end on the boundary)
 };
 
-void push(Ring& r, Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, std::uint32_t f, int layer, std::uint32_t x,
-          bool open = false)
+void push(Ring& r, Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, std::uint32_t f, int layer,
+          std::uint32_t x, bool open = false)
 {
   r.vertices.push_back(lv.at(layout, frame, f, layer, x));
   r.normal.push_back(face_normal(*lv.cover.base.surface, f));
@@ -120,7 +124,8 @@ void push(Ring& r, Layer_vertices& lv, Cover_layout& layout, const Layout_frame&
 
 // open path: A side from the first node to the last, B side back; closed: one side (`side` 0 = A,
 // 1 = B) or, for a one-sided loop, A then B
-Ring ring(Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, const Cover_cut_path& p, int layer, bool swap, int side)
+Ring ring(Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, const Cover_cut_path& p, int layer,
+          bool swap, int side)
 {
   const Surface& s = *lv.cover.base.surface;
   const std::size_t L = p.edges.size();
@@ -147,7 +152,8 @@ Ring ring(Layer_vertices& lv, Cover_layout& layout, const Layout_frame& frame, c
   return r;
 }
 
-std::size_t add_tube(Cover_layout& layout, const Layer_vertices& lv, const Ring& from, const Ring& to, int segments, std::uint32_t part)
+std::size_t add_tube(Cover_layout& layout, const Layer_vertices& lv, const Ring& from, const Ring& to, int segments,
+                     std::uint32_t part)
 {
   const std::vector<Point_3d> start_points = [&] {
     std::vector<Point_3d> out;
@@ -165,10 +171,12 @@ std::size_t add_tube(Cover_layout& layout, const Layer_vertices& lv, const Ring&
     // the opening turns over about the path while it travels (side A of one layer meets side B of
     // the other), and widens on the way
     const double turn = pi * t, widen = 1. + 3. * std::sin(pi * t);
-    const Vec3 radial = add(scale(lerp(d0, scale(d1, -1.), t), std::cos(turn)), scale(from.normal[k], norm(d0) * std::sin(turn)));
+    const Vec3 radial =
+        add(scale(lerp(d0, scale(d1, -1.), t), std::cos(turn)), scale(from.normal[k], norm(d0) * std::sin(turn)));
     return add(lerp(c0, c1, t), scale(radial, widen));
   };
-  return add_cylinder(layout, from.vertices, to.vertices, segments, Cover_piece_kind::TUBE, part, position, from.open_after);
+  return add_cylinder(layout, from.vertices, to.vertices, segments, Cover_piece_kind::TUBE, part, position,
+                      from.open_after);
 }
 
 /*!
@@ -228,20 +236,23 @@ Error_code pairwise_layout(const Branched_cover& cover, const Cover_cut_graph& c
   for(std::size_t i = 0; i < cut.paths.size(); ++i)
     if(!cut.paths[i].is_involution())
       return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                  "the pairwise layout needs every jump to be an involution; path " + std::to_string(i) + " has a cycle of length " +
-                    std::to_string(cut.paths[i].longest_cycle) + (cut.notes.empty() ? std::string() : " (" + cut.notes.front() + ")"));
+                  "the pairwise layout needs every jump to be an involution; path " + std::to_string(i) +
+                      " has a cycle of length " + std::to_string(cut.paths[i].longest_cycle) +
+                      (cut.notes.empty() ? std::string() : " (" + cut.notes.front() + ")"));
   const Surface& base = *cover.base.surface;
   const Layout_frame frame = layout_frame(base, options);
   Layer_vertices lv(cover, cut);
   if(const std::uint32_t x = node_without_tube_model(lv); x != Cover_layout::invalid)
     return fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                 "pairwise tubes cannot join the layers at vertex " + std::to_string(x) + " (index " +
-                  std::to_string(cover.base.matchings.vertex_numerator[x]) + "/" + std::to_string(cover.n) +
-                  "): the tubes' columns there do not form one tree per lift of the vertex; use the docking layout");
+                    std::to_string(cover.base.matchings.vertex_numerator[x]) + "/" + std::to_string(cover.n) +
+                    "): the tubes' columns there do not form one tree per lift of the vertex; use the docking layout");
   for(std::uint32_t f = 0; f < base.number_of_faces(); ++f)
     for(int layer = 0; layer < cover.n; ++layer) {
-      const Triangle_indices t{lv.of(layout, frame, f, layer, 0), lv.of(layout, frame, f, layer, 1), lv.of(layout, frame, f, layer, 2)};
-      add_layout_face(layout, t, Cover_piece_kind::LAYER, layer, static_cast<std::uint32_t>(layer), lv.cover_face(f, layer));
+      const Triangle_indices t{lv.of(layout, frame, f, layer, 0), lv.of(layout, frame, f, layer, 1),
+                               lv.of(layout, frame, f, layer, 2)};
+      add_layout_face(layout, t, Cover_piece_kind::LAYER, layer, static_cast<std::uint32_t>(layer),
+                      lv.cover_face(f, layer));
     }
   open_slits(lv, layout, frame, options.slit_width);
   for(const auto& [v, d] : lv.slit_offset)

@@ -30,18 +30,18 @@ struct Cut_builder
   Base_graph graph;
   Cover_cut_graph& cut;
 
-  std::vector<std::uint8_t> branch;        ///< per vertex: k ≢ 0 (mod N)
-  std::vector<int> residue;                ///< per vertex: k mod N in [0, N)
-  std::vector<int> edge_kind;              ///< per edge: `Cover_path_kind` of the routed edge, or edge_source_none
-  std::vector<int> edge_group;             ///< per edge: its group, or −1
-  std::vector<int> chain_group;            ///< per edge: the group whose linear graph (or path to the boundary) uses it, or −1
-  std::vector<std::uint8_t> cut_vertex;    ///< per vertex: on a routed group path (or a polygon)
+  std::vector<std::uint8_t> branch; ///< per vertex: k ≢ 0 (mod N)
+  std::vector<int> residue;         ///< per vertex: k mod N in [0, N)
+  std::vector<int> edge_kind;       ///< per edge: `Cover_path_kind` of the routed edge, or edge_source_none
+  std::vector<int> edge_group;      ///< per edge: its group, or −1
+  std::vector<int> chain_group; ///< per edge: the group whose linear graph (or path to the boundary) uses it, or −1
+  std::vector<std::uint8_t> cut_vertex;                   ///< per vertex: on a routed group path (or a polygon)
   std::vector<std::vector<std::uint32_t>> group_vertices; ///< per group: its routed vertices (and its polygon's inside)
   std::vector<std::vector<std::uint32_t>> group_inside;   ///< per group: the faces inside its polygon
   std::vector<std::vector<std::uint32_t>> chain_vertices; ///< per group: the vertices of its linear graph
-  std::vector<Vertex_path> chain;          ///< per group: its linear graph as one vertex path (empty if not routed)
-  std::vector<std::uint8_t> to_boundary;   ///< per group: its residues do not sum to 0, it is routed to the boundary
-  std::vector<std::uint8_t> in_gauge_cut;  ///< per edge: the gauge may not cross it (group paths and loops)
+  std::vector<Vertex_path> chain;         ///< per group: its linear graph as one vertex path (empty if not routed)
+  std::vector<std::uint8_t> to_boundary;  ///< per group: its residues do not sum to 0, it is routed to the boundary
+  std::vector<std::uint8_t> in_gauge_cut; ///< per edge: the gauge may not cross it (group paths and loops)
 
   // grouping and routing (cover_cut_graph.cpp)
   void group_cones();

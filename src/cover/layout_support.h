@@ -27,8 +27,8 @@ struct Layout_frame
 Layout_frame layout_frame(const Surface& base, const Cover_layout_options& options);
 
 /// appends a face to the layout with its bookkeeping
-void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piece_kind piece, int layer, std::uint32_t part,
-                     std::uint32_t cover_face);
+void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piece_kind piece, int layer,
+                     std::uint32_t part, std::uint32_t cover_face);
 
 /*!
  * appends a cylinder between two rings of layout vertices (`from[k]` is joined to `to[k]`, cyclic in
@@ -37,8 +37,9 @@ void add_layout_face(Cover_layout& layout, const Triangle_indices& t, Cover_piec
  * cylinder is cut open there into strips). Returns the number of faces added.
  */
 template <typename Position>
-std::size_t add_cylinder(Cover_layout& layout, const std::vector<std::uint32_t>& from, const std::vector<std::uint32_t>& to,
-                         int segments, Cover_piece_kind piece, std::uint32_t part, const Position& position,
+std::size_t add_cylinder(Cover_layout& layout, const std::vector<std::uint32_t>& from,
+                         const std::vector<std::uint32_t>& to, int segments, Cover_piece_kind piece, std::uint32_t part,
+                         const Position& position,
                          const std::vector<std::uint8_t>& open_after = std::vector<std::uint8_t>())
 {
   const std::size_t m = from.size();

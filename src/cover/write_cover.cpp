@@ -13,8 +13,9 @@ namespace ReSy {
 
 namespace {
 
-constexpr std::uint8_t palette[10][3] = {{228, 26, 28},  {55, 126, 184}, {77, 175, 74},  {152, 78, 163}, {255, 127, 0},
-                                         {230, 200, 40}, {166, 86, 40},  {247, 129, 191}, {40, 190, 190}, {120, 120, 200}};
+constexpr std::uint8_t palette[10][3] = {{228, 26, 28},  {55, 126, 184}, {77, 175, 74}, {152, 78, 163},
+                                         {255, 127, 0},  {230, 200, 40}, {166, 86, 40}, {247, 129, 191},
+                                         {40, 190, 190}, {120, 120, 200}};
 
 std::string lower_extension(const std::string& path)
 {
@@ -31,14 +32,10 @@ std::string lower_extension(const std::string& path)
 std::string group_of(const Cover_layout& layout, std::uint32_t f)
 {
   switch(Cover_piece_kind(layout.face_piece[f])) {
-  case Cover_piece_kind::LAYER:
-    return "sheet_" + std::to_string(layout.face_layer[f]);
-  case Cover_piece_kind::TUBE:
-    return "tube_" + std::to_string(layout.face_part[f]);
-  case Cover_piece_kind::STATION:
-    return "station_" + std::to_string(layout.face_part[f]);
-  case Cover_piece_kind::COLLAR:
-    return "collar_" + std::to_string(layout.face_part[f]);
+  case Cover_piece_kind::LAYER: return "sheet_" + std::to_string(layout.face_layer[f]);
+  case Cover_piece_kind::TUBE: return "tube_" + std::to_string(layout.face_part[f]);
+  case Cover_piece_kind::STATION: return "station_" + std::to_string(layout.face_part[f]);
+  case Cover_piece_kind::COLLAR: return "collar_" + std::to_string(layout.face_part[f]);
   }
   return "other";
 }
@@ -92,47 +89,58 @@ Error_code write_obj(const std::string& path, const Cover_layout& layout, Error_
     }
     members[i].push_back(f);
   }
-  const Error_code code = write_atomically(mtl, [&](std::ostream& out) {
-    out << "# resy cover: one material per layer, tube, station and collar\n";
-    for(std::size_t i = 0; i < names.size(); ++i) {
-      const auto c = cover_piece_color(layout, first[i]);
-      out << "newmtl " << names[i] << "\nKd " << c[0] / 255. << ' ' << c[1] / 255. << ' ' << c[2] / 255. << "\n";
-    }
-  }, detail);
+  const Error_code code = write_atomically(
+      mtl,
+      [&](std::ostream& out) {
+        out << "# resy cover: one material per layer, tube, station and collar\n";
+        for(std::size_t i = 0; i < names.size(); ++i) {
+          const auto c = cover_piece_color(layout, first[i]);
+          out << "newmtl " << names[i] << "\nKd " << c[0] / 255. << ' ' << c[1] / 255. << ' ' << c[2] / 255. << "\n";
+        }
+      },
+      detail);
   if(code != Error_code::OK)
     return code;
-  return write_atomically(path, [&](std::ostream& out) {
-    out << "# resy cover: N = " << layout.n << ", " << layout.tubes.size() << " tubes, " << layout.stations.size()
-        << " docking stations; glued by index\n";
-    out << "mtllib " << file_name(mtl) << "\n";
-    for(const auto& p : layout.soup.points)
-      out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
-    for(std::size_t i = 0; i < names.size(); ++i) {
-      out << "g " << names[i] << "\nusemtl " << names[i] << "\n";
-      for(std::uint32_t f : members[i]) {
-        const auto& t = layout.soup.triangles[f];
-        out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << "\n";
-      }
-    }
-  }, detail);
+  return write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << "# resy cover: N = " << layout.n << ", " << layout.tubes.size() << " tubes, " << layout.stations.size()
+            << " docking stations; glued by index\n";
+        out << "mtllib " << file_name(mtl) << "\n";
+        for(const auto& p : layout.soup.points)
+          out << "v " << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
+        for(std::size_t i = 0; i < names.size(); ++i) {
+          out << "g " << names[i] << "\nusemtl " << names[i] << "\n";
+          for(std::uint32_t f : members[i]) {
+            const auto& t = layout.soup.triangles[f];
+            out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << "\n";
+          }
+        }
+      },
+      detail);
 }
 
 Error_code write_ply(const std::string& path, const Cover_layout& layout, Error_detail* detail)
 {
-  return write_atomically(path, [&](std::ostream& out) {
-    out << "ply\nformat ascii 1.0\ncomment resy cover: N = " << layout.n << "\nelement vertex " << layout.soup.points.size()
-        << "\nproperty double x\nproperty double y\nproperty double z\nelement face " << layout.soup.triangles.size()
-        << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-           "property int layer\nend_header\n";
-    for(const auto& p : layout.soup.points)
-      out << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
-    for(std::uint32_t f = 0; f < layout.soup.triangles.size(); ++f) {
-      const auto& t = layout.soup.triangles[f];
-      const auto c = cover_piece_color(layout, f);
-      out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << ' '
-          << layout.face_layer[f] << "\n";
-    }
-  }, detail);
+  return write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << "ply\nformat ascii 1.0\ncomment resy cover: N = " << layout.n << "\nelement vertex "
+            << layout.soup.points.size() << "\nproperty double x\nproperty double y\nproperty double z\nelement face "
+            << layout.soup.triangles.size()
+            << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar "
+               "blue\n"
+               "property int layer\nend_header\n";
+        for(const auto& p : layout.soup.points)
+          out << p[0] << ' ' << p[1] << ' ' << p[2] << "\n";
+        for(std::uint32_t f = 0; f < layout.soup.triangles.size(); ++f) {
+          const auto& t = layout.soup.triangles[f];
+          const auto c = cover_piece_color(layout, f);
+          out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2])
+              << ' ' << layout.face_layer[f] << "\n";
+        }
+      },
+      detail);
 }
 
 } // namespace
@@ -144,12 +152,9 @@ std::array<std::uint8_t, 3> cover_piece_color(const Cover_layout& layout, std::u
     const auto& c = palette[static_cast<std::size_t>(layout.face_layer[f]) % 10];
     return {c[0], c[1], c[2]};
   }
-  case Cover_piece_kind::TUBE:
-    return {150, 150, 150};
-  case Cover_piece_kind::STATION:
-    return {90, 90, 90};
-  case Cover_piece_kind::COLLAR:
-    return {200, 200, 200};
+  case Cover_piece_kind::TUBE: return {150, 150, 150};
+  case Cover_piece_kind::STATION: return {90, 90, 90};
+  case Cover_piece_kind::COLLAR: return {200, 200, 200};
   }
   return {0, 0, 0};
 }
@@ -161,7 +166,8 @@ Error_code write_cover_layout(const std::string& path, const Cover_layout& layou
     return write_obj(path, layout, detail);
   if(extension == ".ply")
     return write_ply(path, layout, detail);
-  return internal::fail(Error_code::ERROR_UNKNOWN_FORMAT, detail, "a cover is written as .obj (with a .mtl beside it) or .ply");
+  return internal::fail(Error_code::ERROR_UNKNOWN_FORMAT, detail,
+                        "a cover is written as .obj (with a .mtl beside it) or .ply");
 }
 
 } // namespace ReSy

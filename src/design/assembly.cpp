@@ -37,12 +37,8 @@ Point_3d mirror(const Point_3d& p, const Point_3d& c, const Point_3d& unit_norma
 
 } // namespace
 
-void start_assembly(const Surface& surface,
-                    const Triangle_soup* cut,
-                    const std::vector<std::uint8_t>& keep,
-                    const Design_options& options,
-                    Assembly& assembly,
-                    Design_report& report)
+void start_assembly(const Surface& surface, const Triangle_soup* cut, const std::vector<std::uint8_t>& keep,
+                    const Design_options& options, Assembly& assembly, Design_report& report)
 {
   assembly = Assembly();
   assembly.soup.points = cut ? cut->points : surface.points();
@@ -72,7 +68,8 @@ void append_new_triangles(Assembly& assembly, const std::vector<Triangle_indices
   }
 }
 
-void zip_rings(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b, std::vector<Triangle_indices>& out)
+void zip_rings(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
+               std::vector<Triangle_indices>& out)
 {
   const std::size_t p = a.size(), q = b.size();
   std::size_t i = 0, j = 0;
@@ -81,8 +78,7 @@ void zip_rings(const std::vector<std::uint32_t>& a, const std::vector<std::uint3
     if(j == q || (i < p && (i + 1) * q < (j + 1) * p)) {
       out.push_back({a[i % p], b[j % q], a[(i + 1) % p]});
       ++i;
-    }
-    else {
+    } else {
       out.push_back({a[i % p], b[j % q], b[(j + 1) % q]});
       ++j;
     }
@@ -98,13 +94,8 @@ std::size_t part_boundary_size(Part_kind kind, std::size_t m)
   return std::min<std::size_t>(m, 64);
 }
 
-void place_part(const Canonical_part& part,
-                const std::vector<std::uint32_t>& loop,
-                const Point_3d& away,
-                Gluing_direction direction,
-                double flatten,
-                Assembly& assembly,
-                Design_report& report)
+void place_part(const Canonical_part& part, const std::vector<std::uint32_t>& loop, const Point_3d& away,
+                Gluing_direction direction, double flatten, Assembly& assembly, Design_report& report)
 {
   const std::size_t m = loop.size(), m0 = part.boundary.size();
   std::vector<Point_3d> target(m);
@@ -188,11 +179,8 @@ void place_part(const Canonical_part& part,
   }
 }
 
-Error_code build_with_control(const Assembly_builder& build,
-                              const Design_options& options,
-                              Design_report& report,
-                              Triangle_soup& result,
-                              Error_detail* detail)
+Error_code build_with_control(const Assembly_builder& build, const Design_options& options, Design_report& report,
+                              Triangle_soup& result, Error_detail* detail)
 {
   const Design_report start = report;
   double flatten = 1.;
@@ -213,30 +201,30 @@ Error_code build_with_control(const Assembly_builder& build,
     if(h == options.max_halvings)
       return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
                             "control: " + std::to_string(attempt.pairs_outside_allowed) +
-                              " intersecting pairs outside the allowed set remain after " + std::to_string(h) + " flattenings of the part");
+                                " intersecting pairs outside the allowed set remain after " + std::to_string(h) +
+                                " flattenings of the part");
     flatten *= 0.5;
   }
 }
 
-Error_code finish_assembly(Assembly& assembly,
-                           const Design_options& options,
-                           Design_report& report,
-                           Triangle_soup& result,
-                           Error_detail* detail)
+Error_code finish_assembly(Assembly& assembly, const Design_options& options, Design_report& report,
+                           Triangle_soup& result, Error_detail* detail)
 {
   Triangle_soup& soup = assembly.soup;
   {
     const Soup_connectivity connectivity(soup);
     const Vertex_graph graph(connectivity, soup.points.size());
-    const auto ring = vertex_ring_distance(graph, assembly.collar_seeds, static_cast<std::uint32_t>(std::max(0, options.collar_rings)));
+    const auto ring = vertex_ring_distance(graph, assembly.collar_seeds,
+                                           static_cast<std::uint32_t>(std::max(0, options.collar_rings)));
     std::vector<std::uint8_t> movable(soup.points.size(), 0);
     for(std::size_t v = 0; v < movable.size(); ++v)
       if(ring[v] != invalid) {
         movable[v] = 1;
         ++report.collar_vertices;
       }
-    const Relax_result relax = relax_vertices(soup, movable, std::max(0, options.relaxation_iterations), options.relaxation_step,
-                                              options.control ? &assembly.allowed : nullptr, options.max_halvings);
+    const Relax_result relax =
+        relax_vertices(soup, movable, std::max(0, options.relaxation_iterations), options.relaxation_step,
+                       options.control ? &assembly.allowed : nullptr, options.max_halvings);
     report.relaxation_iterations = relax.iterations;
     report.relaxation_halvings = relax.halvings;
     report.relaxation_rejected = relax.rejected;
@@ -250,13 +238,14 @@ Error_code finish_assembly(Assembly& assembly,
   compact_points(soup);
   report.after = compute_topology_report(soup);
   const bool chi_ok = report.after.euler_characteristic == report.expected_euler_characteristic;
-  const bool orientable_ok = report.expected_orientable == Tristate::UNKNOWN || report.after.orientable == report.expected_orientable;
+  const bool orientable_ok =
+      report.expected_orientable == Tristate::UNKNOWN || report.after.orientable == report.expected_orientable;
   if(!chi_ok || !orientable_ok)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "internal error: the result has Euler characteristic " + std::to_string(report.after.euler_characteristic) +
-                            " (expected " + std::to_string(report.expected_euler_characteristic) + ") and is " +
-                            (report.after.orientable == Tristate::YES ? "orientable" : "not orientable") +
-                            "; nothing was written");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "internal error: the result has Euler characteristic " + std::to_string(report.after.euler_characteristic) +
+            " (expected " + std::to_string(report.expected_euler_characteristic) + ") and is " +
+            (report.after.orientable == Tristate::YES ? "orientable" : "not orientable") + "; nothing was written");
   result = std::move(soup);
   return Error_code::OK;
 }

@@ -28,20 +28,16 @@ Error_code check_options(const Design_options& options, Error_detail* detail)
   if(options.collar_rings < 0 || options.collar_rings > 1000 || options.relaxation_iterations < 0 ||
      options.relaxation_iterations > 100000 || !(options.relaxation_step > 0. && options.relaxation_step <= 1.) ||
      options.tube_rings < 0 || options.tube_rings > 100000 || options.max_halvings < 0 || options.max_halvings > 60)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "collar rings, iterations and tube rings must be >= 0, the relaxation step in (0, 1], halvings in [0, 60]");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "collar rings, iterations and tube rings must be >= 0, the relaxation step in (0, 1], halvings in [0, 60]");
   return Error_code::OK;
 }
 
 } // namespace
 
-Error_code attach_part(const Surface& surface,
-                       const Edge_loop& loop,
-                       Part_kind kind,
-                       const Design_options& options,
-                       Triangle_soup& result,
-                       Design_report& report,
-                       Error_detail* detail)
+Error_code attach_part(const Surface& surface, const Edge_loop& loop, Part_kind kind, const Design_options& options,
+                       Triangle_soup& result, Design_report& report, Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
   if(const Error_code status = check_options(options, detail); status != Error_code::OK)
@@ -51,9 +47,10 @@ Error_code attach_part(const Surface& surface,
   Loop_analysis analysis;
   design_internal::analyze_loop(surface, loop, analysis);
   if(!analysis.separating)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::string("the loop is ") + (analysis.two_sided ? "two-sided but does not separate" : "one-sided") +
-                            ": a part replaces one side of a separating loop (cut-handle takes a two-sided non-separating one)");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        std::string("the loop is ") + (analysis.two_sided ? "two-sided but does not separate" : "one-sided") +
+            ": a part replaces one side of a separating loop (cut-handle takes a two-sided non-separating one)");
   Design_report r;
   r.operation = "attach";
   r.part = part_name(kind);
@@ -69,12 +66,13 @@ Error_code attach_part(const Surface& surface,
   r.removed_euler_characteristic = design_internal::euler_characteristic_of_faces(surface, removed);
 
   Canonical_part part;
-  if(const Error_code status =
-       make_canonical_part(kind, design_internal::part_boundary_size(kind, loop.vertices.size()), part, options.part, detail);
+  if(const Error_code status = make_canonical_part(
+         kind, design_internal::part_boundary_size(kind, loop.vertices.size()), part, options.part, detail);
      status != Error_code::OK)
     return status;
   r.part_euler_characteristic = part.euler_characteristic;
-  r.expected_euler_characteristic = r.before.euler_characteristic - r.removed_euler_characteristic + part.euler_characteristic;
+  r.expected_euler_characteristic =
+      r.before.euler_characteristic - r.removed_euler_characteristic + part.euler_characteristic;
   const Topology_report kept = design_internal::topology_of_faces(surface, keep);
   r.expected_orientable = kept.orientable == Tristate::YES && part.orientable ? Tristate::YES : Tristate::NO;
 
@@ -85,7 +83,8 @@ Error_code attach_part(const Surface& surface,
     return Error_code::OK;
   };
   Triangle_soup out;
-  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail);
+     status != Error_code::OK)
     return status;
   r.seconds = seconds_since(start);
   result = std::move(out);
@@ -93,12 +92,8 @@ Error_code attach_part(const Surface& surface,
   return Error_code::OK;
 }
 
-Error_code cut_handle(const Surface& surface,
-                      const Edge_loop& loop,
-                      const Design_options& options,
-                      Triangle_soup& result,
-                      Design_report& report,
-                      Error_detail* detail)
+Error_code cut_handle(const Surface& surface, const Edge_loop& loop, const Design_options& options,
+                      Triangle_soup& result, Design_report& report, Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
   if(const Error_code status = check_options(options, detail); status != Error_code::OK)
@@ -107,11 +102,12 @@ Error_code cut_handle(const Surface& surface,
   if(const Error_code status = classify_loop(surface, loop, kind, detail); status != Error_code::OK)
     return status;
   if(kind.kind != Loop_kind::TWO_SIDED_NON_SEPARATING)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::string("the loop is ") + loop_kind_name(kind.kind) +
-                            (kind.separating ? ": cutting it leaves two pieces (use attach to replace one)"
-                                             : ": cutting it leaves one boundary loop of twice its length, the rim of a Moebius band") +
-                            "; cut-handle needs a two-sided non-separating loop");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        std::string("the loop is ") + loop_kind_name(kind.kind) +
+            (kind.separating ? ": cutting it leaves two pieces (use attach to replace one)"
+                             : ": cutting it leaves one boundary loop of twice its length, the rim of a Moebius band") +
+            "; cut-handle needs a two-sided non-separating loop");
   Loop_cut cut;
   if(const Error_code status = cut_along_loop(surface, loop, cut, detail); status != Error_code::OK)
     return status;
@@ -150,7 +146,8 @@ Error_code cut_handle(const Surface& surface,
   Part_options flat = options.part;
   flat.cap_height = 0.;
   Canonical_part cap;
-  if(const Error_code status = make_canonical_part(Part_kind::DISK, loop.vertices.size(), cap, flat, detail); status != Error_code::OK)
+  if(const Error_code status = make_canonical_part(Part_kind::DISK, loop.vertices.size(), cap, flat, detail);
+     status != Error_code::OK)
     return status;
   const std::vector<std::uint8_t> everything(surface.number_of_faces(), 1);
   const auto build = [&](double flatten, Assembly& assembly, Design_report& rr) {
@@ -164,10 +161,12 @@ Error_code cut_handle(const Surface& surface,
     return Error_code::OK;
   };
   Triangle_soup out;
-  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail);
+     status != Error_code::OK)
     return status;
   if(r.after.boundary_loops != r.before.boundary_loops)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "internal error: cut-handle changed the number of boundary loops");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "internal error: cut-handle changed the number of boundary loops");
   r.seconds = seconds_since(start);
   result = std::move(out);
   report = std::move(r);

@@ -81,7 +81,8 @@ struct Tube_geometry
 // A piecewise cubic Hermite curve through `q` (chord-length parameter), leaving along `t0` and
 // arriving along `t1` (unit vectors), sampled at rings + 1 points evenly in its parameter, with frames
 // parallel transported from each end.
-Tube_geometry tube_curve(const std::vector<Eigen::Vector3d>& q, const Eigen::Vector3d& t0, const Eigen::Vector3d& t1, int rings)
+Tube_geometry tube_curve(const std::vector<Eigen::Vector3d>& q, const Eigen::Vector3d& t0, const Eigen::Vector3d& t1,
+                         int rings)
 {
   const std::size_t n = q.size();
   std::vector<double> s(n, 0.);
@@ -99,8 +100,10 @@ Tube_geometry tube_curve(const std::vector<Eigen::Vector3d>& q, const Eigen::Vec
     while(seg + 2 < n && x > s[seg + 1])
       ++seg;
     const double h = s[seg + 1] - s[seg], t = std::clamp((x - s[seg]) / h, 0., 1.);
-    const double h00 = 2 * t * t * t - 3 * t * t + 1, h10 = t * t * t - 2 * t * t + t, h01 = -2 * t * t * t + 3 * t * t, h11 = t * t * t - t * t;
-    const double d00 = 6 * t * t - 6 * t, d10 = 3 * t * t - 4 * t + 1, d01 = -6 * t * t + 6 * t, d11 = 3 * t * t - 2 * t;
+    const double h00 = 2 * t * t * t - 3 * t * t + 1, h10 = t * t * t - 2 * t * t + t, h01 = -2 * t * t * t + 3 * t * t,
+                 h11 = t * t * t - t * t;
+    const double d00 = 6 * t * t - 6 * t, d10 = 3 * t * t - 4 * t + 1, d01 = -6 * t * t + 6 * t,
+                 d11 = 3 * t * t - 2 * t;
     g.curve.push_back(h00 * q[seg] + h10 * h * m[seg] + h01 * q[seg + 1] + h11 * h * m[seg + 1]);
     const Eigen::Vector3d d = d00 * q[seg] + d10 * h * m[seg] + d01 * q[seg + 1] + d11 * h * m[seg + 1];
     g.tangent.push_back(d.norm() > 0. ? d.normalized() : (k == 0 ? t0 : g.tangent.back()));
@@ -116,8 +119,9 @@ Tube_geometry tube_curve(const std::vector<Eigen::Vector3d>& q, const Eigen::Vec
 
 // The tube's path: out of hole 1 along n1, into hole 2 along `arrive`, and round the outside of the
 // body (a waypoint at its radius) when the straight way between the two would cross it.
-std::vector<Eigen::Vector3d> tube_path(const Eigen::Vector3d& c1, const Eigen::Vector3d& n1, const Eigen::Vector3d& c2, const Eigen::Vector3d& n2,
-                                       const Eigen::Vector3d& arrive, double lift, const Eigen::Vector3d& centre, double radius)
+std::vector<Eigen::Vector3d> tube_path(const Eigen::Vector3d& c1, const Eigen::Vector3d& n1, const Eigen::Vector3d& c2,
+                                       const Eigen::Vector3d& n2, const Eigen::Vector3d& arrive, double lift,
+                                       const Eigen::Vector3d& centre, double radius)
 {
   const Eigen::Vector3d p1 = c1 + lift * n1, p2 = c2 - lift * arrive;
   std::vector<Eigen::Vector3d> q{c1, p1};
@@ -143,13 +147,8 @@ std::vector<Eigen::Vector3d> tube_path(const Eigen::Vector3d& c1, const Eigen::V
 
 // Builds the tube's rings between ring0 (loop 1, in its gluing order) and the second loop's ids
 // `second` (in its gluing order, start not yet chosen), appending vertices and triangles.
-void build_tube(const std::vector<std::uint32_t>& ring0,
-                const std::vector<std::uint32_t>& second,
-                const Point_3d& away1,
-                const Point_3d& away2,
-                double flatten,
-                int rings_wanted,
-                Assembly& assembly,
+void build_tube(const std::vector<std::uint32_t>& ring0, const std::vector<std::uint32_t>& second,
+                const Point_3d& away1, const Point_3d& away2, double flatten, int rings_wanted, Assembly& assembly,
                 std::vector<Triangle_indices>& triangles)
 {
   auto& pts = assembly.soup.points;
@@ -202,7 +201,9 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
     for(int k = 1; k <= 64; ++k)
       curve_length += (probe.curve[k] - probe.curve[k - 1]).norm();
   }
-  const int rings = rings_wanted > 0 ? rings_wanted : std::clamp(static_cast<int>(std::lround(curve_length / std::max(edge, 1e-300))), 2, 400);
+  const int rings = rings_wanted > 0
+                        ? rings_wanted
+                        : std::clamp(static_cast<int>(std::lround(curve_length / std::max(edge, 1e-300))), 2, 400);
   const Tube_geometry g = tube_curve(path, e1, arrive, rings);
   std::vector<Eigen::Vector3d> o1, o2;
   for(const auto& p : p1)
@@ -216,7 +217,8 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
   for(std::size_t s = 0; s < o2.size(); ++s) {
     double e = 0.;
     for(std::size_t i = 0; i < o2.size(); ++i)
-      e += (g.forward[mid] * along(o1, static_cast<double>(i) / o2.size()) - g.backward[mid] * o2[(s + i) % o2.size()]).squaredNorm();
+      e += (g.forward[mid] * along(o1, static_cast<double>(i) / o2.size()) - g.backward[mid] * o2[(s + i) % o2.size()])
+               .squaredNorm();
     if(e < best) {
       best = e;
       best_shift = s;
@@ -233,7 +235,8 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
     std::vector<std::uint32_t> ring(n);
     for(std::size_t j = 0; j < n; ++j) {
       const double x = static_cast<double>(j) / n;
-      const Eigen::Vector3d q = g.curve[k] + (1. - w) * (g.forward[k] * along(o1, x)) + w * (g.backward[k] * along(o2, x));
+      const Eigen::Vector3d q =
+          g.curve[k] + (1. - w) * (g.forward[k] * along(o1, x)) + w * (g.backward[k] * along(o2, x));
       ring[j] = static_cast<std::uint32_t>(pts.size());
       pts.push_back(from_eigen(q));
     }
@@ -245,12 +248,8 @@ void build_tube(const std::vector<std::uint32_t>& ring0,
 
 } // namespace
 
-Error_code attach_tube(const Surface& surface,
-                       const Edge_loop& first,
-                       const Edge_loop& second,
-                       const Design_options& options,
-                       Triangle_soup& result,
-                       Design_report& report,
+Error_code attach_tube(const Surface& surface, const Edge_loop& first, const Edge_loop& second,
+                       const Design_options& options, Triangle_soup& result, Design_report& report,
                        Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
@@ -262,7 +261,8 @@ Error_code attach_tube(const Surface& surface,
     design_internal::analyze_loop(surface, *loops[k], analysis[k]);
     if(!analysis[k].separating)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            std::string(k == 0 ? "the first" : "the second") + " loop does not separate the surface: a tube joins two holes cut by separating loops");
+                            std::string(k == 0 ? "the first" : "the second") +
+                                " loop does not separate the surface: a tube joins two holes cut by separating loops");
   }
   const int removed_side = options.keep_side_a ? 1 : 0;
   const std::size_t F = surface.number_of_faces();
@@ -285,9 +285,11 @@ Error_code attach_tube(const Surface& surface,
   }
   for(int k = 0; k < 2; ++k)
     for(auto v : loops[1 - k]->vertices)
-      if(vertex_removed[k][v] || std::find(loops[k]->vertices.begin(), loops[k]->vertices.end(), v) != loops[k]->vertices.end())
+      if(vertex_removed[k][v] ||
+         std::find(loops[k]->vertices.begin(), loops[k]->vertices.end(), v) != loops[k]->vertices.end())
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                              "the loops meet, or one lies in the side the other removes (vertex " + std::to_string(v) + ")");
+                              "the loops meet, or one lies in the side the other removes (vertex " + std::to_string(v) +
+                                  ")");
 
   Design_report r;
   r.operation = "attach-tube";
@@ -304,7 +306,8 @@ Error_code attach_tube(const Surface& surface,
   const Topology_report kept = design_internal::topology_of_faces(surface, keep);
   const bool same_component = surface.connectivity().face_component(analysis[0].left[0][0]) ==
                               surface.connectivity().face_component(analysis[1].left[0][0]);
-  r.expected_orientable = kept.orientable == Tristate::YES && (!same_component || !options.twisted) ? Tristate::YES : Tristate::NO;
+  r.expected_orientable =
+      kept.orientable == Tristate::YES && (!same_component || !options.twisted) ? Tristate::YES : Tristate::NO;
 
   // Gluing directions on the cover: both holes' boundary orientations in one sheet.
   const int kept_side = 1 - removed_side;
@@ -315,12 +318,13 @@ Error_code attach_tube(const Surface& surface,
   // An orientation-preserving tube meets the second hole against its boundary orientation.
   const int second_order = options.twisted ? h2.orientation : -h2.orientation;
 
-  const Point_3d away[2] = {design_internal::centroid_of_faces(surface, removed[0]), design_internal::centroid_of_faces(surface, removed[1])};
+  const Point_3d away[2] = {design_internal::centroid_of_faces(surface, removed[0]),
+                            design_internal::centroid_of_faces(surface, removed[1])};
   const auto build = [&](double flatten, Assembly& assembly, Design_report& rr) {
     design_internal::start_assembly(surface, nullptr, keep, options, assembly, rr);
     std::vector<Triangle_indices> triangles;
-    build_tube(in_order(first.vertices, h1.orientation, 0), in_order(second.vertices, second_order, 0), away[0], away[1], flatten,
-               options.tube_rings, assembly, triangles);
+    build_tube(in_order(first.vertices, h1.orientation, 0), in_order(second.vertices, second_order, 0), away[0],
+               away[1], flatten, options.tube_rings, assembly, triangles);
     design_internal::append_new_triangles(assembly, triangles);
     rr.added_faces = triangles.size();
     assembly.collar_seeds = first.vertices;
@@ -328,7 +332,8 @@ Error_code attach_tube(const Surface& surface,
     return Error_code::OK;
   };
   Triangle_soup out;
-  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail); status != Error_code::OK)
+  if(const Error_code status = design_internal::build_with_control(build, options, r, out, detail);
+     status != Error_code::OK)
     return status;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result = std::move(out);

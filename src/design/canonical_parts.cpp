@@ -70,8 +70,8 @@ void make_disk(std::size_t m, const Part_options& options, Builder& b)
 Point_3d sudanese_point(double phi, double eta)
 {
   const double a = std::sqrt(0.5);
-  const double x[4] = {std::cos(phi) * std::sin(eta), std::sin(phi) * std::sin(eta), std::cos(0.5 * phi) * std::cos(eta),
-                       std::sin(0.5 * phi) * std::cos(eta)};
+  const double x[4] = {std::cos(phi) * std::sin(eta), std::sin(phi) * std::sin(eta),
+                       std::cos(0.5 * phi) * std::cos(eta), std::sin(0.5 * phi) * std::cos(eta)};
   const double d = 1. - (-a * x[0] + a * x[2]); // >= 1 - 1/√2
   return {x[1] / d, (a * x[0] + a * x[2]) / d, x[3] / d};
 }
@@ -87,7 +87,9 @@ std::vector<double> boundary_parameters(double from, int n)
   for(int k = 0; k <= samples; ++k)
     psi[k] = from + pi * k / samples;
   const double a = std::sqrt(0.5);
-  auto image = [&](double t) { return Point_3d{0., a * std::cos(t) / (1. - a * std::cos(t)), std::sin(t) / (1. - a * std::cos(t))}; };
+  auto image = [&](double t) {
+    return Point_3d{0., a * std::cos(t) / (1. - a * std::cos(t)), std::sin(t) / (1. - a * std::cos(t))};
+  };
   for(int k = 1; k <= samples; ++k)
     arc[k] = arc[k - 1] + internal::distance(image(psi[k - 1]), image(psi[k]));
   std::vector<double> out(n + 1);
@@ -171,8 +173,7 @@ Block_surface block_surface(Part_kind kind)
       wrap_u(b, p);
       wrap_v(b, p);
     };
-  }
-  else if(kind == Part_kind::CROSS_HANDLE) {
+  } else if(kind == Part_kind::CROSS_HANDLE) {
     s.point = [](double u, double v) { return klein_figure8_point(2. * pi * u, 2. * pi * v, 3.); };
     s.ratio = 2.;
     s.center_s = 0.5;
@@ -183,8 +184,7 @@ Block_surface block_surface(Part_kind kind)
       wrap_v(b, p);
       wrap_u_reflected(b, p, b.cells_v(p), true);
     };
-  }
-  else {
+  } else {
     s.point = [](double u, double v) { return klein_bottle_point(pi * u, 2. * pi * v); };
     s.ratio = 0.5;
     s.center_s = 0.23; // on the bulb, away from the neck
@@ -215,7 +215,8 @@ void make_block_part(Part_kind kind, std::size_t m, Builder& b)
   if(s.even_nv && nv % 2 == 1)
     ++nv;
   const int nu = std::max(a + 4, static_cast<int>(std::lround(s.ratio * nv)));
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return s.point(static_cast<double>(i) / nu, static_cast<double>(j) / nv); });
+  const auto p = b.add_patch(
+      nu, nv, [&](int i, int j) { return s.point(static_cast<double>(i) / nu, static_cast<double>(j) / nv); });
   s.close(b, p);
   const int i0 = static_cast<int>(std::lround(s.center_s * nu)) - a / 2;
   const int j0 = static_cast<int>(std::lround(s.center_t * nv)) - bt / 2;
@@ -231,23 +232,20 @@ void make_block_part(Part_kind kind, std::size_t m, Builder& b)
 const char* part_name(Part_kind kind)
 {
   switch(kind) {
-  case Part_kind::DISK:
-    return "disk";
-  case Part_kind::MOBIUS:
-    return "mobius";
-  case Part_kind::CROSS_CAP:
-    return "cross-cap";
-  case Part_kind::HANDLE:
-    return "handle";
-  case Part_kind::CROSS_HANDLE:
-    return "cross-handle";
-  case Part_kind::KLEIN_BOTTLE:
-    return "klein-bottle";
+  case Part_kind::DISK: return "disk";
+  case Part_kind::MOBIUS: return "mobius";
+  case Part_kind::CROSS_CAP: return "cross-cap";
+  case Part_kind::HANDLE: return "handle";
+  case Part_kind::CROSS_HANDLE: return "cross-handle";
+  case Part_kind::KLEIN_BOTTLE: return "klein-bottle";
   }
   return "unknown";
 }
 
-std::vector<std::string> part_names() { return {"disk", "mobius", "cross-cap", "handle", "cross-handle", "klein-bottle"}; }
+std::vector<std::string> part_names()
+{
+  return {"disk", "mobius", "cross-cap", "handle", "cross-handle", "klein-bottle"};
+}
 
 bool part_kind_from_name(const std::string& name, Part_kind& kind)
 {
@@ -258,13 +256,16 @@ bool part_kind_from_name(const std::string& name, Part_kind& kind)
       return true;
     }
   if(name == "crosscap" || name == "crosshandle" || name == "klein") {
-    kind = name == "crosscap" ? Part_kind::CROSS_CAP : name == "crosshandle" ? Part_kind::CROSS_HANDLE : Part_kind::KLEIN_BOTTLE;
+    kind = name == "crosscap"      ? Part_kind::CROSS_CAP
+           : name == "crosshandle" ? Part_kind::CROSS_HANDLE
+                                   : Part_kind::KLEIN_BOTTLE;
     return true;
   }
   return false;
 }
 
-Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std::uint32_t>>& loops, Error_detail* detail)
+Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std::uint32_t>>& loops,
+                          Error_detail* detail)
 {
   const Soup_connectivity connectivity(soup);
   std::vector<std::array<std::uint32_t, 2>> next(soup.points.size(), {none, none});
@@ -289,13 +290,15 @@ Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std
     if(done[v] || next[v][0] == none)
       continue;
     if(next[v][1] == none)
-      return internal::fail(Error_code::ERROR_NON_MANIFOLD_VERTEX, detail, "vertex " + std::to_string(v) + " has one boundary edge");
+      return internal::fail(Error_code::ERROR_NON_MANIFOLD_VERTEX, detail,
+                            "vertex " + std::to_string(v) + " has one boundary edge");
     std::vector<std::uint32_t> loop{v};
     done[v] = 1;
     std::uint32_t previous = v, current = std::min(next[v][0], next[v][1]);
     while(current != v) {
       if(done[current] || next[current][1] == none)
-        return internal::fail(Error_code::ERROR_NON_MANIFOLD_VERTEX, detail, "the boundary at vertex " + std::to_string(current) + " is not a loop");
+        return internal::fail(Error_code::ERROR_NON_MANIFOLD_VERTEX, detail,
+                              "the boundary at vertex " + std::to_string(current) + " is not a loop");
       loop.push_back(current);
       done[current] = 1;
       const std::uint32_t following = next[current][0] == previous ? next[current][1] : next[current][0];
@@ -308,24 +311,19 @@ Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std
   return Error_code::OK;
 }
 
-Error_code make_canonical_part(Part_kind kind,
-                               std::size_t m,
-                               Canonical_part& part,
-                               const Part_options& options,
+Error_code make_canonical_part(Part_kind kind, std::size_t m, Canonical_part& part, const Part_options& options,
                                Error_detail* detail)
 {
   const std::size_t minimum = kind == Part_kind::DISK ? 3 : 6;
   if(m < minimum || m > (std::size_t(1) << 20))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           std::string("a ") + part_name(kind) + " part needs a boundary of " + std::to_string(minimum) +
-                            " to 2^20 vertices, not " + std::to_string(m));
+                              " to 2^20 vertices, not " + std::to_string(m));
   Builder builder;
   Canonical_part result;
   result.kind = kind;
   switch(kind) {
-  case Part_kind::DISK:
-    make_disk(m, options, builder);
-    break;
+  case Part_kind::DISK: make_disk(m, options, builder); break;
   case Part_kind::MOBIUS:
     make_mobius(m, options, builder);
     result.euler_characteristic = 0;
@@ -350,8 +348,8 @@ Error_code make_canonical_part(Part_kind kind,
   std::vector<std::vector<std::uint32_t>> loops;
   if(boundary_loops(result.soup, loops, detail) != Error_code::OK || loops.size() != 1 || loops[0].size() != m)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::string("internal error: the ") + part_name(kind) + " part does not have one boundary loop of " +
-                            std::to_string(m) + " vertices");
+                          std::string("internal error: the ") + part_name(kind) +
+                              " part does not have one boundary loop of " + std::to_string(m) + " vertices");
   result.boundary = std::move(loops[0]);
   part = std::move(result);
   return Error_code::OK;

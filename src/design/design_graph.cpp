@@ -48,7 +48,7 @@ std::uint32_t Vertex_graph::edge_between(std::uint32_t a, std::uint32_t b) const
 }
 
 std::vector<std::uint8_t> vertices_on_boundary_or_nonmanifold_edges(const Soup_connectivity& connectivity,
-                                                                     std::size_t number_of_vertices)
+                                                                    std::size_t number_of_vertices)
 {
   std::vector<std::uint8_t> flag(number_of_vertices, 0);
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e)
@@ -59,13 +59,9 @@ std::vector<std::uint8_t> vertices_on_boundary_or_nonmanifold_edges(const Soup_c
   return flag;
 }
 
-bool shortest_edge_path(const Vertex_graph& graph,
-                        const Soup_connectivity& connectivity,
-                        const std::vector<Point_3d>& points,
-                        std::uint32_t from,
-                        std::uint32_t to,
-                        const std::vector<std::uint8_t>& blocked,
-                        std::vector<std::uint32_t>& path)
+bool shortest_edge_path(const Vertex_graph& graph, const Soup_connectivity& connectivity,
+                        const std::vector<Point_3d>& points, std::uint32_t from, std::uint32_t to,
+                        const std::vector<std::uint8_t>& blocked, std::vector<std::uint32_t>& path)
 {
   const std::size_t V = graph.number_of_vertices();
   std::vector<double> distance(V, std::numeric_limits<double>::infinity());
@@ -104,8 +100,7 @@ bool shortest_edge_path(const Vertex_graph& graph,
   return true;
 }
 
-std::vector<std::uint32_t> vertex_ring_distance(const Vertex_graph& graph,
-                                                const std::vector<std::uint32_t>& seeds,
+std::vector<std::uint32_t> vertex_ring_distance(const Vertex_graph& graph, const std::vector<std::uint32_t>& seeds,
                                                 std::uint32_t max_rings)
 {
   std::vector<std::uint32_t> ring(graph.number_of_vertices(), invalid);

@@ -36,25 +36,20 @@ private:
 
 /// per vertex: 1 if some boundary edge (one triangle) or non-manifold edge ends there
 std::vector<std::uint8_t> vertices_on_boundary_or_nonmanifold_edges(const Soup_connectivity& connectivity,
-                                                                     std::size_t number_of_vertices);
+                                                                    std::size_t number_of_vertices);
 
 /*!
  * the shortest path from `from` to `to` (Dijkstra on Euclidean edge lengths) through edges with
  * exactly two triangles whose ends are not `blocked` (`to` may be blocked: it is the target). The
  * path lists the vertices from `from` to `to`; false when there is none.
  */
-bool shortest_edge_path(const Vertex_graph& graph,
-                        const Soup_connectivity& connectivity,
-                        const std::vector<Point_3d>& points,
-                        std::uint32_t from,
-                        std::uint32_t to,
-                        const std::vector<std::uint8_t>& blocked,
-                        std::vector<std::uint32_t>& path);
+bool shortest_edge_path(const Vertex_graph& graph, const Soup_connectivity& connectivity,
+                        const std::vector<Point_3d>& points, std::uint32_t from, std::uint32_t to,
+                        const std::vector<std::uint8_t>& blocked, std::vector<std::uint32_t>& path);
 
 /// per vertex, the number of edges to the nearest vertex of `seeds` (`invalid` when unreachable or
 /// farther than `max_rings`)
-std::vector<std::uint32_t> vertex_ring_distance(const Vertex_graph& graph,
-                                                const std::vector<std::uint32_t>& seeds,
+std::vector<std::uint32_t> vertex_ring_distance(const Vertex_graph& graph, const std::vector<std::uint32_t>& seeds,
                                                 std::uint32_t max_rings);
 
 /// grows a face set by `rings` rings: a face joins when it shares a vertex with a face of the set

@@ -53,7 +53,8 @@ Error_code check_output_path(const std::string& output, const std::vector<std::s
 {
   for(const auto& input : inputs)
     if(!input.empty() && is_same_file(output, input))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the output " + output + " would overwrite the input " + input);
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "the output " + output + " would overwrite the input " + input);
   return Error_code::OK;
 }
 

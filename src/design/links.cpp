@@ -46,18 +46,16 @@ double gauss_linking_integral(const std::vector<Point_3d>& a, const std::vector<
       double omega = 0.;
       for(int k = 0; k < 4; ++k)
         omega += std::asin(std::clamp(internal::dot(n[k], n[(k + 1) % 4]), -1., 1.));
-      const double side = internal::dot(internal::cross(internal::sub(b1, b0), internal::sub(a1, a0)), internal::sub(a0, b0));
+      const double side =
+          internal::dot(internal::cross(internal::sub(b1, b0), internal::sub(a1, a0)), internal::sub(a0, b0));
       total += side > 0. ? omega : side < 0. ? -omega : 0.;
     }
   }
   return total / (4. * internal::pi);
 }
 
-Error_code assemble_link(const std::vector<Link_component>& components,
-                         Triangle_soup& scene,
-                         Link_report& report,
-                         bool count_self_intersections,
-                         Error_detail* detail)
+Error_code assemble_link(const std::vector<Link_component>& components, Triangle_soup& scene, Link_report& report,
+                         bool count_self_intersections, Error_detail* detail)
 {
   if(components.empty())
     return internal::fail(Error_code::ERROR_EMPTY_MESH, detail, "a scene needs at least one component");
@@ -66,10 +64,13 @@ Error_code assemble_link(const std::vector<Link_component>& components,
   std::vector<std::vector<Point_3d>> cores(components.size());
   for(std::size_t c = 0; c < components.size(); ++c) {
     const auto& t = components[c].transform;
-    const bool finite = std::isfinite(t.scale) && std::all_of(t.rotation_degrees.begin(), t.rotation_degrees.end(), [](double x) { return std::isfinite(x); }) &&
-                        std::all_of(t.translation.begin(), t.translation.end(), [](double x) { return std::isfinite(x); });
+    const bool finite =
+        std::isfinite(t.scale) &&
+        std::all_of(t.rotation_degrees.begin(), t.rotation_degrees.end(), [](double x) { return std::isfinite(x); }) &&
+        std::all_of(t.translation.begin(), t.translation.end(), [](double x) { return std::isfinite(x); });
     if(!finite || t.scale == 0.)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "component " + std::to_string(c) + " has a non-finite transform or scale 0");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "component " + std::to_string(c) + " has a non-finite transform or scale 0");
     if(out.points.size() + components[c].soup.points.size() >= 0xffffffffull)
       return internal::fail(Error_code::ERROR_SIZE_LIMIT, detail, "the scene does not fit 32-bit indices");
     const auto offset = static_cast<std::uint32_t>(out.points.size());
@@ -112,11 +113,8 @@ Error_code assemble_link(const std::vector<Link_component>& components,
   return Error_code::OK;
 }
 
-Error_code shape_core_curve(const std::string& shape,
-                            const Shape_options& options,
-                            std::size_t samples,
-                            std::vector<Point_3d>& core,
-                            Error_detail* detail)
+Error_code shape_core_curve(const std::string& shape, const Shape_options& options, std::size_t samples,
+                            std::vector<Point_3d>& core, Error_detail* detail)
 {
   if(samples < 3)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "a core curve needs at least 3 samples");
@@ -129,7 +127,8 @@ Error_code shape_core_curve(const std::string& shape,
       out[k] = torus_knot_frame(options.p, options.q, 2., 0.8, t).point;
     else
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "the shape '" + shape + "' has no closed core curve (torus, mobius, torus-knot and mobius-knot have)");
+                            "the shape '" + shape +
+                                "' has no closed core curve (torus, mobius, torus-knot and mobius-knot have)");
   }
   core = std::move(out);
   return Error_code::OK;

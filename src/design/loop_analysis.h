@@ -19,7 +19,7 @@ namespace design_internal {
 
 struct Loop_analysis
 {
-  std::size_t m = 0;                       ///< loop vertices
+  std::size_t m = 0; ///< loop vertices
   bool two_sided = false;
   bool separating = false;
   /// cover halfedges of the lift, from the lift of vertex 0 in copy 0 of its first face: m of them

@@ -59,36 +59,35 @@ Error_code read_loop_file(const std::string& path, Edge_loop& loop, Loop_file_in
     std::string key, value, extra;
     words >> key >> value;
     if(words >> extra)
-      return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "a header line has more than a key and a value", number);
+      return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "a header line has more than a key and a value",
+                            number);
     if(!magic) {
       if(key != "RESY_LOOP" || value != "1")
-        return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "not a loop file (the first line must be RESY_LOOP 1)", number);
+        return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail,
+                              "not a loop file (the first line must be RESY_LOOP 1)", number);
       magic = true;
       continue;
     }
     unsigned long long n = 0;
     if(!parse_count(value, n))
-      return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "'" + key + "' needs a non-negative integer", number);
+      return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "'" + key + "' needs a non-negative integer",
+                            number);
     if(key == "vertices") {
       header.mesh_vertices = static_cast<std::size_t>(n);
       have_vertices = true;
-    }
-    else if(key == "faces") {
+    } else if(key == "faces") {
       header.mesh_faces = static_cast<std::size_t>(n);
       have_faces = true;
-    }
-    else if(key == "closed") {
+    } else if(key == "closed") {
       if(n > 1)
         return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "'closed' must be 0 or 1", number);
       header.closed = n == 1;
-    }
-    else if(key == "count") {
+    } else if(key == "count") {
       if(n > max_loop_ids)
         return internal::fail(Error_code::ERROR_SIZE_LIMIT, detail, "more than 2^26 loop vertices", number);
       count = n;
       have_count = true;
-    }
-    else
+    } else
       return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "unknown key '" + key + "'", number);
   }
   if(!magic)
@@ -113,17 +112,15 @@ Error_code read_loop_file(const std::string& path, Edge_loop& loop, Loop_file_in
   }
   if(result.vertices.size() != count)
     return internal::fail(Error_code::ERROR_TRUNCATED_FILE, detail,
-                          "the file ends after " + std::to_string(result.vertices.size()) + " of " + std::to_string(count) + " ids",
+                          "the file ends after " + std::to_string(result.vertices.size()) + " of " +
+                              std::to_string(count) + " ids",
                           number);
   loop = std::move(result);
   info = header;
   return Error_code::OK;
 }
 
-Error_code read_loop_file(const std::string& path,
-                          const Surface& surface,
-                          Edge_loop& loop,
-                          Loop_build_report* report,
+Error_code read_loop_file(const std::string& path, const Surface& surface, Edge_loop& loop, Loop_build_report* report,
                           Error_detail* detail)
 {
   Edge_loop raw;
@@ -133,18 +130,17 @@ Error_code read_loop_file(const std::string& path,
   if(info.mesh_vertices != surface.number_of_vertices() || info.mesh_faces != surface.number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           "the loop was drawn on a mesh with " + std::to_string(info.mesh_vertices) + " vertices and " +
-                            std::to_string(info.mesh_faces) + " faces, this one has " +
-                            std::to_string(surface.number_of_vertices()) + " and " + std::to_string(surface.number_of_faces()));
+                              std::to_string(info.mesh_faces) + " faces, this one has " +
+                              std::to_string(surface.number_of_vertices()) + " and " +
+                              std::to_string(surface.number_of_faces()));
   if(!info.closed)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the file holds an open path ('closed 0'), not a loop");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the file holds an open path ('closed 0'), not a loop");
   return make_loop_from_vertices(surface, raw.vertices, loop, Loop_options(), report, detail);
 }
 
-Error_code write_loop_file(const std::string& path,
-                           const Surface& surface,
-                           const Edge_loop& loop,
-                           const std::string& comment,
-                           Error_detail* detail)
+Error_code write_loop_file(const std::string& path, const Surface& surface, const Edge_loop& loop,
+                           const std::string& comment, Error_detail* detail)
 {
   std::ostringstream out;
   out << "RESY_LOOP 1\n";

@@ -22,12 +22,9 @@ using design_internal::Vertex_graph;
 const char* loop_kind_name(Loop_kind kind)
 {
   switch(kind) {
-  case Loop_kind::ONE_SIDED:
-    return "one-sided";
-  case Loop_kind::TWO_SIDED_NON_SEPARATING:
-    return "two-sided non-separating";
-  case Loop_kind::SEPARATING:
-    return "separating";
+  case Loop_kind::ONE_SIDED: return "one-sided";
+  case Loop_kind::TWO_SIDED_NON_SEPARATING: return "two-sided non-separating";
+  case Loop_kind::SEPARATING: return "separating";
   }
   return "unknown";
 }
@@ -43,7 +40,8 @@ Error_code check_loop(const Surface& surface, const Edge_loop& loop, Error_detai
   for(std::uint32_t v : ids) {
     if(v >= V)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "vertex " + std::to_string(v) + " is out of range (the mesh has " + std::to_string(V) + ")");
+                            "vertex " + std::to_string(v) + " is out of range (the mesh has " + std::to_string(V) +
+                                ")");
     if(seen[v])
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                             "the path visits vertex " + std::to_string(v) + " twice (not a simple loop)");
@@ -56,28 +54,27 @@ Error_code check_loop(const Surface& surface, const Edge_loop& loop, Error_detai
     const std::uint32_t a = ids[i], b = ids[(i + 1) % ids.size()];
     if(rim[a])
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "vertex " + std::to_string(a) + " lies on a boundary or non-manifold edge (a loop must run inside the surface)");
+                            "vertex " + std::to_string(a) +
+                                " lies on a boundary or non-manifold edge (a loop must run inside the surface)");
     if(surface.number_of_fans(a) != 1)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                             "vertex " + std::to_string(a) + " has " + std::to_string(surface.number_of_fans(a)) +
-                              " fans of triangles (a loop needs one)");
+                                " fans of triangles (a loop needs one)");
     const std::uint32_t e = graph.edge_between(a, b);
     if(e == invalid)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are consecutive but share no edge");
+                            "vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                                " are consecutive but share no edge");
     if(connectivity.edge_degree(e) != 2)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "the edge " + std::to_string(a) + "-" + std::to_string(b) + " does not have exactly two triangles");
+                            "the edge " + std::to_string(a) + "-" + std::to_string(b) +
+                                " does not have exactly two triangles");
   }
   return Error_code::OK;
 }
 
-Error_code make_loop_from_vertices(const Surface& surface,
-                                   const std::vector<std::uint32_t>& input,
-                                   Edge_loop& loop,
-                                   const Loop_options& options,
-                                   Loop_build_report* report,
-                                   Error_detail* detail)
+Error_code make_loop_from_vertices(const Surface& surface, const std::vector<std::uint32_t>& input, Edge_loop& loop,
+                                   const Loop_options& options, Loop_build_report* report, Error_detail* detail)
 {
   const std::size_t V = surface.number_of_vertices();
   const Soup_connectivity& connectivity = surface.connectivity();
@@ -93,7 +90,8 @@ Error_code make_loop_from_vertices(const Surface& surface,
   while(ids.size() > 1 && ids.back() == ids.front())
     ids.pop_back();
   if(ids.size() < 2)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "a loop needs at least 2 distinct vertices to join");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "a loop needs at least 2 distinct vertices to join");
 
   // Blocked: the rim (boundary, non-manifold edges), the path so far and the inputs still to come.
   std::vector<std::uint8_t> blocked = design_internal::vertices_on_boundary_or_nonmanifold_edges(connectivity, V);
@@ -109,12 +107,13 @@ Error_code make_loop_from_vertices(const Surface& surface,
       segment = {a, b};
     else if(!options.join_with_shortest_paths)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "vertices " + std::to_string(a) + " and " + std::to_string(b) + " are consecutive but share no interior edge");
+                            "vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                                " are consecutive but share no interior edge");
     else {
       if(!design_internal::shortest_edge_path(graph, connectivity, surface.points(), a, b, blocked, segment))
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                               "no interior edge path from vertex " + std::to_string(a) + " to " + std::to_string(b) +
-                                " that avoids the loop so far");
+                                  " that avoids the loop so far");
       if(segment.size() > 2)
         ++joined;
     }
@@ -134,12 +133,8 @@ Error_code make_loop_from_vertices(const Surface& surface,
   return Error_code::OK;
 }
 
-Error_code make_loop_from_points(const Surface& surface,
-                                 const std::vector<Point_3d>& points,
-                                 Edge_loop& loop,
-                                 const Loop_options& options,
-                                 Loop_build_report* report,
-                                 Error_detail* detail)
+Error_code make_loop_from_points(const Surface& surface, const std::vector<Point_3d>& points, Edge_loop& loop,
+                                 const Loop_options& options, Loop_build_report* report, Error_detail* detail)
 {
   const std::size_t V = surface.number_of_vertices();
   const Vertex_graph graph(surface.connectivity(), V);
@@ -148,7 +143,8 @@ Error_code make_loop_from_points(const Surface& surface,
   for(std::size_t k = 0; k < points.size(); ++k) {
     const Point_3d& p = points[k];
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail, "point " + std::to_string(k) + " is not finite");
+      return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail,
+                            "point " + std::to_string(k) + " is not finite");
     std::uint32_t best = invalid;
     double best_d = std::numeric_limits<double>::infinity();
     for(std::uint32_t v = 0; v < V; ++v)
@@ -165,7 +161,8 @@ Error_code make_loop_from_points(const Surface& surface,
     distances.push_back(best_d);
   }
   Loop_build_report local;
-  if(const Error_code status = make_loop_from_vertices(surface, ids, loop, options, &local, detail); status != Error_code::OK)
+  if(const Error_code status = make_loop_from_vertices(surface, ids, loop, options, &local, detail);
+     status != Error_code::OK)
     return status;
   if(report) {
     *report = local;
@@ -180,7 +177,8 @@ namespace design_internal {
 namespace {
 
 // The cover halfedge over edge (a, b) that leaves cover vertex `w` (over a).
-std::uint32_t halfedge_from(const Surface& surface, const Vertex_graph& graph, std::uint32_t w, std::uint32_t a, std::uint32_t b)
+std::uint32_t halfedge_from(const Surface& surface, const Vertex_graph& graph, std::uint32_t w, std::uint32_t a,
+                            std::uint32_t b)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   const Cover_connectivity& cover = surface.cover_connectivity();
@@ -277,8 +275,7 @@ void analyze_loop(const Surface& surface, const Edge_loop& loop, Loop_analysis& 
     for(std::uint32_t f = 0; f < F; ++f)
       if(connectivity.face_component(f) == component)
         analysis.face_side[f] = ((classes.find(f) == left_class) == analysis.a_is_left) ? 0 : 1;
-  }
-  else {
+  } else {
     std::uint32_t lowest_left = invalid, lowest_right = invalid;
     for(std::size_t i = 0; i < m; ++i) {
       for(auto f : analysis.left[i])
@@ -333,10 +330,13 @@ Error_code classify_loop(const Surface& surface, const Edge_loop& loop, Loop_rep
   Loop_report r;
   r.vertices = loop.vertices.size();
   for(std::size_t i = 0; i < r.vertices; ++i)
-    r.length += internal::distance(surface.points()[loop.vertices[i]], surface.points()[loop.vertices[(i + 1) % r.vertices]]);
+    r.length +=
+        internal::distance(surface.points()[loop.vertices[i]], surface.points()[loop.vertices[(i + 1) % r.vertices]]);
   r.two_sided = analysis.two_sided;
   r.separating = analysis.separating;
-  r.kind = analysis.separating ? Loop_kind::SEPARATING : analysis.two_sided ? Loop_kind::TWO_SIDED_NON_SEPARATING : Loop_kind::ONE_SIDED;
+  r.kind = analysis.separating  ? Loop_kind::SEPARATING
+           : analysis.two_sided ? Loop_kind::TWO_SIDED_NON_SEPARATING
+                                : Loop_kind::ONE_SIDED;
   r.side_a_faces = analysis.side_faces[0];
   r.side_b_faces = analysis.side_faces[1];
   if(analysis.separating)
@@ -345,7 +345,7 @@ Error_code classify_loop(const Surface& surface, const Edge_loop& loop, Loop_rep
       for(std::size_t f = 0; f < faces.size(); ++f)
         faces[f] = analysis.face_side[f] == s ? 1 : 0;
       (s == 0 ? r.side_a_euler_characteristic : r.side_b_euler_characteristic) =
-        design_internal::euler_characteristic_of_faces(surface, faces);
+          design_internal::euler_characteristic_of_faces(surface, faces);
     }
   report = r;
   return Error_code::OK;

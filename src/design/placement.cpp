@@ -32,9 +32,10 @@ void polygon_plane(const std::vector<Point_3d>& polygon, Point_3d& centroid, Poi
   centroid = internal::scale(centroid, 1. / static_cast<double>(polygon.size()));
   area_vector = {0., 0., 0.};
   for(std::size_t i = 0; i < polygon.size(); ++i)
-    area_vector = internal::add(area_vector, internal::scale(internal::cross(internal::sub(polygon[i], centroid),
-                                                                             internal::sub(polygon[(i + 1) % polygon.size()], centroid)),
-                                                             0.5));
+    area_vector = internal::add(
+        area_vector, internal::scale(internal::cross(internal::sub(polygon[i], centroid),
+                                                     internal::sub(polygon[(i + 1) % polygon.size()], centroid)),
+                                     0.5));
 }
 
 Boundary_fit fit_boundary(const std::vector<Point_3d>& part, const std::vector<Point_3d>& loop, int direction)
@@ -71,10 +72,10 @@ Boundary_fit fit_boundary(const std::vector<Point_3d>& part, const std::vector<P
       // Horn's quaternion form: the largest eigenvalue of N is max over rotations of sum y . R x.
       const Eigen::Matrix3d S = h.transpose(); // S(a, b) = sum x_a y_b
       Eigen::Matrix4d n;
-      n << S(0, 0) + S(1, 1) + S(2, 2), S(1, 2) - S(2, 1), S(2, 0) - S(0, 2), S(0, 1) - S(1, 0),
-        S(1, 2) - S(2, 1), S(0, 0) - S(1, 1) - S(2, 2), S(0, 1) + S(1, 0), S(2, 0) + S(0, 2),
-        S(2, 0) - S(0, 2), S(0, 1) + S(1, 0), -S(0, 0) + S(1, 1) - S(2, 2), S(1, 2) + S(2, 1),
-        S(0, 1) - S(1, 0), S(2, 0) + S(0, 2), S(1, 2) + S(2, 1), -S(0, 0) - S(1, 1) + S(2, 2);
+      n << S(0, 0) + S(1, 1) + S(2, 2), S(1, 2) - S(2, 1), S(2, 0) - S(0, 2), S(0, 1) - S(1, 0), S(1, 2) - S(2, 1),
+          S(0, 0) - S(1, 1) - S(2, 2), S(0, 1) + S(1, 0), S(2, 0) + S(0, 2), S(2, 0) - S(0, 2), S(0, 1) + S(1, 0),
+          -S(0, 0) + S(1, 1) - S(2, 2), S(1, 2) + S(2, 1), S(0, 1) - S(1, 0), S(2, 0) + S(0, 2), S(1, 2) + S(2, 1),
+          -S(0, 0) - S(1, 1) + S(2, 2);
       const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eigen(n);
       const double trace = eigen.eigenvalues()[3];
       const double residual = sx > 0. ? sy - trace * trace / sx : sy;
@@ -98,8 +99,7 @@ Boundary_fit fit_boundary(const std::vector<Point_3d>& part, const std::vector<P
   return best;
 }
 
-std::size_t new_pairs_outside(const std::vector<Face_pair>& before,
-                              const std::vector<Face_pair>& after,
+std::size_t new_pairs_outside(const std::vector<Face_pair>& before, const std::vector<Face_pair>& after,
                               const std::vector<std::uint8_t>& allowed)
 {
   std::size_t n = 0;
@@ -109,12 +109,8 @@ std::size_t new_pairs_outside(const std::vector<Face_pair>& before,
   return n;
 }
 
-Relax_result relax_vertices(Triangle_soup& soup,
-                            const std::vector<std::uint8_t>& movable,
-                            int iterations,
-                            double step,
-                            const std::vector<std::uint8_t>* allowed,
-                            int max_halvings)
+Relax_result relax_vertices(Triangle_soup& soup, const std::vector<std::uint8_t>& movable, int iterations, double step,
+                            const std::vector<std::uint8_t>* allowed, int max_halvings)
 {
   Relax_result result;
   const Soup_connectivity connectivity(soup);

@@ -28,9 +28,9 @@ struct Similarity
 struct Boundary_fit
 {
   Similarity transform;
-  std::size_t shift = 0;   ///< loop vertex i takes part boundary vertex (shift + direction i) mod m
-  int direction = 1;       ///< +1 or -1
-  double rms = 0.;         ///< root mean square distance of the mapped boundary to the loop
+  std::size_t shift = 0; ///< loop vertex i takes part boundary vertex (shift + direction i) mod m
+  int direction = 1;     ///< +1 or -1
+  double rms = 0.;       ///< root mean square distance of the mapped boundary to the loop
 };
 
 /// fits `part` (boundary points in order) onto `loop` (same count) over every cyclic shift and the
@@ -43,9 +43,9 @@ void polygon_plane(const std::vector<Point_3d>& polygon, Point_3d& centroid, Poi
 /// What `relax_vertices()` did.
 struct Relax_result
 {
-  int iterations = 0;   ///< iterations that moved the vertices
-  int halvings = 0;     ///< steps shortened by self-intersection control
-  int rejected = 0;     ///< steps rejected (then relaxation stops)
+  int iterations = 0; ///< iterations that moved the vertices
+  int halvings = 0;   ///< steps shortened by self-intersection control
+  int rejected = 0;   ///< steps rejected (then relaxation stops)
 };
 
 /*!
@@ -54,16 +54,11 @@ struct Relax_result
  * step that creates an intersecting pair with a triangle outside `allowed` is halved up to
  * `max_halvings` times, then rejected.
  */
-Relax_result relax_vertices(Triangle_soup& soup,
-                            const std::vector<std::uint8_t>& movable,
-                            int iterations,
-                            double step,
-                            const std::vector<std::uint8_t>* allowed,
-                            int max_halvings);
+Relax_result relax_vertices(Triangle_soup& soup, const std::vector<std::uint8_t>& movable, int iterations, double step,
+                            const std::vector<std::uint8_t>* allowed, int max_halvings);
 
 /// the pairs of `pairs_after` not in `pairs_before` with a triangle outside `allowed` (both sorted)
-std::size_t new_pairs_outside(const std::vector<Face_pair>& pairs_before,
-                              const std::vector<Face_pair>& pairs_after,
+std::size_t new_pairs_outside(const std::vector<Face_pair>& pairs_before, const std::vector<Face_pair>& pairs_after,
                               const std::vector<std::uint8_t>& allowed);
 
 } // namespace design_internal

@@ -12,20 +12,19 @@
 
 namespace ReSy {
 
-Error_code flip_region(const Surface& surface,
-                       const std::vector<std::uint32_t>& faces,
-                       Triangle_soup& result,
-                       Seam_edit_report& report,
-                       Error_detail* detail)
+Error_code flip_region(const Surface& surface, const std::vector<std::uint32_t>& faces, Triangle_soup& result,
+                       Seam_edit_report& report, Error_detail* detail)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   Section stored(surface.number_of_faces()), edited(surface.number_of_faces());
   for(std::uint32_t f : faces) {
     if(f >= surface.number_of_faces())
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "face " + std::to_string(f) + " is out of range (the mesh has " + std::to_string(surface.number_of_faces()) + ")");
+                            "face " + std::to_string(f) + " is out of range (the mesh has " +
+                                std::to_string(surface.number_of_faces()) + ")");
     if(edited.is_reversed(f))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "face " + std::to_string(f) + " is listed twice");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "face " + std::to_string(f) + " is listed twice");
     edited.flip(f);
   }
   Seam_edit_report r;
@@ -45,14 +44,16 @@ Error_code flip_region(const Surface& surface,
   return Error_code::OK;
 }
 
-Error_code faces_on_side(const Surface& surface, const Edge_loop& loop, bool side_b, std::vector<std::uint32_t>& faces, Error_detail* detail)
+Error_code faces_on_side(const Surface& surface, const Edge_loop& loop, bool side_b, std::vector<std::uint32_t>& faces,
+                         Error_detail* detail)
 {
   if(const Error_code status = check_loop(surface, loop, detail); status != Error_code::OK)
     return status;
   design_internal::Loop_analysis analysis;
   design_internal::analyze_loop(surface, loop, analysis);
   if(!analysis.separating)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the loop does not separate the surface: it has no sides to choose");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the loop does not separate the surface: it has no sides to choose");
   faces.clear();
   for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f)
     if(analysis.face_side[f] == (side_b ? 1 : 0))
@@ -65,7 +66,8 @@ std::vector<std::uint32_t> faces_within(const Surface& surface, const Point_3d& 
   std::vector<std::uint32_t> faces;
   for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
     const auto& t = surface.triangles()[f];
-    const Point_3d c = internal::scale(internal::add(internal::add(surface.points()[t[0]], surface.points()[t[1]]), surface.points()[t[2]]), 1. / 3.);
+    const Point_3d c = internal::scale(
+        internal::add(internal::add(surface.points()[t[0]], surface.points()[t[1]]), surface.points()[t[2]]), 1. / 3.);
     if(internal::distance(c, center) <= radius)
       faces.push_back(f);
   }
@@ -95,7 +97,8 @@ std::size_t section_avoiding(const Surface& surface, const std::vector<std::uint
         if(visited[g] || (inside && !region[g]))
           continue;
         visited[g] = 1;
-        result.set_reversed(g, result.is_reversed(f) != connectivity.is_seam_as_stored(connectivity.edge_of_side(side)));
+        result.set_reversed(g,
+                            result.is_reversed(f) != connectivity.is_seam_as_stored(connectivity.edge_of_side(side)));
         queue.push_back(g);
       }
     }

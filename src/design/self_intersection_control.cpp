@@ -29,9 +29,9 @@ using Segment_3 = K::Segment_3;
 using Triangle_3 = K::Triangle_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::uint32_t>;
 
-using internal::Simplex;
 using internal::intersect;
 using internal::make_simplex;
+using internal::Simplex;
 
 bool share_vertex(const Triangle_indices& s, const Triangle_indices& t)
 {
@@ -46,7 +46,10 @@ bool share_vertex(const Triangle_indices& s, const Triangle_indices& t)
 // the double circle of an immersion, make inexact constructions wander off the triangles.
 using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
 
-Point_3d to_point(const Exact::Point_3& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
+Point_3d to_point(const Exact::Point_3& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
 
 // The two farthest points of a point set (the ends of a convex intersection polygon's diameter).
 std::array<Point_3d, 2> farthest_pair(const std::vector<Point_3d>& points)
@@ -67,7 +70,10 @@ struct Intersection_ends
   std::array<Point_3d, 2>* ends;
   void operator()(const Exact::Point_3& p) const { *ends = {to_point(p), to_point(p)}; }
   void operator()(const Exact::Segment_3& s) const { *ends = {to_point(s.source()), to_point(s.target())}; }
-  void operator()(const Exact::Triangle_3& t) const { *ends = farthest_pair({to_point(t[0]), to_point(t[1]), to_point(t[2])}); }
+  void operator()(const Exact::Triangle_3& t) const
+  {
+    *ends = farthest_pair({to_point(t[0]), to_point(t[1]), to_point(t[2])});
+  }
   void operator()(const std::vector<Exact::Point_3>& polygon) const
   {
     std::vector<Point_3d> points;
@@ -86,11 +92,8 @@ double point_segment_distance(const Point_3d& p, const Point_3d& a, const Point_
 }
 
 // Largest and mean distance from samples of `from` to the segment set `to`.
-void directed_distance(const std::vector<std::array<Point_3d, 2>>& from,
-                       const std::vector<std::array<Point_3d, 2>>& to,
-                       int samples,
-                       double& max_distance,
-                       double& mean_distance)
+void directed_distance(const std::vector<std::array<Point_3d, 2>>& from, const std::vector<std::array<Point_3d, 2>>& to,
+                       int samples, double& max_distance, double& mean_distance)
 {
   max_distance = mean_distance = 0.;
   if(from.empty())
@@ -117,10 +120,8 @@ void directed_distance(const std::vector<std::array<Point_3d, 2>>& from,
 
 } // namespace
 
-void find_intersecting_pairs(const std::vector<Point_3d>& points,
-                             const std::vector<Triangle_indices>& triangles,
-                             std::vector<Face_pair>& pairs,
-                             const std::vector<std::uint8_t>* subset)
+void find_intersecting_pairs(const std::vector<Point_3d>& points, const std::vector<Triangle_indices>& triangles,
+                             std::vector<Face_pair>& pairs, const std::vector<std::uint8_t>* subset)
 {
   pairs.clear();
   std::vector<Point_3> p;

@@ -23,8 +23,8 @@ using Sparse = Eigen::SparseMatrix<double>;
 
 struct Laplace_operator
 {
-  Sparse laplacian;      // negative semi-definite
-  Eigen::VectorXd mass;  // positive
+  Sparse laplacian;     // negative semi-definite
+  Eigen::VectorXd mass; // positive
 };
 
 void assemble(const Surface& surface, const std::vector<Point_3d>& p, Smoothing_weights weights, Laplace_operator& op)
@@ -45,8 +45,7 @@ void assemble(const Surface& surface, const std::vector<Point_3d>& p, Smoothing_
       add(ab.first, ab.second, 1.);
       op.mass[ab.first] = op.mass[ab.second] = 1.;
     }
-  }
-  else
+  } else
     for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
       if(connectivity.is_degenerate_indexing(f))
         continue;
@@ -89,11 +88,8 @@ std::vector<Vec3> fan_normals(const Surface& surface, const std::vector<Point_3d
 }
 
 // The seam term G at positions p (same units as L p).
-std::vector<Vec3> seam_force(const Surface& surface,
-                             const Section& section,
-                             const std::vector<Point_3d>& p,
-                             const Laplace_operator& op,
-                             const Smoothing_options& options)
+std::vector<Vec3> seam_force(const Surface& surface, const Section& section, const std::vector<Point_3d>& p,
+                             const Laplace_operator& op, const Smoothing_options& options)
 {
   std::vector<Vec3> g(p.size(), Vec3{0., 0., 0.});
   const Soup_connectivity& connectivity = surface.connectivity();
@@ -109,8 +105,7 @@ std::vector<Vec3> seam_force(const Surface& surface,
         g[a] = internal::add(g[a], internal::scale(normal[a], -2. * options.seam_weight * w * along));
       }
     }
-  }
-  else if(options.seam_term == Seam_term::PRESSURE)
+  } else if(options.seam_term == Seam_term::PRESSURE)
     for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
       if(connectivity.is_degenerate_indexing(f))
         continue;
@@ -132,7 +127,8 @@ double total_area(const Surface& surface, const std::vector<Point_3d>& p, Point_
     const auto& t = surface.triangles()[f];
     const double a = 0.5 * internal::norm(internal::triangle_normal(p[t[0]], p[t[1]], p[t[2]]));
     area += a;
-    centroid = internal::add(centroid, internal::scale(internal::add(internal::add(p[t[0]], p[t[1]]), p[t[2]]), a / 3.));
+    centroid =
+        internal::add(centroid, internal::scale(internal::add(internal::add(p[t[0]], p[t[1]]), p[t[2]]), a / 3.));
   }
   if(area > 0.)
     centroid = internal::scale(centroid, 1. / area);
@@ -140,7 +136,8 @@ double total_area(const Surface& surface, const std::vector<Point_3d>& p, Point_
 }
 
 // One implicit step from p; false when the factorization fails.
-bool step(const Surface& surface, const Section& section, const Smoothing_options& options, double initial_area, std::vector<Point_3d>& p)
+bool step(const Surface& surface, const Section& section, const Smoothing_options& options, double initial_area,
+          std::vector<Point_3d>& p)
 {
   Laplace_operator op;
   assemble(surface, p, options.weights, op);
@@ -186,7 +183,8 @@ std::vector<Point_3d> to_stored(const Surface& surface, const std::vector<Point_
   return out;
 }
 
-Smoothing_frame describe(const Surface& surface, const Section& section, const std::vector<Point_3d>& stored, const Smoothing_options& options)
+Smoothing_frame describe(const Surface& surface, const Section& section, const std::vector<Point_3d>& stored,
+                         const Smoothing_options& options)
 {
   Smoothing_frame frame;
   Point_3d c;
@@ -209,18 +207,15 @@ Smoothing_frame describe(const Surface& surface, const Section& section, const s
 
 } // namespace
 
-Error_code smooth_surface(const Surface& surface,
-                          const Section& section,
-                          const Smoothing_options& options,
-                          std::vector<std::vector<Point_3d>>& frames,
-                          Smoothing_report& report,
-                          Error_detail* detail)
+Error_code smooth_surface(const Surface& surface, const Section& section, const Smoothing_options& options,
+                          std::vector<std::vector<Point_3d>>& frames, Smoothing_report& report, Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
   if(options.frames < 0 || options.frames > 10000 || options.steps_per_frame < 1 || options.steps_per_frame > 1000 ||
-     !(options.tau > 0.) || !std::isfinite(options.tau) || !std::isfinite(options.seam_weight) || options.max_halvings < 0 ||
-     options.max_halvings > 60)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "frames in [0, 10000], steps in [1, 1000], tau > 0, halvings in [0, 60]");
+     !(options.tau > 0.) || !std::isfinite(options.tau) || !std::isfinite(options.seam_weight) ||
+     options.max_halvings < 0 || options.max_halvings > 60)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "frames in [0, 10000], steps in [1, 1000], tau > 0, halvings in [0, 60]");
   if(section.size() != surface.number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the section does not have one bit per triangle");
   if(options.control && options.allowed.size() != surface.number_of_faces())
@@ -244,7 +239,8 @@ Error_code smooth_surface(const Surface& surface,
     for(int s = 0; s < options.steps_per_frame && !stopped; ++s) {
       std::vector<Point_3d> q = p;
       if(!step(surface, section, options, initial_area, q))
-        return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the smoothing system could not be factorized");
+        return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                              "the smoothing system could not be factorized");
       if(options.control) {
         bool accepted = false;
         for(int h = 0; h <= options.max_halvings; ++h) {

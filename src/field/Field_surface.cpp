@@ -88,7 +88,8 @@ struct Field_surface_builder
     vertex_edges();
     masses_and_components();
     boundary_loops();
-    s.m_euler_characteristic = static_cast<long>(s.m_number_of_used_vertices) - static_cast<long>(surface.number_of_edges()) +
+    s.m_euler_characteristic = static_cast<long>(s.m_number_of_used_vertices) -
+                               static_cast<long>(surface.number_of_edges()) +
                                static_cast<long>(surface.number_of_faces());
   }
   void face_geometry();
@@ -210,11 +211,12 @@ void Field_surface_builder::face_angles()
     for(std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t c = 3 * f + k;
       sum += s.m_flattened_angle[c];
-      const double theta_next = s.face_angle_of_direction(f, sub(points[triangles[f][(k + 1) % 3]], points[triangles[f][k]]));
+      const double theta_next =
+          s.face_angle_of_direction(f, sub(points[triangles[f][(k + 1) % 3]], points[triangles[f][k]]));
       const double theta_bisector = theta_next + 0.5 * s.m_corner_angle[c];
       const double psi_bisector = s.m_fan_angle[c] + 0.5 * s.m_flattened_angle[c];
       s.m_vertex_to_face_angle[c] =
-        s.m_corner_orientation[c] > 0 ? theta_bisector - psi_bisector : theta_bisector + psi_bisector;
+          s.m_corner_orientation[c] > 0 ? theta_bisector - psi_bisector : theta_bisector + psi_bisector;
     }
     s.m_face_curvature[f] = sum - pi;
   }
@@ -356,8 +358,7 @@ void Field_surface_builder::boundary_loops()
 
 } // namespace internal
 
-Error_code make_field_surface(const std::shared_ptr<const Surface>& input,
-                              std::shared_ptr<const Field_surface>& result,
+Error_code make_field_surface(const std::shared_ptr<const Surface>& input, std::shared_ptr<const Field_surface>& result,
                               Error_detail* detail)
 {
   result.reset();
@@ -368,17 +369,20 @@ Error_code make_field_surface(const std::shared_ptr<const Surface>& input,
   auto surface = std::make_shared<Field_surface>();
   // Every geometric quantity comes from the normalized points (an exact power-of-two scaling): angles,
   // frames and weights are those of the stored points, and nothing overflows at any input scale.
-  internal::Field_surface_builder b{*surface, *input, input->connectivity(), input->normalized_points(), input->triangles(), {}};
+  internal::Field_surface_builder b{*surface,           *input, input->connectivity(), input->normalized_points(),
+                                    input->triangles(), {}};
   b.build(input);
   result = std::move(surface);
   return Error_code::OK;
 }
 
-Error_code make_field_surface(const Triangle_soup& soup, std::shared_ptr<const Field_surface>& result, Error_detail* detail)
+Error_code make_field_surface(const Triangle_soup& soup, std::shared_ptr<const Field_surface>& result,
+                              Error_detail* detail)
 {
   result.reset();
   std::shared_ptr<const Surface> surface;
-  if(const Error_code code = make_surface(soup, surface, Surface_requirements::manifold(), detail); code != Error_code::OK)
+  if(const Error_code code = make_surface(soup, surface, Surface_requirements::manifold(), detail);
+     code != Error_code::OK)
     return code;
   return make_field_surface(surface, result, detail);
 }
@@ -468,7 +472,9 @@ double Field_surface::vertex_angle_of_direction(std::uint32_t v, const Vector_3d
       double in_plane = 0.;
       const double lambda = corner_wedge_angle(*it, direction, in_plane);
       const double alpha = m_corner_angle[*it];
-      const double outside = (lambda >= 0. && lambda <= alpha) ? 0. : std::min(circle_distance(lambda, 0.), circle_distance(lambda, alpha));
+      const double outside = (lambda >= 0. && lambda <= alpha)
+                                 ? 0.
+                                 : std::min(circle_distance(lambda, 0.), circle_distance(lambda, alpha));
       if(outside < best.outside - 1e-12 || (outside <= best.outside + 1e-12 && in_plane > best.in_plane)) {
         best.outside = outside;
         best.in_plane = in_plane;
@@ -490,8 +496,9 @@ double Field_surface::vertex_angle_of_direction(std::uint32_t v, const Vector_3d
   // saddle vertices an outward or opposite direction can project into some other wedge).
   const Best forward = search(d);
   const Best backward = search(scale(d, -1.));
-  const bool use_backward = backward.outside < forward.outside - 1e-12 ||
-                            (backward.outside <= forward.outside + 1e-12 && backward.in_plane > forward.in_plane + 1e-12);
+  const bool use_backward =
+      backward.outside < forward.outside - 1e-12 ||
+      (backward.outside <= forward.outside + 1e-12 && backward.in_plane > forward.in_plane + 1e-12);
   return use_backward ? angle_of(backward) + pi : angle_of(forward);
 }
 

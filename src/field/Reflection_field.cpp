@@ -10,10 +10,7 @@ namespace {
 constexpr double pi = 3.14159265358979323846;
 }
 
-double Reflection_field::first_direction_angle(std::uint32_t v) const
-{
-  return std::arg(m_values[v]) / m_n;
-}
+double Reflection_field::first_direction_angle(std::uint32_t v) const { return std::arg(m_values[v]) / m_n; }
 
 std::vector<Vector_3d> Reflection_field::member_directions(std::uint32_t v) const
 {
@@ -40,7 +37,8 @@ std::complex<double> Reflection_field::face_representative(std::uint32_t f, cons
   return b[0] * vertex_value_in_face(f, 0) + b[1] * vertex_value_in_face(f, 1) + b[2] * vertex_value_in_face(f, 2);
 }
 
-std::vector<Vector_3d> Reflection_field::member_directions_in_face(std::uint32_t f, const std::array<double, 3>& b) const
+std::vector<Vector_3d> Reflection_field::member_directions_in_face(std::uint32_t f,
+                                                                   const std::array<double, 3>& b) const
 {
   const double theta = std::arg(face_representative(f, b)) / m_n;
   std::vector<Vector_3d> out;

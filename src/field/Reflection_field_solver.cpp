@@ -17,13 +17,15 @@ struct Reflection_field_solver::Impl
   internal::Field_solve_cache cache;
 };
 
-Reflection_field_solver::Reflection_field_solver() : m_impl(new Impl) {}
+Reflection_field_solver::Reflection_field_solver()
+  : m_impl(new Impl)
+{}
 Reflection_field_solver::~Reflection_field_solver() = default;
 Reflection_field_solver::Reflection_field_solver(Reflection_field_solver&&) noexcept = default;
 Reflection_field_solver& Reflection_field_solver::operator=(Reflection_field_solver&&) noexcept = default;
 
-Error_code Reflection_field_solver::set_surface(const std::shared_ptr<const Field_surface>& surface, const Field_options& options,
-                                                Error_detail* detail)
+Error_code Reflection_field_solver::set_surface(const std::shared_ptr<const Field_surface>& surface,
+                                                const Field_options& options, Error_detail* detail)
 {
   if(!m_impl)
     m_impl.reset(new Impl);
@@ -45,8 +47,9 @@ Error_code Reflection_field_solver::set_options(const Field_options& options, Er
     return code;
   const Field_options& old = m_impl->options;
   // The eigen-solved components depend on the eigensolver's knobs too.
-  if(old.tolerance != options.tolerance || old.max_iterations != options.max_iterations || old.block_size != options.block_size ||
-     old.seed != options.seed || old.preconditioner_iterations != options.preconditioner_iterations)
+  if(old.tolerance != options.tolerance || old.max_iterations != options.max_iterations ||
+     old.block_size != options.block_size || old.seed != options.seed ||
+     old.preconditioner_iterations != options.preconditioner_iterations)
     m_impl->cache.eigen_done = false;
   m_impl->options = options;
   return Error_code::OK;
@@ -88,14 +91,16 @@ Error_code Reflection_field_solver::solve(Reflection_field& field, Field_report&
   internal::Field_constraints constraints(d.surface->number_of_vertices());
   std::vector<std::vector<std::uint32_t>> element_vertices;
   if(!d.elements.empty())
-    if(const Error_code code = internal::add_design_elements(*d.surface, d.options.n, d.elements, constraints, element_vertices, detail);
+    if(const Error_code code =
+           internal::add_design_elements(*d.surface, d.options.n, d.elements, constraints, element_vertices, detail);
        code != Error_code::OK)
       return code;
   if(d.options.boundary == Boundary_condition::ALIGNED)
     internal::add_aligned_boundary(*d.surface, d.options.n, constraints);
   const double seconds_constraints =
-    d.elements.empty() ? 0. : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Error_code code = internal::solve_field(d.surface, d.options, constraints, field, report, detail, &m_impl->cache);
+      d.elements.empty() ? 0. : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const Error_code code =
+      internal::solve_field(d.surface, d.options, constraints, field, report, detail, &m_impl->cache);
   report.element_vertices = std::move(element_vertices);
   report.seconds_assembly += seconds_constraints;
   return code;

@@ -61,7 +61,8 @@ double connection_energy(const Reflection_field& field, Laplacian_weights weight
   double energy = 0.;
   for(std::uint32_t e = 0; e < surface.number_of_edges(); ++e) {
     const auto [i, j] = surface.edge_vertices(e);
-    const std::complex<double> d = field.representative(j) - transport_along_edge(surface, e, field.symmetry(), i, field.representative(i));
+    const std::complex<double> d =
+        field.representative(j) - transport_along_edge(surface, e, field.symmetry(), i, field.representative(i));
     energy += edge_weight(surface, e, weights) * std::norm(d);
   }
   return energy;

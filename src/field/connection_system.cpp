@@ -15,9 +15,9 @@ Free_vertices number_free_vertices(const std::vector<std::uint8_t>& is_free)
   return free;
 }
 
-void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights, const Free_vertices& free,
-                                const std::vector<std::complex<double>>& values, const std::vector<double>& extra_diagonal,
-                                Split_system& system, bool with_matrix)
+void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights,
+                                const Free_vertices& free, const std::vector<std::complex<double>>& values,
+                                const std::vector<double>& extra_diagonal, Split_system& system, bool with_matrix)
 {
   constexpr std::uint32_t invalid = Field_surface::invalid;
   const Eigen::Index size = 2 * static_cast<Eigen::Index>(free.count);
@@ -73,9 +73,9 @@ void assemble_connection_system(const Field_surface& surface, int n, Laplacian_w
   system.lower.setFromTriplets(triplets.begin(), triplets.end());
 }
 
-void assemble_scalar_system(const Field_surface& surface, Laplacian_weights weights, const std::vector<std::uint32_t>& edges,
-                            const std::vector<double>& offsets, const Free_vertices& free, const std::vector<double>& values,
-                            Split_system& system)
+void assemble_scalar_system(const Field_surface& surface, Laplacian_weights weights,
+                            const std::vector<std::uint32_t>& edges, const std::vector<double>& offsets,
+                            const Free_vertices& free, const std::vector<double>& values, Split_system& system)
 {
   constexpr std::uint32_t invalid = Field_surface::invalid;
   std::vector<Eigen::Triplet<double>> triplets;

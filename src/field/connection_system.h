@@ -45,9 +45,10 @@ struct Split_system
  * Dirichlet (harmonic) extension of the constrained values solves `L_FF x_F = −L_FC x_C`.
  * Without `with_matrix` only `rhs` is computed (`lower` is left alone).
  */
-void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights, const Free_vertices& free,
-                                const std::vector<std::complex<double>>& values, const std::vector<double>& extra_diagonal,
-                                Split_system& system, bool with_matrix = true);
+void assemble_connection_system(const Field_surface& surface, int n, Laplacian_weights weights,
+                                const Free_vertices& free, const std::vector<std::complex<double>>& values,
+                                const std::vector<double>& extra_diagonal, Split_system& system,
+                                bool with_matrix = true);
 
 /*
  * The scalar Laplacian of `Σ_e w_e (x_j − x_i − g_e)²` over `edges` (e = (i, j) as in
@@ -55,9 +56,9 @@ void assemble_connection_system(const Field_surface& surface, int n, Laplacian_w
  * gradient terms `Σ ± w_e g_e` (`offsets[k]` for `edges[k]`; empty: all zero) minus `L_FC x_C`
  * (`values` at the constrained vertices). Edges with no free end are skipped.
  */
-void assemble_scalar_system(const Field_surface& surface, Laplacian_weights weights, const std::vector<std::uint32_t>& edges,
-                            const std::vector<double>& offsets, const Free_vertices& free, const std::vector<double>& values,
-                            Split_system& system);
+void assemble_scalar_system(const Field_surface& surface, Laplacian_weights weights,
+                            const std::vector<std::uint32_t>& edges, const std::vector<double>& offsets,
+                            const Free_vertices& free, const std::vector<double>& values, Split_system& system);
 
 /// one factorization of `system.lower` (Eigen SimplicialLDLT, `ordering`) and x = A⁻¹ b; false if it fails
 bool solve_split_system(const Split_system& system, Cholesky_ordering ordering, Eigen::VectorXd& x);

@@ -71,13 +71,14 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
   if(options.degree < 1 || options.degree > 4)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the jet degree must be between 1 and 4");
   if(options.min_rings < 1 || options.max_rings < options.min_rings || options.max_rings > 64)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the rings must satisfy 1 <= min_rings <= max_rings <= 64");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the rings must satisfy 1 <= min_rings <= max_rings <= 64");
   using Kernel = CGAL::Simple_cartesian<double>;
   using Fitting = CGAL::Monge_via_jet_fitting<Kernel, CGAL::Simple_cartesian<double>, CGAL::Eigen_svd>;
   const int d = options.degree;
   const std::size_t coefficients = static_cast<std::size_t>((d + 1) * (d + 2) / 2);
-  const std::size_t needed = options.min_points > 0 ? std::max(options.min_points, coefficients)
-                                                    : std::max<std::size_t>(12, 2 * coefficients);
+  const std::size_t needed =
+      options.min_points > 0 ? std::max(options.min_points, coefficients) : std::max<std::size_t>(12, 2 * coefficients);
   const std::size_t V = surface.number_of_vertices();
   // The fit runs on the normalized points (exact power-of-two scaling, see Surface), curvatures are
   // converted back to the units of the stored points.
@@ -119,8 +120,8 @@ Error_code estimate_principal_curvatures(const Field_surface& surface, const Cur
     for(std::uint32_t a : gathered) // the vertex first: it is the origin of the fit
       sample.emplace_back(points[a][0], points[a][1], points[a][2]);
     Fitting fitting;
-    const Fitting::Monge_form form = fitting(sample.begin(), sample.end(), static_cast<std::size_t>(d),
-                                             static_cast<std::size_t>(std::min(d, 2)));
+    const Fitting::Monge_form form =
+        fitting(sample.begin(), sample.end(), static_cast<std::size_t>(d), static_cast<std::size_t>(std::min(d, 2)));
     if(d < 2 || form.coefficients().size() < 2)
       continue;
     Fitting::Monge_form oriented = form;

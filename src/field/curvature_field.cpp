@@ -22,8 +22,9 @@ Curvature_alignment resolve(Curvature_alignment alignment, int n)
 
 } // namespace
 
-Error_code curvature_alignment_targets(const Field_surface& surface, const std::vector<Principal_curvatures>& curvatures,
-                                       int n, Curvature_alignment alignment, double weak_anisotropy,
+Error_code curvature_alignment_targets(const Field_surface& surface,
+                                       const std::vector<Principal_curvatures>& curvatures, int n,
+                                       Curvature_alignment alignment, double weak_anisotropy,
                                        std::vector<std::complex<double>>& targets, std::vector<double>& weights,
                                        double* median_anisotropy, Error_detail* detail)
 {
@@ -35,9 +36,12 @@ Error_code curvature_alignment_targets(const Field_surface& surface, const std::
   alignment = resolve(alignment, n);
   if(n % 2 != 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "curvature directions are lines (defined up to sign): N must be even, not " + std::to_string(n));
+                          "curvature directions are lines (defined up to sign): N must be even, not " +
+                              std::to_string(n));
   if(alignment == Curvature_alignment::PRINCIPAL_CROSS && n % 4 != 0)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "both principal directions are only representable when 4 divides N (got " + std::to_string(n) + ")");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "both principal directions are only representable when 4 divides N (got " +
+                              std::to_string(n) + ")");
   if(!(weak_anisotropy >= 0.) || !std::isfinite(weak_anisotropy))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "weak_anisotropy must be a finite number >= 0");
   targets.assign(V, std::complex<double>(0., 0.));
@@ -109,8 +113,9 @@ Error_code compute_curvature_aligned_field(const std::shared_ptr<const Field_sur
       (curvatures[v].valid ? report.estimated_vertices : report.failed_vertices) += 1;
   std::vector<std::complex<double>> targets;
   std::vector<double> weights;
-  if(const Error_code code = curvature_alignment_targets(*surface, curvatures, n, options.alignment, options.weak_anisotropy,
-                                                         targets, weights, &report.median_anisotropy, detail);
+  if(const Error_code code =
+         curvature_alignment_targets(*surface, curvatures, n, options.alignment, options.weak_anisotropy, targets,
+                                     weights, &report.median_anisotropy, detail);
      code != Error_code::OK)
     return code;
   report.seconds_curvature = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -46,7 +46,8 @@ std::uint32_t nearest_vertex(const Field_surface& surface, const Point_3d& p)
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v) {
     if(!surface.is_used_vertex(v))
       continue;
-    const double d = internal::dot(internal::sub(surface.soup().points[v], p), internal::sub(surface.soup().points[v], p));
+    const double d =
+        internal::dot(internal::sub(surface.soup().points[v], p), internal::sub(surface.soup().points[v], p));
     if(d < best_distance) {
       best_distance = d;
       best = v;
@@ -103,9 +104,9 @@ void relax_chart(const Field_surface& surface, const std::vector<int>& distance_
   struct Link
   {
     std::size_t other;
-    std::complex<double> beta;     // a_self ≈ a_other · beta
-    std::complex<double> step;     // position_self − position_other, in the other's frame
-    std::complex<double> back;     // position_other − position_self, in the own frame
+    std::complex<double> beta; // a_self ≈ a_other · beta
+    std::complex<double> step; // position_self − position_other, in the other's frame
+    std::complex<double> back; // position_other − position_self, in the own frame
   };
   std::vector<std::vector<Link>> links(count);
   std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
@@ -204,7 +205,8 @@ void build_chart(const Field_surface& surface, const Surface_location& location,
       mw.a = mv.a * (mv.conjugate ? std::conj(b) : b);
       mw.conjugate = mv.conjugate != surface.edge_flips(e);
       const double length = norm(sub(points[w], points[v]));
-      const std::complex<double> position = chart.position[q] + mv.apply(std::polar(length, surface.edge_angle(e, end)));
+      const std::complex<double> position =
+          chart.position[q] + mv.apply(std::polar(length, surface.edge_angle(e, end)));
       chart.vertices.push_back(w);
       chart.distance.push_back(chart.distance[q] + 1);
       chart.map.push_back(mw);
@@ -234,11 +236,13 @@ Error_code check_element(const Field_surface& surface, const Design_element& ele
   bary = location.barycentric;
   if(location.kind == Surface_location::Kind::FACE) {
     if(location.index >= surface.number_of_faces())
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": face " + std::to_string(location.index) + " does not exist");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            name + ": face " + std::to_string(location.index) + " does not exist");
     double sum = 0.;
     for(double b : bary) {
       if(!std::isfinite(b) || b < -1e-9)
-        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": barycentric coordinates must be finite and non-negative");
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                              name + ": barycentric coordinates must be finite and non-negative");
       sum += b;
     }
     if(!(sum > 0.))
@@ -246,19 +250,23 @@ Error_code check_element(const Field_surface& surface, const Design_element& ele
     for(double& b : bary)
       b = std::max(0., b) / sum;
   } else if(location.index >= surface.number_of_vertices() || !surface.is_used_vertex(location.index))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          name + ": vertex " + std::to_string(location.index) + " is not a vertex of the mesh");
   for(double d : element.direction)
     if(!std::isfinite(d))
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the direction is not finite");
   if(!std::isfinite(element.weight) || element.weight < 0.)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": the weight must be finite and non-negative");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          name + ": the weight must be finite and non-negative");
   if(element.rings < -1 || element.rings > 16)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": rings must be between -1 and 16");
   const bool is_singular = element.kind == Design_element_kind::SINGULAR;
   if(!is_singular && !(norm(element.direction) > 0.))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a regular element needs a nonzero direction");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          name + ": a regular element needs a nonzero direction");
   if(is_singular && element.index_numerator == 0)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, name + ": a singular element needs a nonzero index numerator k");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          name + ": a singular element needs a nonzero index numerator k");
   return Error_code::OK;
 }
 
@@ -294,7 +302,8 @@ double reference_angle(const Field_surface& surface, const Design_element& eleme
   std::uint32_t best = Field_surface::invalid;
   std::size_t best_q = 0;
   for(std::size_t q = 0; q < chart.vertices.size(); ++q)
-    if(chart.distance[q] <= (in_face ? 0 : 1) && std::abs(chart.position[q]) > 1e-9 * scale && chart.vertices[q] < best) {
+    if(chart.distance[q] <= (in_face ? 0 : 1) && std::abs(chart.position[q]) > 1e-9 * scale && chart.vertices[q] < best)
+    {
       best = chart.vertices[q];
       best_q = q;
     }
@@ -302,8 +311,8 @@ double reference_angle(const Field_surface& surface, const Design_element& eleme
 }
 
 /// Automatic size of a singular element: the fewest rings whose outermost ring resolves the winding.
-int automatic_rings(const Field_surface& surface, int k_index, int max_rings, double theta_ref, const Element_chart& chart,
-                    std::vector<int>& distance_of)
+int automatic_rings(const Field_surface& surface, int k_index, int max_rings, double theta_ref,
+                    const Element_chart& chart, std::vector<int>& distance_of)
 {
   auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
   std::vector<std::size_t> slot(surface.number_of_vertices(), 0);
@@ -346,7 +355,8 @@ void singular_values(const Field_surface& surface, int n, const Design_element& 
   build_chart(surface, at, max_rings, distance_of, chart);
   const double theta_ref = reference_angle(surface, element, at, chart);
   auto chart_angle = [&](std::size_t q) { return std::arg(chart.position[q]) - theta_ref; };
-  const int rings = element.rings < 0 ? automatic_rings(surface, k_index, max_rings, theta_ref, chart, distance_of) : max_rings;
+  const int rings =
+      element.rings < 0 ? automatic_rings(surface, k_index, max_rings, theta_ref, chart, distance_of) : max_rings;
   for(std::size_t q = 0; q < chart.vertices.size(); ++q) {
     if(chart.distance[q] > rings || !(std::abs(chart.position[q]) > 1e-9 * scale))
       continue; // outside the chosen rings, or the centre itself (left free)
@@ -359,8 +369,8 @@ void singular_values(const Field_surface& surface, int n, const Design_element& 
 } // namespace
 
 Error_code add_design_elements(const Field_surface& surface, int n, const std::vector<Design_element>& elements,
-                               Field_constraints& constraints, std::vector<std::vector<std::uint32_t>>& element_vertices,
-                               Error_detail* detail)
+                               Field_constraints& constraints,
+                               std::vector<std::vector<std::uint32_t>>& element_vertices, Error_detail* detail)
 {
   element_vertices.assign(elements.size(), {});
   std::vector<int> distance_of(surface.number_of_vertices(), -1);
@@ -380,7 +390,8 @@ Error_code add_design_elements(const Field_surface& surface, int n, const std::v
     for(std::size_t q = 0; q < result.vertices.size(); ++q) {
       const std::uint32_t v = result.vertices[q];
       if(element.weight == 0.) {
-        constraints.hard_value[v] = constraints.is_hard[v] ? constraints.hard_value[v] + result.values[q] : result.values[q];
+        constraints.hard_value[v] =
+            constraints.is_hard[v] ? constraints.hard_value[v] + result.values[q] : result.values[q];
         constraints.is_hard[v] = 1;
       } else {
         constraints.soft_weight[v] += element.weight;

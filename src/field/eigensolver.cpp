@@ -43,7 +43,12 @@ class Block_lobpcg
 public:
   Block_lobpcg(Linear_solver& solver, const Eigen::VectorXd& mass, double shift, const std::vector<Block_range>& ranges,
                const Eigensolver_options& options)
-    : m_solver(solver), m_mass(mass), m_shift(shift), m_ranges(ranges), m_options(options), m_blocks(ranges.size())
+    : m_solver(solver)
+    , m_mass(mass)
+    , m_shift(shift)
+    , m_ranges(ranges)
+    , m_options(options)
+    , m_blocks(ranges.size())
   {}
 
   Error_code run(Eigensolver_result& result, Error_detail* detail);
@@ -69,7 +74,7 @@ private:
   const std::vector<Block_range>& m_ranges;
   const Eigensolver_options& m_options;
   std::size_t m_blocks;
-  std::vector<int> m_p;         // Ritz vectors per block
+  std::vector<int> m_p; // Ritz vectors per block
   int m_pmax = 1;
   Eigen::MatrixXd m_X, m_LX, m_P, m_LP;
   std::vector<int> m_p_columns; // columns of P in use per block
@@ -84,7 +89,8 @@ Error_code Block_lobpcg::start(Error_detail* detail)
   m_p.assign(m_blocks, 1);
   m_pmax = 1;
   for(std::size_t q = 0; q < m_blocks; ++q) {
-    m_p[q] = static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(m_options.block_size, m_ranges[q].size / 3)));
+    m_p[q] =
+        static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(m_options.block_size, m_ranges[q].size / 3)));
     m_pmax = std::max(m_pmax, m_p[q]);
   }
   // Start: deterministic Gaussian vectors after one inverse iteration.
@@ -98,7 +104,8 @@ Error_code Block_lobpcg::start(Error_detail* detail)
   if(m_solver.is_direct()) {
     Eigen::MatrixXd Y;
     if(!m_solver.solve(m_mass.asDiagonal() * m_X, Y, 0., 0, 0.))
-      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the inverse iteration produced non-finite values");
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                            "the inverse iteration produced non-finite values");
     m_X = Y;
   }
   m_LX = Eigen::MatrixXd::Zero(rows, m_pmax);
@@ -133,7 +140,8 @@ Eigen::MatrixXd Block_lobpcg::search_basis(std::size_t q, const Eigen::MatrixXd*
   return S;
 }
 
-void Block_lobpcg::ritz_update(std::size_t q, const Eigen::MatrixXd& S, const Eigen::MatrixXd& LS, int x_columns, bool with_w)
+void Block_lobpcg::ritz_update(std::size_t q, const Eigen::MatrixXd& S, const Eigen::MatrixXd& LS, int x_columns,
+                               bool with_w)
 {
   const Block_range& r = m_ranges[q];
   const auto k = S.cols();
@@ -173,7 +181,8 @@ Error_code Block_lobpcg::rayleigh_ritz(const Eigen::MatrixXd* W, Error_detail* d
       Sg.block(m_ranges[q].begin, 0, m_ranges[q].size, S[q].cols()) = S[q];
   const Eigen::MatrixXd LSg = apply_l(Sg);
   if(!LSg.allFinite())
-    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the eigensolver produced non-finite values");
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                          "the eigensolver produced non-finite values");
   for(std::size_t q = 0; q < m_blocks; ++q)
     if(m_active[q])
       ritz_update(q, S[q], LSg.block(m_ranges[q].begin, 0, m_ranges[q].size, S[q].cols()), x_columns[q], W != nullptr);
@@ -190,7 +199,8 @@ bool Block_lobpcg::residuals(Eigen::MatrixXd& R)
     const Block_range& r = m_ranges[q];
     const Eigen::VectorXd m = m_mass.segment(r.begin, r.size);
     R.block(r.begin, 0, r.size, m_p[q]) =
-      m_LX.block(r.begin, 0, r.size, m_p[q]) - m.asDiagonal() * m_X.block(r.begin, 0, r.size, m_p[q]) * m_theta[q].asDiagonal();
+        m_LX.block(r.begin, 0, r.size, m_p[q]) -
+        m.asDiagonal() * m_X.block(r.begin, 0, r.size, m_p[q]) * m_theta[q].asDiagonal();
     const double lambda = m_theta[q][0];
     const Eigen::VectorXd r0 = R.block(r.begin, 0, r.size, 1);
     m_lambdas[q] = lambda;
@@ -234,7 +244,8 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
     }
     Eigen::MatrixXd W;
     if(!m_solver.solve(R, W, preconditioner_tolerance, m_options.preconditioner_iterations, sigma))
-      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the preconditioned solve produced non-finite values");
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                            "the preconditioned solve produced non-finite values");
     if(const Error_code code = rayleigh_ritz(&W, detail); code != Error_code::OK)
       return code;
   }

@@ -28,10 +28,10 @@ struct Block_range
 
 struct Eigensolver_options
 {
-  double tolerance = 1e-8;           ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (|λ| + ε)` that stops a block
+  double tolerance = 1e-8; ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (|λ| + ε)` that stops a block
   int max_iterations = 500;
-  int block_size = 1;                ///< vectors iterated together per block
-  std::uint32_t seed = 1;            ///< seed of the Gaussian start vectors
+  int block_size = 1;                 ///< vectors iterated together per block
+  std::uint32_t seed = 1;             ///< seed of the Gaussian start vectors
   int preconditioner_iterations = 20; ///< CG steps per preconditioning (iterative solver only)
   /// called after every iteration with (iteration, largest residual of the active blocks)
   std::function<void(int, double)> on_iteration;
@@ -39,9 +39,9 @@ struct Eigensolver_options
 
 struct Eigensolver_result
 {
-  Eigen::VectorXd first;          ///< per block the M-normalized eigenvector of the smallest eigenvalue (rows outside blocks 0)
-  std::vector<double> lambdas;    ///< per block
-  std::vector<double> residuals;  ///< per block
+  Eigen::VectorXd first; ///< per block the M-normalized eigenvector of the smallest eigenvalue (rows outside blocks 0)
+  std::vector<double> lambdas;   ///< per block
+  std::vector<double> residuals; ///< per block
   int iterations = 0;
 };
 

@@ -79,7 +79,8 @@ std::vector<std::uint32_t> opposite_sides(const Soup_connectivity& connectivity,
 
 } // namespace
 
-Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
+Face_charts::Face_charts(const Surface& surface)
+  : m_surface(&surface)
 {
   const Triangle_soup& soup = surface.soup();
   const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
@@ -98,7 +99,9 @@ Face_charts::Face_charts(const Surface& surface) : m_surface(&surface)
   }
 }
 
-Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surface()), m_field_surface(&surface)
+Face_charts::Face_charts(const Field_surface& surface)
+  : m_surface(&surface.surface())
+  , m_field_surface(&surface)
 {
   const Triangle_soup& soup = surface.soup();
   const std::uint32_t F = static_cast<std::uint32_t>(soup.triangles.size());
@@ -107,7 +110,8 @@ Face_charts::Face_charts(const Field_surface& surface) : m_surface(&surface.surf
   m_proper.resize(F);
   for(std::uint32_t f = 0; f < F; ++f) {
     const auto& t = soup.triangles[f];
-    const auto q = chart_corners(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]], surface.face_e1(f), surface.face_e2(f));
+    const auto q =
+        chart_corners(soup.points[t[0]], soup.points[t[1]], soup.points[t[2]], surface.face_e1(f), surface.face_e2(f));
     m_corner[2 * f] = q[1];
     m_corner[2 * f + 1] = q[2];
     m_proper[f] = orientation_2(q[0], q[1], q[2]) > 0 ? 1 : 0;

@@ -102,7 +102,10 @@ public:
   /// barycentric coordinates of a chart point (not clamped; they sum to 1)
   std::array<double, 3> to_barycentric(std::uint32_t f, const Point_2d& x) const;
   /// the gradients of the three barycentric coordinates in the chart
-  std::array<Point_2d, 3> barycentric_gradients(std::uint32_t f) const { return internal::barycentric_gradients(corners(f)); }
+  std::array<Point_2d, 3> barycentric_gradients(std::uint32_t f) const
+  {
+    return internal::barycentric_gradients(corners(f));
+  }
   Point_3d point(std::uint32_t f, const std::array<double, 3>& b) const { return point_on(m_surface->soup(), f, b); }
   /// the 3D vector of a chart vector of `f`
   Vector_3d to_3d(std::uint32_t f, const Point_2d& d) const;

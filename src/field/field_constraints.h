@@ -22,17 +22,20 @@ struct Field_constraints
 {
   std::vector<std::complex<double>> hard_value;
   std::vector<std::uint8_t> is_hard;
-  std::vector<double> soft_weight;                 ///< μ_v
-  std::vector<std::complex<double>> soft_target;   ///< Σ μ x* accumulated (divide by μ_v for the target)
+  std::vector<double> soft_weight;               ///< μ_v
+  std::vector<std::complex<double>> soft_target; ///< Σ μ x* accumulated (divide by μ_v for the target)
 
   explicit Field_constraints(std::size_t vertices = 0)
-    : hard_value(vertices), is_hard(vertices, 0), soft_weight(vertices, 0.), soft_target(vertices)
+    : hard_value(vertices)
+    , is_hard(vertices, 0)
+    , soft_weight(vertices, 0.)
+    , soft_target(vertices)
   {}
 };
 
 Error_code add_design_elements(const Field_surface& surface, int n, const std::vector<Design_element>& elements,
-                               Field_constraints& constraints, std::vector<std::vector<std::uint32_t>>& element_vertices,
-                               Error_detail* detail);
+                               Field_constraints& constraints,
+                               std::vector<std::vector<std::uint32_t>>& element_vertices, Error_detail* detail);
 
 /// fixes every boundary vertex to its boundary tangent (replacing other hard or soft constraints there)
 void add_aligned_boundary(const Field_surface& surface, int n, Field_constraints& constraints);

@@ -43,8 +43,8 @@ std::vector<int> frame_signs(const Field_surface& surface, const std::vector<std
   return out;
 }
 
-void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices, const Eigen::Vector3d& centre,
-                    double mass, std::vector<Vector_3d>& axes);
+void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices,
+                    const Eigen::Vector3d& centre, double mass, std::vector<Vector_3d>& axes);
 
 /// the mass of `v` in the normalized frame
 double normalized_vertex_mass(const Field_surface& surface, std::uint32_t v)
@@ -77,8 +77,8 @@ std::vector<Vector_3d> candidate_axes(const Field_surface& surface, const std::v
 }
 
 /// the principal axes (see candidate_axes()) appended to `axes`
-void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices, const Eigen::Vector3d& centre,
-                    double mass, std::vector<Vector_3d>& axes)
+void principal_axes(const Field_surface& surface, const std::vector<std::uint32_t>& vertices,
+                    const Eigen::Vector3d& centre, double mass, std::vector<Vector_3d>& axes)
 {
   const auto& points = surface.surface().normalized_points();
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
@@ -112,8 +112,9 @@ void principal_axes(const Field_surface& surface, const std::vector<std::uint32_
 
 /// Σ over the corners of the component's triangles, in the face frames, of the field's value
 /// brought into the face times conj(a_f) (both exact, whatever the storage); `size` gets Σ |terms|
-std::complex<double> alignment(const Field_surface& surface, int n, const Vector_3d& axis, const std::vector<std::uint32_t>& slot,
-                               const std::vector<int>& sigma, const std::vector<std::complex<double>>& u, double& size)
+std::complex<double> alignment(const Field_surface& surface, int n, const Vector_3d& axis,
+                               const std::vector<std::uint32_t>& slot, const std::vector<int>& sigma,
+                               const std::vector<std::complex<double>>& u, double& size)
 {
   const auto& triangles = surface.soup().triangles;
   std::complex<double> sum = 0.;
@@ -122,14 +123,15 @@ std::complex<double> alignment(const Field_surface& surface, int n, const Vector
     if(slot[triangles[f][0]] == Field_surface::invalid)
       continue;
     const double x = dot(axis, surface.face_e1(f)), y = dot(axis, surface.face_e2(f));
-    const std::complex<double> axis_power = std::conj(power_of_angle(std::atan2(y, x), n)) * ((x * x + y * y) * surface.face_area(f) / 3.);
+    const std::complex<double> axis_power =
+        std::conj(power_of_angle(std::atan2(y, x), n)) * ((x * x + y * y) * surface.face_area(f) / 3.);
     // τ_f: the handedness of the face frame against the frames made of one handedness
     const int tau = sigma.empty() ? 1 : sigma[slot[triangles[f][0]]] * surface.corner_orientation(3 * f);
     for(std::uint32_t k = 0; k < 3; ++k) {
       const std::uint32_t c = 3 * f + k;
       const std::complex<double> value = u[slot[triangles[f][k]]];
-      const std::complex<double> in_face =
-        power_of_angle(surface.vertex_to_face_angle(c), n) * (surface.corner_orientation(c) > 0 ? value : std::conj(value));
+      const std::complex<double> in_face = power_of_angle(surface.vertex_to_face_angle(c), n) *
+                                           (surface.corner_orientation(c) > 0 ? value : std::conj(value));
       const std::complex<double> term = axis_power * in_face;
       sum += tau > 0 ? term : std::conj(term);
       size += std::abs(term);

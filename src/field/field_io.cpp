@@ -25,7 +25,9 @@ namespace {
 class Token_lines
 {
 public:
-  explicit Token_lines(std::istream& in) : m_in(in) {}
+  explicit Token_lines(std::istream& in)
+    : m_in(in)
+  {}
   bool next(std::vector<std::string>& tokens)
   {
     std::string line;
@@ -124,7 +126,8 @@ std::uint64_t triangle_soup_fingerprint(const Triangle_soup& soup)
   return h;
 }
 
-Error_code write_reflection_field(std::ostream& out, const Reflection_field& field, const Singularity_report* singularities)
+Error_code write_reflection_field(std::ostream& out, const Reflection_field& field,
+                                  const Singularity_report* singularities)
 {
   if(field.is_empty())
     return Error_code::ERROR_INVALID_ARGUMENT;
@@ -158,7 +161,8 @@ Error_code write_reflection_field(std::ostream& out, const Reflection_field& fie
   return out ? Error_code::OK : Error_code::ERROR_CANNOT_WRITE_FILE;
 }
 
-Error_code write_reflection_field(const std::string& path, const Reflection_field& field, const Singularity_report* singularities)
+Error_code write_reflection_field(const std::string& path, const Reflection_field& field,
+                                  const Singularity_report* singularities)
 {
   if(field.is_empty())
     return Error_code::ERROR_INVALID_ARGUMENT;
@@ -224,11 +228,12 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
   if(frame != Reflection_field::frame_convention)
     return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
                 "frame convention '" + frame + "' is not '" + Reflection_field::frame_convention + "'");
-  if(vertices != static_cast<long>(surface->number_of_vertices()) || faces != static_cast<long>(surface->number_of_faces()))
+  if(vertices != static_cast<long>(surface->number_of_vertices()) ||
+     faces != static_cast<long>(surface->number_of_faces()))
     return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
                 "the field is for a mesh with " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
-                  " faces, not " + std::to_string(surface->number_of_vertices()) + " and " +
-                  std::to_string(surface->number_of_faces()));
+                    " faces, not " + std::to_string(surface->number_of_vertices()) + " and " +
+                    std::to_string(surface->number_of_faces()));
   if(found.version >= 2 && !found.has_fingerprint)
     return fail(report, lines.line(), Error_code::ERROR_MALFORMED_FILE, "a version-2 field file needs a 'fingerprint'");
   if(found.has_fingerprint) {
@@ -236,9 +241,11 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
     if(here != found.fingerprint)
       return fail(report, lines.line(), Error_code::ERROR_INVALID_ARGUMENT,
                   "the field belongs to other stored triangles: the counts match (" + std::to_string(vertices) +
-                    " vertices, " + std::to_string(faces) + " faces) but the fingerprint of the triangles and their vertex "
-                    "orders is " + fingerprint_text(found.fingerprint) + " in the file and " + fingerprint_text(here) +
-                    " for this mesh (was the mesh re-saved, oriented or repaired after the field was computed?)");
+                      " vertices, " + std::to_string(faces) +
+                      " faces) but the fingerprint of the triangles and their vertex "
+                      "orders is " +
+                      fingerprint_text(found.fingerprint) + " in the file and " + fingerprint_text(here) +
+                      " for this mesh (was the mesh re-saved, oriented or repaired after the field was computed?)");
   }
   std::vector<std::complex<double>> values(static_cast<std::size_t>(vertices));
   for(long v = 0; v < vertices; ++v) {
@@ -246,12 +253,14 @@ Error_code read_reflection_field(std::istream& in, const std::shared_ptr<const F
       return fail(report, lines.line(), Error_code::ERROR_TRUNCATED_FILE,
                   "the file ends after " + std::to_string(v) + " of " + std::to_string(vertices) + " values");
     if(t.size() != 2 && t.size() != 5)
-      return fail(report, lines.line(), lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
+      return fail(report, lines.line(),
+                  lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
                   "expected 're im' or 're im dx dy dz'");
     double x[5] = {0., 0., 0., 0., 0.};
     for(std::size_t k = 0; k < t.size(); ++k) {
       if(!parse_double(t[k], x[k]))
-        return fail(report, lines.line(), lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
+        return fail(report, lines.line(),
+                    lines.last_line_cut() ? Error_code::ERROR_TRUNCATED_FILE : Error_code::ERROR_MALFORMED_FILE,
                     "'" + t[k] + "' is not a number");
       if(!std::isfinite(x[k]))
         return fail(report, lines.line(), Error_code::ERROR_NON_FINITE_COORDINATE, "non-finite value");
@@ -323,10 +332,10 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
       ++at;
       return Error_code::OK;
     };
-#define RESY_FIELD_IO_TRY(expression)                                                                              \
-  do {                                                                                                             \
-    if(const Error_code resy_code = (expression); resy_code != Error_code::OK)                                     \
-      return resy_code;                                                                                            \
+#define RESY_FIELD_IO_TRY(expression)                                                                                  \
+  do {                                                                                                                 \
+    if(const Error_code resy_code = (expression); resy_code != Error_code::OK)                                         \
+      return resy_code;                                                                                                \
   } while(false)
 
     const std::string keyword = t[at++];
@@ -354,7 +363,7 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
       if(f < 0 || f >= static_cast<long>(surface.number_of_faces()))
         return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
                     "face " + std::to_string(f) + " does not exist (the mesh has " +
-                      std::to_string(surface.number_of_faces()) + ")");
+                        std::to_string(surface.number_of_faces()) + ")");
       std::array<double, 3> b{};
       for(double& x : b)
         RESY_FIELD_IO_TRY(number("a barycentric coordinate", x));
@@ -365,7 +374,8 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
     } else if(where == "vertex") {
       long v = 0;
       RESY_FIELD_IO_TRY(integer("the vertex", v));
-      if(v < 0 || v >= static_cast<long>(surface.number_of_vertices()) || !surface.is_used_vertex(static_cast<std::uint32_t>(v)))
+      if(v < 0 || v >= static_cast<long>(surface.number_of_vertices()) ||
+         !surface.is_used_vertex(static_cast<std::uint32_t>(v)))
         return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
                     "vertex " + std::to_string(v) + " is not a vertex of the mesh");
       element.location = Surface_location::at_vertex(static_cast<std::uint32_t>(v));
@@ -392,7 +402,8 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
         long k = 0;
         RESY_FIELD_IO_TRY(integer("the index numerator k", k));
         if(k == 0 || k < -1000 || k > 1000)
-          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the index numerator k must be nonzero (|k| <= 1000)");
+          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
+                      "the index numerator k must be nonzero (|k| <= 1000)");
         element.index_numerator = static_cast<int>(k);
         has_index = true;
       } else if(key == "weight") {
@@ -410,7 +421,8 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
     }
 #undef RESY_FIELD_IO_TRY
     if(element.kind == Design_element_kind::REGULAR && (!has_direction || !(internal::norm(element.direction) > 0.)))
-      return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "a regular element needs 'direction dx dy dz' (nonzero)");
+      return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
+                  "a regular element needs 'direction dx dy dz' (nonzero)");
     if(element.kind == Design_element_kind::SINGULAR && !has_index)
       return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "a singular element needs 'index k'");
     elements.push_back(element);
@@ -418,8 +430,8 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
   return Error_code::OK;
 }
 
-Error_code read_design_elements(const std::string& path, const Field_surface& surface, std::vector<Design_element>& elements,
-                                int& symmetry, Error_detail& report)
+Error_code read_design_elements(const std::string& path, const Field_surface& surface,
+                                std::vector<Design_element>& elements, int& symmetry, Error_detail& report)
 {
   std::ifstream in(path);
   if(!in) {

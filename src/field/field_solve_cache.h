@@ -45,11 +45,11 @@ struct Field_solve_cache
   Eigen::VectorXd mass, eigen_rows;
   std::unique_ptr<Linear_solver> solver;
   bool has_eigen_rows = false, any_direct = false;
-  Field_report counts;               ///< free / constrained / soft vertices and ε of the numbering
-  bool eigen_done = false;           ///< the eigen-solved components below are valid
-  Eigen::VectorXd eigen_x;           ///< the solution on the eigen rows (zero elsewhere)
-  Field_report eigen_report;         ///< their eigenvalues, iterations, residual
-  std::size_t factorizations = 0;    ///< sparse factorizations so far
+  Field_report counts;                ///< free / constrained / soft vertices and ε of the numbering
+  bool eigen_done = false;            ///< the eigen-solved components below are valid
+  Eigen::VectorXd eigen_x;            ///< the solution on the eigen rows (zero elsewhere)
+  Field_report eigen_report;          ///< their eigenvalues, iterations, residual
+  std::size_t factorizations = 0;     ///< sparse factorizations so far
   std::size_t solves_with_matrix = 0; ///< solves since the matrix was assembled
 
   bool matches(const Field_options& options, const Field_constraints& constraints) const

@@ -92,7 +92,8 @@ std::vector<int> expanded_order(const std::vector<int>& vertex_order)
  * memory and about half the flops. Returns false (and leaves the arrays) when some block is not of
  * that form. Column c of the lower triangle holds (row r ≥ c) a + ib interleaved in `values`.
  */
-bool complex_form(const Sparse_matrix& lower, std::vector<int>& column_begin, std::vector<int>& rows, std::vector<double>& values)
+bool complex_form(const Sparse_matrix& lower, std::vector<int>& column_begin, std::vector<int>& rows,
+                  std::vector<double>& values)
 {
   const Eigen::Index n = lower.rows() / 2;
   column_begin.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -166,8 +167,9 @@ struct Sparse_cholesky::Impl
     const std::size_t rows = static_cast<std::size_t>(lower.rows());
     if(!lower.isCompressed())
       return false;
-    cholmod_sparse matrix = cholmod_view(rows, const_cast<int*>(lower.outerIndexPtr()), const_cast<int*>(lower.innerIndexPtr()),
-                                         const_cast<double*>(lower.valuePtr()), static_cast<std::size_t>(lower.nonZeros()));
+    cholmod_sparse matrix =
+        cholmod_view(rows, const_cast<int*>(lower.outerIndexPtr()), const_cast<int*>(lower.innerIndexPtr()),
+                     const_cast<double*>(lower.valuePtr()), static_cast<std::size_t>(lower.nonZeros()));
     const auto start = Clock::now();
     std::vector<int> order;
     complex = false;
@@ -187,14 +189,15 @@ struct Sparse_cholesky::Impl
     seconds_ordering = seconds_since(start);
     if(!factor)
       return false;
-    return cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK && factor->minor == factor->n;
+    return cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK &&
+           factor->minor == factor->n;
   }
   /// the factorization of the complex form (arrays filled by complex_form()) in the vertex order
   bool factorize_complex(std::vector<int>& order, Clock::time_point start)
   {
     const std::size_t n = complex_column_begin.size() - 1;
-    cholmod_sparse matrix = cholmod_view(n, complex_column_begin.data(), complex_rows.data(), complex_values.data(),
-                                         complex_rows.size());
+    cholmod_sparse matrix =
+        cholmod_view(n, complex_column_begin.data(), complex_rows.data(), complex_values.data(), complex_rows.size());
     matrix.xtype = CHOLMOD_COMPLEX;
     common.postorder = 1;
     common.supernodal = CHOLMOD_SUPERNODAL;
@@ -203,7 +206,8 @@ struct Sparse_cholesky::Impl
     if(!factor)
       return false;
     complex = true;
-    const bool ok = cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK && factor->minor == factor->n;
+    const bool ok =
+        cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK && factor->minor == factor->n;
     std::vector<int>().swap(complex_column_begin);
     std::vector<int>().swap(complex_rows);
     std::vector<double>().swap(complex_values);
@@ -233,7 +237,8 @@ struct Sparse_cholesky::Impl
 #endif
 };
 
-Sparse_cholesky::Sparse_cholesky(Cholesky_backend backend, Cholesky_ordering ordering) : m_impl(new Impl)
+Sparse_cholesky::Sparse_cholesky(Cholesky_backend backend, Cholesky_ordering ordering)
+  : m_impl(new Impl)
 {
   m_impl->backend = backend;
   m_impl->ordering = ordering;
@@ -331,12 +336,16 @@ double Sparse_cholesky::factor_entries() const
   if(d.use_cholmod())
     return d.complex ? 2. * d.common.lnz : d.common.lnz;
 #endif
-  return d.ordering == Cholesky_ordering::VERTEX_BLOCKS ? static_cast<double>(d.block_ldlt.matrixL().nestedExpression().nonZeros())
-                                                        : static_cast<double>(d.scalar_ldlt.matrixL().nestedExpression().nonZeros());
+  return d.ordering == Cholesky_ordering::VERTEX_BLOCKS
+             ? static_cast<double>(d.block_ldlt.matrixL().nestedExpression().nonZeros())
+             : static_cast<double>(d.scalar_ldlt.matrixL().nestedExpression().nonZeros());
 }
 
-Linear_solver::Linear_solver(const Sparse_matrix& lower, bool direct, Cholesky_backend backend, Cholesky_ordering ordering)
-  : m_lower(lower), m_direct(direct), m_cholesky(backend, ordering)
+Linear_solver::Linear_solver(const Sparse_matrix& lower, bool direct, Cholesky_backend backend,
+                             Cholesky_ordering ordering)
+  : m_lower(lower)
+  , m_direct(direct)
+  , m_cholesky(backend, ordering)
 {}
 
 void Linear_solver::set_shift_diagonal(const Eigen::VectorXd& mass, const Eigen::VectorXd& rows)
@@ -354,7 +363,8 @@ bool Linear_solver::prepare()
   return m_diagonal.allFinite() && (m_diagonal.array() > 0.).all();
 }
 
-bool Linear_solver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations, double sigma)
+bool Linear_solver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations,
+                          double sigma)
 {
   if(m_direct)
     return m_cholesky.solve(B, X);
@@ -407,16 +417,17 @@ std::string field_blas_library()
 #if defined(RESY_HAS_CHOLMOD)
   std::vector<std::string> found;
   dl_iterate_phdr(
-    [](dl_phdr_info* info, std::size_t, void* data) {
-      if(info->dlpi_name && *info->dlpi_name) {
-        char resolved[PATH_MAX];
-        const std::string path = realpath(info->dlpi_name, resolved) ? resolved : info->dlpi_name;
-        if(path.find("blas") != std::string::npos || path.find("mkl") != std::string::npos || path.find("blis") != std::string::npos)
-          static_cast<std::vector<std::string>*>(data)->push_back(path);
-      }
-      return 0;
-    },
-    &found);
+      [](dl_phdr_info* info, std::size_t, void* data) {
+        if(info->dlpi_name && *info->dlpi_name) {
+          char resolved[PATH_MAX];
+          const std::string path = realpath(info->dlpi_name, resolved) ? resolved : info->dlpi_name;
+          if(path.find("blas") != std::string::npos || path.find("mkl") != std::string::npos ||
+             path.find("blis") != std::string::npos)
+            static_cast<std::vector<std::string>*>(data)->push_back(path);
+        }
+        return 0;
+      },
+      &found);
   for(const bool blas_only : {true, false})
     for(const std::string& path : found)
       if(path.find("openblas") != std::string::npos && (!blas_only || path.find("lapack") == std::string::npos))

@@ -26,7 +26,8 @@ using Sparse_matrix = Eigen::SparseMatrix<double>;
 struct Block_amd_ordering
 {
   template <typename MatrixType>
-  void operator()(const MatrixType& A, Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, typename MatrixType::StorageIndex>& perm)
+  void operator()(const MatrixType& A,
+                  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, typename MatrixType::StorageIndex>& perm)
   {
     using Index = typename MatrixType::StorageIndex;
     const Index n = static_cast<Index>(A.rows() / 2);
@@ -60,8 +61,9 @@ enum class Cholesky_backend
 /// Which fill-reducing ordering the factorization uses.
 enum class Cholesky_ordering
 {
-  VERTEX_BLOCKS = 0, ///< the unknowns come in pairs (2v, 2v+1): order the vertex graph (METIS with CHOLMOD, AMD otherwise)
-  SCALAR = 1         ///< order the scalar pattern (AMD)
+  VERTEX_BLOCKS =
+      0,     ///< the unknowns come in pairs (2v, 2v+1): order the vertex graph (METIS with CHOLMOD, AMD otherwise)
+  SCALAR = 1 ///< order the scalar pattern (AMD)
 };
 
 /*
@@ -88,7 +90,8 @@ public:
   bool factorize(const Sparse_matrix& lower);
   /// X = A⁻¹ B; false if the solve fails or gives non-finite values
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X);
-  /// whether the last failed factorization ran out of memory or of 32-bit indices (rather than meeting an indefinite pivot)
+  /// whether the last failed factorization ran out of memory or of 32-bit indices (rather than meeting an indefinite
+  /// pivot)
   bool too_large() const;
   /// real numbers stored in the factor (0 before a factorization)
   double factor_entries() const;

@@ -19,7 +19,8 @@ std::array<double, 3> locate_zero_in_face(const Reflection_field& field, std::ui
   std::complex<double> R[3];
   for(int k = 0; k < 3; ++k)
     R[k] = field.vertex_value_in_face(f, k);
-  const double m[3][3] = {{R[0].real(), R[1].real(), R[2].real()}, {R[0].imag(), R[1].imag(), R[2].imag()}, {1., 1., 1.}};
+  const double m[3][3] = {
+      {R[0].real(), R[1].real(), R[2].real()}, {R[0].imag(), R[1].imag(), R[2].imag()}, {1., 1., 1.}};
   auto det3 = [](const double a[3][3]) {
     return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
            a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);

@@ -61,11 +61,20 @@ Field_unknowns number_unknowns(const Field_surface& surface, const Field_constra
 // products stay in range the result is bit for bit the one computed in stored units.
 
 /// a mass (an area) of the stored geometry in the normalized frame
-double normalized_mass(const Field_surface& surface, double mass) { return std::ldexp(mass, -2 * surface.surface().scale_exponent()); }
+double normalized_mass(const Field_surface& surface, double mass)
+{
+  return std::ldexp(mass, -2 * surface.surface().scale_exponent());
+}
 /// a quantity in 1/length² (a soft weight, a shift, an eigenvalue) of the normalized frame in stored units
-double stored_inverse_area(const Field_surface& surface, double x) { return std::ldexp(x, -2 * surface.surface().scale_exponent()); }
+double stored_inverse_area(const Field_surface& surface, double x)
+{
+  return std::ldexp(x, -2 * surface.surface().scale_exponent());
+}
 /// the same from stored units to the normalized frame
-double normalized_inverse_area(const Field_surface& surface, double x) { return std::ldexp(x, 2 * surface.surface().scale_exponent()); }
+double normalized_inverse_area(const Field_surface& surface, double x)
+{
+  return std::ldexp(x, 2 * surface.surface().scale_exponent());
+}
 
 /// ε = field_shift_relative · tr L / tr M, in the normalized frame
 double spectral_shift(const Field_surface& surface, Laplacian_weights weights)
@@ -80,9 +89,9 @@ double spectral_shift(const Field_surface& surface, Laplacian_weights weights)
 }
 
 /// A = L_FF + (μ + ε) M_FF (lower triangle) and b = −L_FC x_C + μ M x*; `mass` = diag M_FF
-void assemble_field_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
-                           const Field_unknowns& u, double shift, Split_system& system, Eigen::VectorXd& mass,
-                           bool with_matrix = true)
+void assemble_field_system(const Field_surface& surface, const Field_options& options,
+                           const Field_constraints& constraints, const Field_unknowns& u, double shift,
+                           Split_system& system, Eigen::VectorXd& mass, bool with_matrix = true)
 {
   const std::size_t V = surface.number_of_vertices();
   std::vector<double> diagonal;
@@ -94,7 +103,8 @@ void assemble_field_system(const Field_surface& surface, const Field_options& op
                       (normalized_inverse_area(surface, constraints.soft_weight[v]) +
                        (u.constrained[surface.vertex_component(v)] ? 0. : shift));
   }
-  assemble_connection_system(surface, options.n, options.weights, u.free, constraints.hard_value, diagonal, system, with_matrix);
+  assemble_connection_system(surface, options.n, options.weights, u.free, constraints.hard_value, diagonal, system,
+                             with_matrix);
   mass.resize(2 * static_cast<Eigen::Index>(u.free.count));
   for(std::uint32_t v = 0; v < V; ++v) {
     const std::uint32_t f = u.free.id[v];
@@ -138,8 +148,8 @@ std::vector<Block_range> eigen_blocks(const Field_unknowns& u, std::vector<std::
 
 /// the eigen-solved components of `x`, scaled so that the mass-weighted mean of |u|² is 1
 /// the geometric gauge (field_gauge.h) of every eigen-solved component of `x`
-void apply_gauge(const Field_surface& surface, int n, const Field_unknowns& u, const std::vector<std::uint32_t>& components,
-                 Eigen::VectorXd& x)
+void apply_gauge(const Field_surface& surface, int n, const Field_unknowns& u,
+                 const std::vector<std::uint32_t>& components, Eigen::VectorXd& x)
 {
   std::vector<std::vector<std::uint32_t>> vertices(u.constrained.size());
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
@@ -195,7 +205,8 @@ Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& s
     report.component_eigenvalues[components[q]] = result.lambdas[q];
     largest = std::max(largest, result.lambdas[q]);
     const double area = 0.5 * mass.segment(ranges[q].begin, ranges[q].size).sum();
-    x.segment(ranges[q].begin, ranges[q].size) = std::sqrt(area) * result.first.segment(ranges[q].begin, ranges[q].size);
+    x.segment(ranges[q].begin, ranges[q].size) =
+        std::sqrt(area) * result.first.segment(ranges[q].begin, ranges[q].size);
   }
   report.eigenvalue = largest;
   report.converged = report.residual < options.tolerance;
@@ -225,7 +236,8 @@ double near_zero_fraction(const Reflection_field& field)
   std::vector<double> largest(surface.number_of_components(), 0.);
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
     if(surface.is_used_vertex(v))
-      largest[surface.vertex_component(v)] = std::max(largest[surface.vertex_component(v)], std::abs(field.representative(v)));
+      largest[surface.vertex_component(v)] =
+          std::max(largest[surface.vertex_component(v)], std::abs(field.representative(v)));
   std::size_t used = 0, small = 0;
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
     if(surface.is_used_vertex(v)) {
@@ -240,8 +252,9 @@ double near_zero_fraction(const Reflection_field& field)
 Error_code check_field_options(const Field_options& options, Error_detail* detail)
 {
   if(options.n < 1 || options.n > Field_options::max_symmetry)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the symmetry order N must be between 1 and " + std::to_string(Field_options::max_symmetry) +
-                  " (got " + std::to_string(options.n) + ")");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the symmetry order N must be between 1 and " + std::to_string(Field_options::max_symmetry) +
+                              " (got " + std::to_string(options.n) + ")");
   if(!(options.tolerance > 0.) || !std::isfinite(options.tolerance))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the tolerance must be positive");
   if(options.max_iterations < 1)
@@ -256,8 +269,9 @@ Error_code check_field_options(const Field_options& options, Error_detail* detai
 }
 
 /// numbering, assembly and factorization (or the Jacobi set-up) into `c`
-Error_code prepare_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
-                          Field_solve_cache& c, Field_report& report, Error_detail* detail)
+Error_code prepare_system(const Field_surface& surface, const Field_options& options,
+                          const Field_constraints& constraints, Field_solve_cache& c, Field_report& report,
+                          Error_detail* detail)
 {
   const auto start = Clock::now();
   const std::size_t factorizations = c.factorizations;
@@ -296,8 +310,9 @@ Error_code prepare_system(const Field_surface& surface, const Field_options& opt
     prepared = c.solver->prepare();
   }
   if(!prepared)
-    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, c.solver->is_direct() ? "the sparse factorization of the connection Laplacian failed"
-                                   : "the connection Laplacian has a non-positive diagonal");
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                          c.solver->is_direct() ? "the sparse factorization of the connection Laplacian failed"
+                                                : "the connection Laplacian has a non-positive diagonal");
   c.factorizations += c.solver->is_direct() && u.free.count > 0;
   report.seconds_factorization = seconds_since(factor_start);
   report.seconds_ordering = c.solver->seconds_ordering();
@@ -309,8 +324,9 @@ Error_code prepare_system(const Field_surface& surface, const Field_options& opt
 
 /// the same matrix with other constraint values: only the right-hand side is assembled again; a
 /// second right-hand side on a matrix that AUTOMATIC solved iteratively makes the factorization pay off
-Error_code reuse_system(const Field_surface& surface, const Field_options& options, const Field_constraints& constraints,
-                        Field_solve_cache& c, Field_report& report, Error_detail* detail)
+Error_code reuse_system(const Field_surface& surface, const Field_options& options,
+                        const Field_constraints& constraints, Field_solve_cache& c, Field_report& report,
+                        Error_detail* detail)
 {
   const auto start = Clock::now();
   Eigen::VectorXd mass;
@@ -324,7 +340,8 @@ Error_code reuse_system(const Field_surface& surface, const Field_options& optio
       c.solver = std::move(direct);
       ++c.factorizations;
     } else if(!direct->factor_too_large())
-      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the sparse factorization of the connection Laplacian failed");
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                            "the sparse factorization of the connection Laplacian failed");
     report.seconds_factorization = seconds_since(factor_start);
     report.seconds_ordering = c.solver->seconds_ordering();
   }
@@ -338,8 +355,9 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   const Field_surface& surface = *surface_pointer;
   Field_solve_cache local;
   Field_solve_cache& c = cache ? *cache : local;
-  const Error_code prepared = c.matches(options, constraints) ? reuse_system(surface, options, constraints, c, report, detail)
-                                                              : prepare_system(surface, options, constraints, c, report, detail);
+  const Error_code prepared = c.matches(options, constraints)
+                                  ? reuse_system(surface, options, constraints, c, report, detail)
+                                  : prepare_system(surface, options, constraints, c, report, detail);
   if(prepared != Error_code::OK) {
     c.valid = false;
     return prepared;
@@ -358,7 +376,8 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * static_cast<Eigen::Index>(nf));
   if(c.any_direct) {
     Eigen::MatrixXd X;
-    if(!solver.solve(c.system.rhs, X, options.linear_tolerance, std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
+    if(!solver.solve(c.system.rhs, X, options.linear_tolerance,
+                     std::max<int>(1000, static_cast<int>(20 * std::sqrt(double(nf)) + 1000)), 0.))
       return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the constrained solve failed");
     x = X.col(0);
     if(options.progress)
@@ -367,7 +386,8 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
   if(!c.eigen_done) {
     Eigen::VectorXd y = Eigen::VectorXd::Zero(x.size());
     c.eigen_report.shift = c.counts.shift;
-    if(const Error_code code = solve_eigen_components(surface, solver, c.mass, c.unknowns, options, y, c.eigen_report, detail);
+    if(const Error_code code =
+           solve_eigen_components(surface, solver, c.mass, c.unknowns, options, y, c.eigen_report, detail);
        code != Error_code::OK)
       return code;
     c.eigen_x = y;

@@ -11,7 +11,6 @@ namespace internal {
 
 namespace {
 
-
 /*
  * The exit of the ray x -> y = x + remaining·v from the counter-clockwise chart triangle q. The
  * decisions are exact orientation tests on the chart coordinates: y is inside when it is left of
@@ -23,8 +22,8 @@ namespace {
  * vanishes on the exit side (well conditioned even for a ray along the side, where intersecting
  * the two lines is not).
  */
-Walk_exit find_exit(const std::array<Point_2d, 3>& q, const std::array<Point_2d, 3>& gradient, const std::array<double, 3>& b,
-                    const Point_2d& x, const Point_2d& v, double remaining, int entry)
+Walk_exit find_exit(const std::array<Point_2d, 3>& q, const std::array<Point_2d, 3>& gradient,
+                    const std::array<double, 3>& b, const Point_2d& x, const Point_2d& v, double remaining, int entry)
 {
   Walk_exit exit;
   const Point_2d y = add_scaled(x, remaining, v);

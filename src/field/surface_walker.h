@@ -27,12 +27,12 @@ struct Walker_position
 /// How a straight move leaves the face of a walker.
 struct Walk_exit
 {
-  int side = -1;                           ///< local side k (edge v_k -> v_{k+1}), −1 if the move ends inside
-  double s = 0.;                           ///< parameter of the crossing along the side
-  double t = 0.;                           ///< distance along the ray to the crossing
+  int side = -1;                               ///< local side k (edge v_k -> v_{k+1}), −1 if the move ends inside
+  double s = 0.;                               ///< parameter of the crossing along the side
+  double t = 0.;                               ///< distance along the ray to the crossing
   std::array<double, 3> on_edge{{0., 0., 0.}}; ///< barycentric coordinates of the crossing
-  Point_2d crossing{{0., 0.}};             ///< the crossing in the chart
-  double travelled = 0.;                   ///< the chart distance to the crossing (at most the move)
+  Point_2d crossing{{0., 0.}};                 ///< the crossing in the chart
+  double travelled = 0.;                       ///< the chart distance to the crossing (at most the move)
 };
 
 /// What a walk ended with.
@@ -59,7 +59,9 @@ class Surface_walker
 {
 public:
   /// `charts` must outlive the walker
-  explicit Surface_walker(const Face_charts& charts) : m_charts(&charts) {}
+  explicit Surface_walker(const Face_charts& charts)
+    : m_charts(&charts)
+  {}
 
   const Face_charts& charts() const { return *m_charts; }
   /// the walker at barycentric coordinates `b` of `face`, not on an entry side
@@ -99,7 +101,10 @@ private:
 
 inline double dot_2(const Point_2d& a, const Point_2d& b) { return a[0] * b[0] + a[1] * b[1]; }
 /// `a + t v`
-inline Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v) { return {a[0] + t * v[0], a[1] + t * v[1]}; }
+inline Point_2d add_scaled(const Point_2d& a, double t, const Point_2d& v)
+{
+  return {a[0] + t * v[0], a[1] + t * v[1]};
+}
 
 /// barycentric coordinates with negative entries set to zero and rescaled to sum 1 (the centroid
 /// when nothing is left)

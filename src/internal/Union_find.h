@@ -15,7 +15,11 @@ namespace internal {
 class Union_find
 {
 public:
-  explicit Union_find(std::size_t n) : m_parent(n) { std::iota(m_parent.begin(), m_parent.end(), 0u); }
+  explicit Union_find(std::size_t n)
+    : m_parent(n)
+  {
+    std::iota(m_parent.begin(), m_parent.end(), 0u);
+  }
 
   std::uint32_t find(std::uint32_t x)
   {

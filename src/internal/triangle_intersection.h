@@ -56,18 +56,12 @@ inline bool intersect(const Simplex& x, const Simplex& y)
   if(x.dimension < y.dimension)
     return intersect(y, x);
   switch(x.dimension * 3 + y.dimension) {
-  case 8:
-    return CGAL::do_intersect(x.triangle, y.triangle);
-  case 7:
-    return CGAL::do_intersect(x.triangle, y.segment);
-  case 6:
-    return x.triangle.has_on(y.point);
-  case 4:
-    return CGAL::do_intersect(x.segment, y.segment);
-  case 3:
-    return x.segment.has_on(y.point);
-  default:
-    return x.point == y.point;
+  case 8: return CGAL::do_intersect(x.triangle, y.triangle);
+  case 7: return CGAL::do_intersect(x.triangle, y.segment);
+  case 6: return x.triangle.has_on(y.point);
+  case 4: return CGAL::do_intersect(x.segment, y.segment);
+  case 3: return x.segment.has_on(y.point);
+  default: return x.point == y.point;
   }
 }
 

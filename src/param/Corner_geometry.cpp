@@ -48,8 +48,8 @@ Error_code check_corner_geometry(const Surface& surface, const Corner_geometry& 
 {
   if(geometry.corners.size() != surface.number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the corner geometry has " + std::to_string(geometry.corners.size()) + " triangles, the surface " +
-                            std::to_string(surface.number_of_faces()));
+                          "the corner geometry has " + std::to_string(geometry.corners.size()) +
+                              " triangles, the surface " + std::to_string(surface.number_of_faces()));
   for(std::uint32_t f = 0; f < geometry.corners.size(); ++f)
     for(const auto& p : geometry.corners[f])
       for(double x : p)
@@ -68,8 +68,8 @@ Error_code check_corner_geometry(const Surface& surface, const Corner_geometry& 
     }
     if(std::abs(length[0] - length[1]) > relative_tolerance * std::max(length[0], length[1]))
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "edge " + std::to_string(e) + " has length " + std::to_string(length[0]) + " in one triangle and " +
-                              std::to_string(length[1]) + " in the other");
+                            "edge " + std::to_string(e) + " has length " + std::to_string(length[0]) +
+                                " in one triangle and " + std::to_string(length[1]) + " in the other");
   }
   return Error_code::OK;
 }
@@ -96,7 +96,8 @@ Param_charts::Param_charts(const Surface& surface, const Corner_geometry& geomet
     face_frame(c, m_frame[2 * f], m_frame[2 * f + 1]);
     for(int k = 0; k < 3; ++k) {
       const Vec3 d = sub(c[k], c[0]);
-      m_corner[3 * f + k] = k == 0 ? Chart_point{0., 0.} : Chart_point{dot(d, m_frame[2 * f]), dot(d, m_frame[2 * f + 1])};
+      m_corner[3 * f + k] =
+          k == 0 ? Chart_point{0., 0.} : Chart_point{dot(d, m_frame[2 * f]), dot(d, m_frame[2 * f + 1])};
     }
     m_area[f] = 0.5 * norm(triangle_normal(c[0], c[1], c[2]));
     for(int k = 0; k < 3; ++k) {

@@ -121,12 +121,14 @@ Error_code check_disks(const Surface& surface, const Cut_graph& cut, Error_detai
       chi[connectivity.face_component(vertex_face[v])] += cut.cut_valence[v] > 1 ? cut.cut_valence[v] : 1;
   for(std::size_t c = 0; c < chi.size(); ++c)
     if(chi[c] != 1)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "component " + std::to_string(c) + " cut open has Euler characteristic " + std::to_string(chi[c]) +
-                              ", not 1 (a disk): a sphere with fewer than two cones cannot be cut to a disk through its cones");
+      return internal::fail(
+          Error_code::ERROR_INVALID_ARGUMENT, detail,
+          "component " + std::to_string(c) + " cut open has Euler characteristic " + std::to_string(chi[c]) +
+              ", not 1 (a disk): a sphere with fewer than two cones cannot be cut to a disk through its cones");
   for(std::uint32_t v : cut.cones)
     if(cut.cut_valence[v] == 0)
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "cone " + std::to_string(v) + " is not on the cut");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "cone " + std::to_string(v) + " is not on the cut");
   return Error_code::OK;
 }
 
@@ -140,13 +142,15 @@ Error_code compute_cut_graph(const Surface& surface, const Face_matchings& m, Cu
   const Soup_connectivity& connectivity = surface.connectivity();
   const std::uint32_t F = static_cast<std::uint32_t>(surface.number_of_faces());
   const std::uint32_t E = static_cast<std::uint32_t>(connectivity.number_of_edges());
-  if(m.number_of_faces() != F || m.number_of_edges() != E || m.number_of_vertices() != surface.number_of_vertices() || m.n < 1)
+  if(m.number_of_faces() != F || m.number_of_edges() != E || m.number_of_vertices() != surface.number_of_vertices() ||
+     m.n < 1)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the face matchings belong to another surface");
   for(std::uint32_t e = 0; e < E; ++e)
     if(connectivity.is_boundary_edge(e))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "the surface has a boundary (edge " + std::to_string(e) +
-                              "); parameterizations of surfaces with boundary (Moebius bands, cylinders) are not supported yet");
+      return internal::fail(
+          Error_code::ERROR_INVALID_ARGUMENT, detail,
+          "the surface has a boundary (edge " + std::to_string(e) +
+              "); parameterizations of surfaces with boundary (Moebius bands, cylinders) are not supported yet");
   const int n = m.n;
   cut.n = n;
   grow_tree(surface, m, cut);
@@ -175,14 +179,16 @@ Error_code compute_cut_graph(const Surface& surface, const Face_matchings& m, Cu
     cut.seam_edges += seam ? 1 : 0;
     const std::uint32_t from = m.edge_from[e], to = m.edge_to[e];
     const Dihedral_element tau =
-      compose(cut.face_relabelling[to], compose(m.matching[e], inverse(cut.face_relabelling[from], n), n), n);
+        compose(cut.face_relabelling[to], compose(m.matching[e], inverse(cut.face_relabelling[from], n), n), n);
     if(tau.l != (seam ? 1 : 0))
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "internal inconsistency: the transition of edge " + std::to_string(e) + " disagrees with the seam");
+                            "internal inconsistency: the transition of edge " + std::to_string(e) +
+                                " disagrees with the seam");
     if(!cut.is_cut[e]) {
       if(tau != Dihedral_element())
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                              "internal inconsistency: uncut edge " + std::to_string(e) + " has a nontrivial transition");
+                              "internal inconsistency: uncut edge " + std::to_string(e) +
+                                  " has a nontrivial transition");
       continue;
     }
     cut.transition[e] = tau;

@@ -130,7 +130,8 @@ double boundary_loop_sum(const Surface& surface, const internal::Param_charts& c
     const std::uint32_t e = connectivity.edge_of_side(side);
     const std::uint32_t v = triangles[f][kv];
     if(connectivity.is_boundary_edge(e)) {
-      const std::uint32_t w = connectivity.side_tail(side) == v ? connectivity.side_head(side) : connectivity.side_tail(side);
+      const std::uint32_t w =
+          connectivity.side_tail(side) == v ? connectivity.side_head(side) : connectivity.side_tail(side);
       if(e == start)
         return x / two_pi;
       out.boundary_loop_of_edge[e] = loop;
@@ -163,8 +164,8 @@ Error_code compute_face_matchings(const Surface& surface, const Corner_geometry&
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the symmetry order must be at least 1");
   if(face_values.size() != surface.number_of_faces())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::to_string(face_values.size()) + " face values for " + std::to_string(surface.number_of_faces()) +
-                            " triangles");
+                          std::to_string(face_values.size()) + " face values for " +
+                              std::to_string(surface.number_of_faces()) + " triangles");
   if(const Error_code code = check_corner_geometry(surface, geometry, 1e-9, detail); code != Error_code::OK)
     return code;
   const internal::Param_charts charts(surface, geometry);
@@ -175,7 +176,8 @@ Error_code compute_face_matchings(const Surface& surface, const Corner_geometry&
   for(std::size_t f = 0; f < F; ++f) {
     const std::complex<double> u = face_values[f];
     if(!std::isfinite(u.real()) || !std::isfinite(u.imag()))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "face " + std::to_string(f) + " has a non-finite field value");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "face " + std::to_string(f) + " has a non-finite field value");
     out.zero_faces += u == std::complex<double>(0., 0.) ? 1 : 0;
     out.face_angle[f] = std::arg(u) / n;
   }
@@ -199,9 +201,11 @@ Error_code compute_face_matchings(const Surface& surface, const Corner_geometry&
     }
   for(std::uint32_t e = 0; e < E; ++e)
     if(surface.connectivity().is_boundary_edge(e) && out.boundary_loop_of_edge[e] == Face_matchings::invalid) {
-      const double x = boundary_loop_sum(surface, charts, e, static_cast<std::uint32_t>(out.boundary_turning.size()), out);
+      const double x =
+          boundary_loop_sum(surface, charts, e, static_cast<std::uint32_t>(out.boundary_turning.size()), out);
       if(!std::isfinite(x))
-        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the boundary loop of edge " + std::to_string(e) + " does not close");
+        return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                              "the boundary loop of edge " + std::to_string(e) + " does not close");
       add_residual(x, out);
       out.boundary_turning.push_back(std::lround(x));
       out.boundary_turning_sum += out.boundary_turning.back();
@@ -214,9 +218,10 @@ Error_code compute_face_matchings(const Surface& surface, const Corner_geometry&
   if(out.numerator_sum + out.boundary_turning_sum != n * out.euler_characteristic)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           "the vertex indices sum to " + std::to_string(out.numerator_sum) + "/" + std::to_string(n) +
-                            " and the boundary turning to " + std::to_string(out.boundary_turning_sum) + "/" + std::to_string(n) +
-                            ", not N chi = " + std::to_string(n * out.euler_characteristic) + "/" + std::to_string(n) +
-                            " (largest rounding residual " + std::to_string(out.max_rounding_residual) + ")");
+                              " and the boundary turning to " + std::to_string(out.boundary_turning_sum) + "/" +
+                              std::to_string(n) + ", not N chi = " + std::to_string(n * out.euler_characteristic) +
+                              "/" + std::to_string(n) + " (largest rounding residual " +
+                              std::to_string(out.max_rounding_residual) + ")");
   return Error_code::OK;
 }
 
@@ -231,7 +236,8 @@ Error_code compute_face_matchings(const Field_surface& surface, const Reflection
   const std::array<double, 3> barycentre{{1. / 3, 1. / 3, 1. / 3}};
   for(std::uint32_t f = 0; f < values.size(); ++f)
     values[f] = field.face_representative(f, barycentre);
-  return compute_face_matchings(surface.surface(), corner_geometry(surface.surface()), field.symmetry(), values, out, detail);
+  return compute_face_matchings(surface.surface(), corner_geometry(surface.surface()), field.symmetry(), values, out,
+                                detail);
 }
 
 } // namespace ReSy

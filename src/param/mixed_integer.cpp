@@ -84,7 +84,8 @@ void Greedy_rounding::mark_implied(std::vector<std::uint8_t>& fixed) const
       fixed[j] = 1;
 }
 
-void Greedy_rounding::round(const std::vector<std::uint8_t>& is_cone, const Rounding_options& options, Rounding_result& result)
+void Greedy_rounding::round(const std::vector<std::uint8_t>& is_cone, const Rounding_options& options,
+                            Rounding_result& result)
 {
   const Eigen::Index p = m_z.size();
   std::vector<std::uint8_t> fixed(static_cast<std::size_t>(p), 0);

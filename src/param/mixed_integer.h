@@ -24,9 +24,9 @@ struct Rounding_options
 struct Rounding_result
 {
   std::size_t steps = 0, retries = 0, failures = 0;
-  std::size_t dependent_rows = 0;   ///< constraint rows implied by the others
+  std::size_t dependent_rows = 0;    ///< constraint rows implied by the others
   std::size_t inconsistent_rows = 0; ///< rows implied by the others but violated
-  double max_fraction = 0.;         ///< of the relaxed constrained solution
+  double max_fraction = 0.;          ///< of the relaxed constrained solution
 };
 
 /*!

@@ -28,7 +28,8 @@ Error_code compute_grid_lines(const Surface& surface, const Corner_geometry& geo
   segments.clear();
   const std::size_t F = surface.number_of_faces();
   if(map.corner_numerator.size() != 3 * F || geometry.corners.size() != F)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map or the geometry does not fit the surface");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the map or the geometry does not fit the surface");
   const std::int64_t unit = std::int64_t(1) << Seamless_map::quantization_bits;
   const int families = map.n == 6 ? 3 : 2;
   for(std::uint32_t f = 0; f < F; ++f)
@@ -65,7 +66,8 @@ Error_code compute_grid_lines(const Surface& surface, const Corner_geometry& geo
               on_level = k;
           }
         if(vertices_on_level == 2 && on_level >= 0) {
-          const std::uint32_t other = surface.connectivity().opposite_side(3 * f + static_cast<std::uint32_t>(on_level));
+          const std::uint32_t other =
+              surface.connectivity().opposite_side(3 * f + static_cast<std::uint32_t>(on_level));
           if(other != Soup_connectivity::invalid && other / 3 < f)
             continue;
         }
@@ -81,7 +83,8 @@ Error_code compute_grid_lines(const Surface& surface, const Corner_geometry& geo
   return Error_code::OK;
 }
 
-Error_code write_param_obj(const std::string& path, const Surface& surface, const Seamless_map& map, Error_detail* detail)
+Error_code write_param_obj(const std::string& path, const Surface& surface, const Seamless_map& map,
+                           Error_detail* detail)
 {
   const std::size_t F = surface.number_of_faces();
   if(map.corner_uv.size() != 3 * F || map.cut.section.size() != F)

@@ -19,7 +19,9 @@ struct Param_spd_solver::Impl
 #endif
 };
 
-Param_spd_solver::Param_spd_solver() : m_impl(new Impl) {}
+Param_spd_solver::Param_spd_solver()
+  : m_impl(new Impl)
+{}
 Param_spd_solver::~Param_spd_solver() = default;
 
 bool Param_spd_solver::factorize(const Eigen::SparseMatrix<double>& matrix)
@@ -28,10 +30,7 @@ bool Param_spd_solver::factorize(const Eigen::SparseMatrix<double>& matrix)
   return m_impl->solver.info() == Eigen::Success;
 }
 
-Eigen::MatrixXd Param_spd_solver::solve(const Eigen::MatrixXd& rhs) const
-{
-  return m_impl->solver.solve(rhs);
-}
+Eigen::MatrixXd Param_spd_solver::solve(const Eigen::MatrixXd& rhs) const { return m_impl->solver.solve(rhs); }
 
 bool Param_spd_solver::uses_cholmod()
 {

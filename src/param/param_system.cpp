@@ -18,7 +18,9 @@ struct Parity_union_find
 {
   std::vector<std::uint32_t> parent;
   std::vector<std::uint8_t> parity;
-  explicit Parity_union_find(std::size_t n) : parent(n), parity(n, 0)
+  explicit Parity_union_find(std::size_t n)
+    : parent(n)
+    , parity(n, 0)
   {
     for(std::size_t i = 0; i < n; ++i)
       parent[i] = static_cast<std::uint32_t>(i);
@@ -61,7 +63,8 @@ struct Fan_step
   std::uint32_t edge;
 };
 
-void fan_steps(const Surface& surface, std::uint32_t v, std::vector<Surface::Oriented_corner>& fan, std::vector<Fan_step>& steps)
+void fan_steps(const Surface& surface, std::uint32_t v, std::vector<Surface::Oriented_corner>& fan,
+               std::vector<Fan_step>& steps)
 {
   bool closed = false;
   surface.oriented_fan(*surface.lifts_begin(v), fan, closed);
@@ -72,13 +75,15 @@ void fan_steps(const Surface& surface, std::uint32_t v, std::vector<Surface::Ori
     const std::uint32_t f = fan[i].corner / 3, k = fan[i].corner % 3;
     const std::uint32_t next_face = fan[(i + 1) % fan.size()].corner / 3;
     // the two sides of f at v: k (v -> v_{k+1}) and k+2 (v_{k+2} -> v)
-    const std::uint32_t sides[2] = {3 * f + (fan[i].reversed ? k : (k + 2) % 3), 3 * f + (fan[i].reversed ? (k + 2) % 3 : k)};
+    const std::uint32_t sides[2] = {3 * f + (fan[i].reversed ? k : (k + 2) % 3),
+                                    3 * f + (fan[i].reversed ? (k + 2) % 3 : k)};
     std::uint32_t edge = Soup_connectivity::invalid;
     for(std::uint32_t side : sides) {
       const std::uint32_t e = connectivity.edge_of_side(side);
       if(e == previous)
         continue;
-      if(connectivity.opposite_side(side) != Soup_connectivity::invalid && connectivity.opposite_side(side) / 3 == next_face) {
+      if(connectivity.opposite_side(side) != Soup_connectivity::invalid &&
+         connectivity.opposite_side(side) / 3 == next_face) {
         edge = e;
         break;
       }
@@ -119,7 +124,8 @@ Error_code build_branches(const Surface& surface, const Face_matchings& m, const
         at[found++] = i;
     if(found != 2)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "internal inconsistency: the fan of vertex " + std::to_string(v) + " does not cross its two cut edges");
+                            "internal inconsistency: the fan of vertex " + std::to_string(v) +
+                                " does not cross its two cut edges");
     const std::uint32_t e1 = steps[at[0]].edge, e2 = steps[at[1]].edge;
     // W1 holds the face before e1 and the face after e2
     const std::uint8_t q1 = m.edge_from[e1] != steps[at[0]].corner / 3 ? 1 : 0;
@@ -177,8 +183,8 @@ void apply_transition(const Param_system& system, const Face_matchings& m, std::
   add_term(expression, system.vertex_blocks + branch, forward ? mat_identity() : mat_neg(M));
 }
 
-Error_code build_param_system(const Surface& surface, const Face_matchings& m, const Cut_graph& cut, Param_system& system,
-                              Error_detail* detail)
+Error_code build_param_system(const Surface& surface, const Face_matchings& m, const Cut_graph& cut,
+                              Param_system& system, Error_detail* detail)
 {
   system = Param_system();
   system.n = m.n;
@@ -220,7 +226,8 @@ Error_code build_param_system(const Surface& surface, const Face_matchings& m, c
     if(!expression.empty()) {
       if(cut.cut_valence[v] == 2 && m.vertex_numerator[v] == 0)
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                              "internal inconsistency: the branch through vertex " + std::to_string(v) + " does not close");
+                              "internal inconsistency: the branch through vertex " + std::to_string(v) +
+                                  " does not close");
       system.closures.push_back(expression);
       system.closure_vertex.push_back(v);
     }

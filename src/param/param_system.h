@@ -47,12 +47,13 @@ struct Expression_term
 struct Param_system
 {
   int n = 0;
-  std::uint32_t vertex_blocks = 0;          ///< blocks 0 .. V-1 are vertex masters
-  std::uint32_t branch_blocks = 0;          ///< blocks V .. V+B-1 are branch translations
-  std::vector<std::uint32_t> edge_branch;   ///< per edge: its branch, or invalid off the cut
-  std::vector<std::uint8_t> edge_parity;    ///< per cut edge: 1 if `edge_from -> edge_to` is the inverse of the branch transition
+  std::uint32_t vertex_blocks = 0;        ///< blocks 0 .. V-1 are vertex masters
+  std::uint32_t branch_blocks = 0;        ///< blocks V .. V+B-1 are branch translations
+  std::vector<std::uint32_t> edge_branch; ///< per edge: its branch, or invalid off the cut
+  std::vector<std::uint8_t>
+      edge_parity; ///< per cut edge: 1 if `edge_from -> edge_to` is the inverse of the branch transition
   std::vector<Dihedral_element> branch_transition; ///< per branch: the linear part (of its root edge, from -> to)
-  std::vector<std::uint32_t> corner_offset; ///< CSR over corners 3f+k into `terms`
+  std::vector<std::uint32_t> corner_offset;        ///< CSR over corners 3f+k into `terms`
   std::vector<Expression_term> terms;
   /// closure rows: each pair of rows (u, v) is a list of terms that must sum to zero
   std::vector<std::vector<Expression_term>> closures;

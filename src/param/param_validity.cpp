@@ -140,7 +140,8 @@ void corners_and_transitions(const Surface& surface, const Face_matchings& m, co
     }
     map.corner_numerator[c] = x;
     const double a = static_cast<double>(x[0]) / unit, b = static_cast<double>(x[1]) / unit;
-    map.corner_uv[c] = m.n == 6 ? std::array<double, 2>{a + 0.5 * b, 0.5 * std::sqrt(3.) * b} : std::array<double, 2>{a, b};
+    map.corner_uv[c] =
+        m.n == 6 ? std::array<double, 2>{a + 0.5 * b, 0.5 * std::sqrt(3.) * b} : std::array<double, 2>{a, b};
   }
   const Soup_connectivity& connectivity = surface.connectivity();
   map.transition.assign(surface.number_of_edges(), Grid_transition());
@@ -152,7 +153,8 @@ void corners_and_transitions(const Surface& surface, const Face_matchings& m, co
     if(map.cut.is_cut[e]) {
       const std::uint32_t b = system.edge_branch[e];
       const Dihedral_element& g = system.branch_transition[b];
-      const Lattice_point t{z[2 * (system.vertex_blocks + b)] / quantization_unit, z[2 * (system.vertex_blocks + b) + 1] / quantization_unit};
+      const Lattice_point t{z[2 * (system.vertex_blocks + b)] / quantization_unit,
+                            z[2 * (system.vertex_blocks + b) + 1] / quantization_unit};
       tr.linear = map.cut.transition[e];
       if(system.edge_parity[e]) {
         const Lattice_point back = mat_apply(lattice_matrix(inverse(g, m.n), m.n), t);
@@ -174,7 +176,8 @@ void corners_and_transitions(const Surface& surface, const Face_matchings& m, co
       const std::uint32_t cg = 3 * g + static_cast<std::uint32_t>(tg[0] == v ? 0 : (tg[1] == v ? 1 : 2));
       const Lattice_point image = mat_apply(L, map.corner_numerator[cf]);
       for(int d = 0; d < 2; ++d)
-        error = std::max<std::int64_t>(error, std::abs(image[d] + tr.translation[d] * quantization_unit - map.corner_numerator[cg][d]));
+        error = std::max<std::int64_t>(
+            error, std::abs(image[d] + tr.translation[d] * quantization_unit - map.corner_numerator[cg][d]));
     }
   }
   map.report.seamless_error = static_cast<double>(error) / unit;
@@ -228,7 +231,8 @@ void triangle_quality(const Surface& surface, const Param_charts& charts, Seamle
   reduced.canonicalize();
   r.uv_area = reduced.get_d();
   r.uv_area_exact = reduced.get_str();
-  r.grid_cells = reduced.get_den() == 1 ? (map.n == 6 ? 2 * reduced.get_num().get_si() : reduced.get_num().get_si()) : -1;
+  r.grid_cells =
+      reduced.get_den() == 1 ? (map.n == 6 ? 2 * reduced.get_num().get_si() : reduced.get_num().get_si()) : -1;
   double mean = 0.;
   for(double a : area)
     mean += a;

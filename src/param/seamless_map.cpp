@@ -30,7 +30,12 @@ constexpr double global_ridge = 1e-12;
 /// relative weight given to integer unknowns that no corner uses (fixed by the constraints alone)
 constexpr double unused_ridge = 1e-6;
 
-enum Kind : std::uint8_t { CONTINUOUS = 0, INTEGER = 1, FIXED = 2 };
+enum Kind : std::uint8_t
+{
+  CONTINUOUS = 0,
+  INTEGER = 1,
+  FIXED = 2
+};
 
 // The least-squares form of the MIQ energy, ‖G z − r‖², 4 rows per face (u, v gradient components).
 void assemble_energy(const Surface& surface, const internal::Param_charts& charts, const Cut_graph& cut,
@@ -82,7 +87,8 @@ void assemble_energy(const Surface& surface, const internal::Param_charts& chart
 // Which unknowns are integers (translations, cone coordinates), fixed (the first cone of a component)
 // or continuous; `anchors` are the masters pinned by a ridge in components without cones.
 void classify_unknowns(const Surface& surface, const Face_matchings& m, const internal::Param_system& system,
-                       std::vector<std::uint8_t>& kind, std::vector<std::uint8_t>& is_cone, std::vector<std::uint32_t>& anchors)
+                       std::vector<std::uint8_t>& kind, std::vector<std::uint8_t>& is_cone,
+                       std::vector<std::uint32_t>& anchors)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   const std::size_t V = system.vertex_blocks;
@@ -120,8 +126,8 @@ void classify_unknowns(const Surface& surface, const Face_matchings& m, const in
 
 struct Partition
 {
-  std::vector<std::uint8_t> kind;   // per unknown
-  std::vector<Eigen::Index> index;  // position among the continuous or the integer unknowns
+  std::vector<std::uint8_t> kind;  // per unknown
+  std::vector<Eigen::Index> index; // position among the continuous or the integer unknowns
   Eigen::Index continuous = 0, integers = 0;
 };
 
@@ -197,7 +203,8 @@ void split_system(const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& r
 }
 
 // the Schur complement of the continuous unknowns: Q = Hss − Hsy Hyy⁻¹ Hys, q = bs − Hsy Hyy⁻¹ by
-void reduce(const Split_system& system, const internal::Param_spd_solver& solver, Eigen::MatrixXd& Q, Eigen::VectorXd& q)
+void reduce(const Split_system& system, const internal::Param_spd_solver& solver, Eigen::MatrixXd& Q,
+            Eigen::VectorXd& q)
 {
   const Eigen::Index p = system.ss.rows();
   q = system.bs - system.ys.transpose() * solver.solve(system.by);
@@ -241,8 +248,8 @@ bool closure_rows(const internal::Param_system& system, const Partition& p, std:
   return true;
 }
 
-double energy_of(const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& r, const Partition& p, const Eigen::VectorXd& y,
-                 const Eigen::VectorXd& s)
+double energy_of(const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& r, const Partition& p,
+                 const Eigen::VectorXd& y, const Eigen::VectorXd& s)
 {
   Eigen::VectorXd z = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.kind.size()));
   for(std::size_t i = 0; i < p.kind.size(); ++i)
@@ -255,8 +262,8 @@ double energy_of(const Eigen::SparseMatrix<double>& G, const Eigen::VectorXd& r,
 
 } // namespace
 
-Error_code compute_seamless_map(const Field_surface& surface, const Reflection_field& field, const Param_options& options,
-                                Seamless_map& map, Error_detail* detail)
+Error_code compute_seamless_map(const Field_surface& surface, const Reflection_field& field,
+                                const Param_options& options, Seamless_map& map, Error_detail* detail)
 {
   map = Seamless_map();
   Face_matchings matchings;
@@ -275,7 +282,8 @@ Error_code check_options(const Face_matchings& m, const Param_options& options, 
 {
   if(m.n != 4 && m.n != 6)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "seamless maps are made for N = 4 (quads) or N = 6 (triangles), not N = " + std::to_string(m.n));
+                          "seamless maps are made for N = 4 (quads) or N = 6 (triangles), not N = " +
+                              std::to_string(m.n));
   if(!(options.scale >= 0.) || !std::isfinite(options.scale))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the scale must be a finite number >= 0");
   if(!(options.batch_threshold > 0. && options.batch_threshold <= 0.5))
@@ -320,7 +328,8 @@ bool quantize(const Partition& p, const Eigen::VectorXd& y, const std::vector<lo
 }
 
 // the largest |row · s| over the closure rows, exact
-long closure_residual(const std::vector<std::vector<std::pair<Eigen::Index, int>>>& integer_rows, const std::vector<long>& s)
+long closure_residual(const std::vector<std::vector<std::pair<Eigen::Index, int>>>& integer_rows,
+                      const std::vector<long>& s)
 {
   long residual = 0;
   for(const auto& row : integer_rows) {
@@ -372,7 +381,8 @@ void round_integers(const Eigen::MatrixXd& Q, const Eigen::VectorXd& q, const st
   for(Eigen::Index j = 0; j < d; ++j) {
     const long w = std::lround(lattice.solution()(j));
     for(Eigen::Index i = 0; i < p; ++i)
-      t[static_cast<std::size_t>(i)] += w * static_cast<long>(basis[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
+      t[static_cast<std::size_t>(i)] +=
+          w * static_cast<long>(basis[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)]);
   }
   const long residual = closure_residual(integer_rows, t);
   if(residual != 0)
@@ -416,13 +426,15 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   std::vector<Eigen::VectorXd> rows;
   std::vector<std::vector<std::pair<Eigen::Index, int>>> integer_rows;
   if(!closure_rows(system, partition, rows, integer_rows))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "internal inconsistency: a closure row involves a continuous unknown");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "internal inconsistency: a closure row involves a continuous unknown");
   report.seconds_setup = seconds_since(start);
 
   auto clock = Clock::now();
   internal::Param_spd_solver solver;
   if(!solver.factorize(split.yy))
-    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the factorization of the reduced energy failed");
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                          "the factorization of the reduced energy failed");
   const double factorization_seconds = seconds_since(clock);
   Eigen::MatrixXd Q;
   Eigen::VectorXd q;
@@ -450,7 +462,8 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
   Eigen::VectorXd y = solver.solve(split.by - split.ys * s_double);
   std::vector<std::int64_t> z;
   if(!quantize(partition, y, s, z))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map is too large to quantize (|uv| > 2^20): lower the scale");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the map is too large to quantize (|uv| > 2^20): lower the scale");
   const auto validity_clock = Clock::now();
   internal::finish_exact_map(surface, charts, m, system, z, map);
   report.seconds_validity = seconds_since(validity_clock);
@@ -467,10 +480,12 @@ Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& g
     assemble_energy(surface, charts, map.cut, system, map.scale, stiffness, G, r);
     split_system(G, r, partition, anchors, split);
     if(!solver.factorize(split.yy))
-      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the factorization of the stiffened energy failed");
+      return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                            "the factorization of the stiffened energy failed");
     y = solver.solve(split.by - split.ys * s_double);
     if(!quantize(partition, y, s, z))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map is too large to quantize (|uv| > 2^20): lower the scale");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "the map is too large to quantize (|uv| > 2^20): lower the scale");
     const Param_report keep = report;
     internal::finish_exact_map(surface, charts, m, system, z, map);
     report.constraint_residual = keep.constraint_residual;

@@ -44,8 +44,8 @@ void polygon_edges(const Polygon_soup& soup, std::vector<Polygon_edge>& edges)
   }
 }
 
-void vertex_valences(const Polygon_soup& soup, const std::vector<Polygon_edge>& edges, std::vector<std::uint32_t>& valence,
-                     std::vector<std::uint8_t>& on_boundary)
+void vertex_valences(const Polygon_soup& soup, const std::vector<Polygon_edge>& edges,
+                     std::vector<std::uint32_t>& valence, std::vector<std::uint8_t>& on_boundary)
 {
   valence.assign(soup.points.size(), 0);
   on_boundary.assign(soup.points.size(), 0);
@@ -106,7 +106,7 @@ Error_code polygon_topology(const Polygon_soup& soup, Topology_report& topology,
   const Soup_connectivity& connectivity = surface->connectivity();
   const std::size_t P = soup.polygons.size();
   std::vector<std::size_t> polygons_in(topology.component_reports.size(), 0), sides_in(polygons_in.size(), 0),
-    degenerate_in(polygons_in.size(), 0);
+      degenerate_in(polygons_in.size(), 0);
   std::size_t sides = 0, degenerate = 0;
   std::uint32_t first_triangle = 0;
   for(std::uint32_t p = 0; p < P; ++p) {
@@ -150,12 +150,14 @@ Error_code describe_polygon_soup(const Polygon_soup& soup, Polygon_soup_report& 
   for(std::size_t v = 0; v < soup.points.size(); ++v)
     for(double x : soup.points[v])
       if(!std::isfinite(x))
-        return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail, "point " + std::to_string(v) + " is not finite");
+        return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail,
+                              "point " + std::to_string(v) + " is not finite");
   std::vector<std::uint8_t> used(soup.points.size(), 0);
   for(std::size_t p = 0; p < soup.polygons.size(); ++p) {
     const auto& polygon = soup.polygons[p];
     if(polygon.size() < 3)
-      return internal::fail(Error_code::ERROR_DEGENERATE_POLYGON, detail, "polygon " + std::to_string(p) + " has fewer than 3 vertices");
+      return internal::fail(Error_code::ERROR_DEGENERATE_POLYGON, detail,
+                            "polygon " + std::to_string(p) + " has fewer than 3 vertices");
     bool repeated = false;
     for(std::size_t k = 0; k < polygon.size(); ++k) {
       if(polygon[k] >= soup.points.size())

@@ -50,7 +50,12 @@ struct Sighting
 // The state of one extraction: pieces, glues, grid points.
 struct Extraction
 {
-  Extraction(const Surface& s, const Corner_geometry& g, const Seamless_map& m) : surface(s), geometry(g), map(m), grid{m.n} {}
+  Extraction(const Surface& s, const Corner_geometry& g, const Seamless_map& m)
+    : surface(s)
+    , geometry(g)
+    , map(m)
+    , grid{m.n}
+  {}
 
   const Surface& surface;
   const Corner_geometry& geometry;
@@ -75,7 +80,8 @@ struct Extraction
   std::uint32_t find_piece(std::uint32_t f, const Cell& c) const
   {
     const auto first = pieces.begin() + face_begin[f], last = pieces.begin() + face_begin[f + 1];
-    const auto it = std::lower_bound(first, last, c, [](const Piece& p, const Cell& x) { return cell_less(p.cell, x); });
+    const auto it =
+        std::lower_bound(first, last, c, [](const Piece& p, const Cell& x) { return cell_less(p.cell, x); });
     return it != last && it->cell == c ? static_cast<std::uint32_t>(it - pieces.begin()) : none;
   }
 };
@@ -87,8 +93,10 @@ double candidate_cells(const Surface& surface, const Seamless_map& map)
   for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
     double cells = map.n == 4 ? 1. : 2.;
     for(int d = 0; d < 2; ++d) {
-      const std::int64_t a = std::min({map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
-      const std::int64_t b = std::max({map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
+      const std::int64_t a = std::min(
+          {map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
+      const std::int64_t b = std::max(
+          {map.corner_numerator[3 * f][d], map.corner_numerator[3 * f + 1][d], map.corner_numerator[3 * f + 2][d]});
       cells *= static_cast<double>(floor_div(b + lattice_unit - 1, lattice_unit) - floor_div(a, lattice_unit));
     }
     total += cells;
@@ -162,7 +170,8 @@ void glue_pieces(Extraction& x)
         if(!segment_meets_open_cell(x.grid, x.pieces[p].cell, a, b))
           continue;
         Labels perm;
-        const std::uint32_t q = carry_labels(x.grid, T, x.pieces[p].cell, perm) ? x.find_piece(g, T.apply(x.grid, x.pieces[p].cell)) : none;
+        const std::uint32_t q =
+            carry_labels(x.grid, T, x.pieces[p].cell, perm) ? x.find_piece(g, T.apply(x.grid, x.pieces[p].cell)) : none;
         if(q == none) {
           ++x.missing_images;
           continue;
@@ -260,7 +269,8 @@ struct Assembly_faults
 };
 
 // 3. classes of glued pieces are the polygons; labels carried from the first piece of each class
-void assemble_polygons(const Extraction& x, Polygon_soup& out, Assembly_faults& faults, std::vector<Vec3>& reference_normal)
+void assemble_polygons(const Extraction& x, Polygon_soup& out, Assembly_faults& faults,
+                       std::vector<Vec3>& reference_normal)
 {
   const std::size_t P = x.pieces.size();
   std::vector<std::uint32_t> begin(P + 1, 0), order;
@@ -369,13 +379,16 @@ void find_cones(const Surface& surface, const Seamless_map& map, std::vector<Gri
 std::string count_text(std::size_t count, const char* what) { return std::to_string(count) + " " + what; }
 
 // the refusals before extraction
-Error_code check_input(const Surface& surface, const Corner_geometry& geometry, const Seamless_map& map, Map_validity& validity,
-                       Error_detail* detail)
+Error_code check_input(const Surface& surface, const Corner_geometry& geometry, const Seamless_map& map,
+                       Map_validity& validity, Error_detail* detail)
 {
   if(map.n != 4 && map.n != 6)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "grid meshes are extracted for N = 4 (quads) or N = 6 (triangles), not N = " + std::to_string(map.n));
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "grid meshes are extracted for N = 4 (quads) or N = 6 (triangles), not N = " +
+                              std::to_string(map.n));
   if(!map_fits(surface, map) || geometry.corners.size() != surface.number_of_faces())
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map or the corner geometry does not fit the surface");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the map or the corner geometry does not fit the surface");
   if(const Error_code e = surface.check(Surface_requirements::manifold(), detail); e != Error_code::OK)
     return e;
   for(const auto& x : map.corner_numerator)
@@ -384,15 +397,18 @@ Error_code check_input(const Surface& surface, const Corner_geometry& geometry, 
   validity = check_map(surface, map);
   if(validity.flipped > 0 || validity.degenerate > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the map has " + count_text(validity.flipped, "flipped and ") + count_text(validity.degenerate, "degenerate") +
-                            " uv triangles: extraction needs a flip-free map (v1 does not repair fold-overs)");
+                          "the map has " + count_text(validity.flipped, "flipped and ") +
+                              count_text(validity.degenerate, "degenerate") +
+                              " uv triangles: extraction needs a flip-free map (v1 does not repair fold-overs)");
   if(validity.inexact_edges > 0 || validity.wrong_handedness > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the map is not seamless: the transition fails on " + count_text(validity.inexact_edges, "edges") + " and has the wrong handedness on " +
-                            count_text(validity.wrong_handedness, "edges"));
+                          "the map is not seamless: the transition fails on " +
+                              count_text(validity.inexact_edges, "edges") + " and has the wrong handedness on " +
+                              count_text(validity.wrong_handedness, "edges"));
   if(validity.unaligned_boundary > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          count_text(validity.unaligned_boundary, "boundary edges") + " lie on no grid line: a boundary is kept only by a boundary-aligned map");
+                          count_text(validity.unaligned_boundary, "boundary edges") +
+                              " lie on no grid line: a boundary is kept only by a boundary-aligned map");
   return Error_code::OK;
 }
 
@@ -413,13 +429,13 @@ std::size_t count_inverted(const Polygon_soup& out, const std::vector<Vec3>& ref
 
 bool same_topology(const Topology_report& a, const Topology_report& b)
 {
-  return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable && a.components == b.components &&
-         a.boundary_loops == b.boundary_loops;
+  return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable &&
+         a.components == b.components && a.boundary_loops == b.boundary_loops;
 }
 
 // the checks of the result (refusal messages), and the report entries they give
-Error_code check_output(const Surface& surface, const Polygon_soup& out, const Grid_mesh_options& options, Grid_mesh_report& report,
-                        Error_detail* detail)
+Error_code check_output(const Surface& surface, const Polygon_soup& out, const Grid_mesh_options& options,
+                        Grid_mesh_report& report, Error_detail* detail)
 {
   if(const Error_code e = describe_polygon_soup(out, report.output, detail); e != Error_code::OK)
     return e;
@@ -433,26 +449,30 @@ Error_code check_output(const Surface& surface, const Polygon_soup& out, const G
   const bool closed = input.boundary_loops == 0;
   std::string problem;
   if(r.nonmanifold_edges > 0 || r.topology.nonmanifold_vertices > 0)
-    problem = count_text(r.nonmanifold_edges, "non-manifold edges and ") + count_text(r.topology.nonmanifold_vertices, "non-manifold vertices");
+    problem = count_text(r.nonmanifold_edges, "non-manifold edges and ") +
+              count_text(r.topology.nonmanifold_vertices, "non-manifold vertices");
   else if(closed && r.boundary_edges > 0)
     problem = count_text(r.boundary_edges, "boundary edges") + " on a closed surface";
   else if(report.expected_faces >= 0 && static_cast<long>(r.faces) != report.expected_faces)
     problem = std::to_string(r.faces) + " cells where the uv area promises " + report.expected_faces_exact;
   else if(options.check_topology && !report.topology_preserved)
     problem = "Euler characteristic " + std::to_string(r.topology.euler_characteristic) + " (input " +
-              std::to_string(input.euler_characteristic) + "), " + std::to_string(r.topology.components) + " components, " +
-              std::to_string(r.topology.boundary_loops) + " boundary loops";
+              std::to_string(input.euler_characteristic) + "), " + std::to_string(r.topology.components) +
+              " components, " + std::to_string(r.topology.boundary_loops) + " boundary loops";
   if(!problem.empty())
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the extracted grid mesh is not valid (" + problem +
-                            "): the grid is too coarse for the mesh (where a tube is less than about two cells around, two grid "
-                            "edges join the same two grid points) or the map winds; a finer grid may do");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "the extracted grid mesh is not valid (" + problem +
+            "): the grid is too coarse for the mesh (where a tube is less than about two cells around, two grid "
+            "edges join the same two grid points) or the map winds; a finer grid may do");
   return Error_code::OK;
 }
 
 } // namespace
 
 Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geometry, const Seamless_map& map,
-                             const Grid_mesh_options& options, Polygon_soup& output, Grid_mesh_report& report, Error_detail* detail)
+                             const Grid_mesh_options& options, Polygon_soup& output, Grid_mesh_report& report,
+                             Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
   output = Polygon_soup();
@@ -465,10 +485,12 @@ Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geom
   const double cells = static_cast<double>(validity.orientation_sum) /
                        (static_cast<double>(lattice_unit) * static_cast<double>(lattice_unit) * (map.n == 4 ? 2. : 1.));
   const double candidates = candidate_cells(surface, map);
-  if(cells > static_cast<double>(options.max_faces) || candidates > 16. * static_cast<double>(options.max_faces + surface.number_of_faces()))
+  if(cells > static_cast<double>(options.max_faces) ||
+     candidates > 16. * static_cast<double>(options.max_faces + surface.number_of_faces()))
     return internal::fail(Error_code::ERROR_SIZE_LIMIT, detail,
-                          "the grid has " + report.expected_faces_exact + " cells (" + std::to_string(static_cast<long long>(candidates)) +
-                            " to test) beyond the limit of " + std::to_string(options.max_faces) + ": lower the scale");
+                          "the grid has " + report.expected_faces_exact + " cells (" +
+                              std::to_string(static_cast<long long>(candidates)) + " to test) beyond the limit of " +
+                              std::to_string(options.max_faces) + ": lower the scale");
   Extraction x(surface, geometry, map);
   enumerate_pieces(x);
   glue_pieces(x);
@@ -485,8 +507,10 @@ Error_code extract_grid_mesh(const Surface& surface, const Corner_geometry& geom
   if(x.missing_images > 0 || faults.twisted > 0 || faults.conflicting > 0 || faults.incomplete > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                           "the grid cells do not close up (" + count_text(x.missing_images, "unmatched sides, ") +
-                            count_text(faults.twisted, "twisted gluings, ") + count_text(faults.conflicting, "conflicting corners, ") +
-                            count_text(faults.incomplete, "incomplete cells") + "): the grid is too coarse for the mesh or the map winds");
+                              count_text(faults.twisted, "twisted gluings, ") +
+                              count_text(faults.conflicting, "conflicting corners, ") +
+                              count_text(faults.incomplete, "incomplete cells") +
+                              "): the grid is too coarse for the mesh or the map winds");
   soup.points = std::move(x.points);
   if(const Error_code e = check_output(surface, soup, options, report, detail); e != Error_code::OK)
     return e;

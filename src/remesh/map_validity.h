@@ -36,13 +36,13 @@ inline std::uint32_t corner_at(const Surface& surface, std::uint32_t f, std::uin
 /// What `check_map()` found, exactly.
 struct Map_validity
 {
-  std::size_t flipped = 0;             ///< uv triangles of negative orientation in the section order
-  std::size_t degenerate = 0;          ///< of zero orientation
-  std::size_t inexact_edges = 0;       ///< interior edges where the transition does not map the corner values
-  std::size_t wrong_handedness = 0;    ///< interior edges with det L = −1 off the section's seam or +1 on it
-  std::size_t unaligned_boundary = 0;  ///< boundary edges that lie on no grid line
+  std::size_t flipped = 0;            ///< uv triangles of negative orientation in the section order
+  std::size_t degenerate = 0;         ///< of zero orientation
+  std::size_t inexact_edges = 0;      ///< interior edges where the transition does not map the corner values
+  std::size_t wrong_handedness = 0;   ///< interior edges with det L = −1 off the section's seam or +1 on it
+  std::size_t unaligned_boundary = 0; ///< boundary edges that lie on no grid line
   std::size_t boundary_edges = 0;
-  Int128 orientation_sum = 0;          ///< Σ orient (twice the uv area in units of 2^-40)
+  Int128 orientation_sum = 0; ///< Σ orient (twice the uv area in units of 2^-40)
 };
 
 /// the exact checks of a map before extraction (sizes must fit: see `map_fits()`)

@@ -15,8 +15,8 @@ namespace internal {
 struct Polygon_edge
 {
   std::uint32_t a = 0, b = 0;
-  std::uint32_t sides = 0;      ///< polygon sides on it
-  bool seam_as_stored = false;  ///< two sides traversing it in the same direction
+  std::uint32_t sides = 0;     ///< polygon sides on it
+  bool seam_as_stored = false; ///< two sides traversing it in the same direction
 };
 
 /// the edges of `soup`, sorted by (a, b); sides with equal ends are skipped
@@ -24,8 +24,8 @@ struct Polygon_edge
 void polygon_edges(const Polygon_soup& soup, std::vector<Polygon_edge>& edges);
 
 /// per point: the number of edges at it, and whether one of them is a boundary edge (one side)
-void vertex_valences(const Polygon_soup& soup, const std::vector<Polygon_edge>& edges, std::vector<std::uint32_t>& valence,
-                     std::vector<std::uint8_t>& on_boundary);
+void vertex_valences(const Polygon_soup& soup, const std::vector<Polygon_edge>& edges,
+                     std::vector<std::uint32_t>& valence, std::vector<std::uint8_t>& on_boundary);
 
 } // namespace internal
 } // namespace ReSy

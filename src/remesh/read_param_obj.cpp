@@ -62,7 +62,9 @@ bool parse_header(const std::string& line, Param_obj& obj)
 
 struct Reader
 {
-  explicit Reader(Param_obj& o) : obj(o) {}
+  explicit Reader(Param_obj& o)
+    : obj(o)
+  {}
 
   Param_obj& obj;
   bool header = false;
@@ -142,18 +144,21 @@ Error_code read_param_obj(const std::string& path, Param_obj& obj, Error_detail*
       return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, problem, line);
   }
   if(!reader.header)
-    return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail, "no '# resy param:' header: not written by resy param");
+    return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail,
+                          "no '# resy param:' header: not written by resy param");
   const std::size_t F = obj.soup.triangles.size();
   if(reader.section_bits.size() != F)
     return internal::fail(Error_code::ERROR_MALFORMED_FILE, detail,
-                          std::to_string(reader.section_bits.size()) + " section bits for " + std::to_string(F) + " faces");
+                          std::to_string(reader.section_bits.size()) + " section bits for " + std::to_string(F) +
+                              " faces");
   obj.section = Section(F);
   obj.corner_uv.resize(3 * F);
   for(std::uint32_t f = 0; f < F; ++f) {
     obj.section.set_reversed(f, reader.section_bits[f] != 0);
     for(int k = 0; k < 3; ++k) {
       if(obj.soup.triangles[f][k] >= obj.soup.points.size() || reader.uv_index[f][k] >= reader.uv.size())
-        return internal::fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail, "face " + std::to_string(f) + " refers to a missing v or vt");
+        return internal::fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail,
+                              "face " + std::to_string(f) + " refers to a missing v or vt");
       obj.corner_uv[3 * f + k] = reader.uv[reader.uv_index[f][k]];
     }
   }

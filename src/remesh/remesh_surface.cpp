@@ -30,16 +30,18 @@ Error_code remesh_surface(const Field_surface& surface, const Reflection_field& 
   clock = Clock::now();
   const Surface& base = surface.surface();
   const Corner_geometry geometry = corner_geometry(base);
-  if(const Error_code e = compute_seamless_map(base, geometry, matchings, options.param, map, detail); e != Error_code::OK)
+  if(const Error_code e = compute_seamless_map(base, geometry, matchings, options.param, map, detail);
+     e != Error_code::OK)
     return e;
   report.seconds_map = seconds_since(clock);
   if(!map.is_seamless())
     return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
                           "the rounding did not reach an exactly seamless map (constraint residual " +
-                            std::to_string(map.report.constraint_residual) + ")");
+                              std::to_string(map.report.constraint_residual) + ")");
   report.target_edge_length = map.scale > 0. ? 1. / map.scale : 0.;
   clock = Clock::now();
-  if(const Error_code e = extract_grid_mesh(base, geometry, map, options.extraction, output, report.mesh, detail); e != Error_code::OK)
+  if(const Error_code e = extract_grid_mesh(base, geometry, map, options.extraction, output, report.mesh, detail);
+     e != Error_code::OK)
     return e;
   report.seconds_extraction = seconds_since(clock);
   if(options.measure_distance) {
@@ -49,7 +51,8 @@ Error_code remesh_surface(const Field_surface& surface, const Reflection_field& 
       distance.spacing = report.target_edge_length / 8.;
     Triangle_soup star;
     star_subdivision(output, star);
-    if(const Error_code e = one_sided_hausdorff_distance(star, base.soup(), distance, report.distance, detail); e != Error_code::OK)
+    if(const Error_code e = one_sided_hausdorff_distance(star, base.soup(), distance, report.distance, detail);
+       e != Error_code::OK)
       return e;
     report.seconds_distance = seconds_since(clock);
   }

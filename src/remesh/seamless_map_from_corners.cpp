@@ -65,14 +65,17 @@ bool find_transition(int n, int l, const Lattice_point& f1, const Lattice_point&
 } // namespace
 
 Error_code seamless_map_from_corners(const Surface& surface, int n, double scale, const Section& section,
-                                     const std::vector<std::array<double, 2>>& corner_uv, Seamless_map& map, Error_detail* detail)
+                                     const std::vector<std::array<double, 2>>& corner_uv, Seamless_map& map,
+                                     Error_detail* detail)
 {
   map = Seamless_map();
   const std::size_t F = surface.number_of_faces();
   if(n != 4 && n != 6)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "maps are read back for N = 4 or N = 6, not N = " + std::to_string(n));
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "maps are read back for N = 4 or N = 6, not N = " + std::to_string(n));
   if(corner_uv.size() != 3 * F || section.size() != F)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the corner values or the section do not fit the surface");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the corner values or the section do not fit the surface");
   if(const Error_code e = surface.check(Surface_requirements::manifold(), detail); e != Error_code::OK)
     return e;
   map.n = map.cut.n = n;
@@ -85,7 +88,8 @@ Error_code seamless_map_from_corners(const Surface& surface, int n, double scale
     off_grid += !lattice_numerators(n, corner_uv[c], map.corner_numerator[c]);
   if(off_grid > 0)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::to_string(off_grid) + " corner values are not exact multiples of 2^-20 in lattice coordinates");
+                          std::to_string(off_grid) +
+                              " corner values are not exact multiples of 2^-20 in lattice coordinates");
   const Soup_connectivity& connectivity = surface.connectivity();
   map.transition.assign(connectivity.number_of_edges(), Grid_transition());
   std::size_t missing = 0;
@@ -111,14 +115,17 @@ Error_code seamless_map_from_corners(const Surface& surface, int n, double scale
   r.degenerate_triangles = validity.degenerate;
   long cells = -1, lattice_area = -1;
   r.uv_area_exact = expected_cells(4, validity.orientation_sum, lattice_area); // the lattice area, in lattice units
-  r.uv_area = static_cast<double>(validity.orientation_sum) / (2. * static_cast<double>(lattice_unit) * static_cast<double>(lattice_unit));
+  r.uv_area = static_cast<double>(validity.orientation_sum) /
+              (2. * static_cast<double>(lattice_unit) * static_cast<double>(lattice_unit));
   expected_cells(n, validity.orientation_sum, cells);
   r.grid_cells = cells;
   r.seamless_error = missing > 0 ? 1. : 0.;
   r.constraint_residual = missing > 0 ? 1 : 0;
   if(missing > 0)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::to_string(missing) + " edges have no exact transition between their two triangles' values: the map is not seamless");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        std::to_string(missing) +
+            " edges have no exact transition between their two triangles' values: the map is not seamless");
   return Error_code::OK;
 }
 

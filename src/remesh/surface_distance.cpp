@@ -29,13 +29,15 @@ Kernel::Point_3 point(const Point_3d& p) { return {p[0], p[1], p[2]}; }
 
 } // namespace
 
-Error_code one_sided_hausdorff_distance(const Triangle_soup& from, const Triangle_soup& to, const Surface_distance_options& options,
-                                        Surface_distance_report& report, Error_detail* detail)
+Error_code one_sided_hausdorff_distance(const Triangle_soup& from, const Triangle_soup& to,
+                                        const Surface_distance_options& options, Surface_distance_report& report,
+                                        Error_detail* detail)
 {
   const auto start = std::chrono::steady_clock::now();
   report = Surface_distance_report();
   if(!(options.spacing >= 0.) || !std::isfinite(options.spacing))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the sample spacing must be a finite number >= 0");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the sample spacing must be a finite number >= 0");
   Triangles targets;
   for(const auto& t : to.triangles)
     if(is_proper(t)) {
@@ -64,10 +66,13 @@ Error_code one_sided_hausdorff_distance(const Triangle_soup& from, const Triangl
     const double longest = std::max({internal::distance(a, b), internal::distance(b, c), internal::distance(c, a)});
     // k subdivisions per side: neighbouring samples at most longest / k apart
     std::size_t k = static_cast<std::size_t>(std::ceil(longest / report.spacing));
-    k = std::max<std::size_t>(1, std::min(k, static_cast<std::size_t>(std::sqrt(2. * static_cast<double>(options.max_samples_per_triangle)))));
+    k = std::max<std::size_t>(
+        1,
+        std::min(k, static_cast<std::size_t>(std::sqrt(2. * static_cast<double>(options.max_samples_per_triangle)))));
     for(std::size_t i = 0; i <= k; ++i)
       for(std::size_t j = 0; i + j <= k; ++j) {
-        const double u = static_cast<double>(i) / static_cast<double>(k), v = static_cast<double>(j) / static_cast<double>(k);
+        const double u = static_cast<double>(i) / static_cast<double>(k),
+                     v = static_cast<double>(j) / static_cast<double>(k);
         Point_3d p;
         for(int d = 0; d < 3; ++d)
           p[d] = (1. - u - v) * a[d] + u * b[d] + v * c[d];

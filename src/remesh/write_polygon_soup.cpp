@@ -17,15 +17,18 @@ namespace {
 class Text
 {
 public:
-  explicit Text(int precision) : m_precision(std::min(precision, 17)) {}
+  explicit Text(int precision)
+    : m_precision(std::min(precision, 17))
+  {}
   void put(const char* s) { m_text += s; }
   void put(const std::string& s) { m_text += s; }
   void put(char c) { m_text += c; }
   void put_double(double x)
   {
     char buffer[64];
-    const auto r = m_precision <= 0 ? std::to_chars(buffer, buffer + sizeof buffer, x)
-                                    : std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, m_precision);
+    const auto r = m_precision <= 0
+                       ? std::to_chars(buffer, buffer + sizeof buffer, x)
+                       : std::to_chars(buffer, buffer + sizeof buffer, x, std::chars_format::general, m_precision);
     m_text.append(buffer, r.ptr);
   }
   void put_unsigned(std::uint64_t x)
@@ -115,7 +118,8 @@ void format(Text& out, const Polygon_soup& soup, Mesh_format format, bool binary
 
 } // namespace
 
-Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup, const Write_options& options, Error_detail* detail)
+Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup, const Write_options& options,
+                              Error_detail* detail)
 {
   const Mesh_format mesh_format = format_from_extension(path);
   if(mesh_format != Mesh_format::OFF && mesh_format != Mesh_format::OBJ && mesh_format != Mesh_format::PLY_ASCII)
@@ -123,11 +127,13 @@ Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup,
   for(std::size_t v = 0; v < soup.points.size(); ++v)
     for(double x : soup.points[v])
       if(!std::isfinite(x))
-        return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail, "point " + std::to_string(v) + " is not finite");
+        return internal::fail(Error_code::ERROR_NON_FINITE_COORDINATE, detail,
+                              "point " + std::to_string(v) + " is not finite");
   for(std::size_t p = 0; p < soup.polygons.size(); ++p) {
     if(soup.polygons[p].size() < 3 || soup.polygons[p].size() > 255)
       return internal::fail(Error_code::ERROR_DEGENERATE_POLYGON, detail,
-                            "polygon " + std::to_string(p) + " has " + std::to_string(soup.polygons[p].size()) + " vertices");
+                            "polygon " + std::to_string(p) + " has " + std::to_string(soup.polygons[p].size()) +
+                                " vertices");
     for(std::uint32_t v : soup.polygons[p])
       if(v >= soup.points.size())
         return internal::fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail,

@@ -83,7 +83,8 @@ Camera fit_camera(const Triangle_soup& soup, int width, int height, const View_o
   // surface's normalized points; every computation below is in these units.
   double largest = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   if(!(largest > 0.) || !std::isfinite(largest))
-    largest = std::max({std::abs(lo[0]), std::abs(lo[1]), std::abs(lo[2]), std::abs(hi[0]), std::abs(hi[1]), std::abs(hi[2])});
+    largest = std::max(
+        {std::abs(lo[0]), std::abs(lo[1]), std::abs(lo[2]), std::abs(hi[0]), std::abs(hi[1]), std::abs(hi[2])});
   camera.unit_exponent = largest > 0. && std::isfinite(largest) ? std::ilogb(largest) : 0;
   lo = camera.to_camera_units(lo);
   hi = camera.to_camera_units(hi);

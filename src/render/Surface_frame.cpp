@@ -73,7 +73,7 @@ struct Projected_points
 {
   std::vector<Camera::Projection> projected;
   std::vector<std::array<std::int64_t, 2>> fixed;
-  std::vector<float> key_value; ///< depth (orthographic) or 1/depth (perspective)
+  std::vector<float> key_value;  ///< depth (orthographic) or 1/depth (perspective)
   std::vector<std::uint8_t> bad; ///< projects to infinity, too far out, or behind the eye
 };
 
@@ -105,8 +105,8 @@ Projected_points project_points(const Triangle_soup& soup, const Camera& camera,
 
 /// Rasterizes triangle `f` (three distinct vertices `v`) into the rows [y_lo, y_hi] of `keys`,
 /// keeping the smallest key per sample.
-void rasterize_triangle(std::uint32_t f, std::array<std::uint32_t, 3> v, const Projected_points& points, int y_lo, int y_hi,
-                        int W, bool ortho, std::uint64_t* keys)
+void rasterize_triangle(std::uint32_t f, std::array<std::uint32_t, 3> v, const Projected_points& points, int y_lo,
+                        int y_hi, int W, bool ortho, std::uint64_t* keys)
 {
   // Canonical vertex order: the raster must not depend on the stored order.
   std::sort(v.begin(), v.end());
@@ -160,7 +160,8 @@ void rasterize_triangle(std::uint32_t f, std::array<std::uint32_t, 3> v, const P
       const double l0 = static_cast<double>(w0) * inv_area, l1 = static_cast<double>(w1) * inv_area,
                    l2 = static_cast<double>(w2) * inv_area;
       const float value = static_cast<float>(l0 * q0 + l1 * q1 + l2 * q2);
-      const std::uint32_t depth_key = ortho ? float_bits(std::max(value, 0.f)) : 0xffffffffu - float_bits(std::max(value, 0.f));
+      const std::uint32_t depth_key =
+          ortho ? float_bits(std::max(value, 0.f)) : 0xffffffffu - float_bits(std::max(value, 0.f));
       const std::uint64_t key = (static_cast<std::uint64_t>(depth_key) << 32) | f;
       if(key < row[i])
         row[i] = key;

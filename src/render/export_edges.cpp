@@ -16,10 +16,10 @@ std::vector<std::uint32_t> select_edges(const Surface& surface, const Section& s
   std::vector<std::uint32_t> edges;
   for(std::uint32_t e = 0; e < connectivity.number_of_edges(); ++e) {
     const std::uint32_t degree = connectivity.edge_degree(e);
-    const bool selected = kind == Edge_class::BOUNDARY ? degree == 1
+    const bool selected = kind == Edge_class::BOUNDARY       ? degree == 1
                           : kind == Edge_class::NON_MANIFOLD ? degree >= 3
                                                              : section.size() == connectivity.number_of_faces() &&
-                                                                 section.is_seam_edge(connectivity, e);
+                                                                   section.is_seam_edge(connectivity, e);
     if(selected)
       edges.push_back(e);
   }
@@ -28,7 +28,8 @@ std::vector<std::uint32_t> select_edges(const Surface& surface, const Section& s
 
 namespace internal {
 
-std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes, const std::vector<std::array<std::uint32_t, 2>>& segments)
+std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes,
+                                                       const std::vector<std::array<std::uint32_t, 2>>& segments)
 {
   std::vector<std::uint32_t> offset(nodes + 1, 0), incident(2 * segments.size());
   for(const auto& s : segments) {
@@ -88,7 +89,8 @@ std::vector<Vertex_chain> chain_edges(const Surface& surface, const std::vector<
   return internal::chain_segments(connectivity.soup().points.size(), segments);
 }
 
-Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups, bool segments)
+Error_code write_edges_obj(const std::string& path, const Surface& surface, const std::vector<Edge_group>& groups,
+                           bool segments)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   for(const auto& g : groups)

@@ -54,10 +54,16 @@ struct Surface_tracer::Walk
 {
   internal::Face_charts charts;
   internal::Surface_walker walker;
-  explicit Walk(const Surface& surface) : charts(surface), walker(charts) {}
+  explicit Walk(const Surface& surface)
+    : charts(surface)
+    , walker(charts)
+  {}
 };
 
-Surface_tracer::Surface_tracer(const Surface& surface) : m_surface(&surface), m_walk(std::make_unique<const Walk>(surface)) {}
+Surface_tracer::Surface_tracer(const Surface& surface)
+  : m_surface(&surface)
+  , m_walk(std::make_unique<const Walk>(surface))
+{}
 Surface_tracer::~Surface_tracer() = default;
 Surface_tracer::Surface_tracer(Surface_tracer&&) noexcept = default;
 Surface_tracer& Surface_tracer::operator=(Surface_tracer&&) noexcept = default;
@@ -104,9 +110,14 @@ struct Line_sample
 class Streamline_placer
 {
 public:
-  Streamline_placer(const Surface_renderer& renderer, const Tangent_directions& field, const Screen_streamline_options& options)
-    : m_renderer(renderer), m_field(field), m_tracer(renderer.surface()), m_options(options),
-      m_camera(renderer.frame().camera), m_s(renderer.supersampling())
+  Streamline_placer(const Surface_renderer& renderer, const Tangent_directions& field,
+                    const Screen_streamline_options& options)
+    : m_renderer(renderer)
+    , m_field(field)
+    , m_tracer(renderer.surface())
+    , m_options(options)
+    , m_camera(renderer.frame().camera)
+    , m_s(renderer.supersampling())
   {
     m_separation = std::max(options.separation, 1.);
     m_step = options.step > 0. ? options.step : m_separation / 5.;
@@ -134,7 +145,8 @@ public:
         const std::uint32_t parent = queue.front();
         queue.pop_front();
         const std::vector<std::uint32_t> ids = m_line_samples[parent]; // copied: try_line() appends lines
-        const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(m_separation / (2. * m_step))));
+        const std::size_t every =
+            std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(m_separation / (2. * m_step))));
         for(std::size_t k = 0; k < ids.size(); k += every) {
           const Line_sample s = m_samples[ids[k]];
           for(const double side : {1., -1.}) {
@@ -206,7 +218,8 @@ private:
 
   std::size_t cell_of(double x, double y) const
   {
-    const int i = std::clamp(static_cast<int>(x / m_cell), 0, m_columns - 1), j = std::clamp(static_cast<int>(y / m_cell), 0, m_rows - 1);
+    const int i = std::clamp(static_cast<int>(x / m_cell), 0, m_columns - 1),
+              j = std::clamp(static_cast<int>(y / m_cell), 0, m_rows - 1);
     return static_cast<std::size_t>(j) * m_columns + i;
   }
 
@@ -264,7 +277,8 @@ private:
   }
 
   /// traces from `p` along `d` (sign +1) or `-d` (sign −1), appending accepted samples
-  void trace(Surface_point p, Vec d, double sign, std::uint32_t line, std::vector<Line_sample>& out, std::vector<Vec>& points)
+  void trace(Surface_point p, Vec d, double sign, std::uint32_t line, std::vector<Line_sample>& out,
+             std::vector<Vec>& points)
   {
     Vec dir = mul(d, sign);
     double arc = 0., px = out.empty() ? 0. : out.front().x, py = out.empty() ? 0. : out.front().y;
@@ -313,7 +327,8 @@ private:
         return;
       const double gap = spacing(t);
       const double tx = (x - px) / moved * sign, ty = (y - py) / moved * sign;
-      if(x < 0. || y < 0. || x >= m_width || y >= m_height || too_close(x, y, tx, ty, gap * m_options.test_ratio, line, sign * arc))
+      if(x < 0. || y < 0. || x >= m_width || y >= m_height ||
+         too_close(x, y, tx, ty, gap * m_options.test_ratio, line, sign * arc))
         return;
       const Line_sample s{x, y, tx, ty, sign * arc, gap, line};
       insert(s);
@@ -344,7 +359,8 @@ private:
     std::vector<Vec> forward_points{q}, backward_points;
     trace(seed, d, 1., line, forward, forward_points);
     trace(seed, d, -1., line, backward, backward_points);
-    const double length = (forward.size() > 1 ? forward.back().arc : 0.) - (backward.size() > 1 ? backward.back().arc : 0.);
+    const double length =
+        (forward.size() > 1 ? forward.back().arc : 0.) - (backward.size() > 1 ? backward.back().arc : 0.);
     if(length < m_min_length) {
       // Remove this line's samples: they are the last entries of their cells.
       for(std::size_t id = m_samples.size(); id-- > first_sample;)

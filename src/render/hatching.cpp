@@ -74,7 +74,8 @@ Error_code write_svg(const std::string& path, const Vector_drawing& drawing)
     return Error_code::ERROR_CANNOT_WRITE_FILE;
   bool ok = std::fprintf(file,
                          "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                         "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%d\" height=\"%d\" viewBox=\"0 0 %d %d\">\n",
+                         "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"%d\" height=\"%d\" "
+                         "viewBox=\"0 0 %d %d\">\n",
                          drawing.width, drawing.height, drawing.width, drawing.height) > 0;
   if(drawing.background[3] > 0)
     ok = ok && std::fprintf(file, "<rect width=\"%d\" height=\"%d\" fill=\"%s\"/>\n", drawing.width, drawing.height,
@@ -94,9 +95,12 @@ Error_code write_svg(const std::string& path, const Vector_drawing& drawing)
       color = s.color;
       width = s.width;
       open_group = true;
-      ok = ok && std::fprintf(file, "<g fill=\"none\" stroke=\"%s\" stroke-width=\"%.3g\"%s stroke-linecap=\"round\" stroke-linejoin=\"round\">\n",
+      ok = ok && std::fprintf(file,
+                              "<g fill=\"none\" stroke=\"%s\" stroke-width=\"%.3g\"%s stroke-linecap=\"round\" "
+                              "stroke-linejoin=\"round\">\n",
                               hex(color).c_str(), width,
-                              color[3] < 255 ? (" stroke-opacity=\"" + std::to_string(color[3] / 255.) + "\"").c_str() : "") > 0;
+                              color[3] < 255 ? (" stroke-opacity=\"" + std::to_string(color[3] / 255.) + "\"").c_str()
+                                             : "") > 0;
     }
     ok = ok && std::fprintf(file, "<%s points=\"", s.closed ? "polygon" : "polyline") > 0;
     for(std::size_t k = 0; k < s.points.size() && ok; ++k)
@@ -182,7 +186,8 @@ std::vector<Surface_curve> silhouette_curves(const Surface_renderer& renderer)
       continue;
     double g[3];
     for(int k = 0; k < 3; ++k)
-      g[k] = camera.orthographic ? dot(normals[f][k], camera.forward) : dot(normals[f][k], sub(camera.to_camera_units(soup.points[t[k]]), camera.eye));
+      g[k] = camera.orthographic ? dot(normals[f][k], camera.forward)
+                                 : dot(normals[f][k], sub(camera.to_camera_units(soup.points[t[k]]), camera.eye));
     std::uint32_t ends[2];
     int found = 0;
     for(int k = 0; k < 3; ++k) {
@@ -264,8 +269,8 @@ std::vector<Screen_streamline> visible_parts(const Surface_renderer& renderer, c
   return parts;
 }
 
-Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directions& field, const Hatching_options& options,
-                         Vector_drawing& drawing, Hatching_report* report)
+Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directions& field,
+                         const Hatching_options& options, Vector_drawing& drawing, Hatching_report* report)
 {
   const auto start = std::chrono::steady_clock::now();
   const auto in = [](double v) { return v >= 0.05 && v <= 20.; };
@@ -301,9 +306,9 @@ Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directi
     r.outline_strokes += add(visible_parts(renderer, curves), {0, 0, 0, 255}, options.outline_width);
   }
   if(options.draw_boundary)
-    r.outline_strokes +=
-      add(visible_parts(renderer, edge_curves(surface, select_edges(surface, renderer.section(), Edge_class::BOUNDARY))),
-          {0, 0, 0, 255}, options.outline_width);
+    r.outline_strokes += add(
+        visible_parts(renderer, edge_curves(surface, select_edges(surface, renderer.section(), Edge_class::BOUNDARY))),
+        {0, 0, 0, 255}, options.outline_width);
   drawing = std::move(out);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(report != nullptr)

@@ -19,7 +19,8 @@ using internal::unit;
 
 std::uint32_t hash3(std::int64_t x, std::int64_t y, std::int64_t z, std::uint32_t seed)
 {
-  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4full ^
+  std::uint64_t h = static_cast<std::uint64_t>(x) * 0x9e3779b97f4a7c15ull ^
+                    static_cast<std::uint64_t>(y) * 0xc2b2ae3d27d4eb4full ^
                     static_cast<std::uint64_t>(z) * 0x165667b19e3779f9ull ^ (static_cast<std::uint64_t>(seed) << 17);
   h ^= h >> 33;
   h *= 0xff51afd7ed558ccdull;
@@ -38,8 +39,8 @@ struct Screen_field
   std::vector<std::uint8_t> valid;
 };
 
-Screen_field sample_screen_field(const Surface_renderer& renderer, const Tangent_directions& field, const Lic_options& options,
-                                 int workers)
+Screen_field sample_screen_field(const Surface_renderer& renderer, const Tangent_directions& field,
+                                 const Lic_options& options, int workers)
 {
   const Surface_frame& frame = renderer.frame();
   const Camera& camera = frame.camera;
@@ -61,37 +62,39 @@ Screen_field sample_screen_field(const Surface_renderer& renderer, const Tangent
                         camera.to_world_length(centre_in_units[2])};
   const double cell = options.noise_scale * footprint(camera, s, centre);
   const Triangle_soup& soup = renderer.surface().soup();
-  internal::parallel_chunks(static_cast<std::size_t>(out.height), workers, [&](std::size_t row_begin, std::size_t row_end) {
-    std::vector<Point_3d> dirs;
-    for(std::size_t j = row_begin; j < row_end; ++j)
-      for(int i = 0; i < W; ++i) {
-        const std::size_t k = static_cast<std::size_t>(j) * W + i;
-        Surface_point p;
-        if(!renderer.surface_point_at(i * s + s / 2 + 0.5, static_cast<double>(j * s + s / 2) + 0.5, p.face, p.barycentric))
-          continue;
-        const Point_3d q = internal::point_on(soup, p.face, p.barycentric);
-        out.depth[k] = static_cast<float>(frame.depth(frame.index(i * s + s / 2, static_cast<int>(j) * s + s / 2)));
-        out.noise[k] = static_cast<float>(hash3(static_cast<std::int64_t>(std::floor(q[0] / cell)),
-                                                static_cast<std::int64_t>(std::floor(q[1] / cell)),
-                                                static_cast<std::int64_t>(std::floor(q[2] / cell)), options.seed) /
-                                          4294967296.0);
-        if(!field.directions(p.face, p.barycentric, dirs) || static_cast<int>(dirs.size()) < F)
-          continue;
-        const Camera::Projection q0 = camera.project(q);
-        const double h = footprint(camera, s, q);
-        bool any = false;
-        for(int f = 0; f < F; ++f) {
-          const Camera::Projection q1 = camera.project(add(q, internal::scale(unit(dirs[f]), h)));
-          const double dx = q1.x - q0.x, dy = q1.y - q0.y, l = std::hypot(dx, dy);
-          if(l > 1e-6) {
-            out.vx[k * F + f] = static_cast<float>(dx / l);
-            out.vy[k * F + f] = static_cast<float>(dy / l);
-            any = true;
+  internal::parallel_chunks(
+      static_cast<std::size_t>(out.height), workers, [&](std::size_t row_begin, std::size_t row_end) {
+        std::vector<Point_3d> dirs;
+        for(std::size_t j = row_begin; j < row_end; ++j)
+          for(int i = 0; i < W; ++i) {
+            const std::size_t k = static_cast<std::size_t>(j) * W + i;
+            Surface_point p;
+            if(!renderer.surface_point_at(i * s + s / 2 + 0.5, static_cast<double>(j * s + s / 2) + 0.5, p.face,
+                                          p.barycentric))
+              continue;
+            const Point_3d q = internal::point_on(soup, p.face, p.barycentric);
+            out.depth[k] = static_cast<float>(frame.depth(frame.index(i * s + s / 2, static_cast<int>(j) * s + s / 2)));
+            out.noise[k] = static_cast<float>(hash3(static_cast<std::int64_t>(std::floor(q[0] / cell)),
+                                                    static_cast<std::int64_t>(std::floor(q[1] / cell)),
+                                                    static_cast<std::int64_t>(std::floor(q[2] / cell)), options.seed) /
+                                              4294967296.0);
+            if(!field.directions(p.face, p.barycentric, dirs) || static_cast<int>(dirs.size()) < F)
+              continue;
+            const Camera::Projection q0 = camera.project(q);
+            const double h = footprint(camera, s, q);
+            bool any = false;
+            for(int f = 0; f < F; ++f) {
+              const Camera::Projection q1 = camera.project(add(q, internal::scale(unit(dirs[f]), h)));
+              const double dx = q1.x - q0.x, dy = q1.y - q0.y, l = std::hypot(dx, dy);
+              if(l > 1e-6) {
+                out.vx[k * F + f] = static_cast<float>(dx / l);
+                out.vy[k * F + f] = static_cast<float>(dy / l);
+                any = true;
+              }
+            }
+            out.valid[k] = any ? 1 : 0;
           }
-        }
-        out.valid[k] = any ? 1 : 0;
-      }
-  });
+      });
   return out;
 }
 
@@ -147,7 +150,8 @@ Error_code compute_lic(const Surface_renderer& renderer, const Tangent_direction
 {
   const Surface_frame& frame = renderer.frame();
   if(frame.keys.empty() || field.symmetry() < 1 || !(options.kernel_length >= 1. && options.kernel_length <= 200.) ||
-     !(options.noise_scale >= 0.25 && options.noise_scale <= 20.) || !(options.contrast >= 0. && options.contrast <= 1.))
+     !(options.noise_scale >= 0.25 && options.noise_scale <= 20.) ||
+     !(options.contrast >= 0. && options.contrast <= 1.))
     return Error_code::ERROR_INVALID_ARGUMENT;
   // The convolution runs on output pixels (the centre sample of each), one pixel per step; the
   // samples of a pixel share its value. The noise has pixel scale, so finer steps add nothing.

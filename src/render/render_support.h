@@ -52,7 +52,7 @@ void parallel_chunks(std::size_t n, int count, const Body& body)
 inline double footprint(const Camera& camera, int supersampling, const Point_3d& p)
 {
   const double depth =
-    camera.orthographic ? 1. : std::max(dot(sub(camera.to_camera_units(p), camera.eye), camera.forward), 1e-300);
+      camera.orthographic ? 1. : std::max(dot(sub(camera.to_camera_units(p), camera.eye), camera.forward), 1e-300);
   return camera.to_world_length(depth * supersampling / camera.scale);
 }
 
@@ -62,7 +62,8 @@ inline bool has_distinct_vertices(const Triangle_indices& t) { return t[0] != t[
 /// joins segments between integer nodes into maximal chains: open chains run between nodes where
 /// the number of segments is not two (in node order), the remaining segments form closed loops
 /// (each repeats its first node at the end); every segment is in exactly one chain
-std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes, const std::vector<std::array<std::uint32_t, 2>>& segments);
+std::vector<std::vector<std::uint32_t>> chain_segments(std::size_t nodes,
+                                                       const std::vector<std::array<std::uint32_t, 2>>& segments);
 
 /// one unit normal per cover vertex: the area-weighted normals of the copies around it in the
 /// cover's consistent orientation (the two lifts of a base vertex get opposite normals)

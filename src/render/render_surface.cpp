@@ -31,9 +31,18 @@ std::array<std::uint32_t, 3> sorted_vertices(const Triangle_indices& t, int& par
 {
   std::array<std::uint32_t, 3> s = t;
   parity = 1;
-  if(s[0] > s[1]) { std::swap(s[0], s[1]); parity = -parity; }
-  if(s[1] > s[2]) { std::swap(s[1], s[2]); parity = -parity; }
-  if(s[0] > s[1]) { std::swap(s[0], s[1]); parity = -parity; }
+  if(s[0] > s[1]) {
+    std::swap(s[0], s[1]);
+    parity = -parity;
+  }
+  if(s[1] > s[2]) {
+    std::swap(s[1], s[2]);
+    parity = -parity;
+  }
+  if(s[0] > s[1]) {
+    std::swap(s[0], s[1]);
+    parity = -parity;
+  }
   return s;
 }
 
@@ -62,8 +71,8 @@ double soup_bounding_radius(const Triangle_soup& soup)
 
 /// the perspective-correct barycentric coordinates of the sample point (x, y) in the projected
 /// triangle (a, b, c), clamped into it; false for a triangle seen edge-on or when all vanish
-bool projected_barycentric(const Camera::Projection& a, const Camera::Projection& b, const Camera::Projection& c, double x,
-                           double y, bool orthographic, std::array<double, 3>& l)
+bool projected_barycentric(const Camera::Projection& a, const Camera::Projection& b, const Camera::Projection& c,
+                           double x, double y, bool orthographic, std::array<double, 3>& l)
 {
   const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   if(area == 0.)
@@ -93,9 +102,10 @@ class Overlay_painter
 {
 public:
   Overlay_painter(const Surface_frame& frame, std::vector<std::uint8_t>& samples, double tolerance)
-    : m_frame(frame), m_samples(samples), m_tolerance(tolerance)
-  {
-  }
+    : m_frame(frame)
+    , m_samples(samples)
+    , m_tolerance(tolerance)
+  {}
 
   bool visible(std::size_t sample, double depth) const { return depth <= m_frame.depth(sample) + m_tolerance; }
 
@@ -109,8 +119,10 @@ public:
     const double ymin = std::min(a.y, b.y) - radius, ymax = std::max(a.y, b.y) + radius;
     if(xmax < 0. || ymax < 0. || xmin > W || ymin > H)
       return;
-    const int i0 = std::max(0, static_cast<int>(std::floor(xmin - 0.5))), i1 = std::min(W - 1, static_cast<int>(std::ceil(xmax)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(ymin - 0.5))), j1 = std::min(H - 1, static_cast<int>(std::ceil(ymax)));
+    const int i0 = std::max(0, static_cast<int>(std::floor(xmin - 0.5))),
+              i1 = std::min(W - 1, static_cast<int>(std::ceil(xmax)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(ymin - 0.5))),
+              j1 = std::min(H - 1, static_cast<int>(std::ceil(ymax)));
     const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
     const bool ortho = m_frame.camera.orthographic;
     for(int j = j0; j <= j1; ++j)
@@ -140,8 +152,10 @@ public:
     if(!visible(m_frame.index(static_cast<int>(c.x), static_cast<int>(c.y)), c.depth))
       return;
     const double r = radius + outline;
-    const int i0 = std::max(0, static_cast<int>(std::floor(c.x - r))), i1 = std::min(W - 1, static_cast<int>(std::ceil(c.x + r)));
-    const int j0 = std::max(0, static_cast<int>(std::floor(c.y - r))), j1 = std::min(H - 1, static_cast<int>(std::ceil(c.y + r)));
+    const int i0 = std::max(0, static_cast<int>(std::floor(c.x - r))),
+              i1 = std::min(W - 1, static_cast<int>(std::ceil(c.x + r)));
+    const int j0 = std::max(0, static_cast<int>(std::floor(c.y - r))),
+              j1 = std::min(H - 1, static_cast<int>(std::ceil(c.y + r)));
     for(int j = j0; j <= j1; ++j)
       for(int i = i0; i <= i1; ++i) {
         const double dx = i + 0.5 - c.x, dy = j + 0.5 - c.y, d2 = dx * dx + dy * dy;
@@ -167,9 +181,10 @@ private:
 } // namespace
 
 Surface_renderer::Surface_renderer(const Surface& surface, const Section& section, const Render_options& options)
-  : m_surface(&surface), m_section(&section), m_options(options)
-{
-}
+  : m_surface(&surface)
+  , m_section(&section)
+  , m_options(options)
+{}
 
 Error_code Surface_renderer::rasterize()
 {
@@ -180,8 +195,8 @@ Error_code Surface_renderer::rasterize()
   const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };
   if(!in(o.width, 1, 16384) || !in(o.height, 1, 16384) || !in(o.supersampling, 1, 8) || !in(o.line_width, 0.5, 64.) ||
      !in(o.ambient, 0., 1.) || !in(o.specular, 0., 1.) || !in(o.line_depth_tolerance, 0., 1.) ||
-     !std::isfinite(o.view.azimuth_degrees) || !in(o.view.elevation_degrees, -90., 90.) || !in(o.view.margin, 0., 0.45) ||
-     o.threads < 0 || m_section->size() != soup.triangles.size())
+     !std::isfinite(o.view.azimuth_degrees) || !in(o.view.elevation_degrees, -90., 90.) ||
+     !in(o.view.margin, 0., 0.45) || o.threads < 0 || m_section->size() != soup.triangles.size())
     return Error_code::ERROR_INVALID_ARGUMENT;
   if(m_surface->number_of_faces() == m_surface->number_of_repeated_vertex_faces())
     return Error_code::ERROR_EMPTY_MESH;
@@ -221,8 +236,10 @@ bool Surface_renderer::is_visible(const Point_3d& p, double radius) const
     return false;
   // An empty sample hides nothing: points on the rim of the surface may fall just outside it.
   const double r = std::max(radius, 0.) * m_supersampling;
-  const int x0 = std::max(0, static_cast<int>(std::floor(q.x - r))), x1 = std::min(m_frame.width() - 1, static_cast<int>(q.x + r));
-  const int y0 = std::max(0, static_cast<int>(std::floor(q.y - r))), y1 = std::min(m_frame.height() - 1, static_cast<int>(q.y + r));
+  const int x0 = std::max(0, static_cast<int>(std::floor(q.x - r))),
+            x1 = std::min(m_frame.width() - 1, static_cast<int>(q.x + r));
+  const int y0 = std::max(0, static_cast<int>(std::floor(q.y - r))),
+            y1 = std::min(m_frame.height() - 1, static_cast<int>(q.y + r));
   for(int y = y0; y <= y1; ++y)
     for(int x = x0; x <= x1; ++x)
       if(q.depth <= m_frame.depth(m_frame.index(x, y)) + depth_tolerance())
@@ -230,7 +247,8 @@ bool Surface_renderer::is_visible(const Point_3d& p, double radius) const
   return false;
 }
 
-bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face, std::array<double, 3>& barycentric) const
+bool Surface_renderer::surface_point_at(double x, double y, std::uint32_t& face,
+                                        std::array<double, 3>& barycentric) const
 {
   if(!m_rasterized || !(x >= 0. && y >= 0. && x < m_frame.width() && y < m_frame.height()))
     return false;
@@ -259,7 +277,8 @@ struct Shading_data
   std::vector<std::array<std::uint32_t, 3>> corner_vertex; ///< per face, in increasing base-vertex order
 };
 
-Shading_data shading_data(const Surface& surface, const Section& section, const Camera& camera, bool smooth, int workers)
+Shading_data shading_data(const Surface& surface, const Section& section, const Camera& camera, bool smooth,
+                          int workers)
 {
   const Triangle_soup& soup = surface.soup();
   const std::size_t F = soup.triangles.size();
@@ -277,8 +296,8 @@ Shading_data shading_data(const Surface& surface, const Section& section, const 
       const int chosen = section.is_reversed(static_cast<std::uint32_t>(f)) ? -parity : parity;
       // Normals from the normalized points (exact scaling: the same directions, no overflow).
       const Vec n = scaled(canonical_normal(surface.normalized_points(), s), chosen);
-      const Vec to_eye =
-        camera.orthographic ? scaled(camera.forward, -1.) : sub(camera.eye, camera.to_camera_units(soup.points[s[0]]));
+      const Vec to_eye = camera.orthographic ? scaled(camera.forward, -1.)
+                                             : sub(camera.eye, camera.to_camera_units(soup.points[s[0]]));
       data.front[f] = dot(n, to_eye) > 0. ? 1 : 0;
       data.face_normal[f] = normalized(n);
     }
@@ -308,18 +327,25 @@ Shading_data shading_data(const Surface& surface, const Section& section, const 
 class Sample_shader
 {
 public:
-  Sample_shader(const Surface_frame& frame, const Triangle_soup& soup, const Render_options& options, const Shading_data& data,
-                const Vec& light, const std::vector<float>& intensity, const std::vector<Color_rgba8>& colors,
-                const Color_rgba8& background)
-    : m_frame(frame), m_soup(soup), m_options(options), m_data(data), m_light(light),
-      m_half(normalized(internal::add(light, scaled(frame.camera.forward, -1.)))), m_intensity(intensity),
-      m_modulated(intensity.size() == frame.keys.size()), m_colors(colors), m_colored(colors.size() == frame.keys.size()),
-      m_background(background)
-  {
-  }
+  Sample_shader(const Surface_frame& frame, const Triangle_soup& soup, const Render_options& options,
+                const Shading_data& data, const Vec& light, const std::vector<float>& intensity,
+                const std::vector<Color_rgba8>& colors, const Color_rgba8& background)
+    : m_frame(frame)
+    , m_soup(soup)
+    , m_options(options)
+    , m_data(data)
+    , m_light(light)
+    , m_half(normalized(internal::add(light, scaled(frame.camera.forward, -1.))))
+    , m_intensity(intensity)
+    , m_modulated(intensity.size() == frame.keys.size())
+    , m_colors(colors)
+    , m_colored(colors.size() == frame.keys.size())
+    , m_background(background)
+  {}
 
   /// shades rows [row_begin, row_end) into `samples`, counting covered and front samples
-  void shade_rows(std::size_t row_begin, std::size_t row_end, std::uint8_t* samples, std::size_t& covered, std::size_t& fronts) const
+  void shade_rows(std::size_t row_begin, std::size_t row_end, std::uint8_t* samples, std::size_t& covered,
+                  std::size_t& fronts) const
   {
     for(std::size_t j = row_begin; j < row_end; ++j)
       for(int i = 0; i < m_frame.width(); ++i) {
@@ -454,8 +480,8 @@ struct Overlays
 
 /// draws the selected edge classes, then the polylines and markers, into the samples (in sample
 /// units); returns how many edges each class has
-Edge_counts draw_overlays(const Surface& surface, const Section& section, const Surface_frame& frame, const Render_options& o,
-                          const Overlays& overlays, std::vector<std::uint8_t>& samples)
+Edge_counts draw_overlays(const Surface& surface, const Section& section, const Surface_frame& frame,
+                          const Render_options& o, const Overlays& overlays, std::vector<std::uint8_t>& samples)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   const Camera& camera = frame.camera;
@@ -504,16 +530,18 @@ Error_code Surface_renderer::finish(Image& image, Render_report* report)
   const Surface_frame& frame = m_frame;
   const int workers = internal::render_thread_count(o.threads);
   const Shading_data data = shading_data(*m_surface, *m_section, frame.camera, o.smooth_shading, workers);
-  const Color_rgba8 background = o.transparent_background ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
-                                                          : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
+  const Color_rgba8 background = o.transparent_background
+                                     ? Color_rgba8{o.background[0], o.background[1], o.background[2], 0}
+                                     : Color_rgba8{o.background[0], o.background[1], o.background[2], 255};
   const Sample_shader shader(frame, m_surface->soup(), o, data, light_direction(), m_intensity, m_colors, background);
   std::vector<std::uint8_t> samples(4 * static_cast<std::size_t>(frame.width()) * frame.height());
-  std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0), front_count(static_cast<std::size_t>(workers), 0);
+  std::vector<std::size_t> covered_count(static_cast<std::size_t>(workers), 0),
+      front_count(static_cast<std::size_t>(workers), 0);
   run_row_bands(static_cast<std::size_t>(frame.height()), workers, [&](int t, std::size_t begin, std::size_t end) {
     shader.shade_rows(begin, end, samples.data(), covered_count[t], front_count[t]);
   });
-  const Edge_counts edges =
-    draw_overlays(*m_surface, *m_section, frame, o, {m_polylines, m_markers, m_supersampling, depth_tolerance()}, samples);
+  const Edge_counts edges = draw_overlays(*m_surface, *m_section, frame, o,
+                                          {m_polylines, m_markers, m_supersampling, depth_tolerance()}, samples);
   image = downsample(frame, samples, o.width, o.height, m_supersampling, background, workers);
 
   if(report != nullptr) {

@@ -45,7 +45,8 @@ Weld_diagnosis diagnose_welding(const Surface& surface, double relative_toleranc
   const double diagonal = std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]);
   d.coincident_boundary_points = merges(points, 0.);
   const double distance = relative_tolerance * diagonal;
-  d.close_boundary_points = std::isfinite(distance) && distance > 0. ? merges(points, distance) : d.coincident_boundary_points;
+  d.close_boundary_points =
+      std::isfinite(distance) && distance > 0. ? merges(points, distance) : d.coincident_boundary_points;
   const std::size_t found = d.close_boundary_points;
   d.looks_unwelded = found >= 2 && 10 * found >= d.boundary_vertices;
   if(d.looks_unwelded) {

@@ -18,9 +18,7 @@ namespace internal {
  * member) and the smallest member of each class to `representative`; returns the largest distance
  * from a point to its representative. Runs in O(n log n) plus the pairs of close points checked.
  */
-double weld_points(const std::vector<Point_3d>& points,
-                   double distance,
-                   std::vector<std::uint32_t>& point_class,
+double weld_points(const std::vector<Point_3d>& points, double distance, std::vector<std::uint32_t>& point_class,
                    std::vector<std::uint32_t>& representative);
 
 /*!

@@ -32,7 +32,8 @@ Point_3d cross(const Point_3d& p, const Point_3d& q)
 }
 
 /// the direction of every face on edge `e` around it, in a frame that depends on the edge only
-std::vector<double> face_angles_around_edge(const Triangle_soup& soup, const Soup_connectivity& connectivity, std::uint32_t e)
+std::vector<double> face_angles_around_edge(const Triangle_soup& soup, const Soup_connectivity& connectivity,
+                                            std::uint32_t e)
 {
   const auto [u, w] = connectivity.edge_vertices(e);
   const Point_3d d = minus(soup.points[w], soup.points[u]);
@@ -71,9 +72,9 @@ std::uint32_t corner_of(const std::vector<Triangle_indices>& triangles, std::uin
 /// non-manifold edge (closest to flat), or all sides of a non-manifold edge kept whole.
 struct Gluing
 {
-  std::vector<std::uint32_t> glued;                     // side -> side glued to it
+  std::vector<std::uint32_t> glued;                      // side -> side glued to it
   std::vector<std::vector<std::uint32_t>> kept_together; // sides of non-manifold edges kept whole
-  std::vector<std::uint8_t> on_split_edge;              // per vertex
+  std::vector<std::uint8_t> on_split_edge;               // per vertex
   bool any_split = false;
 };
 
@@ -146,9 +147,11 @@ Fan_split split_fans(const Triangle_soup& work, const std::vector<Triangle_indic
 
   std::vector<std::uint32_t> class_vertex(classes, invalid);
   std::vector<std::uint8_t> taken(V, 0);
-  Fan_split out{Triangle_soup{std::vector<Point_3d>(work.points.begin(), work.points.begin() + static_cast<std::ptrdiff_t>(V)), input},
-                std::vector<std::uint32_t>(vertex_source.begin(), vertex_source.begin() + static_cast<std::ptrdiff_t>(V)),
-                std::vector<std::uint32_t>(V, 0)};
+  Fan_split out{
+      Triangle_soup{std::vector<Point_3d>(work.points.begin(), work.points.begin() + static_cast<std::ptrdiff_t>(V)),
+                    input},
+      std::vector<std::uint32_t>(vertex_source.begin(), vertex_source.begin() + static_cast<std::ptrdiff_t>(V)),
+      std::vector<std::uint32_t>(V, 0)};
   for(std::uint32_t c = 0; c < 3 * F; ++c) {
     std::uint32_t& id = class_vertex[corner_class[c]];
     const std::uint32_t v = input[c / 3][c % 3];
@@ -202,9 +205,7 @@ bool cut_doubled_edges(const Triangle_soup& result, Gluing& g, Repair_report& re
 
 /// Steps (e) and (f) on a soup without degenerate indexing: glue sides, take corner classes as
 /// vertices. Appends point copies to `work.points` and their sources to `vertex_source`.
-void split_nonmanifold(Triangle_soup& work,
-                       std::vector<std::uint32_t>& vertex_source,
-                       Repair_report& report,
+void split_nonmanifold(Triangle_soup& work, std::vector<std::uint32_t>& vertex_source, Repair_report& report,
                        const Repair_options& options)
 {
   Gluing g = plan_gluing(work, report, options);
@@ -235,15 +236,18 @@ bool Repair_report::is_unchanged() const
 
 std::string describe_topology_change(const Topology_report& before, const Topology_report& after)
 {
-  auto name = [](Tristate t) { return t == Tristate::YES ? "orientable" : t == Tristate::NO ? "non-orientable" : "orientability unknown"; };
+  auto name = [](Tristate t) {
+    return t == Tristate::YES ? "orientable" : t == Tristate::NO ? "non-orientable" : "orientability unknown";
+  };
   std::ostringstream s;
   if(before.classification != after.classification)
     s << before.classification << " -> " << after.classification;
   else if(before.euler_characteristic != after.euler_characteristic || before.orientable != after.orientable ||
           before.components != after.components || before.boundary_loops != after.boundary_loops)
-    s << before.classification << ": chi " << before.euler_characteristic << " -> " << after.euler_characteristic << ", "
-      << name(before.orientable) << " -> " << name(after.orientable) << ", " << before.components << " -> "
-      << after.components << " components, " << before.boundary_loops << " -> " << after.boundary_loops << " boundary loops";
+    s << before.classification << ": chi " << before.euler_characteristic << " -> " << after.euler_characteristic
+      << ", " << name(before.orientable) << " -> " << name(after.orientable) << ", " << before.components << " -> "
+      << after.components << " components, " << before.boundary_loops << " -> " << after.boundary_loops
+      << " boundary loops";
   return s.str();
 }
 

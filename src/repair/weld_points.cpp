@@ -114,7 +114,8 @@ struct Weld_grid
 };
 
 /// unites the points within `distance` (exact comparison of squared distances), cell by cell
-void merge_close_points(const std::vector<Point_3d>& points, const Weld_grid& grid, double distance, Union_find& classes)
+void merge_close_points(const std::vector<Point_3d>& points, const Weld_grid& grid, double distance,
+                        Union_find& classes)
 {
   const Kernel::FT squared_distance = distance * distance;
   auto close = [&](std::uint32_t a, std::uint32_t b) {
@@ -152,8 +153,10 @@ void merge_close_points(const std::vector<Point_3d>& points, const Weld_grid& gr
         if(row == grid.rows.end())
           continue;
         const std::int64_t z_from = dx == 0 && dy == 0 ? c.key[2] + 1 : c.key[2] - reach;
-        const auto row_begin = grid.cells.begin() + row->second.first, row_end = grid.cells.begin() + row->second.second;
-        auto first = std::lower_bound(row_begin, row_end, z_from, [](const Cell& x, std::int64_t z) { return x.key[2] < z; });
+        const auto row_begin = grid.cells.begin() + row->second.first,
+                   row_end = grid.cells.begin() + row->second.second;
+        auto first =
+            std::lower_bound(row_begin, row_end, z_from, [](const Cell& x, std::int64_t z) { return x.key[2] < z; });
         for(auto d = first; d != row_end && d->key[2] <= c.key[2] + reach; ++d) {
           if(grid.cell_is_close && classes.find(grid.point_at(c.begin)) == classes.find(grid.point_at(d->begin)))
             continue;
@@ -164,9 +167,7 @@ void merge_close_points(const std::vector<Point_3d>& points, const Weld_grid& gr
 
 } // namespace
 
-double weld_points(const std::vector<Point_3d>& points,
-                   double distance,
-                   std::vector<std::uint32_t>& point_class,
+double weld_points(const std::vector<Point_3d>& points, double distance, std::vector<std::uint32_t>& point_class,
                    std::vector<std::uint32_t>& representative)
 {
   const std::size_t n = points.size();
@@ -184,7 +185,8 @@ double weld_points(const std::vector<Point_3d>& points,
   for(std::uint32_t p = 0; p < n; ++p) {
     const Point_3d& a = points[p];
     const Point_3d& b = points[representative[point_class[p]]];
-    max_distance = std::max(max_distance, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2])));
+    max_distance = std::max(max_distance, std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                                                    (a[2] - b[2]) * (a[2] - b[2])));
   }
   return max_distance;
 }

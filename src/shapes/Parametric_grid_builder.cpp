@@ -8,9 +8,7 @@
 
 namespace ReSy {
 
-std::size_t Parametric_grid_builder::add_patch(int nu,
-                                               int nv,
-                                               const std::function<Point_3d(int, int)>& point)
+std::size_t Parametric_grid_builder::add_patch(int nu, int nv, const std::function<Point_3d(int, int)>& point)
 {
   Patch patch;
   patch.nu = nu;
@@ -32,8 +30,7 @@ std::size_t Parametric_grid_builder::add_patch(int nu,
 Parametric_grid_builder::Node Parametric_grid_builder::node(std::size_t patch, int i, int j) const
 {
   const Patch& p = m_patches[patch];
-  return p.first + static_cast<std::size_t>(i) * static_cast<std::size_t>(p.nv + 1)
-         + static_cast<std::size_t>(j);
+  return p.first + static_cast<std::size_t>(i) * static_cast<std::size_t>(p.nv + 1) + static_cast<std::size_t>(j);
 }
 
 Parametric_grid_builder::Node Parametric_grid_builder::find(Node n) const
@@ -125,8 +122,7 @@ Error_code Parametric_grid_builder::build(Triangle_soup& soup, double& max_ident
   soup.triangles.clear();
   soup.triangles.reserve(number_of_triangles);
   for_each_triangle([&](Node a, Node b, Node c) {
-    soup.triangles.push_back({static_cast<std::uint32_t>(vertex[a]),
-                              static_cast<std::uint32_t>(vertex[b]),
+    soup.triangles.push_back({static_cast<std::uint32_t>(vertex[a]), static_cast<std::uint32_t>(vertex[b]),
                               static_cast<std::uint32_t>(vertex[c])});
   });
   vertex = std::vector<std::size_t>();
@@ -150,8 +146,8 @@ Error_code Parametric_grid_builder::build(Triangle_soup& soup, double& max_ident
       for(std::size_t y = x + 1; y < offset[r + 1]; ++y) {
         const Point_3d& p = m_positions[members[x]];
         const Point_3d& q = m_positions[members[y]];
-        const double d = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1])
-                                   + (p[2] - q[2]) * (p[2] - q[2]));
+        const double d =
+            std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
         worst = std::max(worst, d);
       }
   max_identification_error = worst;

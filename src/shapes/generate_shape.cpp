@@ -70,9 +70,8 @@ void close_as_projective_plane(Builder& b, std::size_t patch)
 void make_disk(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = std::max(2, n / 2);
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return disk_point(static_cast<double>(j) / nv, 2. * pi * i / nu);
-  });
+  const auto p =
+      b.add_patch(nu, nv, [&](int i, int j) { return disk_point(static_cast<double>(j) / nv, 2. * pi * i / nu); });
   wrap_u(b, p);
   b.collapse_row(p, 0);
   set_topology(info, 1, true, 1, false);
@@ -81,9 +80,7 @@ void make_disk(int n, Builder& b, Shape_info& info)
 void make_sphere(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = n;
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return sphere_point(2. * pi * i / nu, pi * j / nv);
-  });
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return sphere_point(2. * pi * i / nu, pi * j / nv); });
   wrap_u(b, p);
   b.collapse_row(p, 0);
   b.collapse_row(p, nv);
@@ -95,9 +92,8 @@ constexpr double torus_major = 1., torus_minor = 0.4;
 void make_torus(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = n;
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return torus_point(2. * pi * i / nu, 2. * pi * j / nv, torus_major, torus_minor);
-  });
+  const auto p = b.add_patch(
+      nu, nv, [&](int i, int j) { return torus_point(2. * pi * i / nu, 2. * pi * j / nv, torus_major, torus_minor); });
   wrap_u(b, p);
   wrap_v(b, p);
   set_topology(info, 0, true, 0, false);
@@ -106,9 +102,7 @@ void make_torus(int n, Builder& b, Shape_info& info)
 void make_cylinder(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = std::max(2, n / 2);
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return cylinder_point(2. * pi * i / nu, -1. + 2. * j / nv);
-  });
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return cylinder_point(2. * pi * i / nu, -1. + 2. * j / nv); });
   wrap_u(b, p);
   set_topology(info, 0, true, 2, false);
 }
@@ -116,9 +110,7 @@ void make_cylinder(int n, Builder& b, Shape_info& info)
 void make_mobius(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = std::max(2, n / 4);
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return mobius_point(2. * pi * i / nu, -1. + 2. * j / nv);
-  });
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return mobius_point(2. * pi * i / nu, -1. + 2. * j / nv); });
   wrap_u_reflected(b, p, nv, false);
   set_topology(info, 0, false, 1, false);
 }
@@ -127,9 +119,8 @@ void make_mobius(int n, Builder& b, Shape_info& info)
 std::size_t add_klein_figure8(int n, Builder& b)
 {
   const int nu = 2 * n, nv = n;
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return klein_figure8_point(2. * pi * i / nu, 2. * pi * j / nv);
-  });
+  const auto p =
+      b.add_patch(nu, nv, [&](int i, int j) { return klein_figure8_point(2. * pi * i / nu, 2. * pi * j / nv); });
   wrap_v(b, p);
   wrap_u_reflected(b, p, nv, true);
   return p;
@@ -144,9 +135,7 @@ void make_klein_figure8(int n, Builder& b, Shape_info& info)
 void make_klein_bottle(int n, Builder& b, Shape_info& info)
 {
   const int nu = n, nv = 2 * n; // the rule (π, v) ~ (0, π - v) needs an even nv
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return klein_bottle_point(pi * i / nu, 2. * pi * j / nv);
-  });
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return klein_bottle_point(pi * i / nu, 2. * pi * j / nv); });
   wrap_v(b, p);
   wrap_u_reflected(b, p, nv / 2, true);
   set_topology(info, 0, false, 0, true);
@@ -167,9 +156,7 @@ void make_cross_handle(int n, Builder& b, Shape_info& info)
 void make_boy_apery(int n, Builder& b, Shape_info& info)
 {
   const int nu = 2 * n, nv = n; // u = π/2 must be a grid column
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return boy_apery_point(pi * i / nu, pi * j / nv);
-  });
+  const auto p = b.add_patch(nu, nv, [&](int i, int j) { return boy_apery_point(pi * i / nu, pi * j / nv); });
   wrap_u(b, p);
   for(int i = 0; i <= nu; ++i)
     b.identify(b.node(p, i, nv), b.node(p, nu - i, 0));
@@ -192,9 +179,8 @@ template <class Map>
 void make_hemisphere_image(int n, Builder& b, const Map& map)
 {
   const int nu = 2 * n, nv = std::max(2, n / 2);
-  const auto p = b.add_patch(nu, nv, [&](int i, int j) {
-    return map(sphere_point(2. * pi * i / nu, 0.5 * pi * j / nv));
-  });
+  const auto p =
+      b.add_patch(nu, nv, [&](int i, int j) { return map(sphere_point(2. * pi * i / nu, 0.5 * pi * j / nv)); });
   close_as_projective_plane(b, p);
 }
 
@@ -342,22 +328,19 @@ void make_mobius_knot(int n, int p, int q, Builder& b, Shape_info& info)
 
 std::vector<std::string> shape_names()
 {
-  return {"disk",         "sphere",      "torus",      "genus",   "cylinder",
-          "mobius",       "klein-figure8", "klein-bottle", "cross-cap", "roman",
-          "boy",          "boy-bryant-kusner", "cross-handle", "torus-knot", "mobius-knot"};
+  return {"disk",          "sphere",       "torus",      "genus", "cylinder", "mobius",
+          "klein-figure8", "klein-bottle", "cross-cap",  "roman", "boy",      "boy-bryant-kusner",
+          "cross-handle",  "torus-knot",   "mobius-knot"};
 }
 
-Error_code generate_shape(const std::string& name,
-                          Triangle_soup& soup,
-                          Shape_info& info,
-                          const Shape_options& options)
+Error_code generate_shape(const std::string& name, Triangle_soup& soup, Shape_info& info, const Shape_options& options)
 {
   const int n = options.resolution;
   if(n < 4 || n > 4096)
     return Error_code::ERROR_INVALID_ARGUMENT;
   const bool knot = name == "torus-knot" || name == "mobius-knot";
-  if(knot && (options.p == 0 || options.q == 0 || std::abs(options.p) > 64 || std::abs(options.q) > 64
-              || std::gcd(std::abs(options.p), std::abs(options.q)) != 1))
+  if(knot && (options.p == 0 || options.q == 0 || std::abs(options.p) > 64 || std::abs(options.q) > 64 ||
+              std::gcd(std::abs(options.p), std::abs(options.q)) != 1))
     return Error_code::ERROR_INVALID_ARGUMENT;
   if(name == "genus" && (options.genus < 2 || options.genus > 32))
     return Error_code::ERROR_INVALID_ARGUMENT;

@@ -53,12 +53,10 @@ Point_3d klein_bottle_point(double u, double v)
 {
   const double cu = std::cos(u), su = std::sin(u), cv = std::cos(v), sv = std::sin(v);
   const double c2 = cu * cu, c3 = c2 * cu, c4 = c2 * c2, c5 = c4 * cu, c6 = c4 * c2, c7 = c6 * cu;
-  const double x = -2. / 15. * cu
-                   * (3. * cv - 30. * su + 90. * c4 * su - 60. * c6 * su + 5. * cu * cv * su);
-  const double y = -1. / 15. * su
-                   * (3. * cv - 3. * c2 * cv - 48. * c4 * cv + 48. * c6 * cv - 60. * su
-                      + 5. * cu * cv * su - 5. * c3 * cv * su - 80. * c5 * cv * su
-                      + 80. * c7 * cv * su);
+  const double x = -2. / 15. * cu * (3. * cv - 30. * su + 90. * c4 * su - 60. * c6 * su + 5. * cu * cv * su);
+  const double y = -1. / 15. * su *
+                   (3. * cv - 3. * c2 * cv - 48. * c4 * cv + 48. * c6 * cv - 60. * su + 5. * cu * cv * su -
+                    5. * c3 * cv * su - 80. * c5 * cv * su + 80. * c7 * cv * su);
   const double z = 2. / 15. * (3. + 5. * cu * su) * sv;
   return {x, y, z};
 }
@@ -88,15 +86,9 @@ Point_3d boy_bryant_kusner_point(std::complex<double> w)
   return {g1 / g, g2 / g, g3 / g};
 }
 
-Point_3d roman_point(const Point_3d& p)
-{
-  return {p[1] * p[2], p[0] * p[2], p[0] * p[1]};
-}
+Point_3d roman_point(const Point_3d& p) { return {p[1] * p[2], p[0] * p[2], p[0] * p[1]}; }
 
-Point_3d cross_cap_point(const Point_3d& p)
-{
-  return {p[1] * p[2], 2. * p[0] * p[1], p[0] * p[0] - p[1] * p[1]};
-}
+Point_3d cross_cap_point(const Point_3d& p) { return {p[1] * p[2], 2. * p[0] * p[1], p[0] * p[0] - p[1] * p[1]}; }
 
 Knot_frame torus_knot_frame(int p, int q, double major_radius, double minor_radius, double t)
 {
@@ -106,9 +98,8 @@ Knot_frame torus_knot_frame(int p, int q, double major_radius, double minor_radi
   Knot_frame f;
   f.point = {c * ct, c * st, minor_radius * sp};
   // c'(t) = p ∂θ + q ∂φ of the torus; both are orthogonal to the torus normal.
-  f.tangent = normalized({-p * c * st - q * minor_radius * sp * ct,
-                          p * c * ct - q * minor_radius * sp * st,
-                          q * minor_radius * cp});
+  f.tangent = normalized(
+      {-p * c * st - q * minor_radius * sp * ct, p * c * ct - q * minor_radius * sp * st, q * minor_radius * cp});
   const Point_3d torus_normal = {cp * ct, cp * st, sp};
   f.binormal = normalized(cross(f.tangent, torus_normal));
   f.normal = cross(f.binormal, f.tangent);

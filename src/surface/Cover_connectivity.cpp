@@ -6,7 +6,8 @@
 
 namespace ReSy {
 
-Cover_connectivity::Cover_connectivity(const Soup_connectivity& connectivity) : m_base(&connectivity)
+Cover_connectivity::Cover_connectivity(const Soup_connectivity& connectivity)
+  : m_base(&connectivity)
 {
   const std::size_t F = connectivity.number_of_faces();
   const std::size_t H = 6 * F;

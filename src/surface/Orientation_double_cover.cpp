@@ -8,7 +8,8 @@
 
 namespace ReSy {
 
-Orientation_double_cover::Orientation_double_cover(const Surface& surface) : m_surface(&surface)
+Orientation_double_cover::Orientation_double_cover(const Surface& surface)
+  : m_surface(&surface)
 {
   build_connectivity();
   build_property_maps();
@@ -29,8 +30,8 @@ void Orientation_double_cover::build_connectivity()
       unglued += c.opposite(h) == invalid;
     }
   m_mesh.clear();
-  m_mesh.reserve(static_cast<Mesh::size_type>(c.number_of_vertices()), static_cast<Mesh::size_type>((used + unglued) / 2),
-                 static_cast<Mesh::size_type>(c.number_of_faces()));
+  m_mesh.reserve(static_cast<Mesh::size_type>(c.number_of_vertices()),
+                 static_cast<Mesh::size_type>((used + unglued) / 2), static_cast<Mesh::size_type>(c.number_of_faces()));
   const auto& points = m_surface->points();
   for(std::uint32_t v = 0; v < c.number_of_vertices(); ++v) {
     const auto& p = points[c.base_vertex(v)];
@@ -86,13 +87,17 @@ void Orientation_double_cover::build_property_maps()
   const Soup_connectivity& base = m_surface->connectivity();
   constexpr std::uint32_t invalid = Cover_connectivity::invalid;
   const std::size_t H = c.number_of_halfedges();
-  m_base_face = internal::access_property_map(m_mesh.add_property_map<face_descriptor, std::uint32_t>("f:resy_base_face", 0));
+  m_base_face =
+      internal::access_property_map(m_mesh.add_property_map<face_descriptor, std::uint32_t>("f:resy_base_face", 0));
   m_reversed = internal::access_property_map(m_mesh.add_property_map<face_descriptor, bool>("f:resy_reversed", false));
-  m_base_vertex = internal::access_property_map(m_mesh.add_property_map<vertex_descriptor, std::uint32_t>("v:resy_base_vertex", 0));
+  m_base_vertex =
+      internal::access_property_map(m_mesh.add_property_map<vertex_descriptor, std::uint32_t>("v:resy_base_vertex", 0));
   m_partner = internal::access_property_map(
-    m_mesh.add_property_map<halfedge_descriptor, halfedge_descriptor>("h:resy_partner", Mesh::null_halfedge()));
-  m_base_side = internal::access_property_map(m_mesh.add_property_map<halfedge_descriptor, std::uint32_t>("h:resy_base_side", invalid));
-  m_seam = internal::access_property_map(m_mesh.add_property_map<edge_descriptor, bool>("e:resy_seam_as_stored", false));
+      m_mesh.add_property_map<halfedge_descriptor, halfedge_descriptor>("h:resy_partner", Mesh::null_halfedge()));
+  m_base_side = internal::access_property_map(
+      m_mesh.add_property_map<halfedge_descriptor, std::uint32_t>("h:resy_base_side", invalid));
+  m_seam =
+      internal::access_property_map(m_mesh.add_property_map<edge_descriptor, bool>("e:resy_seam_as_stored", false));
   for(std::uint32_t f = 0; f < c.number_of_faces(); ++f) {
     m_base_face[face_descriptor(f)] = f / 2;
     m_reversed[face_descriptor(f)] = (f % 2) == 1;
@@ -115,7 +120,8 @@ void Orientation_double_cover::build_property_maps()
   }
 }
 
-Orientation_double_cover::vertex_descriptor Orientation_double_cover::lift(std::uint32_t v, std::uint32_t f, bool reversed) const
+Orientation_double_cover::vertex_descriptor Orientation_double_cover::lift(std::uint32_t v, std::uint32_t f,
+                                                                           bool reversed) const
 {
   const auto& t = m_surface->triangles()[f];
   const std::uint32_t k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
@@ -141,7 +147,8 @@ Orientation_double_cover::halfedge_descriptor Orientation_double_cover::deck(hal
   return m_mesh.opposite(m_partner[h]);
 }
 
-std::vector<Orientation_double_cover::Oriented_face> Orientation_double_cover::oriented_one_ring(vertex_descriptor lift) const
+std::vector<Orientation_double_cover::Oriented_face> Orientation_double_cover::oriented_one_ring(
+    vertex_descriptor lift) const
 {
   std::vector<Oriented_face> ring;
   for(halfedge_descriptor h : CGAL::halfedges_around_target(m_mesh.halfedge(lift), m_mesh)) {

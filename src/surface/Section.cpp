@@ -53,8 +53,7 @@ Triangle_soup Section::applied_to(const Triangle_soup& soup) const
   return out;
 }
 
-Orientation_report orient_with_few_seams(const Soup_connectivity& connectivity,
-                                         Section& section,
+Orientation_report orient_with_few_seams(const Soup_connectivity& connectivity, Section& section,
                                          const Orientation_options& options)
 {
   const std::uint32_t F = static_cast<std::uint32_t>(connectivity.number_of_faces());

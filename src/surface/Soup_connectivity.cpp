@@ -15,7 +15,8 @@ bool has_repeated_vertex(const Triangle_indices& t) { return t[0] == t[1] || t[1
 } // namespace
 
 Soup_connectivity::Soup_connectivity(const Triangle_soup& soup)
-  : m_soup(&soup), m_triangles(&soup.triangles)
+  : m_soup(&soup)
+  , m_triangles(&soup.triangles)
 {
   const auto& triangles = soup.triangles;
   const std::size_t F = triangles.size();

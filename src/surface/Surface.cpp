@@ -62,7 +62,8 @@ void Surface::build_lifts()
   }
 }
 
-void Surface::oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan, bool& closed, std::uint32_t start) const
+void Surface::oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan, bool& closed,
+                           std::uint32_t start) const
 {
   // The one-ring of a lift is a one-ring of the cover mesh: walked there with CGAL's halfedge
   // operations (the mesh mirrors the index arrays, so the order is the arrays' order too).
@@ -118,21 +119,19 @@ Error_code Surface::check(const Surface_requirements& requirements, Error_detail
     const auto ends = m_connectivity->edge_vertices(m_first_nonmanifold_edge);
     return fail(Error_code::ERROR_NON_MANIFOLD_EDGE, detail,
                 "edge (" + std::to_string(ends.first) + ", " + std::to_string(ends.second) + ") has " +
-                  std::to_string(m_connectivity->edge_degree(m_first_nonmanifold_edge)) +
-                  " triangles; run 'resy repair' to split it");
+                    std::to_string(m_connectivity->edge_degree(m_first_nonmanifold_edge)) +
+                    " triangles; run 'resy repair' to split it");
   }
   if(!requirements.allow_nonmanifold_vertices && m_nonmanifold_vertices > 0)
     return fail(Error_code::ERROR_NON_MANIFOLD_VERTEX, detail,
                 "vertex " + std::to_string(m_first_nonmanifold_vertex) + " has " +
-                  std::to_string(number_of_fans(m_first_nonmanifold_vertex)) +
-                  " separate fans of triangles; run 'resy repair' to split it");
+                    std::to_string(number_of_fans(m_first_nonmanifold_vertex)) +
+                    " separate fans of triangles; run 'resy repair' to split it");
   return Error_code::OK;
 }
 
-Error_code make_surface(Triangle_soup soup,
-                        std::shared_ptr<const Surface>& result,
-                        const Surface_requirements& requirements,
-                        Error_detail* detail)
+Error_code make_surface(Triangle_soup soup, std::shared_ptr<const Surface>& result,
+                        const Surface_requirements& requirements, Error_detail* detail)
 {
   using internal::fail;
   result.reset();
@@ -148,7 +147,7 @@ Error_code make_surface(Triangle_soup soup,
       if(t[k] >= V)
         return fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail,
                     "triangle " + std::to_string(f) + " refers to vertex " + std::to_string(t[k]) + " but there are " +
-                      std::to_string(V) + " points");
+                        std::to_string(V) + " points");
       used[t[k]] = 1;
     }
     if((t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) && s.m_repeated_vertex_faces++ == 0)

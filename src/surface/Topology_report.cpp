@@ -111,14 +111,16 @@ void count_edges(const Surface& surface, std::vector<Component_report>& comps)
       ++r.seam_edges;
       const auto [a, b] = connectivity.edge_vertices(e);
       const auto &p = points[a], &q = points[b];
-      r.seam_length += std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      r.seam_length +=
+          std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
     }
   }
 }
 
 /// per component: the cover vertices (two per fan: a fan is a disk, hence orientable) and the
 /// cover boundary loops (two per base loop)
-void count_on_cover(const Surface& surface, std::vector<std::size_t>& fans_in_component, std::vector<std::size_t>& cover_loops)
+void count_on_cover(const Surface& surface, std::vector<std::size_t>& fans_in_component,
+                    std::vector<std::size_t>& cover_loops)
 {
   const Soup_connectivity& connectivity = surface.connectivity();
   const Cover_connectivity& cover = surface.cover_connectivity();

@@ -56,8 +56,8 @@ Error_code check_merged_edges(const std::map<Edge_key, int>& degree, const std::
     if(!named_pair)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                             "the gluing merges edges it does not name: (" + std::to_string(cut_edges[0].first) + ", " +
-                              std::to_string(cut_edges[0].second) + ") and (" + std::to_string(cut_edges[1].first) +
-                              ", " + std::to_string(cut_edges[1].second) + ") become one edge");
+                                std::to_string(cut_edges[0].second) + ") and (" + std::to_string(cut_edges[1].first) +
+                                ", " + std::to_string(cut_edges[1].second) + ") become one edge");
   }
   return Error_code::OK;
 }
@@ -83,15 +83,16 @@ Error_code glue_triangle_soup(const Triangle_soup& cut, const std::vector<Edge_g
       if(e[0] >= n || e[1] >= n)
         return internal::fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail,
                               "the gluing of edge " + name_of(given.first) + " refers to a point past the " +
-                                std::to_string(n) + " points");
+                                  std::to_string(n) + " points");
       const auto it = degree.find(key_of(e));
       if(it == degree.end() || it->second != 1)
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                               "edge " + name_of(e) + " is not a boundary edge (it has " +
-                                std::to_string(it == degree.end() ? 0 : it->second) + " triangles)");
+                                  std::to_string(it == degree.end() ? 0 : it->second) + " triangles)");
     }
     if(key_of(given.first) == key_of(given.second))
-      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "edge " + name_of(given.first) + " is glued to itself");
+      return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                            "edge " + name_of(given.first) + " is glued to itself");
     const Edge_gluing g = normalized(given);
     for(const auto& e : {g.first, g.second}) {
       const auto [it, inserted] = glued_by.emplace(key_of(e), g);

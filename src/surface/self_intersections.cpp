@@ -21,9 +21,9 @@ using Point_3 = K::Point_3;
 using Segment_3 = K::Segment_3;
 using Triangle_3 = K::Triangle_3;
 
-using internal::Simplex;
 using internal::intersect;
 using internal::make_simplex;
+using internal::Simplex;
 
 } // namespace
 

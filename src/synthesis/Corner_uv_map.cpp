@@ -71,15 +71,18 @@ Corner_uv_map corner_uv_map(const Seamless_map& map)
   return out;
 }
 
-Error_code check_corner_uv_map(const Surface& surface, const Corner_uv_map& map, Uv_map_check& check, Error_detail* detail)
+Error_code check_corner_uv_map(const Surface& surface, const Corner_uv_map& map, Uv_map_check& check,
+                               Error_detail* detail)
 {
   check = Uv_map_check();
   const std::size_t F = surface.number_of_faces();
   if(map.n != 4 && map.n != 6)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map has N = " + std::to_string(map.n) + " (4 or 6 expected)");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the map has N = " + std::to_string(map.n) + " (4 or 6 expected)");
   if(map.corner_numerator.size() != 3 * F || map.section.size() != F)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the map has " + std::to_string(map.corner_numerator.size() / 3) + " faces, the surface " + std::to_string(F));
+                          "the map has " + std::to_string(map.corner_numerator.size() / 3) + " faces, the surface " +
+                              std::to_string(F));
   if(map.quantization_bits < 0 || map.quantization_bits > 40)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "quantization bits out of [0, 40]");
   if(const Error_code code = surface.check(Surface_requirements::manifold(), detail); code != Error_code::OK)
@@ -160,7 +163,10 @@ struct Obj_failure
   std::string message;
 };
 
-[[noreturn]] void refuse(Error_code code, std::size_t line, const std::string& message) { throw Obj_failure{code, line, message}; }
+[[noreturn]] void refuse(Error_code code, std::size_t line, const std::string& message)
+{
+  throw Obj_failure{code, line, message};
+}
 
 double number(const std::string& token, std::size_t line)
 {
@@ -201,11 +207,12 @@ Lattice lattice_of(double x, double y, int n, std::size_t line)
     if(na != a * unit || nb != b * unit)
       refuse(Error_code::ERROR_MALFORMED_FILE, line, "vt is not a multiple of 2^-20 (not written by resy param)");
   } else {
-    const std::array<double, 2> p =
-      lattice_to_plane({std::ldexp(static_cast<double>(out[0]), -20), std::ldexp(static_cast<double>(out[1]), -20)}, 6);
+    const std::array<double, 2> p = lattice_to_plane(
+        {std::ldexp(static_cast<double>(out[0]), -20), std::ldexp(static_cast<double>(out[1]), -20)}, 6);
     const double tolerance = 1e-9 * std::max(1., std::max(std::fabs(x), std::fabs(y)));
     if(std::fabs(p[0] - x) > tolerance || std::fabs(p[1] - y) > tolerance)
-      refuse(Error_code::ERROR_MALFORMED_FILE, line, "vt is not a lattice value of Z[w] times 2^-20 (not written by resy param)");
+      refuse(Error_code::ERROR_MALFORMED_FILE, line,
+             "vt is not a lattice value of Z[w] times 2^-20 (not written by resy param)");
   }
   return out;
 }
@@ -214,7 +221,8 @@ void parse_header(const std::string& text, std::size_t line, Param_obj_info& inf
 {
   const std::string key = "# resy param: seamless integer-grid map, N = ";
   if(text.compare(0, key.size(), key) != 0)
-    refuse(Error_code::ERROR_MALFORMED_FILE, line, "not a map written by resy param (first line must start with '" + key + "')");
+    refuse(Error_code::ERROR_MALFORMED_FILE, line,
+           "not a map written by resy param (first line must start with '" + key + "')");
   std::istringstream in(text.substr(key.size()));
   std::string n_text, comma_scale, scale_text;
   in >> n_text >> comma_scale >> scale_text;
@@ -279,7 +287,8 @@ void read_stream(std::istream& in, Triangle_soup& soup, Corner_uv_map& map, Para
         if(v == 0 || v > soup.points.size())
           refuse(Error_code::ERROR_INDEX_OUT_OF_RANGE, line, "vertex index out of range");
         if(vt != 3 * f + k + 1)
-          refuse(Error_code::ERROR_MALFORMED_FILE, line, "texture index is not the corner 3f+k+1 (not written by resy param)");
+          refuse(Error_code::ERROR_MALFORMED_FILE, line,
+                 "texture index is not the corner 3f+k+1 (not written by resy param)");
         tri[k] = static_cast<std::uint32_t>(v - 1);
       }
       std::string extra;
@@ -296,11 +305,13 @@ void read_stream(std::istream& in, Triangle_soup& soup, Corner_uv_map& map, Para
     refuse(Error_code::ERROR_MALFORMED_FILE, 0, "empty file");
   const std::size_t F = soup.triangles.size();
   if(map.corner_numerator.size() != 3 * F)
-    refuse(Error_code::ERROR_MALFORMED_FILE, 0, "expected one vt per corner (" + std::to_string(3 * F) + "), found " +
-                                                  std::to_string(map.corner_numerator.size()));
+    refuse(Error_code::ERROR_MALFORMED_FILE, 0,
+           "expected one vt per corner (" + std::to_string(3 * F) + "), found " +
+               std::to_string(map.corner_numerator.size()));
   if(section_bits.size() != F)
-    refuse(Error_code::ERROR_MALFORMED_FILE, 0, "expected one section bit per face (" + std::to_string(F) + "), found " +
-                                                  std::to_string(section_bits.size()));
+    refuse(Error_code::ERROR_MALFORMED_FILE, 0,
+           "expected one section bit per face (" + std::to_string(F) + "), found " +
+               std::to_string(section_bits.size()));
   map.section = Section(F);
   for(std::uint32_t f = 0; f < F; ++f)
     map.section.set_reversed(f, section_bits[f] == '1');

@@ -51,9 +51,9 @@ double hexagonal_distance(const Lattice& x)
     for(int j = 0; j < 2; ++j) {
       const double a = x[0] - (a0 + i), b = x[1] - (b0 + j);
       // z = a + bω = (a + b/2, b√3/2); its products with the unit vectors at 0°, 60° and 120°
-      const double p0 = a + 0.5 * b;            // ⟨z, e_0⟩
-      const double p1 = 0.5 * a + b;            // ⟨z, e_60⟩
-      const double p2 = -0.5 * a + 0.5 * b;     // ⟨z, e_120⟩
+      const double p0 = a + 0.5 * b;        // ⟨z, e_0⟩
+      const double p1 = 0.5 * a + b;        // ⟨z, e_60⟩
+      const double p2 = -0.5 * a + 0.5 * b; // ⟨z, e_120⟩
       best = std::min(best, std::max({std::fabs(p0), std::fabs(p1), std::fabs(p2)}));
     }
   return best;
@@ -65,7 +65,10 @@ double generic_periodic(const Lattice& x)
   return std::sin(two_pi * (x[0] + 2. * x[1]) + 0.3) + 0.6 * std::cos(two_pi * (3. * x[0] - x[1]) + 1.1);
 }
 
-Lattice mapped(const std::array<int, 4>& m, const Lattice& x) { return {m[0] * x[0] + m[1] * x[1], m[2] * x[0] + m[3] * x[1]}; }
+Lattice mapped(const std::array<int, 4>& m, const Lattice& x)
+{
+  return {m[0] * x[0] + m[1] * x[1], m[2] * x[0] + m[3] * x[1]};
+}
 
 double pseudo_n6_raw(const Lattice& x)
 {
@@ -80,7 +83,8 @@ double pseudo_n6_raw(const Lattice& x)
 
 struct Lattice_pattern_builder
 {
-  static void procedural(Lattice_pattern& p, Pattern_kind kind, int n, const std::string& name, const Pattern_options& options)
+  static void procedural(Lattice_pattern& p, Pattern_kind kind, int n, const std::string& name,
+                         const Pattern_options& options)
   {
     p = Lattice_pattern();
     p.m_kind = kind;
@@ -158,8 +162,7 @@ double Lattice_pattern::scalar(const std::array<double, 2>& x) const
     }
     return std::tanh(k * c) / std::tanh(k);
   }
-  case Pattern_kind::HEX:
-    return line_profile(0.5 - hexagonal_distance(x), w);
+  case Pattern_kind::HEX: return line_profile(0.5 - hexagonal_distance(x), w);
   case Pattern_kind::WEAVE: {
     double first = 0., second = 0.; // the two largest thread heights
     if(m_n == 4) {
@@ -196,8 +199,7 @@ double Lattice_pattern::scalar(const std::array<double, 2>& x) const
       g += tile_channel(x, c);
     return 2. * g / 3. - 1.;
   }
-  case Pattern_kind::PSEUDO_IMAGE:
-    return std::clamp(tile_channel(x, 0), -1., 1.);
+  case Pattern_kind::PSEUDO_IMAGE: return std::clamp(tile_channel(x, 0), -1., 1.);
   }
   return 0.;
 }
@@ -227,8 +229,7 @@ double Lattice_pattern::height(const std::array<double, 2>& x) const
     const double d = 2. * hexagonal_distance(x);
     return 1. - 2. * d * d;
   }
-  default:
-    return std::clamp(scalar(x), -1., 1.);
+  default: return std::clamp(scalar(x), -1., 1.);
   }
 }
 
@@ -274,8 +275,9 @@ std::vector<int> square_tile(const Image& image, int size, bool& resampled)
           const int x0 = static_cast<int>(fx), y0 = static_cast<int>(fy);
           const int x1 = (x0 + 1) % image.width, y1 = (y0 + 1) % image.height;
           const double u = fx - x0, v = fy - y0;
-          value = static_cast<int>(std::floor((1 - u) * (1 - v) * opaque_channel(image, x0, y0, c) + u * (1 - v) * opaque_channel(image, x1, y0, c) +
-                                              (1 - u) * v * opaque_channel(image, x0, y1, c) + u * v * opaque_channel(image, x1, y1, c) + 0.5));
+          value = static_cast<int>(std::floor(
+              (1 - u) * (1 - v) * opaque_channel(image, x0, y0, c) + u * (1 - v) * opaque_channel(image, x1, y0, c) +
+              (1 - u) * v * opaque_channel(image, x0, y1, c) + u * v * opaque_channel(image, x1, y1, c) + 0.5));
         }
         tile[(static_cast<std::size_t>(j) * size + i) * 3 + c] = value;
       }
@@ -285,8 +287,8 @@ std::vector<int> square_tile(const Image& image, int size, bool& resampled)
 
 } // namespace
 
-Error_code make_tile_pattern(const Image& image, int n, bool pseudo_scalar, const Pattern_options& options, Lattice_pattern& pattern,
-                             Tile_report* tile_report, Error_detail* detail)
+Error_code make_tile_pattern(const Image& image, int n, bool pseudo_scalar, const Pattern_options& options,
+                             Lattice_pattern& pattern, Tile_report* tile_report, Error_detail* detail)
 {
   if(n != 4 && n != 6)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "patterns are made for N = 4 or N = 6");
@@ -307,7 +309,10 @@ Error_code make_tile_pattern(const Image& image, int n, bool pseudo_scalar, cons
       group.push_back(transition_matrix(Dihedral_element{m, l}, n));
   const int channels = pseudo_scalar ? 1 : 3;
   std::vector<std::int32_t> sums(static_cast<std::size_t>(size) * size * channels, 0);
-  auto wrap = [size](long v) { v %= size; return static_cast<std::size_t>(v < 0 ? v + size : v); };
+  auto wrap = [size](long v) {
+    v %= size;
+    return static_cast<std::size_t>(v < 0 ? v + size : v);
+  };
   for(int j = 0; j < size; ++j)
     for(int i = 0; i < size; ++i) {
       const std::size_t p = static_cast<std::size_t>(j) * size + i;
@@ -333,14 +338,16 @@ Error_code make_tile_pattern(const Image& image, int n, bool pseudo_scalar, cons
       peak = std::max(peak, std::abs(s));
     if(peak == 0)
       return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                            "the tile has no pseudo-scalar part: it is symmetric under a reflection of the group, so Σ det(g) T(g x) vanishes");
+                            "the tile has no pseudo-scalar part: it is symmetric under a reflection of the group, so Σ "
+                            "det(g) T(g x) vanishes");
     scale = 1. / peak;
     report.symmetrized = true;
   } else if(!options.symmetrize && report.asymmetry > 0) {
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          std::string("the tile is not ") + (n == 4 ? "p4m" : "p6m") + "-invariant (it differs from one of its " +
-                            std::to_string(group.size()) + " images under the group by " + std::to_string(report.asymmetry) +
-                            " of 255): it would jump at the seam; let it be symmetrized or supply an invariant tile");
+                          std::string("the tile is not ") + (n == 4 ? "p4m" : "p6m") +
+                              "-invariant (it differs from one of its " + std::to_string(group.size()) +
+                              " images under the group by " + std::to_string(report.asymmetry) +
+                              " of 255): it would jump at the seam; let it be symmetrized or supply an invariant tile");
   } else {
     report.symmetrized = report.asymmetry > 0;
   }
@@ -356,9 +363,11 @@ Error_code make_pattern(const std::string& spec, int n, const Pattern_options& o
                         Tile_report* tile_report, Error_detail* detail)
 {
   if(n != 4 && n != 6)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "patterns are made for N = 4 or N = 6, not " + std::to_string(n));
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "patterns are made for N = 4 or N = 6, not " + std::to_string(n));
   if(!(options.line_width > 0. && options.line_width <= 0.5) || !(options.sharpness >= 0.1 && options.sharpness <= 20.))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "line width must be in (0, 0.5], sharpness in [0.1, 20]");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "line width must be in (0, 0.5], sharpness in [0.1, 20]");
   for(const char* prefix : {"image:", "pseudo-image:"}) {
     const std::string p(prefix);
     if(spec.compare(0, p.size(), p) == 0) {
@@ -383,8 +392,9 @@ Error_code make_pattern(const std::string& spec, int n, const Pattern_options& o
   else
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "unknown pattern '" + spec + "'");
   if(kind == Pattern_kind::HEX && n == 4)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "hexagons have no 4-fold symmetry, so they are not p4m-invariant: use a 6-map (-N 6) for 'hex'");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "hexagons have no 4-fold symmetry, so they are not p4m-invariant: use a 6-map (-N 6) for 'hex'");
   Lattice_pattern_builder::procedural(pattern, kind, n, spec, options);
   return Error_code::OK;
 }

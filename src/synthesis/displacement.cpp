@@ -77,7 +77,8 @@ void split_once(Refined_surface& r)
 
 } // namespace
 
-Error_code refine_with_map(const Surface& surface, const Corner_uv_map& map, int levels, Refined_surface& refined, Error_detail* detail)
+Error_code refine_with_map(const Surface& surface, const Corner_uv_map& map, int levels, Refined_surface& refined,
+                           Error_detail* detail)
 {
   refined = Refined_surface();
   const std::size_t F = surface.number_of_faces();
@@ -89,7 +90,8 @@ Error_code refine_with_map(const Surface& surface, const Corner_uv_map& map, int
     return code;
   if((F << (2 * levels)) > (std::size_t(1) << 28))
     return internal::fail(Error_code::ERROR_SIZE_LIMIT, detail,
-                          std::to_string(F) + " triangles refined " + std::to_string(levels) + " times exceed 2^28 triangles");
+                          std::to_string(F) + " triangles refined " + std::to_string(levels) +
+                              " times exceed 2^28 triangles");
   const std::int64_t bound = std::int64_t(1) << (50 - levels);
   for(const auto& x : map.corner_numerator)
     if(std::llabs(x[0]) >= bound || std::llabs(x[1]) >= bound)
@@ -161,8 +163,9 @@ struct Displaced_vertices
 /// moves every refined corner along its oriented normal (interpolated from the input corners of
 /// `section`, so nothing is averaged across the seam) by amplitude · w · h; the first corner of a
 /// vertex places it, the others are measured against it (`report.max_corner_gap`)
-Displaced_vertices displace_corners(const Surface& surface, const Refined_surface& refined, const Section& section, int band,
-                                    const Lattice_pattern& pattern, double amplitude, Displacement_report& report)
+Displaced_vertices displace_corners(const Surface& surface, const Refined_surface& refined, const Section& section,
+                                    int band, const Lattice_pattern& pattern, double amplitude,
+                                    Displacement_report& report)
 {
   const std::vector<std::array<Point_3d, 3>> normals = internal::oriented_corner_normals(surface, section);
   const std::vector<double> weight = fade_weights(surface, section, band);
@@ -207,9 +210,10 @@ Displaced_vertices displace_corners(const Surface& surface, const Refined_surfac
 
 bool same_topology(const Topology_report& a, const Topology_report& b)
 {
-  return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable && a.components == b.components &&
-         a.boundary_loops == b.boundary_loops && a.nonmanifold_edges == b.nonmanifold_edges &&
-         a.nonmanifold_vertices == b.nonmanifold_vertices && a.classification == b.classification;
+  return a.euler_characteristic == b.euler_characteristic && a.orientable == b.orientable &&
+         a.components == b.components && a.boundary_loops == b.boundary_loops &&
+         a.nonmanifold_edges == b.nonmanifold_edges && a.nonmanifold_vertices == b.nonmanifold_vertices &&
+         a.classification == b.classification;
 }
 
 } // namespace
@@ -222,7 +226,8 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
   displaced = Triangle_soup();
   if(!std::isfinite(options.amplitude) || options.seam_band < 0 || options.seam_band > 1000 ||
      !(options.tear_tolerance >= 0. && std::isfinite(options.tear_tolerance)))
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "amplitude must be finite, seam band in [0, 1000], tear tolerance >= 0");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "amplitude must be finite, seam band in [0, 1000], tear tolerance >= 0");
   if(pattern.symmetry() != map.n)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the pattern is made for another N than the map");
   Uv_map_check check;
@@ -230,7 +235,8 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
     return code;
   if(!check.seamless)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the map is not seamless at edge " + std::to_string(check.first_bad_edge) + ": the displacement would tear");
+                          "the map is not seamless at edge " + std::to_string(check.first_bad_edge) +
+                              ": the displacement would tear");
   report.pseudo_scalar = pattern.is_pseudo_scalar();
   report.map_section = report.pseudo_scalar || options.section == nullptr;
   const Section& section = report.map_section ? map.section : *options.section;
@@ -241,14 +247,16 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
   report.amplitude = options.amplitude;
   report.seam_edges = section.number_of_seam_edges(surface.connectivity());
   if(!report.pseudo_scalar && options.seam_band == 0 && report.seam_edges > 0)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the pattern '" + pattern.name() + "' is an ordinary (invariant) height, but the normal of the section flips at its " +
-                            std::to_string(report.seam_edges) + " seam edges" +
-                            (compute_topology_report(surface).orientable == Tristate::NO
-                               ? " (the surface is non-orientable: every section has a seam)"
-                               : "") +
-                            ", so the displaced surface would tear there: fade it with a seam band of R >= 1 rings, or use a "
-                            "pseudo-scalar pattern (h(Lx + t) = det(L) h(x)), such as 'pseudo'");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "the pattern '" + pattern.name() +
+            "' is an ordinary (invariant) height, but the normal of the section flips at its " +
+            std::to_string(report.seam_edges) + " seam edges" +
+            (compute_topology_report(surface).orientable == Tristate::NO
+                 ? " (the surface is non-orientable: every section has a seam)"
+                 : "") +
+            ", so the displaced surface would tear there: fade it with a seam band of R >= 1 rings, or use a "
+            "pseudo-scalar pattern (h(Lx + t) = det(L) h(x)), such as 'pseudo'");
 
   auto clock = Clock::now();
   Refined_surface refined;
@@ -256,7 +264,8 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
     return code;
   report.seconds_refine = seconds_since(clock);
   clock = Clock::now();
-  const Displaced_vertices moved = displace_corners(surface, refined, section, options.seam_band, pattern, options.amplitude, report);
+  const Displaced_vertices moved =
+      displace_corners(surface, refined, section, options.seam_band, pattern, options.amplitude, report);
   const std::size_t V = refined.soup.points.size();
   const std::vector<std::uint8_t>& seen = moved.seen;
   const std::array<double, 6>& box = surface.bounding_box();
@@ -266,8 +275,8 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
   report.seconds_displace = seconds_since(clock);
   if(report.max_corner_gap > options.tear_tolerance * std::max(1., radius))
     return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
-                          "corners of vertex " + std::to_string(report.worst_vertex) + " would land " + std::to_string(report.max_corner_gap) +
-                            " apart: the displaced surface would tear");
+                          "corners of vertex " + std::to_string(report.worst_vertex) + " would land " +
+                              std::to_string(report.max_corner_gap) + " apart: the displaced surface would tear");
   displaced.points = refined.soup.points;
   for(std::size_t v = 0; v < V; ++v)
     if(seen[v])
@@ -284,7 +293,8 @@ Error_code displace_surface(const Surface& surface, const Corner_uv_map& map, co
   report.seconds_topology = seconds_since(clock);
   if(!report.same_topology) {
     displaced = Triangle_soup();
-    return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail, "the displaced surface has another topology than the input");
+    return internal::fail(Error_code::ERROR_NOT_CONVERGED, detail,
+                          "the displaced surface has another topology than the input");
   }
   if(displaced_map)
     *displaced_map = std::move(refined.map);

@@ -142,7 +142,8 @@ Error_code rename_into(const std::string& temporary, const std::string& path, Er
 
 bool has_obj_suffix(const std::string& path)
 {
-  return path.size() > 4 && (path.compare(path.size() - 4, 4, ".obj") == 0 || path.compare(path.size() - 4, 4, ".OBJ") == 0);
+  return path.size() > 4 &&
+         (path.compare(path.size() - 4, 4, ".obj") == 0 || path.compare(path.size() - 4, 4, ".OBJ") == 0);
 }
 
 std::string file_name(const std::string& path)
@@ -153,7 +154,8 @@ std::string file_name(const std::string& path)
 
 } // namespace
 
-Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Stripe_polyline>& lines, Error_detail* detail)
+Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Stripe_polyline>& lines,
+                                  Error_detail* detail)
 {
   std::vector<std::vector<Point_3d>> closed_points(lines.size());
   for(std::size_t i = 0; i < lines.size(); ++i) {
@@ -163,9 +165,10 @@ Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Str
   }
   const std::string temporary = path + ".resy-tmp";
   const Error_code code = internal::write_polylines_obj(
-    temporary, "resy stripes: " + std::to_string(lines.size()) + " stripe curves (level sets of the phase in 2 pi Z)", lines.size(),
-    [&](std::size_t i) -> const std::vector<Point_3d>& { return closed_points[i]; },
-    [&](std::size_t i, std::ostream& out) { out << "g stripe_" << i << (lines[i].closed ? " # closed\n" : "\n"); }, false);
+      temporary, "resy stripes: " + std::to_string(lines.size()) + " stripe curves (level sets of the phase in 2 pi Z)",
+      lines.size(), [&](std::size_t i) -> const std::vector<Point_3d>& { return closed_points[i]; },
+      [&](std::size_t i, std::ostream& out) { out << "g stripe_" << i << (lines[i].closed ? " # closed\n" : "\n"); },
+      false);
   if(code != Error_code::OK) {
     std::remove(temporary.c_str());
     return internal::fail(code, detail, "cannot write " + temporary);
@@ -173,7 +176,8 @@ Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Str
   return rename_into(temporary, path, detail);
 }
 
-Error_code write_stripe_phases_obj(const std::string& path, const Surface& surface, const Stripe_pattern& pattern, Error_detail* detail)
+Error_code write_stripe_phases_obj(const std::string& path, const Surface& surface, const Stripe_pattern& pattern,
+                                   Error_detail* detail)
 {
   if(!has_obj_suffix(path))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the phases are written as .obj");
@@ -191,7 +195,8 @@ Error_code write_stripe_phases_obj(const std::string& path, const Surface& surfa
     return internal::fail(code, detail, "cannot write " + texture);
   {
     std::ofstream out(mtl + ".resy-tmp", std::ios::binary);
-    out << "# resy stripes: one period of the stripes (repeat the texture)\nnewmtl resy_stripes\nKa 1 1 1\nKd 1 1 1\nKs 0 0 0\n"
+    out << "# resy stripes: one period of the stripes (repeat the texture)\nnewmtl resy_stripes\nKa 1 1 1\nKd 1 1 "
+           "1\nKs 0 0 0\n"
         << "illum 1\nmap_Kd " << file_name(texture) << "\n";
     if(!out.flush())
       return internal::fail(Error_code::ERROR_CANNOT_WRITE_FILE, detail, "cannot write " + mtl);
@@ -215,7 +220,8 @@ Error_code write_stripe_phases_obj(const std::string& path, const Surface& surfa
     out << "usemtl resy_stripes\n";
     for(std::size_t f = 0; f < surface.number_of_faces(); ++f) {
       const auto& t = surface.triangles()[f];
-      out << "f " << t[0] + 1 << '/' << 3 * f + 1 << ' ' << t[1] + 1 << '/' << 3 * f + 2 << ' ' << t[2] + 1 << '/' << 3 * f + 3 << "\n";
+      out << "f " << t[0] + 1 << '/' << 3 * f + 1 << ' ' << t[1] + 1 << '/' << 3 * f + 2 << ' ' << t[2] + 1 << '/'
+          << 3 * f + 3 << "\n";
     }
     if(!out.flush()) {
       std::remove(temporary.c_str());
@@ -235,15 +241,15 @@ Error_code render_stripes(const Surface& surface, const Section& section, const 
     return code;
   std::size_t covered = 0;
   std::vector<Color_rgba8> colors = internal::sample_colors(
-    renderer,
-    [&](std::uint32_t f, const std::array<double, 3>& l) {
-      const double s = 0.5 + 0.5 * pattern.value(surface, f, l);
-      Color_rgba8 c{0, 0, 0, 255};
-      for(int k = 0; k < 3; ++k)
-        c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * options.dark[k] + s * options.light[k] + 0.5));
-      return c;
-    },
-    covered);
+      renderer,
+      [&](std::uint32_t f, const std::array<double, 3>& l) {
+        const double s = 0.5 + 0.5 * pattern.value(surface, f, l);
+        Color_rgba8 c{0, 0, 0, 255};
+        for(int k = 0; k < 3; ++k)
+          c[k] = static_cast<std::uint8_t>(std::floor((1. - s) * options.dark[k] + s * options.light[k] + 0.5));
+        return c;
+      },
+      covered);
   renderer.set_sample_colors(std::move(colors));
   if(options.mark_special_faces)
     for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f) {
@@ -251,8 +257,11 @@ Error_code render_stripes(const Surface& surface, const Section& section, const 
         continue;
       const Triangle_indices& t = surface.triangles()[f];
       Render_marker marker;
-      marker.position = internal::scale(internal::add(internal::add(surface.points()[t[0]], surface.points()[t[1]]), surface.points()[t[2]]), 1. / 3.);
-      marker.color = pattern.face_kind[f] == Stripe_face_kind::FIELD_SINGULAR ? Color_rgba8{210, 30, 30, 255} : Color_rgba8{30, 80, 220, 255};
+      marker.position = internal::scale(
+          internal::add(internal::add(surface.points()[t[0]], surface.points()[t[1]]), surface.points()[t[2]]),
+          1. / 3.);
+      marker.color = pattern.face_kind[f] == Stripe_face_kind::FIELD_SINGULAR ? Color_rgba8{210, 30, 30, 255}
+                                                                              : Color_rgba8{30, 80, 220, 255};
       marker.radius = 4.;
       renderer.add_marker(marker);
     }

@@ -36,9 +36,9 @@ constexpr Eigen::Index stripe_block_size = 4;
 /// The per-edge data of the stripe energy.
 struct Edge_data
 {
-  std::vector<std::int8_t> sign;  // s_e
-  std::vector<double> omega;      // ω_e from the smaller vertex
-  std::vector<double> weight;     // cotangent weight
+  std::vector<std::int8_t> sign; // s_e
+  std::vector<double> omega;     // ω_e from the smaller vertex
+  std::vector<double> weight;    // cotangent weight
 };
 
 Edge_data edge_data(const Field_surface& surface, const Reflection_field& field, const std::vector<Vector_3d>& X,
@@ -68,9 +68,10 @@ Edge_data edge_data(const Field_surface& surface, const Reflection_field& field,
 
 /// the smallest eigenvector of L x = λ M x on one component, by block inverse iteration
 /// with Rayleigh–Ritz on one factorization of L + εM
-Error_code solve_component(const Field_surface& surface, const Edge_data& data, const std::vector<std::uint32_t>& vertices,
-                           const std::vector<std::uint32_t>& local, const Stripe_options& options, std::vector<std::complex<double>>& psi,
-                           Stripe_report& report, Error_detail* detail)
+Error_code solve_component(const Field_surface& surface, const Edge_data& data,
+                           const std::vector<std::uint32_t>& vertices, const std::vector<std::uint32_t>& local,
+                           const Stripe_options& options, std::vector<std::complex<double>>& psi, Stripe_report& report,
+                           Error_detail* detail)
 {
   const Eigen::Index n = static_cast<Eigen::Index>(2 * vertices.size());
   std::vector<Eigen::Triplet<double>> triplets;
@@ -112,7 +113,8 @@ Error_code solve_component(const Field_surface& surface, const Edge_data& data, 
   Eigen::SimplicialLDLT<Sparse> ldlt(A);
   report.seconds_factorization += seconds_since(factor_start);
   if(ldlt.info() != Eigen::Success)
-    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the stripe matrix could not be factorized");
+    return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                          "the stripe matrix could not be factorized");
   // Start vectors with real values only: they do not change when the direction X_v of a vertex is
   // flipped (ψ_v becomes conj ψ_v), so the iteration does not depend on which of the two
   // directions the field's representatives pick.
@@ -139,7 +141,8 @@ Error_code solve_component(const Field_surface& surface, const Edge_data& data, 
           Y.col(col) -= Y.col(prev).dot(mass.cwiseProduct(Y.col(col))) * Y.col(prev);
         const double norm = std::sqrt(Y.col(col).dot(mass.cwiseProduct(Y.col(col))));
         if(!(norm > 0.) || !std::isfinite(norm))
-          return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail, "the stripe eigenvector iteration broke down");
+          return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
+                                "the stripe eigenvector iteration broke down");
         Y.col(col) /= norm;
       }
     const Eigen::MatrixXd H = Y.transpose() * (L * Y);
@@ -167,8 +170,8 @@ Error_code solve_component(const Field_surface& surface, const Edge_data& data, 
 double argument(const std::complex<double>& z) { return z == std::complex<double>(0., 0.) ? 0. : std::arg(z); }
 
 /// edge phases, corner phases and face kinds from ψ
-void phases(const Field_surface& surface, const Edge_data& data, const std::vector<Vector_3d>& X, double nu, Stripe_pattern& out,
-            Stripe_report& report)
+void phases(const Field_surface& surface, const Edge_data& data, const std::vector<Vector_3d>& X, double nu,
+            Stripe_pattern& out, Stripe_report& report)
 {
   const std::size_t F = surface.number_of_faces(), E = surface.number_of_edges();
   const auto& p = surface.soup().points;
@@ -241,8 +244,10 @@ Error_code compute_stripe_pattern(const Reflection_field& field, const Stripe_op
   report = Stripe_report();
   if(field.is_empty() || field.symmetry() != 2)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "stripes need a line field (N = 2)");
-  if(!(options.frequency >= 0. && std::isfinite(options.frequency)) || !(options.tolerance > 0.) || options.max_iterations < 1)
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "frequency must be >= 0, tolerance > 0, iterations >= 1");
+  if(!(options.frequency >= 0. && std::isfinite(options.frequency)) || !(options.tolerance > 0.) ||
+     options.max_iterations < 1)
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "frequency must be >= 0, tolerance > 0, iterations >= 1");
   const Field_surface& surface = field.surface();
   const std::size_t V = surface.number_of_vertices();
   auto clock = Clock::now();
@@ -257,8 +262,9 @@ Error_code compute_stripe_pattern(const Reflection_field& field, const Stripe_op
   mean_edge /= std::max<std::size_t>(1, surface.number_of_edges());
   // default: one stripe per 8 mean edge lengths, but at most a quarter period along the longest
   // edge (|ω_e| ≤ 2π f |e|), so that no edge aliases
-  report.frequency = options.frequency > 0. ? options.frequency
-                                            : (mean_edge > 0. ? std::min(1. / (8. * mean_edge), 1. / (4. * longest)) : 1.);
+  report.frequency = options.frequency > 0.
+                         ? options.frequency
+                         : (mean_edge > 0. ? std::min(1. / (8. * mean_edge), 1. / (4. * longest)) : 1.);
   pattern.frequency = report.frequency;
   const double nu = two_pi * report.frequency;
   pattern.vertex_direction.assign(V, Vector_3d{0., 0., 0.});
@@ -269,7 +275,8 @@ Error_code compute_stripe_pattern(const Reflection_field& field, const Stripe_op
   for(std::uint32_t v = 0; v < V; ++v)
     if(surface.is_used_vertex(v)) {
       const double theta = field.first_direction_angle(v);
-      Vector_3d d = internal::sub(surface.vertex_direction(v, theta), surface.vertex_direction(v, theta + internal::pi));
+      Vector_3d d =
+          internal::sub(surface.vertex_direction(v, theta), surface.vertex_direction(v, theta + internal::pi));
       if(!internal::normalize(d))
         d = surface.vertex_direction(v, theta);
       pattern.vertex_direction[v] = d;
@@ -305,12 +312,15 @@ Error_code compute_stripe_pattern(const Reflection_field& field, const Stripe_op
   const double factor = std::max(report.max_corner_phase_difference / two_pi, report.max_edge_phase / internal::pi);
   if(factor > 1.) {
     pattern = Stripe_pattern();
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the stripes would alias: " +
-                            (report.max_edge_phase >= internal::pi ? "an edge spans " + std::to_string(report.max_edge_phase / two_pi) + " periods (half a period at most)"
-                                                                  : "the phases of a triangle spread over " + std::to_string(report.max_corner_phase_difference / two_pi) + " periods (one at most)") +
-                            "; lower the frequency below about " +
-                            std::to_string(report.frequency / factor) + " or refine the mesh");
+    return internal::fail(
+        Error_code::ERROR_INVALID_ARGUMENT, detail,
+        "the stripes would alias: " +
+            (report.max_edge_phase >= internal::pi
+                 ? "an edge spans " + std::to_string(report.max_edge_phase / two_pi) +
+                       " periods (half a period at most)"
+                 : "the phases of a triangle spread over " +
+                       std::to_string(report.max_corner_phase_difference / two_pi) + " periods (one at most)") +
+            "; lower the frequency below about " + std::to_string(report.frequency / factor) + " or refine the mesh");
   }
   return Error_code::OK;
 }

@@ -19,15 +19,21 @@ namespace {
 
 using Lattice = std::array<double, 2>;
 
-double seconds_now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double seconds_now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
-Error_code check_fit(const Surface& surface, const Corner_uv_map& map, const Lattice_pattern& pattern, Error_detail* detail)
+Error_code check_fit(const Surface& surface, const Corner_uv_map& map, const Lattice_pattern& pattern,
+                     Error_detail* detail)
 {
   if(map.corner_numerator.size() != 3 * surface.number_of_faces() || map.section.size() != surface.number_of_faces())
-    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the map does not fit the surface (one value per corner, one section bit per face)");
+    return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
+                          "the map does not fit the surface (one value per corner, one section bit per face)");
   if(map.n != pattern.symmetry())
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
-                          "the pattern is made for N = " + std::to_string(pattern.symmetry()) + ", the map has N = " + std::to_string(map.n));
+                          "the pattern is made for N = " + std::to_string(pattern.symmetry()) +
+                              ", the map has N = " + std::to_string(map.n));
   return Error_code::OK;
 }
 
@@ -47,8 +53,8 @@ int local_corner(const Surface& surface, std::uint32_t f, std::uint32_t v)
 
 } // namespace
 
-Error_code measure_pattern_jumps(const Surface& surface, const Corner_uv_map& map, const Lattice_pattern& pattern, int samples,
-                                 Pattern_jump_report& report, Error_detail* detail)
+Error_code measure_pattern_jumps(const Surface& surface, const Corner_uv_map& map, const Lattice_pattern& pattern,
+                                 int samples, Pattern_jump_report& report, Error_detail* detail)
 {
   report = Pattern_jump_report();
   if(const Error_code code = check_fit(surface, map, pattern, detail); code != Error_code::OK)
@@ -110,9 +116,11 @@ Error_code render_texture(const Surface& surface, const Corner_uv_map& map, cons
   const double start = seconds_now();
   std::size_t textured = 0;
   std::vector<Color_rgba8> colors = internal::sample_colors(
-    renderer,
-    [&](std::uint32_t f, const std::array<double, 3>& l) { return pattern.color8(interpolate(map.reduced_face_lattice(f), l)); },
-    textured);
+      renderer,
+      [&](std::uint32_t f, const std::array<double, 3>& l) {
+        return pattern.color8(interpolate(map.reduced_face_lattice(f), l));
+      },
+      textured);
   const double seconds_texture = seconds_now() - start;
   renderer.set_sample_colors(std::move(colors));
   Render_report render_report;
@@ -159,13 +167,15 @@ Error_code write_text_file(const std::string& path, const std::string& text, Err
 } // namespace
 
 Error_code write_textured_obj(const std::string& obj_path, const Surface& surface, const Corner_uv_map& map,
-                              const Lattice_pattern& pattern, int tile_size, Textured_obj_files* files, Error_detail* detail)
+                              const Lattice_pattern& pattern, int tile_size, Textured_obj_files* files,
+                              Error_detail* detail)
 {
   if(const Error_code code = check_fit(surface, map, pattern, detail); code != Error_code::OK)
     return code;
   if(tile_size < 8 || tile_size > 4096)
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the tile size must be in [8, 4096]");
-  if(obj_path.size() < 5 || (obj_path.compare(obj_path.size() - 4, 4, ".obj") != 0 && obj_path.compare(obj_path.size() - 4, 4, ".OBJ") != 0))
+  if(obj_path.size() < 5 ||
+     (obj_path.compare(obj_path.size() - 4, 4, ".obj") != 0 && obj_path.compare(obj_path.size() - 4, 4, ".OBJ") != 0))
     return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "the textured mesh is written as .obj");
   Textured_obj_files out;
   out.obj = obj_path;

@@ -12,7 +12,10 @@ namespace edit {
 
 std::string fraction(long k, int n) { return std::to_string(k) + "/" + std::to_string(n); }
 
-Edit_context::Edit_context(const Reflection_field& f) : field(&f), surface(f.surface()), charts(f.surface())
+Edit_context::Edit_context(const Reflection_field& f)
+  : field(&f)
+  , surface(f.surface())
+  , charts(f.surface())
 {
   compute_singularities(f, singularities);
   centroids.resize(surface.number_of_faces());
@@ -28,7 +31,8 @@ void Edit_context::rebind(const Reflection_field& f)
 
 Error_code grow_and_try(const Edit_context& context, const std::vector<std::uint32_t>& path,
                         const std::vector<std::uint32_t>& own_faces, const Edit_options& options, bool clusters,
-                        Edit_report& report, const std::function<Error_code(const std::vector<std::uint8_t>&, bool&)>& attempt)
+                        Edit_report& report,
+                        const std::function<Error_code(const std::vector<std::uint8_t>&, bool&)>& attempt)
 {
   const auto& numerators = context.singularities.face_numerators;
   for(int rings = std::max(0, options.initial_rings); rings <= options.max_rings; ++rings) {
@@ -39,13 +43,14 @@ Error_code grow_and_try(const Edit_context& context, const std::vector<std::uint
     std::uint32_t foreign = invalid;
     for(std::uint32_t f : report.region_faces) {
       sum += numerators[f];
-      if(numerators[f] != 0 && foreign == invalid && std::find(own_faces.begin(), own_faces.end(), f) == own_faces.end())
+      if(numerators[f] != 0 && foreign == invalid &&
+         std::find(own_faces.begin(), own_faces.end(), f) == own_faces.end())
         foreign = f;
     }
     if(foreign != invalid && !clusters) {
       report.reason = "another singularity (triangle " + std::to_string(foreign) + ", index " +
-                      fraction(numerators[foreign], context.field->symmetry()) + ") lies within " + std::to_string(rings) +
-                      " rings of the path; a region around the path would contain it";
+                      fraction(numerators[foreign], context.field->symmetry()) + ") lies within " +
+                      std::to_string(rings) + " rings of the path; a region around the path would contain it";
       return Error_code::OK;
     }
     if(clusters && sum != 0) {
@@ -84,45 +89,48 @@ Error_code cancel_in_context(const Edit_context& context, std::uint32_t a, std::
     return Error_code::OK;
   }
   report.reason = "a singularity remained in the region after " + std::to_string(options.max_rings) + " rings";
-  return grow_and_try(context, path, {a, b}, options, clusters, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
-    std::vector<std::uint8_t> free;
-    Reflection_field candidate;
-    std::string why;
-    const std::unordered_map<std::uint32_t, int> none;
-    const Region_request request{in, report.region_faces, none, invalid, {}, options.weights};
-    if(const Error_code e = resolve_region(field, context.singularities, request, free, candidate, why); e != Error_code::OK)
-      return e;
-    report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
-    auto clean = [&](const Reflection_field& x) {
-      if(x.is_empty())
-        return false;
-      Singularity_report after;
-      compute_singularities(x, after);
-      for(std::uint32_t f : report.region_faces)
-        if(after.face_numerators[f] != 0)
-          return false;
-      return true;
-    };
-    if(!clean(candidate)) {
-      // Where the lifted angles turn too fast (by more than π/N across an edge), the linear
-      // harmonic extension of the representatives sometimes does better (noise clusters).
-      std::vector<std::complex<double>> values = field.representatives();
-      if(const Error_code e = solve_dirichlet(field.surface(), field.symmetry(), options.weights, free, values);
-         e != Error_code::OK)
-        return e;
-      candidate = Reflection_field(field.surface_pointer(), field.symmetry(), std::move(values));
-      if(!clean(candidate)) {
-        report.reason = why.empty() ? "singular triangles remained in the region after " + std::to_string(options.max_rings) + " rings"
-                                    : why + " (" + std::to_string(report.rings) + " rings)";
+  return grow_and_try(
+      context, path, {a, b}, options, clusters, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
+        std::vector<std::uint8_t> free;
+        Reflection_field candidate;
+        std::string why;
+        const std::unordered_map<std::uint32_t, int> none;
+        const Region_request request{in, report.region_faces, none, invalid, {}, options.weights};
+        if(const Error_code e = resolve_region(field, context.singularities, request, free, candidate, why);
+           e != Error_code::OK)
+          return e;
+        report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
+        auto clean = [&](const Reflection_field& x) {
+          if(x.is_empty())
+            return false;
+          Singularity_report after;
+          compute_singularities(x, after);
+          for(std::uint32_t f : report.region_faces)
+            if(after.face_numerators[f] != 0)
+              return false;
+          return true;
+        };
+        if(!clean(candidate)) {
+          // Where the lifted angles turn too fast (by more than π/N across an edge), the linear
+          // harmonic extension of the representatives sometimes does better (noise clusters).
+          std::vector<std::complex<double>> values = field.representatives();
+          if(const Error_code e = solve_dirichlet(field.surface(), field.symmetry(), options.weights, free, values);
+             e != Error_code::OK)
+            return e;
+          candidate = Reflection_field(field.surface_pointer(), field.symmetry(), std::move(values));
+          if(!clean(candidate)) {
+            report.reason = why.empty() ? "singular triangles remained in the region after " +
+                                              std::to_string(options.max_rings) + " rings"
+                                        : why + " (" + std::to_string(report.rings) + " rings)";
+            return Error_code::OK;
+          }
+        }
+        result = std::move(candidate);
+        report.reason = "cancelled in a disk of " + std::to_string(report.region_faces.size()) + " triangles (" +
+                        std::to_string(report.rings) + " rings)";
+        done = true;
         return Error_code::OK;
-      }
-    }
-    result = std::move(candidate);
-    report.reason = "cancelled in a disk of " + std::to_string(report.region_faces.size()) + " triangles (" +
-                    std::to_string(report.rings) + " rings)";
-    done = true;
-    return Error_code::OK;
-  });
+      });
 }
 
 void finish(const Reflection_field& result, Edit_report& report, Clock::time_point start)
@@ -153,7 +161,8 @@ Error_code cancel_singularity_pair(const Reflection_field& field, std::size_t fi
   report.singularities_before = report.singularities_after = list.size();
   report.numerator_sum_before = report.numerator_sum_after = context.singularities.numerator_sum;
   if(first >= list.size() || second >= list.size() || first == second) {
-    report.reason = "the field has " + std::to_string(list.size()) + " singularities; give two different indices below that";
+    report.reason =
+        "the field has " + std::to_string(list.size()) + " singularities; give two different indices below that";
     return Error_code::ERROR_INVALID_ARGUMENT;
   }
   const Singularity& a = list[first];

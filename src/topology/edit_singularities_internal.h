@@ -40,7 +40,8 @@ void dual_distances(const Face_charts& charts, const std::vector<Point_3d>& cent
 
 /// the faces of the dual path from `source` to `target`, or empty if there is none
 std::vector<std::uint32_t> dual_path(const Face_charts& charts, const std::vector<Point_3d>& centroids,
-                                     std::uint32_t source, std::uint32_t target, const std::vector<std::uint8_t>& blocked);
+                                     std::uint32_t source, std::uint32_t target,
+                                     const std::vector<std::uint8_t>& blocked);
 
 /// `faces` dilated by `rings` vertex rings (every face sharing a vertex with the set is added)
 std::vector<std::uint8_t> dilate(const Field_surface& surface, const std::vector<std::uint32_t>& faces, int rings);
@@ -60,10 +61,10 @@ Error_code solve_dirichlet(const Field_surface& surface, int n, Laplacian_weight
 /// What a region re-solve is asked to do.
 struct Region_request
 {
-  const std::vector<std::uint8_t>& in;                 ///< the region R as a face mask
-  const std::vector<std::uint32_t>& region_faces;      ///< R as a list
+  const std::vector<std::uint8_t>& in;                  ///< the region R as a face mask
+  const std::vector<std::uint32_t>& region_faces;       ///< R as a list
   const std::unordered_map<std::uint32_t, int>& wanted; ///< wanted numerators (0 elsewhere in R)
-  std::uint32_t exact_face = invalid;                  ///< the triangle whose interpolant must vanish at `exact_b`
+  std::uint32_t exact_face = invalid;                   ///< the triangle whose interpolant must vanish at `exact_b`
   std::array<double, 3> exact_b{};
   Laplacian_weights weights = Laplacian_weights::COTAN;
 };
@@ -71,8 +72,9 @@ struct Region_request
 /// Re-solves the field on the interior of the disk region so that its triangles get the wanted
 /// numerators (see the .cpp); `free` receives the re-solved vertices; `out` stays empty and `why`
 /// says why when it cannot.
-Error_code resolve_region(const Reflection_field& field, const Singularity_report& singularities, const Region_request& request,
-                          std::vector<std::uint8_t>& free, Reflection_field& out, std::string& why);
+Error_code resolve_region(const Reflection_field& field, const Singularity_report& singularities,
+                          const Region_request& request, std::vector<std::uint8_t>& free, Reflection_field& out,
+                          std::string& why);
 
 // ---- the edits (edit_singularities_cancel.cpp) ------------------------------------------------
 
@@ -97,7 +99,8 @@ struct Edit_context
 /// numerators in the region sum to zero); `attempt` sets `done` when the edit succeeded.
 Error_code grow_and_try(const Edit_context& context, const std::vector<std::uint32_t>& path,
                         const std::vector<std::uint32_t>& own_faces, const Edit_options& options, bool clusters,
-                        Edit_report& report, const std::function<Error_code(const std::vector<std::uint8_t>&, bool&)>& attempt);
+                        Edit_report& report,
+                        const std::function<Error_code(const std::vector<std::uint8_t>&, bool&)>& attempt);
 
 /// The cancellation of the singularities in faces `a` and `b` (opposite numerators) on the field
 /// of `context`; `result` receives the new field on success.

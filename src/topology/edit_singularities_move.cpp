@@ -89,8 +89,8 @@ void nearest_target(const Field_surface& surface, const Point_3d& target, std::u
 
 /// the re-solve of one region for `move_singularity()`: `done` when the zero landed in `target_face`
 Error_code try_move(const Edit_context& context, const Singularity& s, std::uint32_t target_face,
-                    const std::array<double, 3>& target_b, const Edit_options& options, const std::vector<std::uint8_t>& in,
-                    Reflection_field& result, Edit_report& report, bool& done)
+                    const std::array<double, 3>& target_b, const Edit_options& options,
+                    const std::vector<std::uint8_t>& in, Reflection_field& result, Edit_report& report, bool& done)
 {
   const Reflection_field& field = *context.field;
   const Field_surface& surface = field.surface();
@@ -103,7 +103,8 @@ Error_code try_move(const Edit_context& context, const Singularity& s, std::uint
   Reflection_field candidate;
   std::string why;
   const Region_request request{in, report.region_faces, wanted, target_face, target_b, options.weights};
-  if(const Error_code e = resolve_region(field, context.singularities, request, free, candidate, why); e != Error_code::OK)
+  if(const Error_code e = resolve_region(field, context.singularities, request, free, candidate, why);
+     e != Error_code::OK)
     return e;
   report.free_vertices = static_cast<std::size_t>(std::count(free.begin(), free.end(), 1));
   if(candidate.is_empty()) {
@@ -117,7 +118,8 @@ Error_code try_move(const Edit_context& context, const Singularity& s, std::uint
       return Error_code::OK;
   result = std::move(candidate);
   report.reason = "moved the singularity to triangle " + std::to_string(target_face) + " in a disk of " +
-                  std::to_string(report.region_faces.size()) + " triangles (" + std::to_string(report.rings) + " rings)";
+                  std::to_string(report.region_faces.size()) + " triangles (" + std::to_string(report.rings) +
+                  " rings)";
   done = true;
   return Error_code::OK;
 }
@@ -144,7 +146,8 @@ Error_code move_singularity(const Reflection_field& field, std::size_t index, co
   }
   const Singularity& s = list[index];
   if(std::abs(s.index_numerator) != 1) {
-    report.reason = "only singularities of index ±1/N can be moved (this one is " + fraction(s.index_numerator, n) + ")";
+    report.reason =
+        "only singularities of index ±1/N can be moved (this one is " + fraction(s.index_numerator, n) + ")";
     return Error_code::ERROR_INVALID_ARGUMENT;
   }
   for(double x : target)
@@ -175,9 +178,10 @@ Error_code move_singularity(const Reflection_field& field, std::size_t index, co
   }
   report.reason = "a singularity other than the moved one remained in the region after " +
                   std::to_string(options.max_rings) + " rings";
-  const Error_code code = grow_and_try(context, path, {s.face}, options, false, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
-    return try_move(context, s, target_face, target_b, options, in, result, report, done);
-  });
+  const Error_code code = grow_and_try(
+      context, path, {s.face}, options, false, report, [&](const std::vector<std::uint8_t>& in, bool& done) {
+        return try_move(context, s, target_face, target_b, options, in, result, report, done);
+      });
   finish(result, report, start);
   return code;
 }

@@ -10,8 +10,8 @@ namespace ReSy {
 
 using namespace internal::edit;
 
-Error_code reduce_singularities(const Reflection_field& field, const Reduction_options& options, Reflection_field& result,
-                                Reduction_report& report)
+Error_code reduce_singularities(const Reflection_field& field, const Reduction_options& options,
+                                Reflection_field& result, Reduction_report& report)
 {
   const auto start = Clock::now();
   report = Reduction_report();
@@ -47,7 +47,8 @@ Error_code reduce_singularities(const Reflection_field& field, const Reduction_o
           pairs.push_back({d, s.face, g});
     }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {
-      return x.distance < y.distance || (x.distance == y.distance && std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b));
+      return x.distance < y.distance ||
+             (x.distance == y.distance && std::make_pair(x.a, x.b) < std::make_pair(y.a, y.b));
     });
     for(const Pair& p : pairs) {
       if(report.cancellations >= options.max_cancellations)
@@ -59,7 +60,8 @@ Error_code reduce_singularities(const Reflection_field& field, const Reduction_o
       Reflection_field next;
       Edit_report edit;
       // Noise comes in clusters: a region may hold several singularities if they sum to zero.
-      if(const Error_code code = cancel_in_context(context, p.a, p.b, options.edit, true, next, edit); code != Error_code::OK)
+      if(const Error_code code = cancel_in_context(context, p.a, p.b, options.edit, true, next, edit);
+         code != Error_code::OK)
         return code;
       if(edit.success) {
         result = std::move(next);

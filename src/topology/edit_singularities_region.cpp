@@ -67,11 +67,13 @@ void dual_distances(const Face_charts& charts, const std::vector<Point_3d>& cent
 
 /// the faces of the dual path from `source` to `target`, or empty if there is none
 std::vector<std::uint32_t> dual_path(const Face_charts& charts, const std::vector<Point_3d>& centroids,
-                                     std::uint32_t source, std::uint32_t target, const std::vector<std::uint8_t>& blocked)
+                                     std::uint32_t source, std::uint32_t target,
+                                     const std::vector<std::uint8_t>& blocked)
 {
   std::unordered_map<std::uint32_t, double> distance;
   std::unordered_map<std::uint32_t, std::uint32_t> previous;
-  dual_distances(charts, centroids, source, target, blocked, std::numeric_limits<double>::infinity(), distance, previous);
+  dual_distances(charts, centroids, source, target, blocked, std::numeric_limits<double>::infinity(), distance,
+                 previous);
   std::vector<std::uint32_t> path;
   if(!distance.count(target))
     return path;

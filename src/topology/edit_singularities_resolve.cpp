@@ -61,7 +61,11 @@ class Region_resolver
 public:
   Region_resolver(const Reflection_field& field, const Singularity_report& singularities, const Region_request& request,
                   std::vector<std::uint8_t>& free)
-    : m_field(field), m_surface(field.surface()), m_singularities(singularities), m_request(request), m_free(free)
+    : m_field(field)
+    , m_surface(field.surface())
+    , m_singularities(singularities)
+    , m_request(request)
+    , m_free(free)
   {}
 
   /// false with `why` set when the region cannot be re-solved
@@ -81,10 +85,10 @@ private:
   const Singularity_report& m_singularities;
   const Region_request& m_request;
   std::vector<std::uint8_t>& m_free;
-  std::vector<std::uint32_t> m_edges;                                     // edges of R
+  std::vector<std::uint32_t> m_edges;                                       // edges of R
   std::unordered_map<std::uint32_t, std::vector<std::uint32_t>> m_incident; // vertex -> edges of R
   std::vector<int> m_sigma;
-  std::vector<double> m_b;                           // lifted angles
+  std::vector<double> m_b;                                // lifted angles
   std::unordered_map<std::uint32_t, double> m_connection; // c_e
   std::unordered_map<std::uint32_t, long> m_jump;         // p_e
   std::unordered_map<std::uint32_t, long> m_excess;       // current minus wanted numerator
@@ -154,7 +158,8 @@ int Region_resolver::epsilon(std::uint32_t f, std::uint32_t k) const
 
 /// one tree of the dual spanning forest through edges with a free end, from `root`: leaves pass
 /// their excess to their parents
-bool Region_resolver::move_along_tree(std::uint32_t root, std::unordered_map<std::uint32_t, char>& visited, std::string& why)
+bool Region_resolver::move_along_tree(std::uint32_t root, std::unordered_map<std::uint32_t, char>& visited,
+                                      std::string& why)
 {
   std::unordered_map<std::uint32_t, std::pair<std::uint32_t, std::uint32_t>> parent; // face -> (parent, own side)
   std::vector<std::uint32_t> order{root};
@@ -258,7 +263,8 @@ bool Region_resolver::place_exact_zero(std::vector<std::complex<double>>& values
   for(int k = 0; k < 3; ++k) {
     const std::uint32_t c = 3 * face + static_cast<std::uint32_t>(k);
     const std::complex<double> u = values[t[k]] / std::abs(values[t[k]]);
-    unit_in_face[k] = power_of_angle(m_surface.vertex_to_face_angle(c), n) * (m_surface.corner_orientation(c) > 0 ? u : std::conj(u));
+    unit_in_face[k] =
+        power_of_angle(m_surface.vertex_to_face_angle(c), n) * (m_surface.corner_orientation(c) > 0 ? u : std::conj(u));
   }
   // λ ∝ the cofactors of [cos α; sin α; 1].
   double lambda[3];
@@ -291,8 +297,9 @@ bool Region_resolver::place_exact_zero(std::vector<std::complex<double>>& values
 
 } // namespace
 
-Error_code resolve_region(const Reflection_field& field, const Singularity_report& singularities, const Region_request& request,
-                          std::vector<std::uint8_t>& free, Reflection_field& out, std::string& why)
+Error_code resolve_region(const Reflection_field& field, const Singularity_report& singularities,
+                          const Region_request& request, std::vector<std::uint8_t>& free, Reflection_field& out,
+                          std::string& why)
 {
   Region_resolver resolver(field, singularities, request, free);
   if(!resolver.signs(why))

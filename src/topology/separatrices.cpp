@@ -26,7 +26,7 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
   const auto& t = surface.soup().triangles[face];
   const auto& points = surface.soup().points;
   const std::array<internal::Point_2d, 3> corner =
-    internal::chart_corners(points[t[0]], points[t[1]], points[t[2]], surface.face_e1(face), surface.face_e2(face));
+      internal::chart_corners(points[t[0]], points[t[1]], points[t[2]], surface.face_e1(face), surface.face_e2(face));
   if(!(std::abs(internal::twice_signed_area(corner)) > 0.))
     return out;
   const std::array<internal::Point_2d, 3> gradient = internal::barycentric_gradients(corner);
@@ -97,7 +97,7 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
       const std::array<double, 2> out_direction{std::cos(r.angle), std::sin(r.angle)};
       // An incoming separatrix follows the member −e^{iφ} backwards, away from the zero.
       const std::array<double, 2> member =
-        r.outgoing ? out_direction : std::array<double, 2>{-out_direction[0], -out_direction[1]};
+          r.outgoing ? out_direction : std::array<double, 2>{-out_direction[0], -out_direction[1]};
       x.line.stop_forward = tracer.trace_from(s.face, s.barycentric, member, r.outgoing ? +1 : -1, true, x.line);
       x.line.stop_backward = Streamline_stop::SINGULAR_FACE;
       separatrices.push_back(std::move(x));
@@ -106,23 +106,24 @@ Error_code trace_separatrices(const Reflection_field& field, const Singularity_r
   return Error_code::OK;
 }
 
-Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n, bool segments)
+Error_code write_separatrices_obj(const std::string& path, const std::vector<Separatrix>& separatrices, int n,
+                                  bool segments)
 {
   std::size_t group = static_cast<std::size_t>(-1);
   return internal::write_polylines_obj(
-    path, "ReSy separatrices: " + std::to_string(separatrices.size()) + " polylines, grouped by singularity",
-    separatrices.size(), [&](std::size_t i) -> const std::vector<Point_3d>& { return separatrices[i].line.points; },
-    [&](std::size_t i, std::ostream& out) {
-      const Separatrix& x = separatrices[i];
-      if(x.singularity != group) {
-        group = x.singularity;
-        out << "g singularity_" << group << '\n';
-      }
-      out << "# singularity " << x.singularity << " face " << x.face << " index " << x.index_numerator << '/' << n
-          << (x.radial.outgoing ? " outgoing" : " incoming") << " length " << x.line.length << " stop "
-          << streamline_stop_name(x.line.stop_forward) << '\n';
-    },
-    segments);
+      path, "ReSy separatrices: " + std::to_string(separatrices.size()) + " polylines, grouped by singularity",
+      separatrices.size(), [&](std::size_t i) -> const std::vector<Point_3d>& { return separatrices[i].line.points; },
+      [&](std::size_t i, std::ostream& out) {
+        const Separatrix& x = separatrices[i];
+        if(x.singularity != group) {
+          group = x.singularity;
+          out << "g singularity_" << group << '\n';
+        }
+        out << "# singularity " << x.singularity << " face " << x.face << " index " << x.index_numerator << '/' << n
+            << (x.radial.outgoing ? " outgoing" : " incoming") << " length " << x.line.length << " stop "
+            << streamline_stop_name(x.line.stop_forward) << '\n';
+      },
+      segments);
 }
 
 } // namespace ReSy

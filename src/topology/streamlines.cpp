@@ -16,8 +16,8 @@ namespace ReSy {
 
 namespace {
 
-using internal::pi;
 using internal::clamp_barycentric;
+using internal::pi;
 using internal::Point_2d;
 using internal::Walk_event;
 using internal::Walk_exit;
@@ -37,7 +37,10 @@ struct Streamline_tracer::Walk
 {
   internal::Face_charts charts;
   internal::Surface_walker walker;
-  explicit Walk(const Field_surface& surface) : charts(surface), walker(charts) {}
+  explicit Walk(const Field_surface& surface)
+    : charts(surface)
+    , walker(charts)
+  {}
 };
 
 /// One trace from a seed (`trace_from()`): the walker and what the stop tests need.
@@ -50,7 +53,7 @@ struct Streamline_tracer::Trace
   Streamline& line;
   const int sign;
   Walker_position at;
-  Point_2d d;            ///< the member followed (its chart vector in `at.face`)
+  Point_2d d; ///< the member followed (its chart vector in `at.face`)
   Point_2d seed_x{}, seed_motion{};
   std::uint32_t seed_face = 0;
   double length = 0.;
@@ -59,12 +62,17 @@ struct Streamline_tracer::Trace
   std::unordered_map<std::uint32_t, int> visits;
   double cos_turn = 0., close_tolerance = 0.;
 
-  Trace(const Streamline_tracer& t, std::uint32_t face, const std::array<double, 3>& b, const Point_2d& direction, int s,
-        Streamline& out)
-    : tracer(t), charts(t.m_walk->charts), walker(t.m_walk->walker), options(t.m_options), line(out), sign(s),
-      at(walker.position(face, b)), d(direction)
-  {
-  }
+  Trace(const Streamline_tracer& t, std::uint32_t face, const std::array<double, 3>& b, const Point_2d& direction,
+        int s, Streamline& out)
+    : tracer(t)
+    , charts(t.m_walk->charts)
+    , walker(t.m_walk->walker)
+    , options(t.m_options)
+    , line(out)
+    , sign(s)
+    , at(walker.position(face, b))
+    , d(direction)
+  {}
 
   void push(std::uint32_t face, const std::array<double, 3>& b)
   {
@@ -227,7 +235,8 @@ const char* streamline_stop_name(Streamline_stop stop)
 }
 
 Streamline_tracer::Streamline_tracer(const Reflection_field& field, const Streamline_options& options)
-  : m_field(&field), m_options(options)
+  : m_field(&field)
+  , m_options(options)
 {
   if(field.is_empty())
     return;
@@ -251,8 +260,8 @@ Streamline_tracer::Streamline_tracer(const Reflection_field& field, const Stream
 
 Streamline_tracer::~Streamline_tracer() = default;
 
-bool Streamline_tracer::closest_member(std::uint32_t face, const std::array<double, 3>& b, const std::array<double, 2>& d,
-                                       std::array<double, 2>& member) const
+bool Streamline_tracer::closest_member(std::uint32_t face, const std::array<double, 3>& b,
+                                       const std::array<double, 2>& d, std::array<double, 2>& member) const
 {
   const std::complex<double> u = m_field->face_representative(face, b);
   const double modulus = std::abs(u);
@@ -268,7 +277,8 @@ bool Streamline_tracer::closest_member(std::uint32_t face, const std::array<doub
 }
 
 Streamline_stop Streamline_tracer::trace_from(std::uint32_t face, const std::array<double, 3>& barycentric,
-                                              std::array<double, 2> d, int sign, bool leave_straight, Streamline& line) const
+                                              std::array<double, 2> d, int sign, bool leave_straight,
+                                              Streamline& line) const
 {
   if(!m_walk || face >= m_walk->charts.number_of_faces())
     return Streamline_stop::DEGENERATE_FACE;
@@ -317,7 +327,8 @@ Error_code Streamline_tracer::trace(const Streamline_seed& seed, Streamline& lin
   if(seed.both_directions && line.stop_forward != Streamline_stop::CLOSED)
     line.stop_backward = trace_from(seed.face, b, d, -1, false, backward);
   else
-    line.stop_backward = line.stop_forward == Streamline_stop::CLOSED ? Streamline_stop::CLOSED : Streamline_stop::LENGTH_LIMIT;
+    line.stop_backward =
+        line.stop_forward == Streamline_stop::CLOSED ? Streamline_stop::CLOSED : Streamline_stop::LENGTH_LIMIT;
   line.points.assign(backward.points.rbegin(), backward.points.rend());
   line.faces.assign(backward.faces.rbegin(), backward.faces.rend());
   line.seed_point = line.points.size() - 1;
@@ -403,14 +414,15 @@ Error_code trace_streamlines(const Reflection_field& field, const Streamline_pla
 Error_code write_streamlines_obj(const std::string& path, const std::vector<Streamline>& lines, bool segments)
 {
   return internal::write_polylines_obj(
-    path, "ReSy streamlines: " + std::to_string(lines.size()) + " polylines", lines.size(),
-    [&](std::size_t i) -> const std::vector<Point_3d>& { return lines[i].points; },
-    [&](std::size_t i, std::ostream& out) {
-      const Streamline& line = lines[i];
-      out << "# line " << i << " family " << line.family << " member " << line.member << " length " << line.length
-          << " stops " << streamline_stop_name(line.stop_backward) << ' ' << streamline_stop_name(line.stop_forward) << '\n';
-    },
-    segments);
+      path, "ReSy streamlines: " + std::to_string(lines.size()) + " polylines", lines.size(),
+      [&](std::size_t i) -> const std::vector<Point_3d>& { return lines[i].points; },
+      [&](std::size_t i, std::ostream& out) {
+        const Streamline& line = lines[i];
+        out << "# line " << i << " family " << line.family << " member " << line.member << " length " << line.length
+            << " stops " << streamline_stop_name(line.stop_backward) << ' ' << streamline_stop_name(line.stop_forward)
+            << '\n';
+      },
+      segments);
 }
 
 } // namespace ReSy

@@ -92,7 +92,8 @@ void put(std::string& out, T value, bool big_endian = false)
 inline bool identical(const ReSy::Triangle_soup& a, const ReSy::Triangle_soup& b)
 {
   return a.points.size() == b.points.size() && a.triangles == b.triangles &&
-         (a.points.empty() || std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(a.points[0])) == 0);
+         (a.points.empty() ||
+          std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(a.points[0])) == 0);
 }
 
 /// Euler characteristic V - E + F of the soup as stored (edges are unordered index pairs)

@@ -101,9 +101,9 @@ TEST_CASE("read_triangle_soup_from_buffer: claims beyond the file allocate nothi
     REQUIRE(largest_allocation.load() >= probe.size()); // the counter sees allocations
   }
   {
-    const auto [code, largest] = read_measured(
-      "ply\nformat binary_little_endian 1.0\nelement vertex 10000000\n" + xyz + faces + "end_header\n" + kilobyte,
-      Mesh_format::PLY_ASCII);
+    const auto [code, largest] = read_measured("ply\nformat binary_little_endian 1.0\nelement vertex 10000000\n" + xyz +
+                                                   faces + "end_header\n" + kilobyte,
+                                               Mesh_format::PLY_ASCII);
     CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
     CHECK(largest < small_allocation);
   }
@@ -112,22 +112,22 @@ TEST_CASE("read_triangle_soup_from_buffer: claims beyond the file allocate nothi
     std::string body;
     for(int i = 0; i < 9; ++i)
       ReSy_test_io::put(body, float(i % 3 == 0));
+    const auto [code, largest] = read_measured("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz +
+                                                   faces + "end_header\n" + body + kilobyte,
+                                               Mesh_format::PLY_ASCII);
+    CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
+    CHECK(largest < small_allocation);
+  }
+  {
     const auto [code, largest] =
-      read_measured("ply\nformat binary_little_endian 1.0\nelement vertex 3\n" + xyz + faces + "end_header\n" + body +
-                      kilobyte,
-                    Mesh_format::PLY_ASCII);
+        read_measured("ply\nformat ascii 1.0\nelement vertex 10000000\n" + xyz + faces + "end_header\n0 0 0\n1 0 0\n",
+                      Mesh_format::PLY_ASCII);
     CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
     CHECK(largest < small_allocation);
   }
   {
-    const auto [code, largest] = read_measured(
-      "ply\nformat ascii 1.0\nelement vertex 10000000\n" + xyz + faces + "end_header\n0 0 0\n1 0 0\n",
-      Mesh_format::PLY_ASCII);
-    CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
-    CHECK(largest < small_allocation);
-  }
-  {
-    const auto [code, largest] = read_measured("OFF\n10000000 10000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Mesh_format::OFF);
+    const auto [code, largest] =
+        read_measured("OFF\n10000000 10000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Mesh_format::OFF);
     CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
     CHECK(largest < small_allocation);
   }
@@ -147,8 +147,9 @@ TEST_CASE("read_triangle_soup_from_buffer: claims beyond the file allocate nothi
   }
   {
     // an element without properties takes no bytes, whatever its count
-    const auto [code, largest] = read_measured(
-      "ply\nformat binary_little_endian 1.0\nelement ghost 18446744073709551615\nend_header\n", Mesh_format::PLY_ASCII);
+    const auto [code, largest] =
+        read_measured("ply\nformat binary_little_endian 1.0\nelement ghost 18446744073709551615\nend_header\n",
+                      Mesh_format::PLY_ASCII);
     CHECK(code == Error_code::ERROR_EMPTY_MESH);
     CHECK(largest < small_allocation);
   }
@@ -160,9 +161,9 @@ TEST_CASE("read_triangle_soup: a header claiming 10^12 vertices fails before all
   CHECK(code == Error_code::ERROR_SIZE_LIMIT);
   CHECK(largest < small_allocation);
   const auto [ply_code, ply_largest] = read_measured(
-    "ply\nformat binary_big_endian 1.0\nelement vertex 1000000000000\nproperty double x\nproperty double y\n"
-    "property double z\nend_header\n",
-    Mesh_format::PLY_ASCII);
+      "ply\nformat binary_big_endian 1.0\nelement vertex 1000000000000\nproperty double x\nproperty double y\n"
+      "property double z\nend_header\n",
+      Mesh_format::PLY_ASCII);
   CHECK(ply_code == Error_code::ERROR_SIZE_LIMIT);
   CHECK(ply_largest < small_allocation);
 }

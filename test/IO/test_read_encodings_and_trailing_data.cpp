@@ -28,10 +28,7 @@ const std::string bom = "\xEF\xBB\xBF";
 const std::vector<std::array<double, 3>> tetra_points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const std::vector<std::array<std::uint32_t, 3>> tetra_faces = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
 
-std::string tetra_off()
-{
-  return "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
-}
+std::string tetra_off() { return "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n"; }
 
 std::string tetra_obj() { return "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"; }
 
@@ -135,10 +132,10 @@ bool is_closed(const ReSy::Triangle_soup& soup)
 TEST_CASE("read_triangle_soup: a UTF-8 byte-order mark is skipped in every text format", "[unit]")
 {
   const std::vector<std::pair<std::string, std::string>> files = {{tetra_off(), ".off"},
-                                                                   {tetra_obj(), ".obj"},
-                                                                   {tetra_ply_ascii(), ".ply"},
-                                                                   {tetra_ply_binary(), ".ply"},
-                                                                   {stl_ascii(tetra_corners(false)), ".stl"}};
+                                                                  {tetra_obj(), ".obj"},
+                                                                  {tetra_ply_ascii(), ".ply"},
+                                                                  {tetra_ply_binary(), ".ply"},
+                                                                  {stl_ascii(tetra_corners(false)), ".stl"}};
   for(const auto& [bytes, suffix] : files) {
     INFO(suffix << " " << bytes.substr(0, 30));
     const auto plain = read_bytes(bytes, suffix);

@@ -83,8 +83,7 @@ std::string ply_binary_triangle(float y1, std::int32_t i0, std::int32_t i1, std:
 
 std::string stl_facet(const std::string& v0, const std::string& v1, const std::string& v2)
 {
-  return "facet normal 0 0 1\nouter loop\nvertex " + v0 + "\nvertex " + v1 + "\nvertex " + v2 +
-         "\nendloop\nendfacet\n";
+  return "facet normal 0 0 1\nouter loop\nvertex " + v0 + "\nvertex " + v1 + "\nvertex " + v2 + "\nendloop\nendfacet\n";
 }
 
 std::string stl_binary(std::uint32_t announced, const std::vector<float>& corners)
@@ -120,46 +119,46 @@ TEST_CASE("read_triangle_soup: missing, unreadable and unknown files", "[unit]")
 TEST_CASE("read_triangle_soup: hostile OFF files get their error codes", "[unit][hostile]")
 {
   const std::vector<Hostile_case> cases = {
-    {"empty file", ".off", "", Error_code::ERROR_MALFORMED_FILE},
-    {"no keyword", ".off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Error_code::ERROR_MALFORMED_FILE, 1},
-    {"wrong keyword", ".off", "\n# c\nOFX\n3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 3},
-    {"4D OFF", ".off", "4OFF\n3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 1},
-    {"binary OFF", ".off", "OFF BINARY\n", Error_code::ERROR_MALFORMED_FILE, 1},
-    {"no counts", ".off", "OFF\n", Error_code::ERROR_TRUNCATED_FILE},
-    {"negative count", ".off", "OFF\n-3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"malformed count", ".off", "OFF\n3 1x 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"malformed edge count", ".off", "OFF\n3 1 e\n0 0 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"hex coordinate", ".off", off_with_vertex("0x1"), Error_code::ERROR_MALFORMED_FILE, 4},
-    {"cut exponent", ".off", off_with_vertex("1e"), Error_code::ERROR_MALFORMED_FILE, 4},
-    {"double sign", ".off", off_with_vertex("+-1"), Error_code::ERROR_MALFORMED_FILE, 4},
-    {"comma decimal", ".off", off_with_vertex("1,5"), Error_code::ERROR_MALFORMED_FILE, 4},
-    {"two coordinates", ".off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", Error_code::ERROR_MALFORMED_FILE, 4},
-    {"nan", ".off", off_with_vertex("nan"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"NaN", ".off", off_with_vertex("NaN"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"inf", ".off", off_with_vertex("inf"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"-Infinity", ".off", off_with_vertex("-Infinity"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"overflow to infinity", ".off", off_with_vertex("1e400"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"long overflow", ".off", off_with_vertex("-" + std::string(400, '9') + ".5"),
-     Error_code::ERROR_NON_FINITE_COORDINATE, 4},
-    {"fewer vertices", ".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n", Error_code::ERROR_TRUNCATED_FILE},
-    {"fewer faces", ".off", off_with_face("3 0 1 2").replace(4, 5, "3 2 0"), Error_code::ERROR_TRUNCATED_FILE},
-    {"cut face", ".off", off_vertices + "3 0 1", Error_code::ERROR_TRUNCATED_FILE},
-    {"short face line", ".off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n3 0 1 2\n",
-     Error_code::ERROR_MALFORMED_FILE, 6},
-    {"index = V", ".off", off_with_face("3 0 1 3"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
-    {"negative index", ".off", off_with_face("3 0 -1 2"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
-    {"huge index", ".off", off_with_face("3 0 1 99999999999999999999999"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
-    {"fractional index", ".off", off_with_face("3 0 1 2.0"), Error_code::ERROR_MALFORMED_FILE, 6},
-    {"repeated vertex", ".off", off_with_face("3 0 1 1"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
-    {"repeated in quad", ".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 0\n",
-     Error_code::ERROR_DEGENERATE_POLYGON, 7},
-    {"two vertices", ".off", off_with_face("2 0 1"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
-    {"zero vertices", ".off", off_with_face("0"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
-    {"no faces", ".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", Error_code::ERROR_EMPTY_MESH},
-    {"nothing at all", ".off", "OFF\n0 0 0\n", Error_code::ERROR_EMPTY_MESH},
-    {"10^12 vertices", ".off", "OFF\n1000000000000 1 0\n0 0 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
-    {"10^12 faces", ".off", "OFF\n3 1000000000000 0\n0 0 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
-    {"count beyond 64 bits", ".off", "OFF\n123456789012345678901234567890 1 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
+      {"empty file", ".off", "", Error_code::ERROR_MALFORMED_FILE},
+      {"no keyword", ".off", "3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", Error_code::ERROR_MALFORMED_FILE, 1},
+      {"wrong keyword", ".off", "\n# c\nOFX\n3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 3},
+      {"4D OFF", ".off", "4OFF\n3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 1},
+      {"binary OFF", ".off", "OFF BINARY\n", Error_code::ERROR_MALFORMED_FILE, 1},
+      {"no counts", ".off", "OFF\n", Error_code::ERROR_TRUNCATED_FILE},
+      {"negative count", ".off", "OFF\n-3 1 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"malformed count", ".off", "OFF\n3 1x 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"malformed edge count", ".off", "OFF\n3 1 e\n0 0 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"hex coordinate", ".off", off_with_vertex("0x1"), Error_code::ERROR_MALFORMED_FILE, 4},
+      {"cut exponent", ".off", off_with_vertex("1e"), Error_code::ERROR_MALFORMED_FILE, 4},
+      {"double sign", ".off", off_with_vertex("+-1"), Error_code::ERROR_MALFORMED_FILE, 4},
+      {"comma decimal", ".off", off_with_vertex("1,5"), Error_code::ERROR_MALFORMED_FILE, 4},
+      {"two coordinates", ".off", "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", Error_code::ERROR_MALFORMED_FILE, 4},
+      {"nan", ".off", off_with_vertex("nan"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"NaN", ".off", off_with_vertex("NaN"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"inf", ".off", off_with_vertex("inf"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"-Infinity", ".off", off_with_vertex("-Infinity"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"overflow to infinity", ".off", off_with_vertex("1e400"), Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"long overflow", ".off", off_with_vertex("-" + std::string(400, '9') + ".5"),
+       Error_code::ERROR_NON_FINITE_COORDINATE, 4},
+      {"fewer vertices", ".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n", Error_code::ERROR_TRUNCATED_FILE},
+      {"fewer faces", ".off", off_with_face("3 0 1 2").replace(4, 5, "3 2 0"), Error_code::ERROR_TRUNCATED_FILE},
+      {"cut face", ".off", off_vertices + "3 0 1", Error_code::ERROR_TRUNCATED_FILE},
+      {"short face line", ".off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n3 0 1 2\n",
+       Error_code::ERROR_MALFORMED_FILE, 6},
+      {"index = V", ".off", off_with_face("3 0 1 3"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
+      {"negative index", ".off", off_with_face("3 0 -1 2"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
+      {"huge index", ".off", off_with_face("3 0 1 99999999999999999999999"), Error_code::ERROR_INDEX_OUT_OF_RANGE, 6},
+      {"fractional index", ".off", off_with_face("3 0 1 2.0"), Error_code::ERROR_MALFORMED_FILE, 6},
+      {"repeated vertex", ".off", off_with_face("3 0 1 1"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
+      {"repeated in quad", ".off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 0\n",
+       Error_code::ERROR_DEGENERATE_POLYGON, 7},
+      {"two vertices", ".off", off_with_face("2 0 1"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
+      {"zero vertices", ".off", off_with_face("0"), Error_code::ERROR_DEGENERATE_POLYGON, 6},
+      {"no faces", ".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", Error_code::ERROR_EMPTY_MESH},
+      {"nothing at all", ".off", "OFF\n0 0 0\n", Error_code::ERROR_EMPTY_MESH},
+      {"10^12 vertices", ".off", "OFF\n1000000000000 1 0\n0 0 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
+      {"10^12 faces", ".off", "OFF\n3 1000000000000 0\n0 0 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
+      {"count beyond 64 bits", ".off", "OFF\n123456789012345678901234567890 1 0\n", Error_code::ERROR_SIZE_LIMIT, 2},
   };
   for(const auto& c : cases)
     check_rejected(c);
@@ -168,29 +167,29 @@ TEST_CASE("read_triangle_soup: hostile OFF files get their error codes", "[unit]
 TEST_CASE("read_triangle_soup: hostile OBJ files get their error codes", "[unit][hostile]")
 {
   const std::vector<Hostile_case> cases = {
-    {"empty file", ".obj", "", Error_code::ERROR_EMPTY_MESH},
-    {"vertices only", ".obj", obj_vertices, Error_code::ERROR_EMPTY_MESH},
-    {"two coordinates", ".obj", "v 0 0 0\nv 1 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"malformed coordinate", ".obj", "v 0 0 0\nv 1 0 0.0.1\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"nan", ".obj", "v 0 0 0\nv nan 0 0\n", Error_code::ERROR_NON_FINITE_COORDINATE, 2},
-    {"inf", ".obj", "v 0 inf 0\n", Error_code::ERROR_NON_FINITE_COORDINATE, 1},
-    {"-Infinity", ".obj", "v 0 0 -Infinity\n", Error_code::ERROR_NON_FINITE_COORDINATE, 1},
-    {"index 0", ".obj", obj_vertices + "f 1 2 0\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"index V + 1", ".obj", obj_vertices + "f 1 2 4\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"forward reference never met", ".obj", obj_vertices + "f 1 2 3\nf 1 2 5\nv 0 0 1\n",
-     Error_code::ERROR_INDEX_OUT_OF_RANGE, 5},
-    {"relative before the first", ".obj", obj_vertices + "f -4 -3 -2\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"huge index", ".obj", obj_vertices + "f 1 2 99999999999999999999999\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"huge relative index", ".obj", obj_vertices + "f 1 2 -99999999999999999999999\n",
-     Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"index beyond the bound", ".obj", obj_vertices + "f 1 2 4294967296\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
-    {"letter index", ".obj", obj_vertices + "f 1 2 x\n", Error_code::ERROR_MALFORMED_FILE, 4},
-    {"malformed texture index", ".obj", obj_vertices + "f 1/x 2 3\n", Error_code::ERROR_MALFORMED_FILE, 4},
-    {"three slashes", ".obj", obj_vertices + "f 1/1/1/1 2 3\n", Error_code::ERROR_MALFORMED_FILE, 4},
-    {"fractional index", ".obj", obj_vertices + "f 1 2 3.0\n", Error_code::ERROR_MALFORMED_FILE, 4},
-    {"two vertices", ".obj", obj_vertices + "f 1 2\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
-    {"no vertices", ".obj", obj_vertices + "f\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
-    {"repeated vertex", ".obj", obj_vertices + "f 1 2 -3\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
+      {"empty file", ".obj", "", Error_code::ERROR_EMPTY_MESH},
+      {"vertices only", ".obj", obj_vertices, Error_code::ERROR_EMPTY_MESH},
+      {"two coordinates", ".obj", "v 0 0 0\nv 1 0\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"malformed coordinate", ".obj", "v 0 0 0\nv 1 0 0.0.1\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"nan", ".obj", "v 0 0 0\nv nan 0 0\n", Error_code::ERROR_NON_FINITE_COORDINATE, 2},
+      {"inf", ".obj", "v 0 inf 0\n", Error_code::ERROR_NON_FINITE_COORDINATE, 1},
+      {"-Infinity", ".obj", "v 0 0 -Infinity\n", Error_code::ERROR_NON_FINITE_COORDINATE, 1},
+      {"index 0", ".obj", obj_vertices + "f 1 2 0\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"index V + 1", ".obj", obj_vertices + "f 1 2 4\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"forward reference never met", ".obj", obj_vertices + "f 1 2 3\nf 1 2 5\nv 0 0 1\n",
+       Error_code::ERROR_INDEX_OUT_OF_RANGE, 5},
+      {"relative before the first", ".obj", obj_vertices + "f -4 -3 -2\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"huge index", ".obj", obj_vertices + "f 1 2 99999999999999999999999\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"huge relative index", ".obj", obj_vertices + "f 1 2 -99999999999999999999999\n",
+       Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"index beyond the bound", ".obj", obj_vertices + "f 1 2 4294967296\n", Error_code::ERROR_INDEX_OUT_OF_RANGE, 4},
+      {"letter index", ".obj", obj_vertices + "f 1 2 x\n", Error_code::ERROR_MALFORMED_FILE, 4},
+      {"malformed texture index", ".obj", obj_vertices + "f 1/x 2 3\n", Error_code::ERROR_MALFORMED_FILE, 4},
+      {"three slashes", ".obj", obj_vertices + "f 1/1/1/1 2 3\n", Error_code::ERROR_MALFORMED_FILE, 4},
+      {"fractional index", ".obj", obj_vertices + "f 1 2 3.0\n", Error_code::ERROR_MALFORMED_FILE, 4},
+      {"two vertices", ".obj", obj_vertices + "f 1 2\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
+      {"no vertices", ".obj", obj_vertices + "f\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
+      {"repeated vertex", ".obj", obj_vertices + "f 1 2 -3\n", Error_code::ERROR_DEGENERATE_POLYGON, 4},
   };
   for(const auto& c : cases)
     check_rejected(c);
@@ -202,7 +201,8 @@ TEST_CASE("read_triangle_soup: hostile PLY files get their error codes", "[unit]
   for(int k = 0; k < 9; ++k)
     put(huge_list, 0.f);
   huge_list += "\xff";
-  std::string negative_edge_list = ply_binary_header(ply_xyz + "element edge 1\nproperty list char int v\n" + ply_faces);
+  std::string negative_edge_list =
+      ply_binary_header(ply_xyz + "element edge 1\nproperty list char int v\n" + ply_faces);
   for(int k = 0; k < 9; ++k)
     put(negative_edge_list, 0.f);
   put(negative_edge_list, std::int8_t(-1));
@@ -217,76 +217,84 @@ TEST_CASE("read_triangle_soup: hostile PLY files get their error codes", "[unit]
 
   const std::string cut_binary = ply_binary_triangle(0, 0, 1, 2);
   const std::vector<Hostile_case> cases = {
-    {"not PLY", ".ply", "plx\nformat ascii 1.0\n", Error_code::ERROR_MALFORMED_FILE, 1},
-    {"empty file", ".ply", "", Error_code::ERROR_MALFORMED_FILE},
-    {"unknown format", ".ply", "ply\nformat binary 1.0\nend_header\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"no format", ".ply", "ply\n" + ply_xyz + "end_header\n", Error_code::ERROR_MALFORMED_FILE},
-    {"unknown type", ".ply", ply_ascii("element vertex 3\nproperty flt x\n", ""), Error_code::ERROR_MALFORMED_FILE, 4},
-    {"property first", ".ply", ply_ascii("property float x\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
-    {"unknown line", ".ply", ply_ascii("elephant 3\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
-    {"no end_header", ".ply", "ply\nformat ascii 1.0\n" + ply_xyz, Error_code::ERROR_TRUNCATED_FILE},
-    {"cut header", ".ply", "ply\nformat ascii 1.0\nelem", Error_code::ERROR_TRUNCATED_FILE},
-    {"vertex without z", ".ply", ply_ascii("element vertex 3\nproperty float x\nproperty float y\n" + ply_faces, ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"x is a list", ".ply",
-     ply_ascii("element vertex 3\nproperty list uchar float x\nproperty float y\nproperty float z\n", ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"face without indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list uchar int corners\n", ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"scalar indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty int vertex_indices\n", ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"float indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list uchar float vertex_indices\n", ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"float list length", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list float int vertex_indices\n", ""),
-     Error_code::ERROR_MALFORMED_FILE},
-    {"element twice", ".ply", ply_ascii(ply_xyz + ply_xyz, ""), Error_code::ERROR_MALFORMED_FILE},
-    {"10^12 vertices", ".ply", ply_ascii("element vertex 1000000000000\nproperty float x\nproperty float y\n"
-                                         "property float z\n", ""),
-     Error_code::ERROR_SIZE_LIMIT},
-    {"10^12 faces", ".ply", ply_ascii(ply_xyz + "element face 1000000000000\nproperty list uchar int vertex_indices\n", ""),
-     Error_code::ERROR_SIZE_LIMIT},
-    {"count beyond 64 bits", ".ply", ply_ascii("element vertex 99999999999999999999999\n", ""),
-     Error_code::ERROR_SIZE_LIMIT, 3},
-    {"negative count", ".ply", ply_ascii("element vertex -3\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
-    {"ascii fewer vertices", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 0 0\n"), Error_code::ERROR_TRUNCATED_FILE},
-    {"ascii no face", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body), Error_code::ERROR_TRUNCATED_FILE},
-    {"ascii cut face", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1"), Error_code::ERROR_TRUNCATED_FILE},
-    {"ascii nan", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
-     Error_code::ERROR_NON_FINITE_COORDINATE, 11},
-    {"ascii malformed", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 0..1 0\n0 1 0\n3 0 1 2\n"),
-     Error_code::ERROR_MALFORMED_FILE, 11},
-    {"ascii index = V", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1 3\n"),
-     Error_code::ERROR_INDEX_OUT_OF_RANGE, 13},
-    {"ascii negative index", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 -1 2\n"),
-     Error_code::ERROR_INDEX_OUT_OF_RANGE, 13},
-    {"ascii repeated vertex", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1 0\n"),
-     Error_code::ERROR_DEGENERATE_POLYGON, 13},
-    {"ascii two vertices", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "2 0 1\n"),
-     Error_code::ERROR_DEGENERATE_POLYGON, 13},
-    {"ascii negative list length", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "-3 0 1 2\n"),
-     Error_code::ERROR_MALFORMED_FILE, 13},
-    {"no face element", ".ply", ply_ascii(ply_xyz, ply_xyz_body), Error_code::ERROR_EMPTY_MESH},
-    {"zero faces", ".ply", ply_ascii(ply_xyz + "element face 0\nproperty list uchar int vertex_indices\n", ply_xyz_body),
-     Error_code::ERROR_EMPTY_MESH},
-    {"faces without vertices", ".ply", ply_ascii(ply_faces, "3 0 1 2\n"), Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"binary cut", ".ply", cut_binary.substr(0, cut_binary.size() - 1), Error_code::ERROR_TRUNCATED_FILE},
-    {"binary header only", ".ply", ply_binary_header(ply_xyz + ply_faces), Error_code::ERROR_TRUNCATED_FILE},
-    {"binary nan", ".ply", ply_binary_triangle(std::numeric_limits<float>::quiet_NaN(), 0, 1, 2),
-     Error_code::ERROR_NON_FINITE_COORDINATE},
-    {"binary inf", ".ply", ply_binary_triangle(-std::numeric_limits<float>::infinity(), 0, 1, 2),
-     Error_code::ERROR_NON_FINITE_COORDINATE},
-    {"binary index -1", ".ply", ply_binary_triangle(0, 0, -1, 2), Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"binary index = V", ".ply", ply_binary_triangle(0, 0, 1, 3), Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"binary most negative index", ".ply",
-     ply_binary_triangle(0, 0, std::numeric_limits<std::int32_t>::min(), 2), Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"binary repeated vertex", ".ply", ply_binary_triangle(0, 2, 1, 2), Error_code::ERROR_DEGENERATE_POLYGON},
-    {"binary list longer than the file", ".ply", huge_list, Error_code::ERROR_TRUNCATED_FILE},
-    {"binary uint list length 2^32 - 1", ".ply", huge_uint_list, Error_code::ERROR_TRUNCATED_FILE},
-    {"binary negative list length", ".ply", negative_edge_list, Error_code::ERROR_MALFORMED_FILE},
-    {"binary 10^7 vertices in 1 kB", ".ply",
-     ply_binary_header("element vertex 10000000\nproperty float x\nproperty float y\nproperty float z\n" + ply_faces) +
-       std::string(1000, '\0'),
-     Error_code::ERROR_TRUNCATED_FILE},
+      {"not PLY", ".ply", "plx\nformat ascii 1.0\n", Error_code::ERROR_MALFORMED_FILE, 1},
+      {"empty file", ".ply", "", Error_code::ERROR_MALFORMED_FILE},
+      {"unknown format", ".ply", "ply\nformat binary 1.0\nend_header\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"no format", ".ply", "ply\n" + ply_xyz + "end_header\n", Error_code::ERROR_MALFORMED_FILE},
+      {"unknown type", ".ply", ply_ascii("element vertex 3\nproperty flt x\n", ""), Error_code::ERROR_MALFORMED_FILE,
+       4},
+      {"property first", ".ply", ply_ascii("property float x\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
+      {"unknown line", ".ply", ply_ascii("elephant 3\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
+      {"no end_header", ".ply", "ply\nformat ascii 1.0\n" + ply_xyz, Error_code::ERROR_TRUNCATED_FILE},
+      {"cut header", ".ply", "ply\nformat ascii 1.0\nelem", Error_code::ERROR_TRUNCATED_FILE},
+      {"vertex without z", ".ply", ply_ascii("element vertex 3\nproperty float x\nproperty float y\n" + ply_faces, ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"x is a list", ".ply",
+       ply_ascii("element vertex 3\nproperty list uchar float x\nproperty float y\nproperty float z\n", ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"face without indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list uchar int corners\n", ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"scalar indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty int vertex_indices\n", ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"float indices", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list uchar float vertex_indices\n", ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"float list length", ".ply", ply_ascii(ply_xyz + "element face 1\nproperty list float int vertex_indices\n", ""),
+       Error_code::ERROR_MALFORMED_FILE},
+      {"element twice", ".ply", ply_ascii(ply_xyz + ply_xyz, ""), Error_code::ERROR_MALFORMED_FILE},
+      {"10^12 vertices", ".ply",
+       ply_ascii("element vertex 1000000000000\nproperty float x\nproperty float y\n"
+                 "property float z\n",
+                 ""),
+       Error_code::ERROR_SIZE_LIMIT},
+      {"10^12 faces", ".ply",
+       ply_ascii(ply_xyz + "element face 1000000000000\nproperty list uchar int vertex_indices\n", ""),
+       Error_code::ERROR_SIZE_LIMIT},
+      {"count beyond 64 bits", ".ply", ply_ascii("element vertex 99999999999999999999999\n", ""),
+       Error_code::ERROR_SIZE_LIMIT, 3},
+      {"negative count", ".ply", ply_ascii("element vertex -3\n", ""), Error_code::ERROR_MALFORMED_FILE, 3},
+      {"ascii fewer vertices", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 0 0\n"),
+       Error_code::ERROR_TRUNCATED_FILE},
+      {"ascii no face", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body), Error_code::ERROR_TRUNCATED_FILE},
+      {"ascii cut face", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1"),
+       Error_code::ERROR_TRUNCATED_FILE},
+      {"ascii nan", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
+       Error_code::ERROR_NON_FINITE_COORDINATE, 11},
+      {"ascii malformed", ".ply", ply_ascii(ply_xyz + ply_faces, "0 0 0\n1 0..1 0\n0 1 0\n3 0 1 2\n"),
+       Error_code::ERROR_MALFORMED_FILE, 11},
+      {"ascii index = V", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1 3\n"),
+       Error_code::ERROR_INDEX_OUT_OF_RANGE, 13},
+      {"ascii negative index", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 -1 2\n"),
+       Error_code::ERROR_INDEX_OUT_OF_RANGE, 13},
+      {"ascii repeated vertex", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "3 0 1 0\n"),
+       Error_code::ERROR_DEGENERATE_POLYGON, 13},
+      {"ascii two vertices", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "2 0 1\n"),
+       Error_code::ERROR_DEGENERATE_POLYGON, 13},
+      {"ascii negative list length", ".ply", ply_ascii(ply_xyz + ply_faces, ply_xyz_body + "-3 0 1 2\n"),
+       Error_code::ERROR_MALFORMED_FILE, 13},
+      {"no face element", ".ply", ply_ascii(ply_xyz, ply_xyz_body), Error_code::ERROR_EMPTY_MESH},
+      {"zero faces", ".ply",
+       ply_ascii(ply_xyz + "element face 0\nproperty list uchar int vertex_indices\n", ply_xyz_body),
+       Error_code::ERROR_EMPTY_MESH},
+      {"faces without vertices", ".ply", ply_ascii(ply_faces, "3 0 1 2\n"), Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"binary cut", ".ply", cut_binary.substr(0, cut_binary.size() - 1), Error_code::ERROR_TRUNCATED_FILE},
+      {"binary header only", ".ply", ply_binary_header(ply_xyz + ply_faces), Error_code::ERROR_TRUNCATED_FILE},
+      {"binary nan", ".ply", ply_binary_triangle(std::numeric_limits<float>::quiet_NaN(), 0, 1, 2),
+       Error_code::ERROR_NON_FINITE_COORDINATE},
+      {"binary inf", ".ply", ply_binary_triangle(-std::numeric_limits<float>::infinity(), 0, 1, 2),
+       Error_code::ERROR_NON_FINITE_COORDINATE},
+      {"binary index -1", ".ply", ply_binary_triangle(0, 0, -1, 2), Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"binary index = V", ".ply", ply_binary_triangle(0, 0, 1, 3), Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"binary most negative index", ".ply", ply_binary_triangle(0, 0, std::numeric_limits<std::int32_t>::min(), 2),
+       Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"binary repeated vertex", ".ply", ply_binary_triangle(0, 2, 1, 2), Error_code::ERROR_DEGENERATE_POLYGON},
+      {"binary list longer than the file", ".ply", huge_list, Error_code::ERROR_TRUNCATED_FILE},
+      {"binary uint list length 2^32 - 1", ".ply", huge_uint_list, Error_code::ERROR_TRUNCATED_FILE},
+      {"binary negative list length", ".ply", negative_edge_list, Error_code::ERROR_MALFORMED_FILE},
+      {"binary 10^7 vertices in 1 kB", ".ply",
+       ply_binary_header("element vertex 10000000\nproperty float x\nproperty float y\nproperty float z\n" +
+                         ply_faces) +
+           std::string(1000, '\0'),
+       Error_code::ERROR_TRUNCATED_FILE},
   };
   for(const auto& c : cases)
     check_rejected(c);
@@ -297,27 +305,29 @@ TEST_CASE("read_triangle_soup: hostile STL files get their error codes", "[unit]
   const std::string a = "0 0 0", b = "1 0 0", c = "0 1 0";
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const std::vector<Hostile_case> cases = {
-    {"not STL", ".stl", "hello", Error_code::ERROR_MALFORMED_FILE},
-    {"empty file", ".stl", "", Error_code::ERROR_MALFORMED_FILE},
-    {"ascii cut facet", ".stl", "solid x\n" + stl_facet(a, b, c).substr(0, 40), Error_code::ERROR_TRUNCATED_FILE},
-    {"ascii malformed coordinate", ".stl", "solid x\n" + stl_facet(a, "1 0 x", c) + "endsolid x\n",
-     Error_code::ERROR_MALFORMED_FILE, 5},
-    {"ascii nan", ".stl", "solid x\n" + stl_facet(a, b, "0 nan 0") + "endsolid x\n",
-     Error_code::ERROR_NON_FINITE_COORDINATE, 6},
-    {"ascii repeated corner", ".stl", "solid x\n" + stl_facet(a, b, a) + "endsolid x\n",
-     Error_code::ERROR_DEGENERATE_POLYGON, 2},
-    {"ascii no facet", ".stl", "solid x\nendsolid x\n", Error_code::ERROR_EMPTY_MESH},
-    {"ascii no normal", ".stl", "solid x\nfacet outer loop\n", Error_code::ERROR_MALFORMED_FILE, 2},
-    {"ascii garbage", ".stl", "solid x\n" + stl_facet(a, b, c) + "bogus\n", Error_code::ERROR_MALFORMED_FILE, 9},
-    {"ascii two corners", ".stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n",
-     Error_code::ERROR_DEGENERATE_POLYGON, 2},
-    {"binary cut", ".stl", stl_binary(2, {0, 0, 0, 1, 0, 0, 0, 1, 0}), Error_code::ERROR_TRUNCATED_FILE},
-    {"binary cut header", ".stl", std::string(40, '\0'), Error_code::ERROR_TRUNCATED_FILE},
-    {"binary nan", ".stl", stl_binary(1, {0, 0, 0, 1, nan, 0, 0, 1, 0}), Error_code::ERROR_NON_FINITE_COORDINATE},
-    {"binary repeated corner", ".stl", stl_binary(1, {0, 0, 0, 1, 0, 0, 0, 0, 0}), Error_code::ERROR_DEGENERATE_POLYGON},
-    {"binary empty", ".stl", stl_binary(0, {}), Error_code::ERROR_EMPTY_MESH},
-    {"binary 2^32 - 1 triangles", ".stl", stl_binary(0xffffffffu, {0, 0, 0, 1, 0, 0, 0, 1, 0}),
-     Error_code::ERROR_SIZE_LIMIT},
+      {"not STL", ".stl", "hello", Error_code::ERROR_MALFORMED_FILE},
+      {"empty file", ".stl", "", Error_code::ERROR_MALFORMED_FILE},
+      {"ascii cut facet", ".stl", "solid x\n" + stl_facet(a, b, c).substr(0, 40), Error_code::ERROR_TRUNCATED_FILE},
+      {"ascii malformed coordinate", ".stl", "solid x\n" + stl_facet(a, "1 0 x", c) + "endsolid x\n",
+       Error_code::ERROR_MALFORMED_FILE, 5},
+      {"ascii nan", ".stl", "solid x\n" + stl_facet(a, b, "0 nan 0") + "endsolid x\n",
+       Error_code::ERROR_NON_FINITE_COORDINATE, 6},
+      {"ascii repeated corner", ".stl", "solid x\n" + stl_facet(a, b, a) + "endsolid x\n",
+       Error_code::ERROR_DEGENERATE_POLYGON, 2},
+      {"ascii no facet", ".stl", "solid x\nendsolid x\n", Error_code::ERROR_EMPTY_MESH},
+      {"ascii no normal", ".stl", "solid x\nfacet outer loop\n", Error_code::ERROR_MALFORMED_FILE, 2},
+      {"ascii garbage", ".stl", "solid x\n" + stl_facet(a, b, c) + "bogus\n", Error_code::ERROR_MALFORMED_FILE, 9},
+      {"ascii two corners", ".stl",
+       "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n",
+       Error_code::ERROR_DEGENERATE_POLYGON, 2},
+      {"binary cut", ".stl", stl_binary(2, {0, 0, 0, 1, 0, 0, 0, 1, 0}), Error_code::ERROR_TRUNCATED_FILE},
+      {"binary cut header", ".stl", std::string(40, '\0'), Error_code::ERROR_TRUNCATED_FILE},
+      {"binary nan", ".stl", stl_binary(1, {0, 0, 0, 1, nan, 0, 0, 1, 0}), Error_code::ERROR_NON_FINITE_COORDINATE},
+      {"binary repeated corner", ".stl", stl_binary(1, {0, 0, 0, 1, 0, 0, 0, 0, 0}),
+       Error_code::ERROR_DEGENERATE_POLYGON},
+      {"binary empty", ".stl", stl_binary(0, {}), Error_code::ERROR_EMPTY_MESH},
+      {"binary 2^32 - 1 triangles", ".stl", stl_binary(0xffffffffu, {0, 0, 0, 1, 0, 0, 0, 1, 0}),
+       Error_code::ERROR_SIZE_LIMIT},
   };
   for(const auto& hostile : cases)
     check_rejected(hostile);
@@ -404,14 +414,15 @@ std::vector<std::pair<std::string, Mesh_format>> seed_files()
   seeds.emplace_back("OFF\n4 2\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 3 2 1\n", Mesh_format::OFF);
   seeds.emplace_back(obj_vertices + "v 1 1 1\nf 1/1/1 2/2/2 3/3/3 -1/4/4\nf -2 -3 -4\n", Mesh_format::OBJ);
   seeds.emplace_back("solid s\n" + stl_facet("0 0 0", "1 0 0", "0 1 0") + stl_facet("0 0 0", "0 1 0", "0 0 1") +
-                       "endsolid s\n",
+                         "endsolid s\n",
                      Mesh_format::STL_ASCII);
   seeds.emplace_back(stl_binary(2, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 1}), Mesh_format::STL_ASCII);
   // vcglib style: flags and colours on vertices, flags on faces, a quad
-  std::string vcg = ply_binary_header("element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
-                                      "property int flags\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-                                      "property uchar alpha\nelement face 1\nproperty list uchar int vertex_indices\n"
-                                      "property int flags\n");
+  std::string vcg =
+      ply_binary_header("element vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                        "property int flags\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+                        "property uchar alpha\nelement face 1\nproperty list uchar int vertex_indices\n"
+                        "property int flags\n");
   for(int v = 0; v < 4; ++v) {
     put(vcg, float(v & 1));
     put(vcg, float(v >> 1));
@@ -465,8 +476,8 @@ TEST_CASE("read_triangle_soup_from_buffer: every prefix of a valid file is read 
       const std::vector<char> prefix(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(n));
       const Error_code code = ReSy::read_triangle_soup_from_buffer(prefix.data(), n, format, soup, report);
       check_outcome(code, soup, report);
-      const bool binary = format == Mesh_format::PLY_BINARY_LITTLE_ENDIAN ||
-                          (format == Mesh_format::STL_ASCII && bytes[0] == ' ');
+      const bool binary =
+          format == Mesh_format::PLY_BINARY_LITTLE_ENDIAN || (format == Mesh_format::STL_ASCII && bytes[0] == ' ');
       if(binary && n >= (format == Mesh_format::STL_ASCII ? 84u : 3u)) {
         INFO("prefix of " << n << " bytes: " << report.error.message);
         CHECK(code == Error_code::ERROR_TRUNCATED_FILE);
@@ -478,9 +489,33 @@ TEST_CASE("read_triangle_soup_from_buffer: every prefix of a valid file is read 
 TEST_CASE("read_triangle_soup_from_buffer: random corruptions never break the invariants", "[unit][hostile]")
 {
   std::mt19937 rng(20260101);
-  const char* tokens[] = {"nan", "-1", "0", "4294967296", "99999999999999999999", "1e999", "#", "/", "//", "\n",
-                          "\r", " ", "\t", "-", "+", ".", "e", "3", "255", "end_header\n", "element face 5\n",
-                          "property list uint int vertex_indices\n", "facet", "endloop", "vertex", "f", "v"};
+  const char* tokens[] = {"nan",
+                          "-1",
+                          "0",
+                          "4294967296",
+                          "99999999999999999999",
+                          "1e999",
+                          "#",
+                          "/",
+                          "//",
+                          "\n",
+                          "\r",
+                          " ",
+                          "\t",
+                          "-",
+                          "+",
+                          ".",
+                          "e",
+                          "3",
+                          "255",
+                          "end_header\n",
+                          "element face 5\n",
+                          "property list uint int vertex_indices\n",
+                          "facet",
+                          "endloop",
+                          "vertex",
+                          "f",
+                          "v"};
   for(const auto& [bytes, format] : seed_files()) {
     for(int trial = 0; trial < 1500; ++trial) {
       std::string mutated = bytes;
@@ -498,8 +533,7 @@ TEST_CASE("read_triangle_soup_from_buffer: random corruptions never break the in
       const std::vector<char> buffer(mutated.begin(), mutated.end());
       ReSy::Triangle_soup soup;
       ReSy::Read_report report;
-      const Error_code code =
-        ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(), format, soup, report);
+      const Error_code code = ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(), format, soup, report);
       check_outcome(code, soup, report);
     }
   }

@@ -109,10 +109,14 @@ TEST_CASE("format_from_extension: decided by the last extension, case-insensitiv
 
 TEST_CASE("format_name: distinct short names", "[unit]")
 {
-  const Mesh_format all[] = {Mesh_format::UNKNOWN,   Mesh_format::OFF,
-                             Mesh_format::OBJ,       Mesh_format::PLY_ASCII,
-                             Mesh_format::PLY_BINARY_LITTLE_ENDIAN, Mesh_format::PLY_BINARY_BIG_ENDIAN,
-                             Mesh_format::STL_ASCII, Mesh_format::STL_BINARY};
+  const Mesh_format all[] = {Mesh_format::UNKNOWN,
+                             Mesh_format::OFF,
+                             Mesh_format::OBJ,
+                             Mesh_format::PLY_ASCII,
+                             Mesh_format::PLY_BINARY_LITTLE_ENDIAN,
+                             Mesh_format::PLY_BINARY_BIG_ENDIAN,
+                             Mesh_format::STL_ASCII,
+                             Mesh_format::STL_BINARY};
   std::vector<std::string> names;
   for(Mesh_format f : all)
     names.emplace_back(ReSy::format_name(f));
@@ -162,14 +166,14 @@ TEST_CASE("read_triangle_soup: OBJ reference forms, negative indices and ignored
                           "mtllib x.mtl\n"
                           "o thing\n"
                           "v 0 0 0\n"
-                          "v 1 0 0 1.0\n"            // w coordinate
-                          "v 1 1 0 0.5 0.5 0.5\n"    // vertex colour
+                          "v 1 0 0 1.0\n"         // w coordinate
+                          "v 1 1 0 0.5 0.5 0.5\n" // vertex colour
                           "vt 0 0\nvn 0 0 1\nvp 0.5\n"
                           "g group\nusemtl m\ns off\n"
-                          "f 1/1/1 2/1/1 3/1/1\n"    // v/vt/vn
-                          "f 1//1 3//1 -2\n"         // v//vn, relative
+                          "f 1/1/1 2/1/1 3/1/1\n" // v/vt/vn
+                          "f 1//1 3//1 -2\n"      // v//vn, relative
                           "v\t0 1 0\n"
-                          "f -4/1 -2/1 -1/1\n"       // v/vt relative to the 4 vertices read
+                          "f -4/1 -2/1 -1/1\n" // v/vt relative to the 4 vertices read
                           "l 1 2\np 1\n"
                           "f 4 3 1 # trailing comment\n";
   const auto r = read_bytes(obj, ".obj");
@@ -191,8 +195,7 @@ TEST_CASE("read_triangle_soup: OBJ relative indices count back from the vertices
                           "f 2//3 3//3 4//3\n";
   const auto r = read_bytes(obj, ".obj");
   REQUIRE(r.code == Error_code::OK);
-  CHECK(r.soup.triangles ==
-        std::vector<ReSy::Triangle_indices>{{0, 1, 2}, {0, 2, 3}, {0, 2, 3}, {1, 2, 3}});
+  CHECK(r.soup.triangles == std::vector<ReSy::Triangle_indices>{{0, 1, 2}, {0, 2, 3}, {0, 2, 3}, {1, 2, 3}});
 }
 
 TEST_CASE("read_triangle_soup: OBJ faces may refer to vertices defined later", "[unit]")
@@ -293,15 +296,24 @@ void put_value(std::string& out, const Ply_spec& spec, T value)
 
 void put_typed(std::string& out, const Ply_spec& spec, const std::string& type, double value)
 {
-  if(type == "float") put_value(out, spec, static_cast<float>(value));
-  else if(type == "double") put_value(out, spec, value);
-  else if(type == "uchar" || type == "uint8") put_value(out, spec, static_cast<std::uint8_t>(value));
-  else if(type == "char" || type == "int8") put_value(out, spec, static_cast<std::int8_t>(value));
-  else if(type == "ushort") put_value(out, spec, static_cast<std::uint16_t>(value));
-  else if(type == "short") put_value(out, spec, static_cast<std::int16_t>(value));
-  else if(type == "uint" || type == "uint32") put_value(out, spec, static_cast<std::uint32_t>(value));
-  else if(type == "int" || type == "int32") put_value(out, spec, static_cast<std::int32_t>(value));
-  else throw std::logic_error("type " + type);
+  if(type == "float")
+    put_value(out, spec, static_cast<float>(value));
+  else if(type == "double")
+    put_value(out, spec, value);
+  else if(type == "uchar" || type == "uint8")
+    put_value(out, spec, static_cast<std::uint8_t>(value));
+  else if(type == "char" || type == "int8")
+    put_value(out, spec, static_cast<std::int8_t>(value));
+  else if(type == "ushort")
+    put_value(out, spec, static_cast<std::uint16_t>(value));
+  else if(type == "short")
+    put_value(out, spec, static_cast<std::int16_t>(value));
+  else if(type == "uint" || type == "uint32")
+    put_value(out, spec, static_cast<std::uint32_t>(value));
+  else if(type == "int" || type == "int32")
+    put_value(out, spec, static_cast<std::int32_t>(value));
+  else
+    throw std::logic_error("type " + type);
 }
 
 void end_record(std::string& out, const Ply_spec& spec)
@@ -391,8 +403,7 @@ std::string make_ply(const std::vector<std::array<double, 3>>& points, const std
   return header + "end_header\n" + body;
 }
 
-const std::vector<std::array<double, 3>> ply_points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0.5},
-                                                        {-2.5, 0.125, 3}};
+const std::vector<std::array<double, 3>> ply_points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0.5}, {-2.5, 0.125, 3}};
 const std::vector<Polygon> ply_polygons = {{0, 1, 2}, {0, 2, 3}, {4, 3, 2, 1, 0}, {1, 0, 4}};
 const std::vector<ReSy::Triangle_indices> ply_triangles = {{0, 1, 2}, {0, 2, 3}, {4, 3, 2},
                                                            {4, 2, 1}, {4, 1, 0}, {1, 0, 4}};
@@ -448,10 +459,10 @@ TEST_CASE("read_triangle_soup: big-endian PLY written byte by byte", "[unit]")
   // independent of the helpers above: the bytes of 1.0f are 3f 80 00 00 in big-endian order
   std::string ply = "ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                     "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
-  const unsigned char body[] = {0, 0, 0, 0,    0, 0, 0, 0, 0, 0, 0, 0,       // (0, 0, 0)
-                                0x3f, 0x80, 0, 0, 0, 0, 0, 0, 0xc0, 0, 0, 0, // (1, 0, -2)
-                                0, 0, 0, 0, 0x40, 0x40, 0, 0, 0, 0, 0, 0,    // (0, 3, 0)
-                                3, 0, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 0};     // 3: 2 1 0
+  const unsigned char body[] = {0,    0,    0, 0, 0,    0,    0, 0, 0,    0, 0, 0,     // (0, 0, 0)
+                                0x3f, 0x80, 0, 0, 0,    0,    0, 0, 0xc0, 0, 0, 0,     // (1, 0, -2)
+                                0,    0,    0, 0, 0x40, 0x40, 0, 0, 0,    0, 0, 0,     // (0, 3, 0)
+                                3,    0,    0, 0, 2,    0,    0, 0, 1,    0, 0, 0, 0}; // 3: 2 1 0
   ply.append(reinterpret_cast<const char*>(body), sizeof body);
   const auto r = read_bytes(ply, ".ply");
   REQUIRE(r.code == Error_code::OK);
@@ -494,8 +505,7 @@ std::string stl_binary(const std::string& header80, const std::vector<std::array
 TEST_CASE("read_triangle_soup: ASCII STL identifies bit-identical corners", "[unit]")
 {
   const std::string stl = "solid square\n" + stl_ascii_facet({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}) +
-                          stl_ascii_facet({{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, "nan nan nan") +
-                          "endsolid square\n";
+                          stl_ascii_facet({{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, "nan nan nan") + "endsolid square\n";
   const auto r = read_bytes(stl, ".stl");
   REQUIRE(r.code == Error_code::OK);
   CHECK(r.report.format == Mesh_format::STL_ASCII);
@@ -505,9 +515,8 @@ TEST_CASE("read_triangle_soup: ASCII STL identifies bit-identical corners", "[un
   CHECK(ReSy_test_io::euler_characteristic(r.soup) == 1); // a disc
 
   // upper-case keywords and several solids in one file
-  const std::string two = "SOLID a\n" + stl_ascii_facet({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}) +
-                          "ENDSOLID a\nsolid b\n" + stl_ascii_facet({{1, 1, 0}, {1, 0, 0}, {2, 0, 0}}) +
-                          "endsolid b\n";
+  const std::string two = "SOLID a\n" + stl_ascii_facet({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}) + "ENDSOLID a\nsolid b\n" +
+                          stl_ascii_facet({{1, 1, 0}, {1, 0, 0}, {2, 0, 0}}) + "endsolid b\n";
   const auto r2 = read_bytes(two, ".stl");
   REQUIRE(r2.code == Error_code::OK);
   CHECK(r2.soup.points.size() == 4);
@@ -517,7 +526,7 @@ TEST_CASE("read_triangle_soup: ASCII STL identifies bit-identical corners", "[un
 TEST_CASE("read_triangle_soup: binary STL is recognized by its size even when it starts with solid", "[unit]")
 {
   const std::vector<std::array<std::array<float, 3>, 3>> tris = {
-    {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}}, {{{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {{{1, 0, 0}, {0, 0, 0}, {0, 0, 1}}}};
+      {{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}}, {{{0, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {{{1, 0, 0}, {0, 0, 0}, {0, 0, 1}}}};
   for(const std::string header : {"solid binary but pretending", "made by a binary writer", ""}) {
     const auto r = read_bytes(stl_binary(header, tris), ".stl");
     INFO(header << ": " << r.report.error.message);
@@ -531,8 +540,8 @@ TEST_CASE("read_triangle_soup: binary STL is recognized by its size even when it
 
 TEST_CASE("read_triangle_soup: STL compares corners by value, so 0.0 and -0.0 are one vertex", "[unit]")
 {
-  const auto r = read_bytes(stl_binary("", {{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, {{{-0.0f, 0, 0}, {0, 1, 0}, {1, 0, 0}}}}),
-                            ".stl");
+  const auto r = read_bytes(
+      stl_binary("", {{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}}, {{{-0.0f, 0, 0}, {0, 1, 0}, {1, 0, 0}}}}), ".stl");
   REQUIRE(r.code == Error_code::OK);
   CHECK(r.soup.points.size() == 3);
   CHECK(r.report.stl_merged_points == 3);

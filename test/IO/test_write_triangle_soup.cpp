@@ -80,14 +80,11 @@ TEST_CASE("write_triangle_soup: every format round-trips bit-exactly", "[unit]")
     int precision;
     Mesh_format format;
   };
-  const Case cases[] = {{".off", false, 17, Mesh_format::OFF},
-                        {".obj", false, 17, Mesh_format::OBJ},
-                        {".ply", false, 17, Mesh_format::PLY_ASCII},
-                        {".ply", true, 17, Mesh_format::PLY_BINARY_LITTLE_ENDIAN},
-                        {".off", false, 0, Mesh_format::OFF},
-                        {".obj", false, 0, Mesh_format::OBJ},
-                        {".PLY", false, 0, Mesh_format::PLY_ASCII},
-                        {".off", false, 40, Mesh_format::OFF}};
+  const Case cases[] = {
+      {".off", false, 17, Mesh_format::OFF},       {".obj", false, 17, Mesh_format::OBJ},
+      {".ply", false, 17, Mesh_format::PLY_ASCII}, {".ply", true, 17, Mesh_format::PLY_BINARY_LITTLE_ENDIAN},
+      {".off", false, 0, Mesh_format::OFF},        {".obj", false, 0, Mesh_format::OBJ},
+      {".PLY", false, 0, Mesh_format::PLY_ASCII},  {".off", false, 40, Mesh_format::OFF}};
   for(const Case& c : cases) {
     INFO(c.suffix << " binary " << c.binary << " precision " << c.precision);
     ReSy::Write_options options;
@@ -200,16 +197,16 @@ TEST_CASE("write_triangle_soup: a write beyond a file size limit fails and keeps
     INFO(name);
     const std::string dir = fresh_folder(), path = dir + "/" + name;
     std::ofstream(path, std::ios::binary) << "the previous file";
-    const int result = ReSy_test::run_with_file_size_limit(4096, [&] {
-      return static_cast<int>(ReSy::write_triangle_soup(path, soup));
-    });
+    const int result = ReSy_test::run_with_file_size_limit(
+        4096, [&] { return static_cast<int>(ReSy::write_triangle_soup(path, soup)); });
     CHECK(result == static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
     CHECK(ReSy_test_io::file_bytes(path) == "the previous file");
     CHECK(ReSy_test::folder_entries(dir) == std::vector<std::string>{name});
     // and with no previous file, nothing at all is left
     std::filesystem::remove(path);
-    CHECK(ReSy_test::run_with_file_size_limit(4096, [&] { return static_cast<int>(ReSy::write_triangle_soup(path, soup)); }) ==
-          static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
+    CHECK(ReSy_test::run_with_file_size_limit(4096, [&] {
+            return static_cast<int>(ReSy::write_triangle_soup(path, soup));
+          }) == static_cast<int>(Error_code::ERROR_CANNOT_WRITE_FILE));
     CHECK(ReSy_test::folder_entries(dir).empty());
     // without the limit the same write succeeds (the limit is what failed)
     CHECK(ReSy::write_triangle_soup(path, soup) == Error_code::OK);
@@ -219,8 +216,11 @@ TEST_CASE("write_triangle_soup: a write beyond a file size limit fails and keeps
 TEST_CASE("write_triangle_soup: a stream in a named format gives the bytes of the file", "[unit]")
 {
   const ReSy::Triangle_soup soup = ReSy_test::grid_surface("mobius", 5, 3);
-  for(const auto& [name, format] : std::vector<std::pair<std::string, ReSy::Mesh_format>>{
-        {"a.off", ReSy::Mesh_format::OFF}, {"a.obj", ReSy::Mesh_format::OBJ}, {"a.ply", ReSy::Mesh_format::PLY_ASCII}}) {
+  for(const auto& [name, format] :
+      std::vector<std::pair<std::string, ReSy::Mesh_format>>{{"a.off", ReSy::Mesh_format::OFF},
+                                                             {"a.obj", ReSy::Mesh_format::OBJ},
+                                                             {"a.ply", ReSy::Mesh_format::PLY_ASCII}})
+  {
     INFO(name);
     const std::string path = fresh_folder() + "/" + name;
     REQUIRE(ReSy::write_triangle_soup(path, soup) == Error_code::OK);

@@ -37,7 +37,7 @@ int main()
   if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
     return EXIT_FAILURE;
   const long chi = singularities.euler_characteristic;
-  std::cout << "Moebius band: " << polygons.size() << " triangles, chi = " << chi << ", index sum = "
-            << singularities.numerator_sum << "/4 (N chi = " << 4 * chi << ")\n";
+  std::cout << "Moebius band: " << polygons.size() << " triangles, chi = " << chi
+            << ", index sum = " << singularities.numerator_sum << "/4 (N chi = " << 4 * chi << ")\n";
   return singularities.numerator_sum == 4 * chi ? EXIT_SUCCESS : EXIT_FAILURE;
 }

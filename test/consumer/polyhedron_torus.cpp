@@ -46,9 +46,10 @@ int main()
   if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
     return EXIT_FAILURE;
   std::cout << "Polyhedron_3 torus: " << torus.size_of_facets() << " faces, " << values.size()
-            << " vertex values, index sum = " << singularities.numerator_sum << "/4 (N chi = "
-            << 4 * singularities.euler_characteristic << ")\n";
-  return singularities.numerator_sum == 4 * singularities.euler_characteristic && values.size() == torus.size_of_vertices()
-           ? EXIT_SUCCESS
-           : EXIT_FAILURE;
+            << " vertex values, index sum = " << singularities.numerator_sum
+            << "/4 (N chi = " << 4 * singularities.euler_characteristic << ")\n";
+  return singularities.numerator_sum == 4 * singularities.euler_characteristic &&
+                 values.size() == torus.size_of_vertices()
+             ? EXIT_SUCCESS
+             : EXIT_FAILURE;
 }

@@ -39,5 +39,6 @@ TEST_CASE("Error_detail: internal::fail fills the detail only when given and ret
         ReSy::Error_code::ERROR_MALFORMED_FILE);
   CHECK(detail.message == "bad token");
   CHECK(detail.line == 12);
-  CHECK(ReSy::internal::fail(ReSy::Error_code::ERROR_EMPTY_MESH, nullptr, "ignored") == ReSy::Error_code::ERROR_EMPTY_MESH);
+  CHECK(ReSy::internal::fail(ReSy::Error_code::ERROR_EMPTY_MESH, nullptr, "ignored") ==
+        ReSy::Error_code::ERROR_EMPTY_MESH);
 }

@@ -28,15 +28,13 @@ double dot(const ReSy::Vector_3d& a, const ReSy::Vector_3d& b) { return a[0] * b
 // the angle of the 3D direction `d` in the face frame of triangle `f` of `geometry`
 double frame_angle(const ReSy::Corner_geometry& geometry, std::uint32_t f, const ReSy::Vector_3d& d)
 {
-  const ReSy::Vector_3d e1 = ReSy::face_frame_direction(geometry, f, 0.), e2 = ReSy::face_frame_direction(geometry, f, pi / 2);
+  const ReSy::Vector_3d e1 = ReSy::face_frame_direction(geometry, f, 0.),
+                        e2 = ReSy::face_frame_direction(geometry, f, pi / 2);
   return std::atan2(dot(d, e2), dot(d, e1));
 }
 
 // stereographic projection from the north pole of the unit sphere and its inverse
-std::complex<double> to_plane(const ReSy::Point_3d& x)
-{
-  return {x[0] / (1. - x[2]), x[1] / (1. - x[2])};
-}
+std::complex<double> to_plane(const ReSy::Point_3d& x) { return {x[0] / (1. - x[2]), x[1] / (1. - x[2])}; }
 ReSy::Point_3d to_sphere(std::complex<double> w)
 {
   const double r2 = std::norm(w);
@@ -46,7 +44,8 @@ ReSy::Point_3d to_sphere(std::complex<double> w)
 } // namespace
 
 Field_case field_case(const std::string& name, const std::shared_ptr<const ReSy::Surface>& surface,
-                      const ReSy::Corner_geometry& geometry, int n, const std::function<ReSy::Vector_3d(std::uint32_t)>& direction)
+                      const ReSy::Corner_geometry& geometry, int n,
+                      const std::function<ReSy::Vector_3d(std::uint32_t)>& direction)
 {
   Field_case c;
   c.name = name;
@@ -66,7 +65,8 @@ namespace {
 
 // the sphere field whose N-th power is the stereographic image of the plane field prod (w - p_i)/|w - p_i|,
 // p_i the images of `cones` (each of index 1/N; the index at the north pole is 2 - #cones/N)
-Field_case sphere_field(const std::string& name, int n, const ReSy::Triangle_soup& soup, const std::vector<std::uint32_t>& cones)
+Field_case sphere_field(const std::string& name, int n, const ReSy::Triangle_soup& soup,
+                        const std::vector<std::uint32_t>& cones)
 {
   const auto surface = ReSy_test::surface_of(soup);
   std::vector<std::complex<double>> zeros;
@@ -108,8 +108,8 @@ std::uint32_t nearest_vertex(const ReSy::Triangle_soup& soup, const ReSy::Point_
   double best_d = 1e300;
   for(std::uint32_t v = 0; v < soup.points.size(); ++v) {
     const auto& p = soup.points[v];
-    const double d =
-      (p[0] - target[0]) * (p[0] - target[0]) + (p[1] - target[1]) * (p[1] - target[1]) + (p[2] - target[2]) * (p[2] - target[2]);
+    const double d = (p[0] - target[0]) * (p[0] - target[0]) + (p[1] - target[1]) * (p[1] - target[1]) +
+                     (p[2] - target[2]) * (p[2] - target[2]);
     if(d < best_d) {
       best_d = d;
       best = v;
@@ -126,7 +126,8 @@ std::vector<std::uint32_t> two_groups(const ReSy::Triangle_soup& soup, int n)
     for(int i = 0; i < n; ++i) {
       const double phi = pi / 180. * (10. + 100. * i / std::max(1, n - 1) + (latitude > 0 ? 180. : 0.));
       const double theta = pi / 180. * latitude;
-      cones.push_back(nearest_vertex(soup, {std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)}));
+      cones.push_back(
+          nearest_vertex(soup, {std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta)}));
     }
   return cones;
 }
@@ -135,7 +136,8 @@ std::vector<std::uint32_t> two_groups(const ReSy::Triangle_soup& soup, int n)
 
 Field_case sphere_with_two_groups(int n, int resolution, double reversed, std::uint32_t seed)
 {
-  const ReSy::Triangle_soup soup = ReSy_test::randomly_reversed(param_test::shape("sphere", resolution), reversed, seed);
+  const ReSy::Triangle_soup soup =
+      ReSy_test::randomly_reversed(param_test::shape("sphere", resolution), reversed, seed);
   return sphere_field("sphere N=" + std::to_string(n), n, soup, two_groups(soup, n));
 }
 
@@ -163,7 +165,8 @@ Field_case hemicube_cross_field(int k, double jitter, double reversed, std::uint
   c.surface = param_test::surface_of(q);
   c.geometry = q.geometry;
   ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::compute_face_matchings(*c.surface, q.geometry, 4, q.face_values, c.matchings, &detail);
+  const ReSy::Error_code code =
+      ReSy::compute_face_matchings(*c.surface, q.geometry, 4, q.face_values, c.matchings, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   REQUIRE(c.matchings.cones == q.cones);
@@ -173,7 +176,8 @@ Field_case hemicube_cross_field(int k, double jitter, double reversed, std::uint
 Field_case flat_klein_field(int n, const ReSy::Vector_3d& direction, double reversed, std::uint32_t seed)
 {
   const param_test::Quotient_surface q = param_test::flat_klein(8, 6, 5.3, 3.7, 0.4, reversed, seed);
-  return field_case("flat Klein bottle", param_test::surface_of(q), q.geometry, n, [&](std::uint32_t) { return direction; });
+  return field_case("flat Klein bottle", param_test::surface_of(q), q.geometry, n,
+                    [&](std::uint32_t) { return direction; });
 }
 
 Field_case flat_torus_turning_field(int n, int turns, double reversed, std::uint32_t seed)
@@ -239,7 +243,8 @@ ReSy::Branched_cover cover_of(const Field_case& c, const ReSy::Cover_options& op
 {
   ReSy::Branched_cover cover;
   ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::compute_branched_cover(c.surface, c.geometry, c.matchings, cover, options, &detail);
+  const ReSy::Error_code code =
+      ReSy::compute_branched_cover(c.surface, c.geometry, c.matchings, cover, options, &detail);
   INFO(c.name << ": " << detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return cover;

@@ -26,7 +26,8 @@ void check_cover(const cover_test::Field_case& c, const ReSy::Branched_cover& co
   CHECK(cover.riemann_hurwitz.holds);
   CHECK(cover.riemann_hurwitz.lifts_hold);
   CHECK(cover.riemann_hurwitz.measured == k.euler_characteristic);
-  CHECK(k.euler_characteristic == cover.n * cover.base.matchings.euler_characteristic - cover.riemann_hurwitz.branching);
+  CHECK(k.euler_characteristic ==
+        cover.n * cover.base.matchings.euler_characteristic - cover.riemann_hurwitz.branching);
   CHECK(k.faces == cover.n * base.number_of_faces());
   CHECK(k.edges == cover.n * base.number_of_edges());
   CHECK(k.nonmanifold_edges == 0);
@@ -60,7 +61,8 @@ TEST_CASE("compute_branched_cover: sphere with two groups of N cones of index 1/
     }
 }
 
-TEST_CASE("compute_branched_cover: hemicube RP2 cross field gives a connected non-orientable chi = -8 cover", "[unit][nonorientable]")
+TEST_CASE("compute_branched_cover: hemicube RP2 cross field gives a connected non-orientable chi = -8 cover",
+          "[unit][nonorientable]")
 {
   for(std::uint32_t seed : {1u, 2u, 3u})
     for(double reversed : {0., 0.45}) {
@@ -75,7 +77,8 @@ TEST_CASE("compute_branched_cover: hemicube RP2 cross field gives a connected no
     }
 }
 
-TEST_CASE("compute_branched_cover: flat Klein bottle covers (Fig. 12: the vertical line field gives a torus)", "[unit][nonorientable]")
+TEST_CASE("compute_branched_cover: flat Klein bottle covers (Fig. 12: the vertical line field gives a torus)",
+          "[unit][nonorientable]")
 {
   struct Case
   {
@@ -108,7 +111,8 @@ TEST_CASE("compute_branched_cover: flat Klein bottle covers (Fig. 12: the vertic
     }
 }
 
-TEST_CASE("compute_branched_cover: the lifted vector of the Fig. 12 torus is continuous across every cover edge", "[unit]")
+TEST_CASE("compute_branched_cover: the lifted vector of the Fig. 12 torus is continuous across every cover edge",
+          "[unit]")
 {
   // flat Klein bottle [0, 5.3] x [0, 3.7]: (x, 3.7) ~ (x, 0) keeps vectors, (5.3, y) ~ (0, 3.7 - y) mirrors y
   const auto c = cover_test::flat_klein_field(2, {0., 1., 0.}, 0.4, 5);
@@ -161,8 +165,14 @@ TEST_CASE("compute_branched_cover: random re-orientation of the input changes no
 {
   auto figures = [](const ReSy::Branched_cover& cover) {
     const Counts k = counts_of(cover.soup);
-    return std::vector<long>{long(k.vertices), long(k.edges), long(k.faces), long(k.components), k.euler_characteristic, long(k.orientable),
-                             cover.riemann_hurwitz.branching, long(cover.base.split_edges)};
+    return std::vector<long>{long(k.vertices),
+                             long(k.edges),
+                             long(k.faces),
+                             long(k.components),
+                             k.euler_characteristic,
+                             long(k.orientable),
+                             cover.riemann_hurwitz.branching,
+                             long(cover.base.split_edges)};
   };
   for(int n : {3, 4})
     CHECK(figures(cover_of(cover_test::sphere_with_two_groups(n, 20, 0., 1))) ==

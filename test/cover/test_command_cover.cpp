@@ -73,14 +73,18 @@ TEST_CASE("resy cover: JSON keys, Riemann-Hurwitz, OBJ with a group per layer, p
   }
   const std::string mesh = generated(resy, "klein-figure8", 12);
   const std::string obj = ReSy_test::temporary_path(".obj"), png = ReSy_test::temporary_path(".png");
-  const Run r = run(resy, "cover " + mesh + " -N 4 --layout pairwise --json -o " + obj + " --picture " + png + " --size 160");
+  const Run r =
+      run(resy, "cover " + mesh + " -N 4 --layout pairwise --json -o " + obj + " --picture " + png + " --size 160");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"n", "base", "cover", "riemann_hurwitz", "cut_paths", "tubes", "sealed_openings", "docking_stations",
-                         "self_intersecting_pairs", "seconds", "groups", "matches_cover", "layout_topology"})
+  for(const char* key :
+      {"n", "base", "cover", "riemann_hurwitz", "cut_paths", "tubes", "sealed_openings", "docking_stations",
+       "self_intersecting_pairs", "seconds", "groups", "matches_cover", "layout_topology"})
     CHECK(j.contains(key));
-  for(const char* key : {"euler_characteristic", "components", "orientable", "classification", "vertices", "faces", "edges"}) {
+  for(const char* key :
+      {"euler_characteristic", "components", "orientable", "classification", "vertices", "faces", "edges"})
+  {
     CHECK(j["base"].contains(key));
     CHECK(j["cover"].contains(key));
   }
@@ -114,7 +118,8 @@ TEST_CASE("resy cover: the three layouts are the same surface", "[cover][tool]")
     nlohmann::json reference;
     for(const char* layout : {"coincident", "docking", "pairwise"}) {
       INFO("N = " << n << ", " << layout);
-      const Run r = run(resy, "cover " + mesh + " -N " + n + " --layout " + layout + " --offset 0.01 --no-self-intersections --json");
+      const Run r = run(resy, "cover " + mesh + " -N " + n + " --layout " + layout +
+                                  " --offset 0.01 --no-self-intersections --json");
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
       const auto j = nlohmann::json::parse(r.out);
@@ -140,9 +145,11 @@ TEST_CASE("resy cover: refusals and help", "[cover][tool]")
   const std::string mesh = generated(resy, "torus", 6);
   CHECK(run(resy, "cover --help").exit_code == 0);
   CHECK(run(resy, "cover " + mesh + " -o " + mesh).exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
-  CHECK(run(resy, "cover " + mesh + " --layout stacked").exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "cover " + mesh + " --layout stacked").exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run(resy, "cover " + mesh + " -o out.stl").exit_code == exit_code_of(ReSy::Error_code::ERROR_UNKNOWN_FORMAT));
-  CHECK(run(resy, "cover " + mesh + " --picture out.jpg").exit_code == exit_code_of(ReSy::Error_code::ERROR_UNKNOWN_FORMAT));
+  CHECK(run(resy, "cover " + mesh + " --picture out.jpg").exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_UNKNOWN_FORMAT));
   CHECK(run(resy, "cover " + mesh + " -N 0").exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run(resy, "cover " + mesh + " --bogus").exit_code == 2);
   CHECK(run(resy, "cover /nonexistent.obj").exit_code == exit_code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));

@@ -19,7 +19,8 @@ using cover_test::cut_of;
 std::vector<long> figures(const ReSy::Triangle_soup& soup)
 {
   const cover_test::Counts k = counts_of(soup);
-  return {long(k.vertices), long(k.edges), long(k.faces), k.euler_characteristic, long(k.components), long(k.orientable)};
+  return {long(k.vertices),       long(k.edges),      long(k.faces),
+          k.euler_characteristic, long(k.components), long(k.orientable)};
 }
 
 std::vector<long> relabelled_figures(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut)
@@ -28,7 +29,8 @@ std::vector<long> relabelled_figures(const ReSy::Branched_cover& cover, const Re
   const ReSy::Face_matchings m = ReSy::relabelled_matchings(cover.base, cut);
   ReSy::Cover_options no_refinement;
   no_refinement.refine_adjacent_branch_points = false;
-  REQUIRE(ReSy::compute_branched_cover(cover.base.surface, cover.base.geometry, m, again, no_refinement) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_branched_cover(cover.base.surface, cover.base.geometry, m, again, no_refinement) ==
+          ReSy::Error_code::OK);
   return figures(again.soup);
 }
 
@@ -54,7 +56,8 @@ void check_monodromies(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_
           e = s.connectivity().edge_of_side(side);
       }
       REQUIRE(e != ReSy::Cover_cut_graph::invalid);
-      const ReSy::Dihedral_element step = f == cover.base.matchings.edge_from[e] ? cut.jump[e] : ReSy::inverse(cut.jump[e], n);
+      const ReSy::Dihedral_element step =
+          f == cover.base.matchings.edge_from[e] ? cut.jump[e] : ReSy::inverse(cut.jump[e], n);
       g = ReSy::compose(step, g, n);
     }
     std::vector<std::uint8_t> seen(n, 0);
@@ -164,7 +167,8 @@ TEST_CASE("compute_cover_cut_graph: flat Klein bottle loops carry the glide's pe
     ReSy::Vector_3d direction;
     std::size_t transpositions, fixed; // over the essential loops
   };
-  for(const Case& k : {Case{2, {0., 1., 0.}, 1, 0}, Case{2, {1., 0., 0.}, 0, 0}, Case{4, {1., 0., 0.}, 1, 2}, Case{3, {1., 0., 0.}, 1, 1}})
+  for(const Case& k : {Case{2, {0., 1., 0.}, 1, 0}, Case{2, {1., 0., 0.}, 0, 0}, Case{4, {1., 0., 0.}, 1, 2},
+                       Case{3, {1., 0., 0.}, 1, 1}})
     for(double reversed : {0., 0.4}) {
       INFO("N = " << k.n << ", reversed " << reversed);
       const auto c = cover_test::flat_klein_field(k.n, k.direction, reversed, 8);

@@ -15,8 +15,8 @@ using cover_test::counts_of;
 using cover_test::cover_of;
 using cover_test::cut_of;
 
-ReSy::Cover_layout layout_of(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut, ReSy::Cover_layout_kind kind,
-                             bool self_intersections = false)
+ReSy::Cover_layout layout_of(const ReSy::Branched_cover& cover, const ReSy::Cover_cut_graph& cut,
+                             ReSy::Cover_layout_kind kind, bool self_intersections = false)
 {
   ReSy::Cover_layout_options options;
   options.kind = kind;
@@ -94,12 +94,10 @@ TEST_CASE("compute_cover_layout: all layouts of the sphere covers glue to the co
 
 TEST_CASE("compute_cover_layout: hemicube RP2 and flat Klein bottle layouts glue to the cover", "[unit][nonorientable]")
 {
-  std::vector<cover_test::Field_case> cases{cover_test::hemicube_cross_field(4, 0.3, 0.4, 1),
-                                            cover_test::flat_klein_field(2, {0., 1., 0.}, 0.4, 2),
-                                            cover_test::flat_klein_field(2, {1., 0., 0.}, 0.4, 2),
-                                            cover_test::flat_klein_field(4, {1., 0., 0.}, 0.4, 2),
-                                            cover_test::flat_klein_field(3, {1., 0., 0.}, 0.4, 2),
-                                            cover_test::flat_torus_turning_field(4, 1, 0.4, 3)};
+  std::vector<cover_test::Field_case> cases{
+      cover_test::hemicube_cross_field(4, 0.3, 0.4, 1),      cover_test::flat_klein_field(2, {0., 1., 0.}, 0.4, 2),
+      cover_test::flat_klein_field(2, {1., 0., 0.}, 0.4, 2), cover_test::flat_klein_field(4, {1., 0., 0.}, 0.4, 2),
+      cover_test::flat_klein_field(3, {1., 0., 0.}, 0.4, 2), cover_test::flat_torus_turning_field(4, 1, 0.4, 3)};
   for(const auto& c : cases) {
     INFO(c.name << ", N = " << c.matchings.n);
     const ReSy::Branched_cover cover = cover_of(c);
@@ -121,22 +119,26 @@ TEST_CASE("compute_cover_layout: pairwise refuses a cut graph with a jump of ord
   options.kind = ReSy::Cover_layout_kind::PAIRWISE;
   ReSy::Cover_layout layout;
   ReSy::Error_detail detail;
-  CHECK(ReSy::compute_cover_layout(cover, linear, options, layout, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_cover_layout(cover, linear, options, layout, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("involution") != std::string::npos);
   options.tube_segments = 0;
-  CHECK(ReSy::compute_cover_layout(cover, cut_of(cover, true), options, layout, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_cover_layout(cover, cut_of(cover, true), options, layout, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("compute_cover_layout: random re-orientation of the input changes no figure of the layouts", "[unit][nonorientable]")
+TEST_CASE("compute_cover_layout: random re-orientation of the input changes no figure of the layouts",
+          "[unit][nonorientable]")
 {
   auto figures = [](const cover_test::Field_case& c) {
     const ReSy::Branched_cover cover = cover_of(c);
     const ReSy::Cover_cut_graph linear = cut_of(cover, false), polygonal = cut_of(cover, true);
     const ReSy::Cover_layout docking = layout_of(cover, linear, ReSy::Cover_layout_kind::DOCKING);
     const ReSy::Cover_layout pairwise = layout_of(cover, polygonal, ReSy::Cover_layout_kind::PAIRWISE);
-    std::vector<long> out{long(docking.tubes.size()), long(docking.stations.size()), long(docking.openings),
-                          long(docking.sealed_openings), long(pairwise.tubes.size()), long(pairwise.openings),
-                          long(pairwise.sealed_openings), docking.topology.euler_characteristic, pairwise.topology.euler_characteristic};
+    std::vector<long> out{
+        long(docking.tubes.size()),     long(docking.stations.size()),         long(docking.openings),
+        long(docking.sealed_openings),  long(pairwise.tubes.size()),           long(pairwise.openings),
+        long(pairwise.sealed_openings), docking.topology.euler_characteristic, pairwise.topology.euler_characteristic};
     std::vector<long> stations;
     for(const auto& s : docking.stations)
       stations.push_back(long(s.holes) * 1000 + s.genus);
@@ -144,12 +146,16 @@ TEST_CASE("compute_cover_layout: random re-orientation of the input changes no f
     out.insert(out.end(), stations.begin(), stations.end());
     return out;
   };
-  CHECK(figures(cover_test::sphere_with_two_groups(4, 20, 0., 1)) == figures(cover_test::sphere_with_two_groups(4, 20, 0.5, 7)));
-  CHECK(figures(cover_test::hemicube_cross_field(4, 0.3, 0., 3)) == figures(cover_test::hemicube_cross_field(4, 0.3, 0.5, 3)));
-  CHECK(figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0., 4)) == figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0.5, 4)));
+  CHECK(figures(cover_test::sphere_with_two_groups(4, 20, 0., 1)) ==
+        figures(cover_test::sphere_with_two_groups(4, 20, 0.5, 7)));
+  CHECK(figures(cover_test::hemicube_cross_field(4, 0.3, 0., 3)) ==
+        figures(cover_test::hemicube_cross_field(4, 0.3, 0.5, 3)));
+  CHECK(figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0., 4)) ==
+        figures(cover_test::flat_klein_field(3, {1., 0., 0.}, 0.5, 4)));
 }
 
-TEST_CASE("compute_cover_layout: surfaces with boundary (paths that end on the boundary open the tubes into strips)", "[unit][nonorientable]")
+TEST_CASE("compute_cover_layout: surfaces with boundary (paths that end on the boundary open the tubes into strips)",
+          "[unit][nonorientable]")
 {
   for(const char* name : {"mobius", "cylinder", "disk", "cross-handle"})
     for(int n : {2, 3, 4}) {

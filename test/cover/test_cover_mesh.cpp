@@ -25,7 +25,10 @@ struct Cover_layer_archetype
 
   std::map<Key, ReSy::Cover_face_label>* labels;
 
-  friend void put(Cover_layer_archetype map, key_type k, const ReSy::Cover_face_label& label) { (*map.labels)[k] = label; }
+  friend void put(Cover_layer_archetype map, key_type k, const ReSy::Cover_face_label& label)
+  {
+    (*map.labels)[k] = label;
+  }
 };
 
 using Mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
@@ -57,7 +60,8 @@ TEST_CASE("put_cover_layers: the archetype of CoverLayer receives every cover fa
   CHECK(vector_labels.back().base_face == cover.base_face.back());
 }
 
-TEST_CASE("copy_cover_to_mesh: orientable covers become valid closed Surface_mesh with the cover's chi", "[unit][concept]")
+TEST_CASE("copy_cover_to_mesh: orientable covers become valid closed Surface_mesh with the cover's chi",
+          "[unit][concept]")
 {
   const std::vector<cover_test::Field_case> cases{cover_test::sphere_with_two_groups(4, 16, 0.4, 1),
                                                   cover_test::flat_klein_field(2, {0., 1., 0.}, 0.4, 3)};
@@ -67,7 +71,8 @@ TEST_CASE("copy_cover_to_mesh: orientable covers become valid closed Surface_mes
     const ReSy::Cover_cut_graph cut = cover_test::cut_of(cover, false);
     Mesh mesh;
     std::map<Mesh::Face_index, ReSy::Cover_face_label> labels;
-    REQUIRE(ReSy::copy_cover_to_mesh(cover, cut, mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::copy_cover_to_mesh(cover, cut, mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}) ==
+            ReSy::Error_code::OK);
     CHECK(CGAL::is_valid_polygon_mesh(mesh));
     CHECK(CGAL::is_closed(mesh));
     CHECK(labels.size() == cover.number_of_faces());
@@ -90,7 +95,8 @@ TEST_CASE("copy_cover_to_mesh: a non-orientable cover is refused", "[unit][nonor
   Mesh mesh;
   std::map<Mesh::Face_index, ReSy::Cover_face_label> labels;
   ReSy::Error_detail detail;
-  CHECK(ReSy::copy_cover_to_mesh(cover, cover_test::cut_of(cover, false), mesh, Cover_layer_archetype<Mesh::Face_index>{&labels}, &detail) ==
-        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::copy_cover_to_mesh(cover, cover_test::cut_of(cover, false), mesh,
+                                 Cover_layer_archetype<Mesh::Face_index>{&labels},
+                                 &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(num_faces(mesh) == 0);
 }

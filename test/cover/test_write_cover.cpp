@@ -39,7 +39,8 @@ ReSy::Cover_layout pairwise_layout(int n)
 
 } // namespace
 
-TEST_CASE("write_cover_layout: OBJ groups and materials per layer, PLY face colours, both read back glued by index", "[unit]")
+TEST_CASE("write_cover_layout: OBJ groups and materials per layer, PLY face colours, both read back glued by index",
+          "[unit]")
 {
   const ReSy::Cover_layout layout = pairwise_layout(3);
   const cover_test::Counts expected = cover_test::counts_of(layout.soup);
@@ -60,7 +61,8 @@ TEST_CASE("write_cover_layout: OBJ groups and materials per layer, PLY face colo
     CHECK(read.orientable == expected.orientable);
     const std::string text = contents(path);
     if(std::string(extension) == ".obj") {
-      for(const char* group : {"g sheet_0\n", "g sheet_1\n", "g sheet_2\n", "g tube_0\n", "usemtl sheet_2\n", "mtllib "})
+      for(const char* group :
+          {"g sheet_0\n", "g sheet_1\n", "g sheet_2\n", "g tube_0\n", "usemtl sheet_2\n", "mtllib "})
         CHECK(text.find(group) != std::string::npos);
       const std::string mtl = contents(path.substr(0, path.size() - 4) + ".mtl");
       CHECK(mtl.find("newmtl sheet_0\nKd ") != std::string::npos);
@@ -75,6 +77,8 @@ TEST_CASE("write_cover_layout: refuses unknown formats and unwritable places", "
 {
   const ReSy::Cover_layout layout = pairwise_layout(2);
   ReSy::Error_detail detail;
-  CHECK(ReSy::write_cover_layout(ReSy_test::temporary_path(".stl"), layout, &detail) == ReSy::Error_code::ERROR_UNKNOWN_FORMAT);
-  CHECK(ReSy::write_cover_layout("/nonexistent-folder/cover.obj", layout, &detail) == ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
+  CHECK(ReSy::write_cover_layout(ReSy_test::temporary_path(".stl"), layout, &detail) ==
+        ReSy::Error_code::ERROR_UNKNOWN_FORMAT);
+  CHECK(ReSy::write_cover_layout("/nonexistent-folder/cover.obj", layout, &detail) ==
+        ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
 }

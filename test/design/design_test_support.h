@@ -34,7 +34,8 @@ inline ReSy::Triangle_soup shape_soup(const std::string& name, int resolution)
 }
 
 /// the loop through the grid points `point(i)`, i = 0..count-1 (each snaps exactly to a vertex)
-inline ReSy::Edge_loop grid_loop(const ReSy::Surface& surface, int count, const std::function<ReSy::Point_3d(int)>& point)
+inline ReSy::Edge_loop grid_loop(const ReSy::Surface& surface, int count,
+                                 const std::function<ReSy::Point_3d(int)>& point)
 {
   std::vector<ReSy::Point_3d> points;
   for(int i = 0; i < count; ++i)
@@ -42,7 +43,8 @@ inline ReSy::Edge_loop grid_loop(const ReSy::Surface& surface, int count, const 
   ReSy::Edge_loop loop;
   ReSy::Loop_build_report build;
   ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::make_loop_from_points(surface, points, loop, ReSy::Loop_options(), &build, &detail);
+  const ReSy::Error_code code =
+      ReSy::make_loop_from_points(surface, points, loop, ReSy::Loop_options(), &build, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   for(double d : build.snap_distances)

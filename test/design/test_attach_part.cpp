@@ -30,11 +30,11 @@ struct Expected
 
 // sphere − disk + P: χ = 2 − 1 + χ(P)
 const std::map<Part_kind, Expected> sphere_table = {
-  {Part_kind::DISK, {2, true}},          {Part_kind::MOBIUS, {1, false}},       {Part_kind::CROSS_CAP, {1, false}},
-  {Part_kind::HANDLE, {0, true}},        {Part_kind::CROSS_HANDLE, {0, false}}, {Part_kind::KLEIN_BOTTLE, {0, false}}};
+    {Part_kind::DISK, {2, true}},   {Part_kind::MOBIUS, {1, false}},       {Part_kind::CROSS_CAP, {1, false}},
+    {Part_kind::HANDLE, {0, true}}, {Part_kind::CROSS_HANDLE, {0, false}}, {Part_kind::KLEIN_BOTTLE, {0, false}}};
 
-ReSy::Topology_report attach(const ReSy::Surface& surface, const ReSy::Edge_loop& loop, Part_kind kind, const ReSy::Design_options& options,
-                             ReSy::Design_report* out_report = nullptr)
+ReSy::Topology_report attach(const ReSy::Surface& surface, const ReSy::Edge_loop& loop, Part_kind kind,
+                             const ReSy::Design_options& options, ReSy::Design_report* out_report = nullptr)
 {
   ReSy::Triangle_soup result;
   ReSy::Design_report report;
@@ -49,7 +49,9 @@ ReSy::Topology_report attach(const ReSy::Surface& surface, const ReSy::Edge_loop
 
 } // namespace
 
-TEST_CASE("attach_part: sphere minus a disk plus each part gives the bookkeeping's chi and orientability, both gluing directions", "[design][unit]")
+TEST_CASE("attach_part: sphere minus a disk plus each part gives the bookkeeping's chi and orientability, both gluing "
+          "directions",
+          "[design][unit]")
 {
   const int n = 12;
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
@@ -89,19 +91,21 @@ TEST_CASE("attach_part: the result does not depend on the stored vertex orders",
   }
 }
 
-TEST_CASE("attach_part: two cross-caps are one cross-handle (paper Fig. 14, top row, as topology)", "[design][unit][nonorientable]")
+TEST_CASE("attach_part: two cross-caps are one cross-handle (paper Fig. 14, top row, as topology)",
+          "[design][unit][nonorientable]")
 {
   const int n = 12;
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
   ReSy::Triangle_soup one;
   ReSy::Design_report report;
-  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::CROSS_CAP, ReSy::Design_options(), one, report) ==
-          ReSy::Error_code::OK);
+  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::CROSS_CAP, ReSy::Design_options(), one,
+                            report) == ReSy::Error_code::OK);
   // The second cap around the south pole of the first result: its latitude row is still there.
   const auto once = ReSy_test::surface_of(one);
   const ReSy::Edge_loop south = sphere_latitude(*once, n, n - 3);
   const ReSy::Topology_report two_caps = attach(*once, south, Part_kind::CROSS_CAP, ReSy::Design_options());
-  const ReSy::Topology_report cross_handle = attach(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::CROSS_HANDLE, ReSy::Design_options());
+  const ReSy::Topology_report cross_handle =
+      attach(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::CROSS_HANDLE, ReSy::Design_options());
   CHECK(two_caps.euler_characteristic == 0);
   CHECK(!is_orientable(two_caps));
   CHECK(cross_handle.euler_characteristic == 0);
@@ -116,13 +120,14 @@ TEST_CASE("attach_part: RP2 plus a handle is RP2 plus a cross-handle", "[design]
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
   ReSy::Triangle_soup rp2;
   ReSy::Design_report report;
-  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::MOBIUS, ReSy::Design_options(), rp2, report) ==
-          ReSy::Error_code::OK);
+  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 3), Part_kind::MOBIUS, ReSy::Design_options(), rp2,
+                            report) == ReSy::Error_code::OK);
   const auto projective = ReSy_test::surface_of(rp2);
   REQUIRE(ReSy::compute_topology_report(*projective).classification == "projective plane");
   const ReSy::Edge_loop south = sphere_latitude(*projective, n, n - 3);
   const ReSy::Topology_report with_handle = attach(*projective, south, Part_kind::HANDLE, ReSy::Design_options());
-  const ReSy::Topology_report with_cross_handle = attach(*projective, south, Part_kind::CROSS_HANDLE, ReSy::Design_options());
+  const ReSy::Topology_report with_cross_handle =
+      attach(*projective, south, Part_kind::CROSS_HANDLE, ReSy::Design_options());
   CHECK(with_handle.euler_characteristic == -1);
   CHECK(with_cross_handle.euler_characteristic == -1);
   CHECK(!is_orientable(with_handle));
@@ -130,7 +135,8 @@ TEST_CASE("attach_part: RP2 plus a handle is RP2 plus a cross-handle", "[design]
   CHECK(with_handle.classification == with_cross_handle.classification);
 }
 
-TEST_CASE("attach_tube: a tube between two holes is orientable one way and not the other", "[design][unit][nonorientable]")
+TEST_CASE("attach_tube: a tube between two holes is orientable one way and not the other",
+          "[design][unit][nonorientable]")
 {
   const int n = 12;
   const ReSy::Triangle_soup soup = shape_soup("sphere", n);
@@ -160,8 +166,8 @@ TEST_CASE("attach_tube: on RP2 both tubes give the same surface", "[design][unit
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
   ReSy::Triangle_soup rp2;
   ReSy::Design_report report;
-  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 2), Part_kind::CROSS_CAP, ReSy::Design_options(), rp2, report) ==
-          ReSy::Error_code::OK);
+  REQUIRE(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 2), Part_kind::CROSS_CAP, ReSy::Design_options(), rp2,
+                            report) == ReSy::Error_code::OK);
   const auto projective = ReSy_test::surface_of(rp2);
   // the south polar cap, and a small square around a vertex of the equator joined by shortest paths
   const ReSy::Edge_loop a = sphere_latitude(*projective, n, n - 2);
@@ -190,7 +196,8 @@ TEST_CASE("attach_part: refusals", "[design][unit]")
   const int n = 8;
   const auto torus = ReSy_test::surface_of(shape_soup("torus", n));
   // a meridian of the torus is two-sided but does not separate
-  const ReSy::Edge_loop meridian = grid_loop(*torus, n, [&](int j) { return ReSy::torus_point(0., 2. * pi * j / n, 1., 0.4); });
+  const ReSy::Edge_loop meridian =
+      grid_loop(*torus, n, [&](int j) { return ReSy::torus_point(0., 2. * pi * j / n, 1., 0.4); });
   ReSy::Triangle_soup result;
   ReSy::Design_report report;
   ReSy::Error_detail detail;
@@ -200,19 +207,23 @@ TEST_CASE("attach_part: refusals", "[design][unit]")
   ReSy::Design_options bad;
   bad.relaxation_step = 2.;
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));
-  CHECK(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 2), Part_kind::DISK, bad, result, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::attach_part(*sphere, sphere_latitude(*sphere, n, 2), Part_kind::DISK, bad, result, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("cut_handle: torus to sphere, and the Klein bottle along its two-sided loop to a sphere", "[design][unit][nonorientable]")
+TEST_CASE("cut_handle: torus to sphere, and the Klein bottle along its two-sided loop to a sphere",
+          "[design][unit][nonorientable]")
 {
   const int n = 12;
   for(double fraction : {0., 0.5}) {
     const auto torus = ReSy_test::surface_of(ReSy_test::randomly_reversed(shape_soup("torus", n), fraction, 4));
-    const ReSy::Edge_loop meridian = grid_loop(*torus, n, [&](int j) { return ReSy::torus_point(0., 2. * pi * j / n, 1., 0.4); });
+    const ReSy::Edge_loop meridian =
+        grid_loop(*torus, n, [&](int j) { return ReSy::torus_point(0., 2. * pi * j / n, 1., 0.4); });
     ReSy::Triangle_soup result;
     ReSy::Design_report report;
     ReSy::Error_detail detail;
-    REQUIRE(ReSy::cut_handle(*torus, meridian, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::cut_handle(*torus, meridian, ReSy::Design_options(), result, report, &detail) ==
+            ReSy::Error_code::OK);
     ReSy::Topology_report t = ReSy::compute_topology_report(result);
     CHECK(t.classification == "sphere");
     CHECK(t.euler_characteristic == 2);
@@ -221,20 +232,24 @@ TEST_CASE("cut_handle: torus to sphere, and the Klein bottle along its two-sided
     // Which loops of the figure-8 Klein bottle exist: a column (constant u) is two-sided and does
     // not separate, so it is the one a handle removal takes; the result is orientable
     const auto klein = ReSy_test::surface_of(ReSy_test::randomly_reversed(shape_soup("klein-figure8", n), fraction, 8));
-    const ReSy::Edge_loop column = grid_loop(*klein, n, [&](int j) { return ReSy::klein_figure8_point(2. * pi * 5 / (2 * n), 2. * pi * j / n); });
+    const ReSy::Edge_loop column =
+        grid_loop(*klein, n, [&](int j) { return ReSy::klein_figure8_point(2. * pi * 5 / (2 * n), 2. * pi * j / n); });
     REQUIRE(ReSy::cut_handle(*klein, column, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::OK);
     t = ReSy::compute_topology_report(result);
     CHECK(t.classification == "sphere");
     CHECK(is_orientable(t));
 
     // the one-sided row and the separating double row are refused with the reason
-    const ReSy::Edge_loop row = grid_loop(*klein, 2 * n, [&](int i) { return ReSy::klein_figure8_point(2. * pi * i / (2 * n), 0.); });
-    CHECK(ReSy::cut_handle(*klein, row, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    const ReSy::Edge_loop row =
+        grid_loop(*klein, 2 * n, [&](int i) { return ReSy::klein_figure8_point(2. * pi * i / (2 * n), 0.); });
+    CHECK(ReSy::cut_handle(*klein, row, ReSy::Design_options(), result, report, &detail) ==
+          ReSy::Error_code::ERROR_INVALID_ARGUMENT);
     CHECK(detail.message.find("one-sided") != std::string::npos);
     const ReSy::Edge_loop double_row = grid_loop(*klein, 4 * n, [&](int i) {
       return ReSy::klein_figure8_point(2. * pi * (i % (2 * n)) / (2 * n), 2. * pi * (i < 2 * n ? 2 : n - 2) / n);
     });
-    CHECK(ReSy::cut_handle(*klein, double_row, ReSy::Design_options(), result, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    CHECK(ReSy::cut_handle(*klein, double_row, ReSy::Design_options(), result, report, &detail) ==
+          ReSy::Error_code::ERROR_INVALID_ARGUMENT);
     CHECK(detail.message.find("separating") != std::string::npos);
   }
 }
@@ -245,7 +260,8 @@ TEST_CASE("cut_handle: a genus-2 surface loses one handle", "[design][unit]")
   const int n = 8;
   const auto genus2 = ReSy_test::surface_of(shape_soup("genus", n));
   const int m = (n + 1) / 2, nv = 2 * m;
-  const ReSy::Edge_loop meridian = grid_loop(*genus2, nv, [&](int j) { return ReSy::torus_point(pi, -pi + 2. * pi * j / nv, 1., 0.4); });
+  const ReSy::Edge_loop meridian =
+      grid_loop(*genus2, nv, [&](int j) { return ReSy::torus_point(pi, -pi + 2. * pi * j / nv, 1., 0.4); });
   ReSy::Loop_report kind;
   REQUIRE(ReSy::classify_loop(*genus2, meridian, kind) == ReSy::Error_code::OK);
   REQUIRE(kind.kind == ReSy::Loop_kind::TWO_SIDED_NON_SEPARATING);
@@ -255,7 +271,8 @@ TEST_CASE("cut_handle: a genus-2 surface loses one handle", "[design][unit]")
   CHECK(ReSy::compute_topology_report(result).classification == "torus");
 }
 
-TEST_CASE("attach_part: loops longer than a part's boundary get a ring of triangles, odd counts work too", "[design][unit][nonorientable]")
+TEST_CASE("attach_part: loops longer than a part's boundary get a ring of triangles, odd counts work too",
+          "[design][unit][nonorientable]")
 {
   const int n = 48; // latitude loops of 96 vertices: the parts are built with 64 and joined by a ring
   const auto sphere = ReSy_test::surface_of(shape_soup("sphere", n));

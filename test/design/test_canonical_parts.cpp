@@ -8,7 +8,8 @@
 
 #include <set>
 
-TEST_CASE("make_canonical_part: every part has one boundary loop of the requested count and its textbook topology", "[design][unit][nonorientable]")
+TEST_CASE("make_canonical_part: every part has one boundary loop of the requested count and its textbook topology",
+          "[design][unit][nonorientable]")
 {
   // textbook values, independent of the builder: disk 1, Moebius band 0 (twice), torus minus a disk
   // -1 (orientable), Klein bottle minus a disk -1 (twice)
@@ -39,7 +40,8 @@ TEST_CASE("make_canonical_part: every part has one boundary loop of the requeste
       std::vector<std::vector<std::uint32_t>> loops;
       REQUIRE(ReSy::boundary_loops(part.soup, loops) == ReSy::Error_code::OK);
       REQUIRE(loops.size() == 1);
-      CHECK(std::set<std::uint32_t>(loops[0].begin(), loops[0].end()) == std::set<std::uint32_t>(part.boundary.begin(), part.boundary.end()));
+      CHECK(std::set<std::uint32_t>(loops[0].begin(), loops[0].end()) ==
+            std::set<std::uint32_t>(part.boundary.begin(), part.boundary.end()));
     }
   }
 }

@@ -85,7 +85,8 @@ std::string latitude_points(const Folder& dir, int n, int j)
 
 } // namespace
 
-TEST_CASE("resy loop and resy attach: the sphere minus a cap plus a cross-cap, as JSON", "[design][tool][nonorientable]")
+TEST_CASE("resy loop and resy attach: the sphere minus a cap plus a cross-cap, as JSON",
+          "[design][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -96,7 +97,8 @@ TEST_CASE("resy loop and resy attach: the sphere minus a cap plus a cross-cap, a
     CHECK(run(resy, std::string(command) + " --help").exit_code == 0);
   const Folder dir;
   REQUIRE(run(resy, "generate sphere --resolution 10 -o " + (dir / "sphere.obj")).exit_code == 0);
-  const auto loop = json_of(run(resy, "loop " + (dir / "sphere.obj") + " --points " + latitude_points(dir, 10, 3) + " -o " + (dir / "north.loop") + " --json"));
+  const auto loop = json_of(run(resy, "loop " + (dir / "sphere.obj") + " --points " + latitude_points(dir, 10, 3) +
+                                          " -o " + (dir / "north.loop") + " --json"));
   CHECK(loop["kind"] == "separating");
   CHECK(loop["two_sided"] == true);
   CHECK(loop["loop_vertices"] == 20);
@@ -107,13 +109,34 @@ TEST_CASE("resy loop and resy attach: the sphere minus a cap plus a cross-cap, a
   std::string first;
   std::getline(file, first);
   CHECK(first == "RESY_LOOP 1");
-  CHECK(json_of(run(resy, "loop " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --json"))["loop"] == loop["loop"]);
+  CHECK(json_of(run(resy, "loop " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --json"))["loop"] ==
+        loop["loop"]);
 
-  const auto j = json_of(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part cross-cap -o " + (dir / "rp2.obj") + " --json"));
-  for(const char* key : {"mesh", "output", "operation", "part", "expected_euler_characteristic", "expected_orientable", "topology_change", "removed_faces",
-                         "removed_euler_characteristic", "part_euler_characteristic", "placement", "collar_vertices", "relaxation",
-                         "self_intersecting_pairs_before", "self_intersecting_pairs", "pairs_outside_allowed", "before", "vertices", "faces",
-                         "euler_characteristic", "orientable", "classification", "seconds"})
+  const auto j = json_of(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") +
+                                       " --part cross-cap -o " + (dir / "rp2.obj") + " --json"));
+  for(const char* key : {"mesh",
+                         "output",
+                         "operation",
+                         "part",
+                         "expected_euler_characteristic",
+                         "expected_orientable",
+                         "topology_change",
+                         "removed_faces",
+                         "removed_euler_characteristic",
+                         "part_euler_characteristic",
+                         "placement",
+                         "collar_vertices",
+                         "relaxation",
+                         "self_intersecting_pairs_before",
+                         "self_intersecting_pairs",
+                         "pairs_outside_allowed",
+                         "before",
+                         "vertices",
+                         "faces",
+                         "euler_characteristic",
+                         "orientable",
+                         "classification",
+                         "seconds"})
     CHECK(j.contains(key));
   CHECK(j["euler_characteristic"] == 1);
   CHECK(j["orientable"] == false);
@@ -126,22 +149,29 @@ TEST_CASE("resy loop and resy attach: the sphere minus a cap plus a cross-cap, a
   CHECK(ReSy::compute_topology_report(soup).classification == "projective plane");
 
   // refusals: output over an input, a loop drawn on another mesh, an unknown part, a non-separating loop
-  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " + (dir / "sphere.obj")).exit_code ==
-        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
-  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " + (dir / "./sphere.obj")).exit_code ==
-        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
-  CHECK(run(resy, "attach " + (dir / "rp2.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " + (dir / "x.obj")).exit_code ==
-        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
-  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part teapot -o " + (dir / "x.obj")).exit_code ==
-        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " +
+                      (dir / "sphere.obj"))
+            .exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " +
+                      (dir / "./sphere.obj"))
+            .exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy,
+            "attach " + (dir / "rp2.obj") + " --loop " + (dir / "north.loop") + " --part disk -o " + (dir / "x.obj"))
+            .exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --part teapot -o " +
+                      (dir / "x.obj"))
+            .exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run(resy, "attach " + (dir / "sphere.obj") + " --part disk -o " + (dir / "x.obj")).exit_code == 2);
   CHECK(!std::filesystem::exists(dir / "x.obj"));
 
   // a tube between the two polar caps, straight and twisted
-  REQUIRE(run(resy, "loop " + (dir / "sphere.obj") + " --points " + latitude_points(dir, 10, 7) + " -o " + (dir / "south.loop")).exit_code == 0);
+  REQUIRE(run(resy, "loop " + (dir / "sphere.obj") + " --points " + latitude_points(dir, 10, 7) + " -o " +
+                        (dir / "south.loop"))
+              .exit_code == 0);
   for(bool twisted : {false, true}) {
-    const auto t = json_of(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --loop " + (dir / "south.loop") +
-                                       " --part handle" + (twisted ? " --twisted" : "") + " -o " + (dir / "tube.obj") + " --json"));
+    const auto t = json_of(run(resy, "attach " + (dir / "sphere.obj") + " --loop " + (dir / "north.loop") + " --loop " +
+                                         (dir / "south.loop") + " --part handle" + (twisted ? " --twisted" : "") +
+                                         " -o " + (dir / "tube.obj") + " --json"));
     CHECK(t["classification"] == (twisted ? "Klein bottle" : "torus"));
     CHECK(t["twisted"] == twisted);
   }
@@ -164,25 +194,32 @@ TEST_CASE("resy cut-handle, link, seam and smooth as a user runs them", "[design
       out << p[0] << "," << p[1] << "," << p[2] << "\n";
     }
   }
-  const auto loop = json_of(run(resy, "loop " + (dir / "torus.obj") + " --points " + (dir / "meridian.txt") + " -o " + (dir / "m.loop") + " --json"));
+  const auto loop = json_of(run(resy, "loop " + (dir / "torus.obj") + " --points " + (dir / "meridian.txt") + " -o " +
+                                          (dir / "m.loop") + " --json"));
   CHECK(loop["kind"] == "two-sided non-separating");
-  const auto cut = json_of(run(resy, "cut-handle " + (dir / "torus.obj") + " --loop " + (dir / "m.loop") + " -o " + (dir / "sphere.off") + " --json"));
+  const auto cut = json_of(run(resy, "cut-handle " + (dir / "torus.obj") + " --loop " + (dir / "m.loop") + " -o " +
+                                         (dir / "sphere.off") + " --json"));
   CHECK(cut["classification"] == "sphere");
   CHECK(cut["euler_characteristic"] == 2);
   CHECK(cut["before"]["classification"] == "torus");
-  CHECK(run(resy, "attach " + (dir / "torus.obj") + " --loop " + (dir / "m.loop") + " --part disk -o " + (dir / "no.obj")).exit_code ==
-        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(
+      run(resy, "attach " + (dir / "torus.obj") + " --loop " + (dir / "m.loop") + " --part disk -o " + (dir / "no.obj"))
+          .exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 
-  const auto link = json_of(run(resy, "link shape:torus shape:torus:resolution=16 --transform 1:90,0,0,1,0,0 -o " + (dir / "hopf.ply") + " --json"));
+  const auto link = json_of(run(resy, "link shape:torus shape:torus:resolution=16 --transform 1:90,0,0,1,0,0 -o " +
+                                          (dir / "hopf.ply") + " --json"));
   REQUIRE(link["linking_numbers"].size() == 1);
   CHECK(std::abs(link["linking_numbers"][0]["linking_number"].get<long>()) == 1);
   CHECK(link["components"] == 2);
   CHECK(link["self_intersecting_pairs"] == 0);
-  const auto apart = json_of(run(resy, "link shape:torus shape:torus --transform 1:90,0,0,5,0,0 -o " + (dir / "apart.obj") + " --json"));
+  const auto apart = json_of(
+      run(resy, "link shape:torus shape:torus --transform 1:90,0,0,5,0,0 -o " + (dir / "apart.obj") + " --json"));
   CHECK(apart["linking_numbers"][0]["linking_number"] == 0);
-  CHECK(run(resy, "link shape:torus --transform 3:0,0,0,0,0,0 -o " + (dir / "bad.obj")).exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "link shape:torus --transform 3:0,0,0,0,0,0 -o " + (dir / "bad.obj")).exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 
-  const auto seam = json_of(run(resy, "seam " + (dir / "torus.obj") + " --flip-faces 0,1,2,3 -o " + (dir / "edited.obj") + " --json"));
+  const auto seam = json_of(
+      run(resy, "seam " + (dir / "torus.obj") + " --flip-faces 0,1,2,3 -o " + (dir / "edited.obj") + " --json"));
   CHECK(seam["flipped_faces"] == 4);
   CHECK(seam["seam_edges_before"] == 0);
   CHECK(seam["seam_edges_after"] == seam["region_boundary_edges"]);
@@ -192,7 +229,8 @@ TEST_CASE("resy cut-handle, link, seam and smooth as a user runs them", "[design
 
   const std::string frames = dir / "frames";
   std::filesystem::create_directories(frames);
-  const auto smooth = json_of(run(resy, "smooth " + (dir / "edited.obj") + " --frames 2 --tau 0.001 --size 64x64 --measure -o " + frames + " --json"));
+  const auto smooth = json_of(run(resy, "smooth " + (dir / "edited.obj") +
+                                            " --frames 2 --tau 0.001 --size 64x64 --measure -o " + frames + " --json"));
   REQUIRE(smooth["frames"].size() == 3);
   for(int k = 0; k < 3; ++k) {
     char name[32];

@@ -14,12 +14,14 @@ namespace {
 
 using design_test::pi;
 
-std::vector<ReSy::Point_3d> circle(const ReSy::Point_3d& c, const ReSy::Point_3d& e1, const ReSy::Point_3d& e2, double r, int n)
+std::vector<ReSy::Point_3d> circle(const ReSy::Point_3d& c, const ReSy::Point_3d& e1, const ReSy::Point_3d& e2,
+                                   double r, int n)
 {
   std::vector<ReSy::Point_3d> out;
   for(int k = 0; k < n; ++k) {
     const double t = 2. * pi * k / n;
-    out.push_back({c[0] + r * (std::cos(t) * e1[0] + std::sin(t) * e2[0]), c[1] + r * (std::cos(t) * e1[1] + std::sin(t) * e2[1]),
+    out.push_back({c[0] + r * (std::cos(t) * e1[0] + std::sin(t) * e2[0]),
+                   c[1] + r * (std::cos(t) * e1[1] + std::sin(t) * e2[1]),
                    c[2] + r * (std::cos(t) * e1[2] + std::sin(t) * e2[2])});
   }
   return out;
@@ -52,14 +54,16 @@ TEST_CASE("gauss_linking_integral: Hopf link 1, separated circles 0, torus link 
     std::vector<ReSy::Point_3d> c;
     for(int k = 0; k < 200; ++k) {
       const double t = 2. * pi * k / 200;
-      c.push_back({(2. + std::cos(2. * t + phase)) * std::cos(t), (2. + std::cos(2. * t + phase)) * std::sin(t), std::sin(2. * t + phase)});
+      c.push_back({(2. + std::cos(2. * t + phase)) * std::cos(t), (2. + std::cos(2. * t + phase)) * std::sin(t),
+                   std::sin(2. * t + phase)});
     }
     return c;
   };
   CHECK(std::abs(std::abs(ReSy::gauss_linking_integral(torus_curve(0.), torus_curve(pi))) - 2.) < 1e-9);
 }
 
-TEST_CASE("assemble_link: Hopf-linked tori have linking number 1, separated ones 0, and they do not meet", "[design][unit]")
+TEST_CASE("assemble_link: Hopf-linked tori have linking number 1, separated ones 0, and they do not meet",
+          "[design][unit]")
 {
   // The second torus turned into the xz plane and moved by R = 1: its core meets the first one's disk once.
   std::vector<ReSy::Link_component> hopf = {torus_component(), torus_component()};
@@ -88,7 +92,8 @@ TEST_CASE("assemble_link: Hopf-linked tori have linking number 1, separated ones
   CHECK(report.pairs_between_components > 0);
 }
 
-TEST_CASE("assemble_link: a knotted tube along the (2,3) torus knot links a circle through its hole twice", "[design][unit]")
+TEST_CASE("assemble_link: a knotted tube along the (2,3) torus knot links a circle through its hole twice",
+          "[design][unit]")
 {
   ReSy::Link_component knot;
   knot.name = "trefoil";
@@ -119,6 +124,7 @@ TEST_CASE("assemble_link and shape_core_curve: refusals", "[design][unit]")
   one[0].transform.scale = 0.;
   CHECK(ReSy::assemble_link(one, scene, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   std::vector<ReSy::Point_3d> core;
-  CHECK(ReSy::shape_core_curve("klein-bottle", ReSy::Shape_options(), 10, core) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::shape_core_curve("klein-bottle", ReSy::Shape_options(), 10, core) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(ReSy::shape_core_curve("torus", ReSy::Shape_options(), 2, core) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -14,7 +14,8 @@
 
 #include <random>
 
-TEST_CASE("flip_region: the seam as stored changes exactly on the region's boundary, the topology not at all", "[design][unit][nonorientable]")
+TEST_CASE("flip_region: the seam as stored changes exactly on the region's boundary, the topology not at all",
+          "[design][unit][nonorientable]")
 {
   const ReSy::Triangle_soup soup = ReSy_test::randomly_reversed(design_test::shape_soup("klein-figure8", 10), 0.3, 5);
   const auto surface = ReSy_test::surface_of(soup);
@@ -50,7 +51,8 @@ TEST_CASE("flip_region: the seam as stored changes exactly on the region's bound
   CHECK(t0.classification == t1.classification);
   CHECK(report.seam_edges_after == t1.seam_edges);
   CHECK(ReSy::flip_region(*surface, {0, 0}, edited, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
-  CHECK(ReSy::flip_region(*surface, {static_cast<std::uint32_t>(surface->number_of_faces())}, edited, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::flip_region(*surface, {static_cast<std::uint32_t>(surface->number_of_faces())}, edited, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("faces_on_side: the sides of a separating loop", "[design][unit]")
@@ -70,9 +72,11 @@ TEST_CASE("faces_on_side: the sides of a separating loop", "[design][unit]")
   CHECK(report.seam_edges_after == loop.vertices.size());
 }
 
-TEST_CASE("section_avoiding: no seam inside orientable regions; a one-sided neighbourhood keeps one", "[design][unit][nonorientable]")
+TEST_CASE("section_avoiding: no seam inside orientable regions; a one-sided neighbourhood keeps one",
+          "[design][unit][nonorientable]")
 {
-  const auto klein = ReSy_test::surface_of(ReSy_test::randomly_reversed(design_test::shape_soup("klein-figure8", 12), 0.5, 9));
+  const auto klein =
+      ReSy_test::surface_of(ReSy_test::randomly_reversed(design_test::shape_soup("klein-figure8", 12), 0.5, 9));
   // a disk: the triangles around one vertex and two more rings
   std::vector<std::uint8_t> disk(klein->number_of_faces(), 0);
   for(std::uint32_t f = 0; f < klein->number_of_faces(); ++f)

@@ -13,7 +13,8 @@
 
 #include <algorithm>
 
-TEST_CASE("find_intersecting_pairs: the pairs phase 1 counts, and the subset pass finds the same ones", "[design][unit][nonorientable]")
+TEST_CASE("find_intersecting_pairs: the pairs phase 1 counts, and the subset pass finds the same ones",
+          "[design][unit][nonorientable]")
 {
   for(const char* shape : {"klein-figure8", "boy", "cross-cap", "torus", "sphere"}) {
     const ReSy::Triangle_soup soup = design_test::shape_soup(shape, 12);
@@ -67,7 +68,8 @@ TEST_CASE("faces_near_seam, faces_near_double_curve and the curve-seam distance"
   const ReSy::Section stored(klein->number_of_faces());
   const auto near0 = ReSy::faces_near_seam(*klein, stored, 0), near2 = ReSy::faces_near_seam(*klein, stored, 2);
   const auto count = [](const std::vector<std::uint8_t>& v) { return std::count(v.begin(), v.end(), 1); };
-  CHECK(count(near0) == 2 * static_cast<long>(stored.number_of_seam_edges(klein->connectivity()))); // a seam edge has two triangles (here no two share one)
+  CHECK(count(near0) == 2 * static_cast<long>(stored.number_of_seam_edges(
+                                klein->connectivity()))); // a seam edge has two triangles (here no two share one)
   CHECK(count(near2) > count(near0));
   for(std::size_t f = 0; f < near0.size(); ++f)
     if(near0[f])

@@ -34,7 +34,8 @@ std::vector<std::vector<ReSy::Point_3d>> smooth(const ReSy::Surface& surface, co
   std::vector<std::vector<ReSy::Point_3d>> frames;
   ReSy::Smoothing_report report;
   ReSy::Error_detail detail;
-  const auto code = ReSy::smooth_surface(surface, ReSy::Section(surface.number_of_faces()), options, frames, report, &detail);
+  const auto code =
+      ReSy::smooth_surface(surface, ReSy::Section(surface.number_of_faces()), options, frames, report, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   if(out)
@@ -44,7 +45,8 @@ std::vector<std::vector<ReSy::Point_3d>> smooth(const ReSy::Surface& surface, co
 
 } // namespace
 
-TEST_CASE("smooth_surface: every frame keeps the connectivity, chi and orientability bit for bit", "[design][unit][nonorientable]")
+TEST_CASE("smooth_surface: every frame keeps the connectivity, chi and orientability bit for bit",
+          "[design][unit][nonorientable]")
 {
   for(const char* shape : {"klein-figure8", "boy", "torus"}) {
     const ReSy::Triangle_soup soup = shape_soup(shape, 12);
@@ -68,12 +70,14 @@ TEST_CASE("smooth_surface: every frame keeps the connectivity, chi and orientabi
       CHECK(max_difference(frames[k], frames[k - 1]) > 0.); // it moves
       // the per-frame count is phase 1's exact count
       CHECK(report.frames[k].self_intersecting_pairs ==
-            static_cast<long>(ReSy::count_self_intersections(ReSy::Triangle_soup{frames[k], soup.triangles}).intersecting_pairs));
+            static_cast<long>(
+                ReSy::count_self_intersections(ReSy::Triangle_soup{frames[k], soup.triangles}).intersecting_pairs));
     }
   }
 }
 
-TEST_CASE("smooth_surface: orientation-free smoothing ignores the stored orders, the seam terms do not", "[design][unit][nonorientable]")
+TEST_CASE("smooth_surface: orientation-free smoothing ignores the stored orders, the seam terms do not",
+          "[design][unit][nonorientable]")
 {
   const ReSy::Triangle_soup soup = shape_soup("klein-figure8", 12);
   const auto surface = ReSy_test::surface_of(soup);
@@ -89,14 +93,16 @@ TEST_CASE("smooth_surface: orientation-free smoothing ignores the stored orders,
     for(auto term : {ReSy::Seam_term::REFLECT, ReSy::Seam_term::PRESSURE}) {
       options.seam_term = term;
       const auto c = smooth(*surface, options), d = smooth(*reversed, options);
-      CHECK(max_difference(c.back(), d.back()) > 1e-6);   // the seam moved, so does the result
-      CHECK(max_difference(c.back(), a.back()) > 1e-6);   // and the term does something
+      CHECK(max_difference(c.back(), d.back()) > 1e-6); // the seam moved, so does the result
+      CHECK(max_difference(c.back(), a.back()) > 1e-6); // and the term does something
       options.seam_term = ReSy::Seam_term::NONE;
     }
   }
 }
 
-TEST_CASE("smooth_surface: with control on klein-figure8 and 3 rings around its double curve, no frame has a pair outside", "[design][unit][nonorientable]")
+TEST_CASE(
+    "smooth_surface: with control on klein-figure8 and 3 rings around its double curve, no frame has a pair outside",
+    "[design][unit][nonorientable]")
 {
   const ReSy::Triangle_soup soup = shape_soup("klein-figure8", 16);
   const auto surface = ReSy_test::surface_of(soup);
@@ -138,9 +144,12 @@ TEST_CASE("smooth_surface: refusals", "[design][unit]")
   ReSy::Smoothing_report report;
   ReSy::Smoothing_options options;
   options.tau = -1.;
-  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(surface->number_of_faces()), options, frames, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(surface->number_of_faces()), options, frames, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options.tau = 1e-3;
-  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(3), options, frames, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(3), options, frames, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options.control = true;
-  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(surface->number_of_faces()), options, frames, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::smooth_surface(*surface, ReSy::Section(surface->number_of_faces()), options, frames, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

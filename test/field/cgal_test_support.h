@@ -100,7 +100,8 @@ inline std::vector<std::vector<std::size_t>> polygons_of(const ReSy::Triangle_so
 template <typename Mesh>
 void mesh_of(const ReSy::Triangle_soup& soup, Mesh& mesh)
 {
-  using Point = typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
+  using Point =
+      typename boost::property_traits<typename boost::property_map<Mesh, CGAL::vertex_point_t>::type>::value_type;
   auto points = points_of<Point>(soup);
   auto polygons = polygons_of(soup);
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, mesh);
@@ -123,7 +124,10 @@ ReSy::Vector_3d doubles(const Vector& v)
   return {CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())};
 }
 
-inline double dot(const ReSy::Vector_3d& a, const ReSy::Vector_3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double dot(const ReSy::Vector_3d& a, const ReSy::Vector_3d& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 /// `m` projected onto the plane orthogonal to the unit `n`, normalized
 inline ReSy::Vector_3d projected(const ReSy::Vector_3d& m, const ReSy::Vector_3d& n)
@@ -136,7 +140,8 @@ inline ReSy::Vector_3d projected(const ReSy::Vector_3d& m, const ReSy::Vector_3d
 
 /// the largest cosine between `d` and one of `members` projected onto the plane orthogonal to `n`:
 /// 1 when `d` is one of the N directions (the same direction up to the N-fold symmetry)
-inline double best_match(const ReSy::Vector_3d& d, const std::vector<ReSy::Vector_3d>& members, const ReSy::Vector_3d& n)
+inline double best_match(const ReSy::Vector_3d& d, const std::vector<ReSy::Vector_3d>& members,
+                         const ReSy::Vector_3d& n)
 {
   double best = -2.;
   for(const auto& m : members)
@@ -149,7 +154,8 @@ inline ReSy::Vector_3d rotated(const ReSy::Vector_3d& d, const ReSy::Vector_3d& 
 {
   const ReSy::Vector_3d c{n[1] * d[2] - n[2] * d[1], n[2] * d[0] - n[0] * d[2], n[0] * d[1] - n[1] * d[0]};
   const double k = dot(n, d) * (1 - std::cos(angle));
-  return {d[0] * std::cos(angle) + c[0] * std::sin(angle) + n[0] * k, d[1] * std::cos(angle) + c[1] * std::sin(angle) + n[1] * k,
+  return {d[0] * std::cos(angle) + c[0] * std::sin(angle) + n[0] * k,
+          d[1] * std::cos(angle) + c[1] * std::sin(angle) + n[1] * k,
           d[2] * std::cos(angle) + c[2] * std::sin(angle) + n[2] * k};
 }
 

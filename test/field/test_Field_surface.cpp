@@ -71,7 +71,10 @@ namespace {
 
 using Vec = Eigen::Vector3d;
 
-Vec point(const ReSy::Triangle_soup& soup, std::uint32_t v) { return Vec(soup.points[v][0], soup.points[v][1], soup.points[v][2]); }
+Vec point(const ReSy::Triangle_soup& soup, std::uint32_t v)
+{
+  return Vec(soup.points[v][0], soup.points[v][1], soup.points[v][2]);
+}
 Vec vec(const ReSy::Vector_3d& d) { return Vec(d[0], d[1], d[2]); }
 
 /// the 3D angle at `apex` between the edges to `a` and `b`
@@ -174,7 +177,8 @@ int turning_into(const std::map<std::uint32_t, double>& angles, std::uint32_t a,
 
 } // namespace
 
-TEST_CASE("make_field_surface: the transport is the rotation between vertex frames rebuilt from 3D geometry", "[field][nonorientable]")
+TEST_CASE("make_field_surface: the transport is the rotation between vertex frames rebuilt from 3D geometry",
+          "[field][nonorientable]")
 {
   for(const auto& c : field_test::closed_surfaces()) {
     INFO(c.name);
@@ -223,7 +227,8 @@ TEST_CASE("make_field_surface: the transport is the rotation between vertex fram
   }
 }
 
-TEST_CASE("make_field_surface: handedness flips form a cocycle, absent on consistent orientable meshes", "[field][nonorientable]")
+TEST_CASE("make_field_surface: handedness flips form a cocycle, absent on consistent orientable meshes",
+          "[field][nonorientable]")
 {
   for(const auto& c : field_test::closed_surfaces()) {
     INFO(c.name);
@@ -242,7 +247,9 @@ TEST_CASE("make_field_surface: handedness flips form a cocycle, absent on consis
       CHECK(flips > 0);
   }
   // Stored consistently, an orientable mesh is an ordinary N-RoSy setting: no flip at all.
-  for(const auto& soup : {ReSy_test::octahedron(), ReSy_test::grid_surface("torus", 12, 8), field_test::octahedral_sphere(2)}) {
+  for(const auto& soup :
+      {ReSy_test::octahedron(), ReSy_test::grid_surface("torus", 12, 8), field_test::octahedral_sphere(2)})
+  {
     const auto surface = field_test::surface_of(soup);
     for(std::uint32_t e = 0; e < surface->number_of_edges(); ++e)
       CHECK_FALSE(surface->edge_flips(e));
@@ -255,9 +262,10 @@ TEST_CASE("vertex_angle_of_direction: inverts vertex_direction", "[field]")
 {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> angle(0., 2 * pi);
-  for(const auto& soup : {ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 12, 8), 0.5, 1),
-                          ReSy_test::randomly_reversed(ReSy_test::grid_surface("mobius", 12, 4), 0.5, 1),
-                          field_test::shape("boy", 12)}) {
+  for(const auto& soup :
+      {ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 12, 8), 0.5, 1),
+       ReSy_test::randomly_reversed(ReSy_test::grid_surface("mobius", 12, 4), 0.5, 1), field_test::shape("boy", 12)})
+  {
     const auto surface = field_test::surface_of(soup);
     for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
       for(int trial = 0; trial < 4; ++trial) {
@@ -269,7 +277,8 @@ TEST_CASE("vertex_angle_of_direction: inverts vertex_direction", "[field]")
   }
 }
 
-TEST_CASE("Reflection_field: bringing a vertex value into a face maps the corner bisector to the bisector", "[field][nonorientable]")
+TEST_CASE("Reflection_field: bringing a vertex value into a face maps the corner bisector to the bisector",
+          "[field][nonorientable]")
 {
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 10, 6), 0.5, 9);
   const auto surface = field_test::surface_of(soup);
@@ -293,7 +302,8 @@ TEST_CASE("Reflection_field: bringing a vertex value into a face maps the corner
         const double theta = std::arg(field.vertex_value_in_face(f, k)) / n;
         // One of the N face directions is the bisector.
         double best = 0.;
-        const double lbis = std::sqrt(bisector[0] * bisector[0] + bisector[1] * bisector[1] + bisector[2] * bisector[2]);
+        const double lbis =
+            std::sqrt(bisector[0] * bisector[0] + bisector[1] * bisector[1] + bisector[2] * bisector[2]);
         for(int j = 0; j < n; ++j) {
           const auto d = surface->face_direction(f, theta + 2 * pi * j / n);
           best = std::max(best, (d[0] * bisector[0] + d[1] * bisector[1] + d[2] * bisector[2]) / lbis);
@@ -336,7 +346,7 @@ TEST_CASE("make_field_surface: degenerate triangles give finite frames", "[field
 {
   // A zero-length edge and a collinear triangle inside an otherwise fine disk.
   ReSy::Triangle_soup soup = ReSy_test::grid_surface("disk", 4, 4);
-  soup.points[6] = soup.points[7];                                      // zero-length edge
+  soup.points[6] = soup.points[7];                                                             // zero-length edge
   soup.points[12] = {0.5 * (soup.points[11][0] + soup.points[13][0]), soup.points[11][1], 0.}; // flatten
   const auto surface = field_test::surface_of(soup);
   for(std::uint32_t f = 0; f < surface->number_of_faces(); ++f) {

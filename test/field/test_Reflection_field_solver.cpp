@@ -56,7 +56,8 @@ TEST_CASE("Reflection_field_solver: a changed direction reuses the factorization
   REQUIRE(solver.solve(second, report) == ReSy::Error_code::OK);
   CHECK(solver.number_of_factorizations() == 1);
   CHECK(report.seconds_factorization == 0.);
-  REQUIRE(ReSy::compute_designed_field(surface, elements_on(soup, 1.1), options, fresh, fresh_report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_designed_field(surface, elements_on(soup, 1.1), options, fresh, fresh_report) ==
+          ReSy::Error_code::OK);
   CHECK(largest_difference(second, fresh) < 1e-12);
   CHECK(largest_difference(first, second) > 1e-3); // the change did something
   CHECK(report.constrained_vertices == fresh_report.constrained_vertices);
@@ -66,7 +67,8 @@ TEST_CASE("Reflection_field_solver: a changed direction reuses the factorization
   REQUIRE(solver.remove_design_element(0) == ReSy::Error_code::OK);
   REQUIRE(solver.solve(second, report) == ReSy::Error_code::OK);
   CHECK(solver.number_of_factorizations() == 2);
-  REQUIRE(ReSy::compute_designed_field(surface, {elements_on(soup, 1.1)[1]}, options, fresh, fresh_report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_designed_field(surface, {elements_on(soup, 1.1)[1]}, options, fresh, fresh_report) ==
+          ReSy::Error_code::OK);
   CHECK(largest_difference(second, fresh) < 1e-12);
   ReSy::Singularity_report singularities;
   ReSy::compute_singularities(second, singularities);

@@ -83,18 +83,18 @@ void check_resolve()
     ReSy::Error_detail detail;
     const auto code = solver.solve(boost::make_assoc_property_map(r.directions),
                                    ReSy::parameters::vertex_normal_map(boost::make_assoc_property_map(r.normals))
-                                     .singularity_output_iterator(std::back_inserter(r.singular))
-                                     .reflection_field(r.field)
-                                     .error_detail(detail));
+                                       .singularity_output_iterator(std::back_inserter(r.singular))
+                                       .reflection_field(r.field)
+                                       .error_detail(detail));
     INFO(detail.message);
     REQUIRE(code == ReSy::Error_code::OK);
   };
   auto fresh = [&](Result& r) { // the free function with the solver's elements, from scratch
     REQUIRE(ReSy::compute_reflection_field(mesh, boost::make_assoc_property_map(r.directions),
                                            ReSy::parameters::symmetry_order(n)
-                                             .design_elements(solver.design_elements())
-                                             .vertex_normal_map(boost::make_assoc_property_map(r.normals))
-                                             .singularity_output_iterator(std::back_inserter(r.singular))) ==
+                                               .design_elements(solver.design_elements())
+                                               .vertex_normal_map(boost::make_assoc_property_map(r.normals))
+                                               .singularity_output_iterator(std::back_inserter(r.singular))) ==
             ReSy::Error_code::OK);
   };
   // A hard regular element: the prescribed edge is one of the field's own N directions at v (the
@@ -143,14 +143,16 @@ void check_resolve()
 
 } // namespace
 
-TEMPLATE_TEST_CASE("Reflection_field_solver_3: changed constraints reuse the factorization and give the free function's field",
-                   "[field][facade]", cgal_test::Sm_epick, cgal_test::Sm_epeck, cgal_test::Polyhedron_epick,
-                   cgal_test::Polyhedron_epeck)
+TEMPLATE_TEST_CASE(
+    "Reflection_field_solver_3: changed constraints reuse the factorization and give the free function's field",
+    "[field][facade]", cgal_test::Sm_epick, cgal_test::Sm_epeck, cgal_test::Polyhedron_epick,
+    cgal_test::Polyhedron_epeck)
 {
   check_resolve<TestType>();
 }
 
-TEST_CASE("Reflection_field_solver_3: solving before a mesh is bound is an error, and nothing is written", "[field][facade]")
+TEST_CASE("Reflection_field_solver_3: solving before a mesh is bound is an error, and nothing is written",
+          "[field][facade]")
 {
   using Mesh = CGAL::Surface_mesh<cgal_test::Epick::Point_3>;
   ReSy::Reflection_field_solver_3<Mesh> solver;

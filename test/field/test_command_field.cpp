@@ -149,7 +149,8 @@ TEST_CASE("resy field: bad input gives a clear message and the error's exit code
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(r.err.find("symmetry order") != std::string::npos);
 
-  const std::string fin = write_text(".off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 0 4\n");
+  const std::string fin =
+      write_text(".off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 0 1 3\n3 1 0 4\n");
   r = run(resy, "field " + fin);
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE));
   CHECK(r.err.find("edge (0, 1)") != std::string::npos);

@@ -37,14 +37,16 @@ struct Reference
   ReSy::Singularity_report singularities;
 };
 
-Reference reference_of(const ReSy::Triangle_soup& soup, int n, ReSy::Boundary_condition boundary = ReSy::Boundary_condition::FREE)
+Reference reference_of(const ReSy::Triangle_soup& soup, int n,
+                       ReSy::Boundary_condition boundary = ReSy::Boundary_condition::FREE)
 {
   Reference r;
   ReSy::Field_options options;
   options.n = n;
   options.boundary = boundary;
   ReSy::Field_report report;
-  REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, r.field, report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, r.field, report) ==
+          ReSy::Error_code::OK);
   REQUIRE(ReSy::compute_singularities(r.field, r.singularities) == ReSy::Error_code::OK);
   return r;
 }
@@ -52,7 +54,8 @@ Reference reference_of(const ReSy::Triangle_soup& soup, int n, ReSy::Boundary_co
 /// runs the mesh facade on the mesh of `stored` (a renumbered, maybe reversed copy of `clean`) and
 /// compares everything it writes with the reference field of `clean`
 template <typename Combo>
-void check_mesh(const ReSy::Triangle_soup& clean, const cgal_test::Renumbered& stored, const Reference& ref, int n, long chi)
+void check_mesh(const ReSy::Triangle_soup& clean, const cgal_test::Renumbered& stored, const Reference& ref, int n,
+                long chi)
 {
   using Kernel = typename Combo::Kernel;
   using Mesh = typename Combo::Mesh;
@@ -67,13 +70,12 @@ void check_mesh(const ReSy::Triangle_soup& clean, const cgal_test::Renumbered& s
   std::vector<ReSy::Singular_point<face_descriptor, typename Kernel::Point_3>> singular;
   ReSy::Reflection_field own;
   ReSy::Error_detail detail;
-  const auto code = ReSy::compute_reflection_field(
-    mesh, boost::make_assoc_property_map(directions),
-    ReSy::parameters::symmetry_order(n)
-      .singularity_output_iterator(std::back_inserter(singular))
-      .vertex_normal_map(boost::make_assoc_property_map(normals))
-      .reflection_field(own)
-      .error_detail(detail));
+  const auto code = ReSy::compute_reflection_field(mesh, boost::make_assoc_property_map(directions),
+                                                   ReSy::parameters::symmetry_order(n)
+                                                       .singularity_output_iterator(std::back_inserter(singular))
+                                                       .vertex_normal_map(boost::make_assoc_property_map(normals))
+                                                       .reflection_field(own)
+                                                       .error_detail(detail));
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   REQUIRE(directions.size() == clean.points.size());
@@ -115,7 +117,8 @@ void check_mesh(const ReSy::Triangle_soup& clean, const cgal_test::Renumbered& s
 ReSy::Triangle_soup without_symmetry(ReSy::Triangle_soup soup)
 {
   for(auto& p : soup.points) {
-    const double bump = 1 + 0.08 * std::sin(2.1 * p[0] + 0.3) * std::sin(1.7 * p[1] + 0.5) + 0.05 * std::cos(1.3 * p[2] + 0.2);
+    const double bump =
+        1 + 0.08 * std::sin(2.1 * p[0] + 0.3) * std::sin(1.7 * p[1] + 0.5) + 0.05 * std::cos(1.3 * p[2] + 0.2);
     p = {1.0 * bump * p[0], 0.8 * bump * p[1], 0.65 * bump * p[2]};
   }
   return soup;
@@ -125,23 +128,25 @@ template <typename Combo>
 void check_closed_meshes()
 {
   const std::vector<field_test::Named_soup> cases = {
-    {"sphere", without_symmetry(field_test::octahedral_sphere(3)), 2},
-    {"torus", without_symmetry(ReSy_test::grid_surface("torus", 16, 8)), 0},
-    {"genus 2", without_symmetry(field_test::shape("genus", 10)), -2}};
+      {"sphere", without_symmetry(field_test::octahedral_sphere(3)), 2},
+      {"torus", without_symmetry(ReSy_test::grid_surface("torus", 16, 8)), 0},
+      {"genus 2", without_symmetry(field_test::shape("genus", 10)), -2}};
   for(const auto& c : cases)
     for(int n : {1, 4}) {
       INFO(c.name << ", N = " << n);
       const Reference ref = reference_of(c.soup, n);
       check_mesh<Combo>(c.soup, cgal_test::renumbered(c.soup, 0), ref, n, c.euler_characteristic);
-      check_mesh<Combo>(c.soup, cgal_test::renumbered(cgal_test::all_reversed(c.soup), 7), ref, n, c.euler_characteristic);
+      check_mesh<Combo>(c.soup, cgal_test::renumbered(cgal_test::all_reversed(c.soup), 7), ref, n,
+                        c.euler_characteristic);
     }
 }
 
 } // namespace
 
-TEMPLATE_TEST_CASE("compute_reflection_field: a mesh's map holds the field's directions, whatever the numbering and orientation",
-                   "[field][facade]", cgal_test::Sm_epick, cgal_test::Sm_epeck, cgal_test::Polyhedron_epick,
-                   cgal_test::Polyhedron_epeck)
+TEMPLATE_TEST_CASE(
+    "compute_reflection_field: a mesh's map holds the field's directions, whatever the numbering and orientation",
+    "[field][facade]", cgal_test::Sm_epick, cgal_test::Sm_epeck, cgal_test::Polyhedron_epick,
+    cgal_test::Polyhedron_epeck)
 {
   check_closed_meshes<TestType>();
 }
@@ -158,10 +163,11 @@ TEMPLATE_TEST_CASE("compute_reflection_field: a polygon soup goes in as it is, n
     long chi;
     ReSy::Boundary_condition boundary;
   };
-  const std::vector<Case> cases = {{"klein", ReSy_test::grid_surface("klein", 16, 8), 0, ReSy::Boundary_condition::FREE},
-                                   {"rp2", ReSy_test::projective_plane_6(), 1, ReSy::Boundary_condition::FREE},
-                                   {"boy", field_test::shape("boy", 12), 1, ReSy::Boundary_condition::FREE},
-                                   {"moebius", ReSy_test::grid_surface("mobius", 24, 4), 0, ReSy::Boundary_condition::ALIGNED}};
+  const std::vector<Case> cases = {
+      {"klein", ReSy_test::grid_surface("klein", 16, 8), 0, ReSy::Boundary_condition::FREE},
+      {"rp2", ReSy_test::projective_plane_6(), 1, ReSy::Boundary_condition::FREE},
+      {"boy", field_test::shape("boy", 12), 1, ReSy::Boundary_condition::FREE},
+      {"moebius", ReSy_test::grid_surface("mobius", 24, 4), 0, ReSy::Boundary_condition::ALIGNED}};
   for(const auto& c : cases)
     for(int n : {2, 4}) {
       INFO(c.name << ", N = " << n);
@@ -175,17 +181,18 @@ TEMPLATE_TEST_CASE("compute_reflection_field: a polygon soup goes in as it is, n
       ReSy::Reflection_field own;
       REQUIRE(ReSy::compute_reflection_field(points, polygons, CGAL::make_property_map(directions),
                                              ReSy::parameters::symmetry_order(n)
-                                               .boundary_condition(c.boundary)
-                                               .vertex_normal_map(CGAL::make_property_map(normals))
-                                               .singularity_output_iterator(std::back_inserter(singular))
-                                               .singularity_report(report)
-                                               .reflection_field(own)) == ReSy::Error_code::OK);
+                                                 .boundary_condition(c.boundary)
+                                                 .vertex_normal_map(CGAL::make_property_map(normals))
+                                                 .singularity_output_iterator(std::back_inserter(singular))
+                                                 .singularity_report(report)
+                                                 .reflection_field(own)) == ReSy::Error_code::OK);
       double worst_own = 1., worst_reference = 1., worst_lift = 1.;
       const auto& surface = own.surface();
       for(std::uint32_t i = 0; i < points.size(); ++i) {
         const auto d = doubles(directions[i]), nv = doubles(normals[i]);
         worst_own = std::min(worst_own, best_match(d, own.member_directions(i), nv));
-        worst_reference = std::min(worst_reference, best_match(d, ref.field.member_directions(stored.old_vertex[i]), nv));
+        worst_reference =
+            std::min(worst_reference, best_match(d, ref.field.member_directions(stored.old_vertex[i]), nv));
         // the normal is the lift normal: the fan oriented as the first triangle containing the point is stored
         worst_lift = std::min(worst_lift, cgal_test::dot(nv, ReSy::vertex_lift_normal(surface, i)));
       }
@@ -203,7 +210,8 @@ TEMPLATE_TEST_CASE("compute_reflection_field: a polygon soup goes in as it is, n
     }
 }
 
-TEST_CASE("compute_reflection_field: a quad Moebius band read with CGAL::IO::read_polygon_soup is split as ReSy's reader splits it",
+TEST_CASE("compute_reflection_field: a quad Moebius band read with CGAL::IO::read_polygon_soup is split as ReSy's "
+          "reader splits it",
           "[field][facade][nonorientable]")
 {
   using Kernel = cgal_test::Epick;
@@ -233,8 +241,8 @@ TEST_CASE("compute_reflection_field: a quad Moebius band read with CGAL::IO::rea
   ReSy::Reflection_field own;
   REQUIRE(ReSy::compute_reflection_field(read_points, read_polygons, CGAL::make_property_map(directions),
                                          ReSy::parameters::boundary_condition(ReSy::Boundary_condition::ALIGNED)
-                                           .singularity_output_iterator(std::back_inserter(singular))
-                                           .reflection_field(own)) == ReSy::Error_code::OK);
+                                             .singularity_output_iterator(std::back_inserter(singular))
+                                             .reflection_field(own)) == ReSy::Error_code::OK);
   // The triangles are those of ReSy's reader and of triangulate_polygons().
   ReSy::Triangle_soup read;
   ReSy::Read_report read_report;
@@ -274,7 +282,8 @@ Cut_klein cut_klein(int nu, int nv)
   auto id = [&](int i, int j) { return static_cast<std::uint32_t>(i * nv + (j % nv)); };
   for(int i = 0; i <= nu; ++i)
     for(int j = 0; j < nv; ++j) {
-      const std::uint32_t k = i < nu ? static_cast<std::uint32_t>(i * nv + j) : static_cast<std::uint32_t>((nv - j) % nv);
+      const std::uint32_t k =
+          i < nu ? static_cast<std::uint32_t>(i * nv + j) : static_cast<std::uint32_t>((nv - j) % nv);
       c.cylinder.points.push_back(klein.points[k]);
       c.klein_point.push_back(k);
     }
@@ -291,7 +300,8 @@ Cut_klein cut_klein(int nu, int nv)
 /// every border halfedge is glued to the border halfedge over the same edge, with a flip where the
 /// two run the same way (as a user derives it from the identification of the vertices)
 template <typename Mesh, typename GluedMap, typename SeamMap>
-void glue_by_identification(const Mesh& mesh, const std::vector<std::uint32_t>& target_of, GluedMap& glued, SeamMap& seam)
+void glue_by_identification(const Mesh& mesh, const std::vector<std::uint32_t>& target_of, GluedMap& glued,
+                            SeamMap& seam)
 {
   using halfedge_descriptor = typename boost::graph_traits<Mesh>::halfedge_descriptor;
   using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
@@ -338,16 +348,18 @@ void check_glued_klein()
   CHECK(flips == static_cast<std::size_t>(2 * nv)); // both ends of the cylinder: all glued with a flip
 
   std::unordered_map<vertex_descriptor, typename Kernel::Vector_3> directions, normals;
-  std::vector<ReSy::Singular_point<typename boost::graph_traits<Mesh>::face_descriptor, typename Kernel::Point_3>> singular;
+  std::vector<ReSy::Singular_point<typename boost::graph_traits<Mesh>::face_descriptor, typename Kernel::Point_3>>
+      singular;
   ReSy::Reflection_field own;
   ReSy::Error_detail detail;
-  const auto code = ReSy::compute_reflection_field(mesh, boost::make_assoc_property_map(glued), boost::make_assoc_property_map(seam),
-                                                   boost::make_assoc_property_map(directions),
-                                                   ReSy::parameters::symmetry_order(n)
-                                                     .vertex_normal_map(boost::make_assoc_property_map(normals))
-                                                     .singularity_output_iterator(std::back_inserter(singular))
-                                                     .reflection_field(own)
-                                                     .error_detail(detail));
+  const auto code =
+      ReSy::compute_reflection_field(mesh, boost::make_assoc_property_map(glued), boost::make_assoc_property_map(seam),
+                                     boost::make_assoc_property_map(directions),
+                                     ReSy::parameters::symmetry_order(n)
+                                         .vertex_normal_map(boost::make_assoc_property_map(normals))
+                                         .singularity_output_iterator(std::back_inserter(singular))
+                                         .reflection_field(own)
+                                         .error_detail(detail));
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   const ReSy::Topology_report topology = ReSy::compute_topology_report(own.surface().surface());
@@ -381,8 +393,9 @@ void check_glued_klein()
 
 } // namespace
 
-TEMPLATE_TEST_CASE("compute_reflection_field: a cylinder glued with a flip is the Klein bottle", "[field][facade][nonorientable]",
-                   cgal_test::Sm_epick, cgal_test::Sm_epeck, cgal_test::Polyhedron_epick, cgal_test::Polyhedron_epeck)
+TEMPLATE_TEST_CASE("compute_reflection_field: a cylinder glued with a flip is the Klein bottle",
+                   "[field][facade][nonorientable]", cgal_test::Sm_epick, cgal_test::Sm_epeck,
+                   cgal_test::Polyhedron_epick, cgal_test::Polyhedron_epeck)
 {
   check_glued_klein<TestType>();
 }
@@ -428,7 +441,8 @@ TEST_CASE("compute_reflection_field: two hemispheres glued without flips are a s
   // Without the gluing the same mesh is two disks: Σk = N·χ + boundary turning, χ = 2 as well but
   // with two boundary loops the free boundary turns the field.
   ReSy::Singularity_report disks;
-  REQUIRE(ReSy::compute_reflection_field(mesh, directions, ReSy::parameters::singularity_report(disks)) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_reflection_field(mesh, directions, ReSy::parameters::singularity_report(disks)) ==
+          ReSy::Error_code::OK);
   CHECK(disks.euler_characteristic == 2);
   CHECK(disks.numerator_sum == 4 * 2 + disks.boundary_turning_sum);
 }
@@ -441,16 +455,19 @@ TEST_CASE("compute_reflection_field: input errors come back as codes with a deta
   std::vector<Kernel::Vector_3> directions(points.size());
   ReSy::Error_detail detail;
   auto np = ReSy::parameters::error_detail(detail);
-  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1, 9}}, CGAL::make_property_map(directions), np) ==
-        ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1, 9}},
+                                       CGAL::make_property_map(directions),
+                                       np) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
   CHECK(detail.message.find("9") != std::string::npos);
-  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1}}, CGAL::make_property_map(directions), np) ==
-        ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
-  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1, 2, 1}}, CGAL::make_property_map(directions),
+  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1}},
+                                       CGAL::make_property_map(directions),
                                        np) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
-  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1, 2}}, CGAL::make_property_map(directions),
-                                       ReSy::parameters::symmetry_order(0).error_detail(detail)) ==
-        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_reflection_field(points, std::vector<std::vector<int>>{{0, 1, 2, 1}},
+                                       CGAL::make_property_map(directions),
+                                       np) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+  CHECK(ReSy::compute_reflection_field(
+            points, std::vector<std::vector<int>>{{0, 1, 2}}, CGAL::make_property_map(directions),
+            ReSy::parameters::symmetry_order(0).error_detail(detail)) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 
   // A quad mesh is refused with a hint, not silently split.
   Mesh quad;
@@ -464,12 +481,13 @@ TEST_CASE("compute_reflection_field: input errors come back as codes with a deta
   // A gluing at a halfedge that is not on the border is refused.
   Mesh strip;
   cgal_test::mesh_of(ReSy_test::grid_surface("disk", 3, 1), strip);
-  auto glued = strip.add_property_map<Mesh::Halfedge_index, Mesh::Halfedge_index>("h:glued", Mesh::null_halfedge()).first;
+  auto glued =
+      strip.add_property_map<Mesh::Halfedge_index, Mesh::Halfedge_index>("h:glued", Mesh::null_halfedge()).first;
   const auto interior = *std::find_if(strip.halfedges_begin(), strip.halfedges_end(),
                                       [&](Mesh::Halfedge_index h) { return !strip.is_border(strip.edge(h)); });
   glued[interior] = strip.opposite(interior);
   auto strip_map = strip.add_property_map<Mesh::Vertex_index, Kernel::Vector_3>("v:d").first;
-  CHECK(ReSy::compute_reflection_field(strip, glued, CGAL::Constant_property_map<Mesh::Edge_index, bool>(false), strip_map,
-                                       np) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_reflection_field(strip, glued, CGAL::Constant_property_map<Mesh::Edge_index, bool>(false),
+                                       strip_map, np) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("border") != std::string::npos);
 }

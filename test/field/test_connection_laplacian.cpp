@@ -21,7 +21,8 @@ namespace {
 using Complex = std::complex<double>;
 
 /// the real 2V×2V operator of the library as a dense matrix, and M^{-1/2} (per unknown)
-void dense_real_operator(const ReSy::Field_surface& surface, int n, Eigen::MatrixXd& L, Eigen::VectorXd& inverse_sqrt_mass)
+void dense_real_operator(const ReSy::Field_surface& surface, int n, Eigen::MatrixXd& L,
+                         Eigen::VectorXd& inverse_sqrt_mass)
 {
   std::vector<ReSy::Matrix_entry> entries;
   std::vector<double> mass;
@@ -69,9 +70,11 @@ Cover_operator cover_operator(const ReSy::Triangle_soup& soup, int n)
   const std::size_t CV = cover.number_of_vertices();
   auto position = [&](std::uint32_t c) { return soup.points[cover.base_vertex(c)]; };
   auto corner_angle = [&](std::uint32_t h) { // angle at the head of h between the reversed h and next(h)
-    const auto p = position(cover.target(h)), a = position(cover.source(h)), b = position(cover.target(ReSy::Cover_connectivity::next(h)));
+    const auto p = position(cover.target(h)), a = position(cover.source(h)),
+               b = position(cover.target(ReSy::Cover_connectivity::next(h)));
     const Eigen::Vector3d o(p[0], p[1], p[2]);
-    const Eigen::Vector3d u = (Eigen::Vector3d(a[0], a[1], a[2]) - o).normalized(), w = (Eigen::Vector3d(b[0], b[1], b[2]) - o).normalized();
+    const Eigen::Vector3d u = (Eigen::Vector3d(a[0], a[1], a[2]) - o).normalized(),
+                          w = (Eigen::Vector3d(b[0], b[1], b[2]) - o).normalized();
     return std::acos(std::clamp(u.dot(w), -1., 1.));
   };
   // Incoming halfedges per cover vertex.
@@ -114,8 +117,10 @@ Cover_operator cover_operator(const ReSy::Triangle_soup& soup, int n)
       op.angle[c][cover.target(ReSy::Cover_connectivity::next(h))] = phi;
       phi += ratio * corner_angle(h);
       op.angle[c][cover.source(h)] = phi;
-      const auto p0 = position(cover.source(h)), p1 = position(c), p2 = position(cover.target(ReSy::Cover_connectivity::next(h)));
-      const Eigen::Vector3d a(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]), b(p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]);
+      const auto p0 = position(cover.source(h)), p1 = position(c),
+                 p2 = position(cover.target(ReSy::Cover_connectivity::next(h)));
+      const Eigen::Vector3d a(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]),
+          b(p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]);
       op.mass[c] += a.cross(b).norm() / 6.;
     }
   }
@@ -153,14 +158,15 @@ Eigen::VectorXd cover_spectrum(const Cover_operator& op, Eigen::MatrixXcd* vecto
 
 } // namespace
 
-TEST_CASE("assemble_connection_laplacian: same spectrum as the Hermitian Laplacian of the double cover", "[field][nonorientable]")
+TEST_CASE("assemble_connection_laplacian: same spectrum as the Hermitian Laplacian of the double cover",
+          "[field][nonorientable]")
 {
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases = {
-    {"klein grid", ReSy_test::grid_surface("klein", 14, 10)},
-    {"boy", field_test::shape("boy", 12)},
-    {"rp2 6-vertex", ReSy_test::projective_plane_6()},
-    {"moebius grid", ReSy_test::grid_surface("mobius", 16, 6)},
-    {"sphere", field_test::octahedral_sphere(2)}};
+      {"klein grid", ReSy_test::grid_surface("klein", 14, 10)},
+      {"boy", field_test::shape("boy", 12)},
+      {"rp2 6-vertex", ReSy_test::projective_plane_6()},
+      {"moebius grid", ReSy_test::grid_surface("mobius", 16, 6)},
+      {"sphere", field_test::octahedral_sphere(2)}};
   for(const auto& [name, clean] : cases)
     for(int n : {1, 2, 4, 6}) {
       INFO(name << ", N = " << n);
@@ -241,12 +247,16 @@ TEST_CASE("assemble_connection_laplacian: J-symmetrized cover eigenvectors are e
     }
 }
 
-TEST_CASE("assemble_connection_laplacian: the spectrum does not depend on the stored vertex orders", "[field][nonorientable]")
+TEST_CASE("assemble_connection_laplacian: the spectrum does not depend on the stored vertex orders",
+          "[field][nonorientable]")
 {
-  for(const auto& clean : {ReSy_test::grid_surface("klein", 12, 8), field_test::shape("cross-cap", 10), field_test::octahedral_sphere(2)}) {
+  for(const auto& clean :
+      {ReSy_test::grid_surface("klein", 12, 8), field_test::shape("cross-cap", 10), field_test::octahedral_sphere(2)})
+  {
     const Eigen::VectorXd reference = real_spectrum(*field_test::surface_of(clean), 4);
     for(std::uint32_t seed : {1u, 2u}) {
-      const Eigen::VectorXd flipped = real_spectrum(*field_test::surface_of(ReSy_test::randomly_reversed(clean, 0.4, seed)), 4);
+      const Eigen::VectorXd flipped =
+          real_spectrum(*field_test::surface_of(ReSy_test::randomly_reversed(clean, 0.4, seed)), 4);
       for(Eigen::Index k = 0; k < reference.size(); ++k)
         CHECK(flipped[k] == Approx(reference[k]).epsilon(1e-10).margin(1e-10 * reference.maxCoeff()));
     }
@@ -256,36 +266,36 @@ TEST_CASE("assemble_connection_laplacian: the spectrum does not depend on the st
 TEST_CASE("compute_smoothest_field: the eigenvalue is the smallest dense eigenvalue", "[field][nonorientable]")
 {
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases = {
-    {"klein grid", ReSy_test::grid_surface("klein", 16, 10)},
-    {"boy", field_test::shape("boy", 14)},
-    {"sphere (degenerate lambda)", field_test::octahedral_sphere(3)},
-    {"torus grid (degenerate lambda)", ReSy_test::grid_surface("torus", 16, 10)},
-    {"klein-bottle", field_test::shape("klein-bottle", 14)}};
+      {"klein grid", ReSy_test::grid_surface("klein", 16, 10)},
+      {"boy", field_test::shape("boy", 14)},
+      {"sphere (degenerate lambda)", field_test::octahedral_sphere(3)},
+      {"torus grid (degenerate lambda)", ReSy_test::grid_surface("torus", 16, 10)},
+      {"klein-bottle", field_test::shape("klein-bottle", 14)}};
   std::string summary;
   for(const auto& [name, clean] : cases)
     for(int n : {1, 4})
-    for(const auto solver : {ReSy::Linear_solver_kind::DIRECT, ReSy::Linear_solver_kind::ITERATIVE}) {
-      INFO(name << ", N = " << n << (solver == ReSy::Linear_solver_kind::DIRECT ? ", direct" : ", iterative"));
-      const auto surface = field_test::surface_of(ReSy_test::randomly_reversed(clean, 0.4, 4));
-      const double dense = real_spectrum(*surface, n)[0];
-      ReSy::Field_options options;
-      options.n = n;
-      options.solver = solver;
-      ReSy::Reflection_field field;
-      ReSy::Field_report report;
-      REQUIRE(ReSy::compute_smoothest_field(surface, options, field, report) == ReSy::Error_code::OK);
-      CHECK(report.converged);
-      CHECK(report.residual < options.tolerance);
-      CHECK(report.eigenvalue == Approx(dense).epsilon(1e-8));
-      // The field realizes its eigenvalue as a Rayleigh quotient, and has unit mean power.
-      CHECK(report.energy == Approx(dense).epsilon(1e-7));
-      double total_mass = 0.;
-      for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
-        total_mass += surface->vertex_mass(v);
-      CHECK(ReSy::mass_norm_squared(field) == Approx(total_mass).epsilon(1e-9));
-      summary += name + ", N = " + std::to_string(n) + (report.direct_solver ? " direct: " : " iterative: ") +
-                 std::to_string(report.iterations) + " iterations; ";
-    }
+      for(const auto solver : {ReSy::Linear_solver_kind::DIRECT, ReSy::Linear_solver_kind::ITERATIVE}) {
+        INFO(name << ", N = " << n << (solver == ReSy::Linear_solver_kind::DIRECT ? ", direct" : ", iterative"));
+        const auto surface = field_test::surface_of(ReSy_test::randomly_reversed(clean, 0.4, 4));
+        const double dense = real_spectrum(*surface, n)[0];
+        ReSy::Field_options options;
+        options.n = n;
+        options.solver = solver;
+        ReSy::Reflection_field field;
+        ReSy::Field_report report;
+        REQUIRE(ReSy::compute_smoothest_field(surface, options, field, report) == ReSy::Error_code::OK);
+        CHECK(report.converged);
+        CHECK(report.residual < options.tolerance);
+        CHECK(report.eigenvalue == Approx(dense).epsilon(1e-8));
+        // The field realizes its eigenvalue as a Rayleigh quotient, and has unit mean power.
+        CHECK(report.energy == Approx(dense).epsilon(1e-7));
+        double total_mass = 0.;
+        for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
+          total_mass += surface->vertex_mass(v);
+        CHECK(ReSy::mass_norm_squared(field) == Approx(total_mass).epsilon(1e-9));
+        summary += name + ", N = " + std::to_string(n) + (report.direct_solver ? " direct: " : " iterative: ") +
+                   std::to_string(report.iterations) + " iterations; ";
+      }
   WARN(summary);
 }
 
@@ -323,7 +333,8 @@ TEST_CASE("compute_smoothest_field: invalid options are refused", "[field][robus
   ReSy::Error_detail detail;
   ReSy::Field_options options;
   options.n = 0;
-  CHECK(ReSy::compute_smoothest_field(surface, options, field, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_smoothest_field(surface, options, field, report, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("N must be") != std::string::npos);
   options.n = -3;
   CHECK(ReSy::compute_designed_field(surface, {}, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);

@@ -30,7 +30,8 @@ Eigen::MatrixXd dense_laplacian(const ReSy::Field_surface& surface, int n)
 
 } // namespace
 
-TEST_CASE("assemble_connection_system: L_FF and -L_FC x_C are the blocks of the full Laplacian", "[field][numerics][nonorientable]")
+TEST_CASE("assemble_connection_system: L_FF and -L_FC x_C are the blocks of the full Laplacian",
+          "[field][numerics][nonorientable]")
 {
   std::mt19937 rng(7);
   std::bernoulli_distribution coin(0.3);
@@ -49,7 +50,8 @@ TEST_CASE("assemble_connection_system: L_FF and -L_FC x_C are the blocks of the 
     }
     const auto free = ReSy::internal::number_free_vertices(is_free);
     ReSy::internal::Split_system system;
-    ReSy::internal::assemble_connection_system(*surface, 4, ReSy::Laplacian_weights::COTAN, free, values, extra, system);
+    ReSy::internal::assemble_connection_system(*surface, 4, ReSy::Laplacian_weights::COTAN, free, values, extra,
+                                               system);
     const Eigen::MatrixXd L = dense_laplacian(*surface, 4);
     const Eigen::Index F = 2 * free.count;
     Eigen::MatrixXd expected_ff = Eigen::MatrixXd::Zero(F, F);
@@ -130,7 +132,8 @@ TEST_CASE("assemble_scalar_system: the scalar Laplacian with an edge offset, spl
   }
   const auto free = ReSy::internal::number_free_vertices(is_free);
   ReSy::internal::Split_system system;
-  ReSy::internal::assemble_scalar_system(*surface, ReSy::Laplacian_weights::COTAN, edges, offsets, free, values, system);
+  ReSy::internal::assemble_scalar_system(*surface, ReSy::Laplacian_weights::COTAN, edges, offsets, free, values,
+                                         system);
   // The gradient of E(x) = ½ Σ w (x_j − x_i − g)² at x_F = 0 is −rhs, and its Hessian is A.
   auto energy = [&](const Eigen::VectorXd& y) {
     double sum = 0.;
@@ -138,7 +141,8 @@ TEST_CASE("assemble_scalar_system: the scalar Laplacian with an edge offset, spl
       const auto [i, j] = surface->edge_vertices(edges[k]);
       const double xi = free.id[i] != ReSy::Field_surface::invalid ? y[free.id[i]] : values[i];
       const double xj = free.id[j] != ReSy::Field_surface::invalid ? y[free.id[j]] : values[j];
-      sum += 0.5 * ReSy::edge_weight(*surface, edges[k], ReSy::Laplacian_weights::COTAN) * std::pow(xj - xi - offsets[k], 2);
+      sum += 0.5 * ReSy::edge_weight(*surface, edges[k], ReSy::Laplacian_weights::COTAN) *
+             std::pow(xj - xi - offsets[k], 2);
     }
     return sum;
   };

@@ -92,8 +92,8 @@ TEST_CASE("estimate_principal_curvatures: torus of revolution and sphere against
       worst_meridian = std::max(worst_meridian, std::abs(big - meridian) / meridian);
       worst_parallel = std::max(worst_parallel, std::abs(small - parallel));
       const ReSy::Vector_3d along_parallel = unit({-p[1], p[0], 0.});
-      worst_angle =
-        std::max(worst_angle, std::acos(std::min(1., std::abs(dot3(unit(k[v].d_largest_magnitude()), along_parallel)))));
+      worst_angle = std::max(worst_angle,
+                             std::acos(std::min(1., std::abs(dot3(unit(k[v].d_largest_magnitude()), along_parallel)))));
     }
     INFO("degree " << degree << ": relative meridian error " << worst_meridian << ", parallel error " << worst_parallel
                    << ", direction " << 90. - worst_angle * 180 / pi << " deg");
@@ -129,7 +129,8 @@ TEST_CASE("estimate_principal_curvatures: magnitudes and direction pairs do not 
     flipped += !same;
     // A flipped lift normal negates and swaps: k_max ↔ −k_min, d_max ↔ d_min.
     CHECK(std::abs((same ? kb[v].k_max : -kb[v].k_min) - ka[v].k_max) < 1e-9);
-    CHECK(std::abs((same ? kb[v].d_max : kb[v].d_min)[0] * ka[v].d_max[0] + (same ? kb[v].d_max : kb[v].d_min)[1] * ka[v].d_max[1] +
+    CHECK(std::abs((same ? kb[v].d_max : kb[v].d_min)[0] * ka[v].d_max[0] +
+                   (same ? kb[v].d_max : kb[v].d_min)[1] * ka[v].d_max[1] +
                    (same ? kb[v].d_max : kb[v].d_min)[2] * ka[v].d_max[2]) > 1. - 1e-9);
   }
   CHECK(flipped > 100); // the test means something
@@ -159,8 +160,8 @@ TEST_CASE("compute_curvature_aligned_field: a torus gets a regular cross along m
     const double mean_degrees = sum / count * 180 / pi, max_degrees = worst * 180 / pi;
     std::ostringstream out;
     out << "torus " << surface->number_of_faces() << " faces: " << singularities.singularities.size()
-        << " singular triangles, angle error mean " << mean_degrees << " max " << max_degrees << " deg, "
-        << seconds << " s (curvature " << report.seconds_curvature << " s)";
+        << " singular triangles, angle error mean " << mean_degrees << " max " << max_degrees << " deg, " << seconds
+        << " s (curvature " << report.seconds_curvature << " s)";
     INFO(out.str());
     CHECK(report.failed_vertices == 0);
     CHECK(report.alignment == ReSy::Curvature_alignment::PRINCIPAL_CROSS);
@@ -179,7 +180,8 @@ TEST_CASE("compute_curvature_aligned_field: an ellipsoid has four umbilic singul
   // π, so the cross field has index +1/2 = 2/4 there; a vertex-based field carries at most ±1/4
   // per triangle, so each umbilic shows as a cluster of singular triangles with numerators summing to 2.
   const double a = 1., b = 1.5, c = 2.;
-  const double ux = a * std::sqrt((b * b - a * a) / (c * c - a * a)), uz = c * std::sqrt((c * c - b * b) / (c * c - a * a));
+  const double ux = a * std::sqrt((b * b - a * a) / (c * c - a * a)),
+               uz = c * std::sqrt((c * c - b * b) / (c * c - a * a));
   const auto surface = surface_of(ellipsoid(32));
   ReSy::Curvature_field_report report;
   const auto field = curvature_field(surface, 4, report);
@@ -194,14 +196,16 @@ TEST_CASE("compute_curvature_aligned_field: an ellipsoid has four umbilic singul
       int sum = 0;
       double farthest = 0.;
       for(const auto& s : singularities.singularities) {
-        const double d = std::sqrt((s.position[0] - umbilic[0]) * (s.position[0] - umbilic[0]) + s.position[1] * s.position[1] +
-                                   (s.position[2] - umbilic[2]) * (s.position[2] - umbilic[2]));
+        const double d =
+            std::sqrt((s.position[0] - umbilic[0]) * (s.position[0] - umbilic[0]) + s.position[1] * s.position[1] +
+                      (s.position[2] - umbilic[2]) * (s.position[2] - umbilic[2]));
         if(d < 0.35) {
           sum += s.index_numerator;
           farthest = std::max(farthest, d);
         }
       }
-      out << " umbilic (" << umbilic[0] << ", 0, " << umbilic[2] << "): numerator sum " << sum << " within " << farthest << ";";
+      out << " umbilic (" << umbilic[0] << ", 0, " << umbilic[2] << "): numerator sum " << sum << " within " << farthest
+          << ";";
       CHECK(sum == 2);
       near_umbilics += sum;
     }
@@ -211,7 +215,8 @@ TEST_CASE("compute_curvature_aligned_field: an ellipsoid has four umbilic singul
     CHECK(s.index_numerator > 0); // no spurious pairs
 }
 
-TEST_CASE("compute_curvature_aligned_field: Klein bottle and Boy's surface keep Poincare-Hopf, and the field does not depend on stored orders")
+TEST_CASE("compute_curvature_aligned_field: Klein bottle and Boy's surface keep Poincare-Hopf, and the field does not "
+          "depend on stored orders")
 {
   for(const std::string name : {"klein-bottle", "boy"}) {
     const auto soup = shape(name, 32);
@@ -273,14 +278,18 @@ TEST_CASE("compute_curvature_aligned_field: refuses alignments that N cannot rep
   ReSy::Reflection_field field;
   ReSy::Curvature_field_report report;
   options.field.n = 3;
-  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options.field.n = 6;
   options.alignment = ReSy::Curvature_alignment::PRINCIPAL_CROSS;
-  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options.field.n = 4;
   options.alignment_weight = 0.;
-  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options.alignment_weight = 1.;
   options.curvature.degree = 7;
-  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_curvature_aligned_field(surface, options, field, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -162,10 +162,12 @@ TEST_CASE("smallest_eigenvectors: the smallest dense eigenpair of random Laplaci
     }
 }
 
-TEST_CASE("smallest_eigenvectors: the smallest dense eigenpair of connection Laplacians", "[field][numerics][nonorientable]")
+TEST_CASE("smallest_eigenvectors: the smallest dense eigenpair of connection Laplacians",
+          "[field][numerics][nonorientable]")
 {
   // The real O(2) operator has every eigenvalue twice (u and i·u), so only λ is compared there.
-  const auto klein = field_test::surface_of(ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 12, 8), 0.4, 2));
+  const auto klein =
+      field_test::surface_of(ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 12, 8), 0.4, 2));
   const auto sphere = field_test::surface_of(field_test::octahedral_sphere(2));
   const std::vector<Problem> blocks{connection_problem(*klein, 4), connection_problem(*sphere, 1)};
   for(const bool direct : {true, false}) {
@@ -174,7 +176,8 @@ TEST_CASE("smallest_eigenvectors: the smallest dense eigenpair of connection Lap
   }
 }
 
-TEST_CASE("m_orthonormalize: M-orthonormal columns spanning the same space, dependent ones dropped", "[field][numerics]")
+TEST_CASE("m_orthonormalize: M-orthonormal columns spanning the same space, dependent ones dropped",
+          "[field][numerics]")
 {
   std::mt19937 rng(5);
   std::normal_distribution<double> normal(0., 1.);

@@ -91,7 +91,8 @@ ReSy::Vector_3d doubles(const Traits::Vector_3& v) { return {v.c[0], v.c[1], v.c
 
 } // namespace archetype
 
-TEST_CASE("compute_reflection_field: the archetypes of its concepts are enough, on a soup and on a mesh", "[field][facade][concept]")
+TEST_CASE("compute_reflection_field: the archetypes of its concepts are enough, on a soup and on a mesh",
+          "[field][facade][concept]")
 {
   const int n = 4;
   const ReSy::Triangle_soup klein = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 16, 8), 0.5, 11);
@@ -106,21 +107,23 @@ TEST_CASE("compute_reflection_field: the archetypes of its concepts are enough, 
   std::vector<ReSy::Singular_point<std::size_t, cgal_test::Epick::Point_3>> epick_singular;
   REQUIRE(ReSy::compute_reflection_field(epick_points, polygons, CGAL::make_property_map(epick_directions),
                                          ReSy::parameters::symmetry_order(n).singularity_output_iterator(
-                                           std::back_inserter(epick_singular))) == ReSy::Error_code::OK);
+                                             std::back_inserter(epick_singular))) == ReSy::Error_code::OK);
 
   std::map<std::size_t, archetype::Traits::Vector_3> directions, normals;
   std::vector<ReSy::Singular_point<std::size_t, archetype::Traits::Point_3>> singular;
   REQUIRE(ReSy::compute_reflection_field(points, polygons, archetype::Direction_map<std::size_t>{&directions},
                                          ReSy::parameters::geom_traits(archetype::Traits())
-                                           .symmetry_order(n)
-                                           .vertex_normal_map(archetype::Direction_map<std::size_t>{&normals})
-                                           .singularity_output_iterator(archetype::Singularity_output<std::size_t>{&singular})) ==
-          ReSy::Error_code::OK);
+                                             .symmetry_order(n)
+                                             .vertex_normal_map(archetype::Direction_map<std::size_t>{&normals})
+                                             .singularity_output_iterator(archetype::Singularity_output<std::size_t>{
+                                                 &singular})) == ReSy::Error_code::OK);
   REQUIRE(directions.size() == points.size());
   double worst = 0.;
   for(const auto& [i, d] : directions) {
-    const ReSy::Vector_3d a = archetype::doubles(d), b = cgal_test::doubles(epick_directions[i]), nv = archetype::doubles(normals.at(i));
-    worst = std::max({worst, std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2]), std::abs(cgal_test::dot(a, nv))});
+    const ReSy::Vector_3d a = archetype::doubles(d), b = cgal_test::doubles(epick_directions[i]),
+                          nv = archetype::doubles(normals.at(i));
+    worst = std::max(
+        {worst, std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2]), std::abs(cgal_test::dot(a, nv))});
   }
   CHECK(worst < 1e-12);
   REQUIRE(singular.size() == epick_singular.size());
@@ -144,15 +147,17 @@ TEST_CASE("compute_reflection_field: the archetypes of its concepts are enough, 
   using Mesh = CGAL::Surface_mesh<cgal_test::Epick::Point_3>;
   Mesh mesh;
   cgal_test::mesh_of(ReSy_test::grid_surface("torus", 16, 8), mesh);
-  auto archetype_points = mesh.add_property_map<Mesh::Vertex_index, archetype::Traits::Point_3>("v:archetype_point").first;
+  auto archetype_points =
+      mesh.add_property_map<Mesh::Vertex_index, archetype::Traits::Point_3>("v:archetype_point").first;
   for(const auto v : vertices(mesh))
     archetype_points[v] = {{mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()}};
   std::map<Mesh::Vertex_index, archetype::Traits::Vector_3> mesh_directions;
   std::vector<ReSy::Singular_point<Mesh::Face_index, archetype::Traits::Point_3>> mesh_singular;
-  REQUIRE(ReSy::compute_reflection_field(mesh, archetype::Direction_map<Mesh::Vertex_index>{&mesh_directions},
-                                         ReSy::parameters::vertex_point_map(archetype_points)
-                                           .geom_traits(archetype::Traits())
-                                           .singularity_output_iterator(archetype::Singularity_output<Mesh::Face_index>{&mesh_singular})) ==
+  REQUIRE(ReSy::compute_reflection_field(
+              mesh, archetype::Direction_map<Mesh::Vertex_index>{&mesh_directions},
+              ReSy::parameters::vertex_point_map(archetype_points)
+                  .geom_traits(archetype::Traits())
+                  .singularity_output_iterator(archetype::Singularity_output<Mesh::Face_index>{&mesh_singular})) ==
           ReSy::Error_code::OK);
   CHECK(mesh_directions.size() == num_vertices(mesh));
   sum = 0;

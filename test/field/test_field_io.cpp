@@ -21,10 +21,11 @@ ReSy::Reflection_field designed_klein(std::shared_ptr<const ReSy::Field_surface>
   options.n = n;
   ReSy::Reflection_field field;
   ReSy::Field_report report;
-  REQUIRE(ReSy::compute_designed_field(surface,
-                                       {ReSy::Design_element::singular(ReSy::Surface_location::in_face(10, {0.2, 0.3, 0.5}), 1),
-                                        ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(40), {0., 0., 1.})},
-                                       options, field, report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_designed_field(
+              surface,
+              {ReSy::Design_element::singular(ReSy::Surface_location::in_face(10, {0.2, 0.3, 0.5}), 1),
+               ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(40), {0., 0., 1.})},
+              options, field, report) == ReSy::Error_code::OK);
   return field;
 }
 
@@ -50,7 +51,8 @@ TEST_CASE("write_reflection_field: a written field reads back bit for bit", "[fi
   }
 }
 
-TEST_CASE("read_reflection_field: refuses foreign, truncated and malformed files with the line", "[field][io][robustness]")
+TEST_CASE("read_reflection_field: refuses foreign, truncated and malformed files with the line",
+          "[field][io][robustness]")
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
   const ReSy::Reflection_field field = designed_klein(surface, 4);
@@ -85,7 +87,8 @@ TEST_CASE("read_reflection_field: refuses foreign, truncated and malformed files
   nan_text.replace(at, nan_text.find(' ', at) - at, "nan");
   std::istringstream with_nan(nan_text);
   CHECK(ReSy::read_reflection_field(with_nan, surface, back, report) == ReSy::Error_code::ERROR_NON_FINITE_COORDINATE);
-  CHECK(ReSy::read_reflection_field("/nonexistent/field.txt", surface, back, report) == ReSy::Error_code::ERROR_CANNOT_OPEN_FILE);
+  CHECK(ReSy::read_reflection_field("/nonexistent/field.txt", surface, back, report) ==
+        ReSy::Error_code::ERROR_CANNOT_OPEN_FILE);
 }
 
 TEST_CASE("read_design_elements: parses the documented constraint format", "[field][io]")
@@ -152,24 +155,26 @@ TEST_CASE("read_design_elements: garbage gives a clear error naming the line", "
     const char* words;
   };
   const std::vector<Case> cases = {
-    {"regular face 3 0.2 0.3 zz direction 1 0 0\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "'zz'"},
-    {"# ok\nbanana face 3\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 2, "unknown keyword 'banana'"},
-    {"regular face 999 1 0 0 direction 1 0 0\n", ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, 1, "face 999"},
-    {"regular vertex -1 direction 1 0 0\n", ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, 1, "vertex -1"},
-    {"singular face 3 1 1 1\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "needs 'index k'"},
-    {"singular face 3 1 1 1 index 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "nonzero"},
-    {"regular face 3 1 1 1\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "needs 'direction"},
-    {"regular face 3 1 1 1 direction 0 0 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "nonzero"},
-    {"regular face 3 1 1 1 direction 1 nan 0\n", ReSy::Error_code::ERROR_NON_FINITE_COORDINATE, 1, "not finite"},
-    {"regular face 3 1 1 1 direction 1 0\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "missing a direction component"},
-    {"regular face 3 1 1 1 direction 1 0 0 colour red\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown option 'colour'"},
-    {"regular face 3 1 -1 1 direction 1 0 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "barycentric"},
-    {"regular face 3 1 1 1 direction 1 0 0 weight -2\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "weight"},
-    {"symmetry 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "symmetry"},
-    {"regular sphere 3\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown location 'sphere'"},
-    {"# far away: squared distances overflow\nregular point 1e200 1e200 1e200 direction 1 0 0\n",
-     ReSy::Error_code::ERROR_INVALID_ARGUMENT, 2, "too far away"},
-    {"\x01\x02\x03 garbage\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown keyword"}};
+      {"regular face 3 0.2 0.3 zz direction 1 0 0\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "'zz'"},
+      {"# ok\nbanana face 3\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 2, "unknown keyword 'banana'"},
+      {"regular face 999 1 0 0 direction 1 0 0\n", ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, 1, "face 999"},
+      {"regular vertex -1 direction 1 0 0\n", ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE, 1, "vertex -1"},
+      {"singular face 3 1 1 1\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "needs 'index k'"},
+      {"singular face 3 1 1 1 index 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "nonzero"},
+      {"regular face 3 1 1 1\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "needs 'direction"},
+      {"regular face 3 1 1 1 direction 0 0 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "nonzero"},
+      {"regular face 3 1 1 1 direction 1 nan 0\n", ReSy::Error_code::ERROR_NON_FINITE_COORDINATE, 1, "not finite"},
+      {"regular face 3 1 1 1 direction 1 0\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1,
+       "missing a direction component"},
+      {"regular face 3 1 1 1 direction 1 0 0 colour red\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1,
+       "unknown option 'colour'"},
+      {"regular face 3 1 -1 1 direction 1 0 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "barycentric"},
+      {"regular face 3 1 1 1 direction 1 0 0 weight -2\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "weight"},
+      {"symmetry 0\n", ReSy::Error_code::ERROR_INVALID_ARGUMENT, 1, "symmetry"},
+      {"regular sphere 3\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown location 'sphere'"},
+      {"# far away: squared distances overflow\nregular point 1e200 1e200 1e200 direction 1 0 0\n",
+       ReSy::Error_code::ERROR_INVALID_ARGUMENT, 2, "too far away"},
+      {"\x01\x02\x03 garbage\n", ReSy::Error_code::ERROR_MALFORMED_FILE, 1, "unknown keyword"}};
   for(const Case& c : cases) {
     INFO(c.text);
     std::istringstream in(c.text);
@@ -205,7 +210,8 @@ TEST_CASE("write_field_glyphs: N segments per vertex, a fraction of the mean edg
       words >> a >> b;
       REQUIRE(b == a + 1);
       const auto &p = v.at(a - 1), &q = v.at(b - 1);
-      const double length = std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+      const double length =
+          std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
       CHECK(length == Approx(0.25 * surface->mean_edge_length()).epsilon(1e-6));
       ++lines;
     }
@@ -221,7 +227,8 @@ TEST_CASE("write_field_glyphs: N segments per vertex, a fraction of the mean edg
   CHECK(ReSy::write_field_glyphs("/nonexistent/dir/glyphs.obj", field) == ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
 }
 
-TEST_CASE("read_reflection_field: a field is refused on the same mesh stored with other triangles", "[field][io][robustness]")
+TEST_CASE("read_reflection_field: a field is refused on the same mesh stored with other triangles",
+          "[field][io][robustness]")
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
   const ReSy::Reflection_field field = designed_klein(surface, 4);

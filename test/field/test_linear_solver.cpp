@@ -99,7 +99,8 @@ TEST_CASE("Sparse_cholesky and conjugate gradients: the dense solution of random
   }
 }
 
-TEST_CASE("Sparse_cholesky and conjugate gradients: the dense solution of connection Laplacians", "[field][numerics][nonorientable]")
+TEST_CASE("Sparse_cholesky and conjugate gradients: the dense solution of connection Laplacians",
+          "[field][numerics][nonorientable]")
 {
   for(const auto& c : field_test::closed_surfaces()) {
     INFO(c.name);
@@ -130,10 +131,11 @@ TEST_CASE("Sparse_cholesky: an indefinite or singular matrix is refused", "[fiel
   CHECK_FALSE(iterative.prepare());
 }
 
-TEST_CASE("Sparse_cholesky: without handedness flips the connection Laplacian is factored in complex form", "[field][numerics]")
+TEST_CASE("Sparse_cholesky: without handedness flips the connection Laplacian is factored in complex form",
+          "[field][numerics]")
 {
-  const auto torus = field_test::surface_of(ReSy_test::grid_surface("torus", 12, 8));    // stored consistently: no flip
-  const auto klein = field_test::surface_of(ReSy_test::grid_surface("klein", 12, 8));    // flips on the seam
+  const auto torus = field_test::surface_of(ReSy_test::grid_surface("torus", 12, 8)); // stored consistently: no flip
+  const auto klein = field_test::surface_of(ReSy_test::grid_surface("klein", 12, 8)); // flips on the seam
   ReSy::internal::Sparse_cholesky on_torus, on_klein;
   REQUIRE(on_torus.factorize(connection_matrix(*torus, 4, 0.1)));
   REQUIRE(on_klein.factorize(connection_matrix(*klein, 4, 0.1)));

@@ -11,7 +11,8 @@
 
 namespace {
 
-ReSy::Reflection_field random_field(const std::shared_ptr<const ReSy::Field_surface>& surface, int n, std::uint32_t seed)
+ReSy::Reflection_field random_field(const std::shared_ptr<const ReSy::Field_surface>& surface, int n,
+                                    std::uint32_t seed)
 {
   std::mt19937 rng(seed);
   std::normal_distribution<double> normal(0., 1.);
@@ -35,7 +36,8 @@ ReSy::Reflection_field smoothest(const std::shared_ptr<const ReSy::Field_surface
 
 } // namespace
 
-TEST_CASE("compute_singularities: integer numerators sum to N chi on closed surfaces (Poincare-Hopf)", "[field][nonorientable]")
+TEST_CASE("compute_singularities: integer numerators sum to N chi on closed surfaces (Poincare-Hopf)",
+          "[field][nonorientable]")
 {
   double worst_residual = 0.;
   for(const auto& c : field_test::closed_surfaces())
@@ -65,8 +67,9 @@ TEST_CASE("compute_singularities: integer numerators sum to N chi on closed surf
   WARN("largest rounding residual of a triangle index: " << worst_residual);
 }
 
-TEST_CASE("compute_singularities: aligned boundaries give interior index sum N chi = 0 on the Moebius band and the cylinder",
-          "[field][nonorientable][boundary]")
+TEST_CASE(
+    "compute_singularities: aligned boundaries give interior index sum N chi = 0 on the Moebius band and the cylinder",
+    "[field][nonorientable][boundary]")
 {
   const std::vector<field_test::Named_soup> cases = {{"moebius grid", ReSy_test::grid_surface("mobius", 24, 6), 0},
                                                      {"moebius strip", ReSy_test::moebius_strip(15), 0},
@@ -118,7 +121,8 @@ TEST_CASE("compute_singularities: with free boundaries the numerators sum to N c
     }
 }
 
-TEST_CASE("compute_singularities: a zero representative is read as a direction, keeping the sum exact", "[field][robustness]")
+TEST_CASE("compute_singularities: a zero representative is read as a direction, keeping the sum exact",
+          "[field][robustness]")
 {
   const auto surface = field_test::surface_of(field_test::octahedral_sphere(2));
   ReSy::Reflection_field field(surface, 4); // all zero

@@ -21,7 +21,10 @@ using V3 = ReSy::Vector_3d;
 
 V3 sub(const ReSy::Point_3d& a, const ReSy::Point_3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-V3 cross(const V3& a, const V3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+V3 cross(const V3& a, const V3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 V3 unit(const V3& a)
 {
   const double n = std::sqrt(dot(a, a));
@@ -57,8 +60,8 @@ ReSy::Error_code design(const std::shared_ptr<const ReSy::Field_surface>& surfac
   return ReSy::compute_designed_field(surface, elements, options, field, report);
 }
 
-long numerator_sum_over(const ReSy::Singularity_report& s, const ReSy::Triangle_soup& soup, const std::vector<std::uint32_t>& vertices,
-                        bool inside)
+long numerator_sum_over(const ReSy::Singularity_report& s, const ReSy::Triangle_soup& soup,
+                        const std::vector<std::uint32_t>& vertices, bool inside)
 {
   const std::set<std::uint32_t> region(vertices.begin(), vertices.end());
   long sum = 0;
@@ -74,7 +77,8 @@ long numerator_sum_over(const ReSy::Singularity_report& s, const ReSy::Triangle_
 
 } // namespace
 
-TEST_CASE("compute_designed_field: regular elements are reproduced and the free values are harmonic", "[field][nonorientable]")
+TEST_CASE("compute_designed_field: regular elements are reproduced and the free values are harmonic",
+          "[field][nonorientable]")
 {
   const auto soup = ReSy_test::randomly_reversed(field_test::shape("klein-bottle", 16), 0.4, 12);
   const auto surface = field_test::surface_of(soup);
@@ -90,56 +94,57 @@ TEST_CASE("compute_designed_field: regular elements are reproduced and the free 
     const std::uint32_t g = F / 2, vg = soup.triangles[g][1];
     const V3 towards_next = unit(sub(soup.points[soup.triangles[g][2]], soup.points[vg]));
     const V3 towards_prev = unit(sub(soup.points[soup.triangles[g][0]], soup.points[vg]));
-    const V3 inside_corner = unit({0.7 * towards_next[0] + 0.3 * towards_prev[0], 0.7 * towards_next[1] + 0.3 * towards_prev[1],
-                                   0.7 * towards_next[2] + 0.3 * towards_prev[2]});
+    const V3 inside_corner =
+        unit({0.7 * towards_next[0] + 0.3 * towards_prev[0], 0.7 * towards_next[1] + 0.3 * towards_prev[1],
+              0.7 * towards_next[2] + 0.3 * towards_prev[2]});
     elements.push_back(ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(vg), inside_corner));
 
     for(const auto solver : {ReSy::Linear_solver_kind::DIRECT, ReSy::Linear_solver_kind::ITERATIVE}) {
-    const bool direct = solver == ReSy::Linear_solver_kind::DIRECT;
-    INFO((direct ? "direct" : "iterative") << " solver");
-    ReSy::Field_options options;
-    options.n = n;
-    options.solver = solver;
-    ReSy::Reflection_field field;
-    ReSy::Field_report report;
-    REQUIRE(ReSy::compute_designed_field(surface, elements, options, field, report) == ReSy::Error_code::OK);
-    CHECK(report.direct_solver == direct);
-    REQUIRE(report.element_vertices.size() == elements.size());
-    CHECK(report.element_vertices[0].size() == 3);
-    CHECK(report.element_vertices[3] == std::vector<std::uint32_t>{vg});
-    for(std::size_t q = 0; q < faces.size(); ++q) {
-      // Interpolation in the element's face gives back its direction exactly.
-      CHECK(best_match(field.member_directions_in_face(faces[q], {0.2, 0.5, 0.3}), elements[q].direction) ==
-            Approx(1.).epsilon(1e-12));
-      CHECK(best_match(field.member_directions_in_face(faces[q], {1., 0., 0.}), elements[q].direction) ==
-            Approx(1.).epsilon(1e-12));
-      for(std::uint32_t v : report.element_vertices[q])
-        CHECK(std::abs(field.representative(v)) == Approx(1.).epsilon(1e-12));
-    }
-    CHECK(best_match(field.member_directions(vg), inside_corner) == Approx(1.).epsilon(1e-9));
+      const bool direct = solver == ReSy::Linear_solver_kind::DIRECT;
+      INFO((direct ? "direct" : "iterative") << " solver");
+      ReSy::Field_options options;
+      options.n = n;
+      options.solver = solver;
+      ReSy::Reflection_field field;
+      ReSy::Field_report report;
+      REQUIRE(ReSy::compute_designed_field(surface, elements, options, field, report) == ReSy::Error_code::OK);
+      CHECK(report.direct_solver == direct);
+      REQUIRE(report.element_vertices.size() == elements.size());
+      CHECK(report.element_vertices[0].size() == 3);
+      CHECK(report.element_vertices[3] == std::vector<std::uint32_t>{vg});
+      for(std::size_t q = 0; q < faces.size(); ++q) {
+        // Interpolation in the element's face gives back its direction exactly.
+        CHECK(best_match(field.member_directions_in_face(faces[q], {0.2, 0.5, 0.3}), elements[q].direction) ==
+              Approx(1.).epsilon(1e-12));
+        CHECK(best_match(field.member_directions_in_face(faces[q], {1., 0., 0.}), elements[q].direction) ==
+              Approx(1.).epsilon(1e-12));
+        for(std::uint32_t v : report.element_vertices[q])
+          CHECK(std::abs(field.representative(v)) == Approx(1.).epsilon(1e-12));
+      }
+      CHECK(best_match(field.member_directions(vg), inside_corner) == Approx(1.).epsilon(1e-9));
 
-    // Free vertices satisfy (L u)_v = 0: the Dirichlet problem was solved, not approximated.
-    std::vector<ReSy::Matrix_entry> entries;
-    std::vector<double> mass;
-    ReSy::assemble_connection_laplacian(*surface, n, ReSy::Laplacian_weights::COTAN, entries, mass);
-    std::vector<double> Lu(2 * surface->number_of_vertices(), 0.), scale(2 * surface->number_of_vertices(), 0.);
-    for(const auto& e : entries) {
-      const auto u = field.representative(e.column / 2);
-      const double x = e.column % 2 == 0 ? u.real() : u.imag();
-      Lu[e.row] += e.value * x;
-      scale[e.row] += std::abs(e.value * x);
-    }
-    std::set<std::uint32_t> constrained;
-    for(const auto& list : report.element_vertices)
-      constrained.insert(list.begin(), list.end());
-    CHECK(report.constrained_vertices == constrained.size());
-    double worst = 0.;
-    for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
-      if(!constrained.count(v))
-        for(int c = 0; c < 2; ++c)
-          worst = std::max(worst, std::abs(Lu[2 * v + c]) / (scale[2 * v + c] + 1e-300));
-    // Exact with the factorization; to the conjugate-gradient tolerance (1e-8 of the right-hand side) otherwise.
-    CHECK(worst < (direct ? 1e-9 : 1e-5));
+      // Free vertices satisfy (L u)_v = 0: the Dirichlet problem was solved, not approximated.
+      std::vector<ReSy::Matrix_entry> entries;
+      std::vector<double> mass;
+      ReSy::assemble_connection_laplacian(*surface, n, ReSy::Laplacian_weights::COTAN, entries, mass);
+      std::vector<double> Lu(2 * surface->number_of_vertices(), 0.), scale(2 * surface->number_of_vertices(), 0.);
+      for(const auto& e : entries) {
+        const auto u = field.representative(e.column / 2);
+        const double x = e.column % 2 == 0 ? u.real() : u.imag();
+        Lu[e.row] += e.value * x;
+        scale[e.row] += std::abs(e.value * x);
+      }
+      std::set<std::uint32_t> constrained;
+      for(const auto& list : report.element_vertices)
+        constrained.insert(list.begin(), list.end());
+      CHECK(report.constrained_vertices == constrained.size());
+      double worst = 0.;
+      for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)
+        if(!constrained.count(v))
+          for(int c = 0; c < 2; ++c)
+            worst = std::max(worst, std::abs(Lu[2 * v + c]) / (scale[2 * v + c] + 1e-300));
+      // Exact with the factorization; to the conjugate-gradient tolerance (1e-8 of the right-hand side) otherwise.
+      CHECK(worst < (direct ? 1e-9 : 1e-5));
     }
   }
 }
@@ -147,9 +152,10 @@ TEST_CASE("compute_designed_field: regular elements are reproduced and the free 
 TEST_CASE("compute_designed_field: a singular element of index k/N yields that index in its neighbourhood",
           "[field][nonorientable]")
 {
-  const std::vector<field_test::Named_soup> cases = {{"sphere", field_test::octahedral_sphere(4), 2},
-                                                     {"torus grid", ReSy_test::grid_surface("torus", 40, 24), 0},
-                                                     {"klein grid", ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 40, 24), 0.5, 2), 0}};
+  const std::vector<field_test::Named_soup> cases = {
+      {"sphere", field_test::octahedral_sphere(4), 2},
+      {"torus grid", ReSy_test::grid_surface("torus", 40, 24), 0},
+      {"klein grid", ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 40, 24), 0.5, 2), 0}};
   for(const auto& c : cases) {
     const auto surface = field_test::surface_of(c.soup);
     const auto F = static_cast<std::uint32_t>(c.soup.triangles.size());
@@ -157,7 +163,7 @@ TEST_CASE("compute_designed_field: a singular element of index k/N yields that i
       for(int k : {1, -1, 2, -2, n, -n}) {
         INFO(c.name << ", N = " << n << ", k = " << k);
         const std::vector<ReSy::Design_element> elements = {
-          ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 3, {0.3, 0.3, 0.4}), k)};
+            ReSy::Design_element::singular(ReSy::Surface_location::in_face(F / 3, {0.3, 0.3, 0.4}), k)};
         ReSy::Reflection_field field;
         ReSy::Field_report report;
         REQUIRE(design(surface, elements, n, field, report) == ReSy::Error_code::OK);
@@ -181,7 +187,7 @@ TEST_CASE("compute_designed_field: one +1 element on a sphere leaves index +1 el
   const auto surface = field_test::surface_of(soup);
   for(int n : {1, 2, 4}) {
     const std::vector<ReSy::Design_element> elements = {
-      ReSy::Design_element::singular(ReSy::Surface_location::in_face(17, {1. / 3, 1. / 3, 1. / 3}), n)};
+        ReSy::Design_element::singular(ReSy::Surface_location::in_face(17, {1. / 3, 1. / 3, 1. / 3}), n)};
     ReSy::Reflection_field field;
     ReSy::Field_report report;
     REQUIRE(design(surface, elements, n, field, report) == ReSy::Error_code::OK);
@@ -204,14 +210,15 @@ TEST_CASE("compute_designed_field: one +1 element on a sphere leaves index +1 el
   }
 }
 
-TEST_CASE("compute_designed_field: storing faces reversed changes neither directions nor singularities", "[field][nonorientable]")
+TEST_CASE("compute_designed_field: storing faces reversed changes neither directions nor singularities",
+          "[field][nonorientable]")
 {
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases = {
-    {"klein-bottle", field_test::shape("klein-bottle", 16)},
-    {"boy", field_test::shape("boy", 16)},
-    {"klein grid", ReSy_test::grid_surface("klein", 20, 12)},
-    {"sphere", field_test::octahedral_sphere(3)},
-    {"moebius grid", ReSy_test::grid_surface("mobius", 24, 6)}};
+      {"klein-bottle", field_test::shape("klein-bottle", 16)},
+      {"boy", field_test::shape("boy", 16)},
+      {"klein grid", ReSy_test::grid_surface("klein", 20, 12)},
+      {"sphere", field_test::octahedral_sphere(3)},
+      {"moebius grid", ReSy_test::grid_surface("mobius", 24, 6)}};
   for(const auto& [name, clean] : cases)
     for(int n : {1, 3, 4})
       for(int aligned = 0; aligned < 2; ++aligned) {
@@ -226,7 +233,8 @@ TEST_CASE("compute_designed_field: storing faces reversed changes neither direct
             return ReSy::Surface_location::in_face(f, b);
           };
           elements.push_back(ReSy::Design_element::regular(location(5, {0.5, 0.3, 0.2}), in_face_plane(clean, 5, 0.4)));
-          elements.push_back(ReSy::Design_element::regular(location(F / 2, {0.1, 0.1, 0.8}), in_face_plane(clean, F / 2, 2.)));
+          elements.push_back(
+              ReSy::Design_element::regular(location(F / 2, {0.1, 0.1, 0.8}), in_face_plane(clean, F / 2, 2.)));
           elements.push_back(ReSy::Design_element::singular(location((3 * F) / 4, {0.2, 0.3, 0.5}), 1));
           elements.push_back(ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(clean.triangles[F / 5][0]),
                                                            in_face_plane(clean, F / 5, 1.)));
@@ -263,8 +271,10 @@ TEST_CASE("compute_designed_field: soft constraints approach the hard ones as th
   const auto surface = field_test::surface_of(soup);
   auto elements = [&](double weight) {
     return std::vector<ReSy::Design_element>{
-      ReSy::Design_element::regular(ReSy::Surface_location::in_face(40, {0.3, 0.3, 0.4}), in_face_plane(soup, 40, 0.3), weight),
-      ReSy::Design_element::regular(ReSy::Surface_location::in_face(300, {0.3, 0.3, 0.4}), in_face_plane(soup, 300, 1.3), weight)};
+        ReSy::Design_element::regular(ReSy::Surface_location::in_face(40, {0.3, 0.3, 0.4}),
+                                      in_face_plane(soup, 40, 0.3), weight),
+        ReSy::Design_element::regular(ReSy::Surface_location::in_face(300, {0.3, 0.3, 0.4}),
+                                      in_face_plane(soup, 300, 1.3), weight)};
   };
   ReSy::Reflection_field hard;
   ReSy::Field_report report;
@@ -278,7 +288,8 @@ TEST_CASE("compute_designed_field: soft constraints approach the hard ones as th
     double deviation = 0.;
     for(std::uint32_t f : {40u, 300u})
       for(std::uint32_t v : soup.triangles[f])
-        deviation = std::max(deviation, std::abs(soft.representative(v) / std::abs(soft.representative(v)) - hard.representative(v)));
+        deviation = std::max(
+            deviation, std::abs(soft.representative(v) / std::abs(soft.representative(v)) - hard.representative(v)));
     CHECK(deviation < previous);
     previous = deviation;
   }
@@ -297,11 +308,12 @@ TEST_CASE("compute_designed_field: a component without elements gets the smoothe
   const auto surface = field_test::surface_of(both);
   ReSy::Reflection_field field, klein_field;
   ReSy::Field_report report, klein_report;
-  REQUIRE(design(surface, {ReSy::Design_element::singular(ReSy::Surface_location::in_face(3, {0.3, 0.3, 0.4}), 1)}, 4, field,
-                 report) == ReSy::Error_code::OK);
+  REQUIRE(design(surface, {ReSy::Design_element::singular(ReSy::Surface_location::in_face(3, {0.3, 0.3, 0.4}), 1)}, 4,
+                 field, report) == ReSy::Error_code::OK);
   CHECK(std::isnan(report.component_eigenvalues[0]));
   ReSy::Field_options options;
-  REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(klein), options, klein_field, klein_report) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(klein), options, klein_field, klein_report) ==
+          ReSy::Error_code::OK);
   CHECK(report.component_eigenvalues[1] == Approx(klein_report.eigenvalue).epsilon(1e-8));
 }
 
@@ -315,11 +327,13 @@ TEST_CASE("compute_designed_field: invalid elements are refused with a message",
   const auto face = ReSy::Surface_location::in_face(0, {0.3, 0.3, 0.4});
   auto refused = [&](const ReSy::Design_element& e, const char* words) {
     detail.message.clear();
-    CHECK(ReSy::compute_designed_field(surface, {e}, options, field, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    CHECK(ReSy::compute_designed_field(surface, {e}, options, field, report, &detail) ==
+          ReSy::Error_code::ERROR_INVALID_ARGUMENT);
     INFO(detail.message);
     CHECK(detail.message.find(words) != std::string::npos);
   };
-  refused(ReSy::Design_element::regular(ReSy::Surface_location::in_face(8, {1, 0, 0}), {1, 0, 0}), "face 8 does not exist");
+  refused(ReSy::Design_element::regular(ReSy::Surface_location::in_face(8, {1, 0, 0}), {1, 0, 0}),
+          "face 8 does not exist");
   refused(ReSy::Design_element::regular(ReSy::Surface_location::at_vertex(6), {1, 0, 0}), "vertex 6");
   refused(ReSy::Design_element::regular(face, {0, 0, 0}), "nonzero direction");
   refused(ReSy::Design_element::regular(face, {std::numeric_limits<double>::quiet_NaN(), 0, 0}), "not finite");
@@ -328,7 +342,8 @@ TEST_CASE("compute_designed_field: invalid elements are refused with a message",
   refused(ReSy::Design_element::regular(ReSy::Surface_location::in_face(0, {-0.5, 1, 0.5}), {1, 0, 0}), "barycentric");
 }
 
-TEST_CASE("compute_smoothest_field: an aligned boundary makes a Dirichlet problem on the bounded components", "[field][boundary]")
+TEST_CASE("compute_smoothest_field: an aligned boundary makes a Dirichlet problem on the bounded components",
+          "[field][boundary]")
 {
   const auto surface = field_test::surface_of(ReSy_test::grid_surface("mobius", 20, 5));
   ReSy::Field_options options;
@@ -349,7 +364,8 @@ namespace {
 
 /// `soup` with its vertices and triangles renumbered at random and a third of the triangles reversed;
 /// `old_of_new[v']` is the original index of new vertex v'
-ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed, std::vector<std::uint32_t>& old_of_new)
+ReSy::Triangle_soup restored(const ReSy::Triangle_soup& soup, std::uint32_t seed,
+                             std::vector<std::uint32_t>& old_of_new)
 {
   std::mt19937 rng(seed);
   old_of_new.resize(soup.points.size());
@@ -393,9 +409,12 @@ TEST_CASE("compute_smoothest_field: the same surface stored otherwise gives the 
           "[field][nonorientable]")
 {
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> cases{
-    {"torus grid", ReSy_test::grid_surface("torus", 16, 10)}, {"moebius grid", ReSy_test::grid_surface("mobius", 16, 5)},
-    {"boy", field_test::shape("boy", 16)},                     {"genus", field_test::shape("genus", 12)},
-    {"roman", field_test::shape("roman", 16)},                 {"mobius-knot", field_test::shape("mobius-knot", 16)}};
+      {"torus grid", ReSy_test::grid_surface("torus", 16, 10)},
+      {"moebius grid", ReSy_test::grid_surface("mobius", 16, 5)},
+      {"boy", field_test::shape("boy", 16)},
+      {"genus", field_test::shape("genus", 12)},
+      {"roman", field_test::shape("roman", 16)},
+      {"mobius-knot", field_test::shape("mobius-knot", 16)}};
   for(const auto& [name, soup] : cases)
     for(int n : {1, 2, 4}) {
       // The torus of revolution's λ₁ for N = 4 is a double complex eigenvalue (4-fold in the real
@@ -434,7 +453,8 @@ TEST_CASE("compute_smoothest_field: the same surface stored otherwise gives the 
           worst_v = v;
         }
       }
-      INFO("worst vertex " << worst_v << ", |u| " << std::abs(fb.representative(worst_v)) / largest << " of the largest");
+      INFO("worst vertex " << worst_v << ", |u| " << std::abs(fb.representative(worst_v)) / largest
+                           << " of the largest");
       CHECK(worst < 1e-10); // 1 − cos: directions equal to ~1e-5 rad
     }
 }
@@ -473,15 +493,16 @@ TEST_CASE("compute_smoothest_field: the same field at every scale from 1e-150 to
   // and near 1e-85 gave a different field. Now the singular triangles, their numerators and every
   // direction are those of the unscaled mesh, and lambda scales as 1/length^2.
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> shapes = {
-    {"sphere", field_test::octahedral_sphere(2)},
-    {"torus", field_test::shape("torus", 12)},
-    {"klein", ReSy_test::randomly_reversed(field_test::shape("klein-figure8", 10), 0.4, 2)}};
+      {"sphere", field_test::octahedral_sphere(2)},
+      {"torus", field_test::shape("torus", 12)},
+      {"klein", ReSy_test::randomly_reversed(field_test::shape("klein-figure8", 10), 0.4, 2)}};
   for(const auto& [name, soup] : shapes) {
     ReSy::Field_options options;
     options.n = 4;
     ReSy::Reflection_field reference;
     ReSy::Field_report reference_report;
-    REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, reference, reference_report) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, reference, reference_report) ==
+            ReSy::Error_code::OK);
     ReSy::Singularity_report reference_singularities;
     REQUIRE(ReSy::compute_singularities(reference, reference_singularities) == ReSy::Error_code::OK);
     for(double factor : {1e-150, 1e-85, 1e-60, 3e-7, 1e39, 1e60, 1e150}) {
@@ -498,7 +519,8 @@ TEST_CASE("compute_smoothest_field: the same field at every scale from 1e-150 to
       REQUIRE(singularities.singularities.size() == reference_singularities.singularities.size());
       for(std::size_t i = 0; i < singularities.singularities.size(); ++i) {
         CHECK(singularities.singularities[i].face == reference_singularities.singularities[i].face);
-        CHECK(singularities.singularities[i].index_numerator == reference_singularities.singularities[i].index_numerator);
+        CHECK(singularities.singularities[i].index_numerator ==
+              reference_singularities.singularities[i].index_numerator);
       }
       CHECK(max_direction_gap(field, reference) < 1e-9);
     }

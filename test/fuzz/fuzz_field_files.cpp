@@ -3,8 +3,8 @@
 // libFuzzer target for the field-file and constraint-file readers on one fixed surface (a grid
 // Klein bottle, stored with random vertex orders). The first byte chooses the reader: even, a field
 // file (`read_reflection_field`, then the singularities of what it accepted); odd, a constraint file
-// (`read_design_elements`, then, when bits 1 and 2 are set too, the designed field of a few elements). A reader must fail
-// cleanly (a message, and a line within the file) or return values the rest of ReSy can use.
+// (`read_design_elements`, then, when bits 1 and 2 are set too, the designed field of a few elements). A reader must
+// fail cleanly (a message, and a line within the file) or return values the rest of ReSy can use.
 //
 // With RESY_FUZZ_WRITE_SEEDS=DIR set, the target writes a valid field file and a constraint file
 // for its surface into DIR and exits (run_fuzzers.sh uses this to seed the corpus).
@@ -32,7 +32,8 @@ ReSy::Triangle_soup klein_grid(int nu, int nv)
   for(int j = 0; j < nv; ++j)
     for(int i = 0; i < nu; ++i) {
       const double u = 6.283185307179586 * i / nu, v = 6.283185307179586 * j / nv;
-      soup.points.push_back({(2. + std::cos(v)) * std::cos(u), (2. + std::cos(v)) * std::sin(u), std::sin(v) + 0.1 * i});
+      soup.points.push_back(
+          {(2. + std::cos(v)) * std::cos(u), (2. + std::cos(v)) * std::sin(u), std::sin(v) + 0.1 * i});
     }
   auto id = [&](int i, int j) {
     // the u-seam is glued with a flip of v: a Klein bottle
@@ -81,9 +82,10 @@ void write_seeds(const std::string& dir)
   std::ofstream(dir + "/field_seed", std::ios::binary) << '\0' << text.str();
   std::ofstream(dir + "/field_seed_bom", std::ios::binary) << '\0' << "\xEF\xBB\xBF" << text.str();
   std::ofstream(dir + "/constraints_seed", std::ios::binary)
-    << '\7' << "# design\nsymmetry 4\nsingular face 10 1 1 1 index 4\nregular vertex 20 direction 0 0 1\n"
-    << "regular point 0.5 0.5 -0.0 direction 1 0 0 weight 10 rings 1\n";
-  std::ofstream(dir + "/constraints_seed_bom", std::ios::binary) << '\1' << "\xEF\xBB\xBFregular face 3 0.2 0.3 0.5 direction -0 1 0\n";
+      << '\7' << "# design\nsymmetry 4\nsingular face 10 1 1 1 index 4\nregular vertex 20 direction 0 0 1\n"
+      << "regular point 0.5 0.5 -0.0 direction 1 0 0 weight 10 rings 1\n";
+  std::ofstream(dir + "/constraints_seed_bom", std::ios::binary)
+      << '\1' << "\xEF\xBB\xBFregular face 3 0.2 0.3 0.5 direction -0 1 0\n";
 }
 
 } // namespace

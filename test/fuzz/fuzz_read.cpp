@@ -23,8 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::vector<char> buffer(data + 1, data + size);
   ReSy::Triangle_soup soup;
   ReSy::Read_report report;
-  const auto code = ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(), ReSy::Mesh_format::RESY_FUZZ_FORMAT,
-                                                         soup, report, options);
+  const auto code = ReSy::read_triangle_soup_from_buffer(buffer.data(), buffer.size(),
+                                                         ReSy::Mesh_format::RESY_FUZZ_FORMAT, soup, report, options);
   if(code != ReSy::Error_code::OK) {
     if(!soup.points.empty() || !soup.triangles.empty() || report.error.message.empty())
       __builtin_trap();

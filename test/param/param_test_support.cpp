@@ -24,7 +24,11 @@ using Key = std::array<int, 3>;
 struct Union_find
 {
   std::vector<int> p;
-  explicit Union_find(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  explicit Union_find(int n)
+    : p(n)
+  {
+    std::iota(p.begin(), p.end(), 0);
+  }
   int find(int a)
   {
     while(p[a] != a)
@@ -43,7 +47,8 @@ struct Union_find
 // the angle of the 3D direction `d` in the face frame of triangle `f` of `geometry`
 double frame_angle(const ReSy::Corner_geometry& geometry, std::uint32_t f, const ReSy::Point_3d& d)
 {
-  const ReSy::Point_3d e1 = ReSy::face_frame_direction(geometry, f, 0.), e2 = ReSy::face_frame_direction(geometry, f, pi / 2);
+  const ReSy::Point_3d e1 = ReSy::face_frame_direction(geometry, f, 0.),
+                       e2 = ReSy::face_frame_direction(geometry, f, pi / 2);
   return std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
 }
 
@@ -118,7 +123,8 @@ Quotient_surface hemicube_rp2(int k, double jitter, double reversed, std::uint32
             return p;
           };
           const Key quad[4] = {P(i, j), P(i + 1, j), P(i + 1, j + 1), P(i, j + 1)};
-          for(const auto& t : {std::array<Key, 3>{quad[0], quad[1], quad[2]}, std::array<Key, 3>{quad[0], quad[2], quad[3]}}) {
+          for(const auto& t :
+              {std::array<Key, 3>{quad[0], quad[1], quad[2]}, std::array<Key, 3>{quad[0], quad[2], quad[3]}}) {
             Key centre{0, 0, 0}, anti_centre{0, 0, 0};
             for(int d = 0; d < 3; ++d) {
               centre[d] = t[0][d] + t[1][d] + t[2][d];
@@ -186,7 +192,8 @@ Quotient_surface flat_klein(int nx, int ny, double a, double b, double jitter, d
   for(int i = 0; i < nx; ++i)
     for(int j = 0; j < ny; ++j) {
       const int quad[4] = {node(i, j), node(i + 1, j), node(i + 1, j + 1), node(i, j + 1)};
-      for(const auto& t : {std::array<int, 3>{quad[0], quad[1], quad[2]}, std::array<int, 3>{quad[0], quad[2], quad[3]}}) {
+      for(const auto& t :
+          {std::array<int, 3>{quad[0], quad[1], quad[2]}, std::array<int, 3>{quad[0], quad[2], quad[3]}}) {
         ReSy::Triangle_indices tri{};
         std::array<ReSy::Point_3d, 3> corners{};
         for(int c = 0; c < 3; ++c) {
@@ -265,8 +272,8 @@ Scrambled scrambled(const ReSy::Triangle_soup& soup, double reversed_fraction, s
   return s;
 }
 
-ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface,
-                                   const Scrambled& s)
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field,
+                                   const std::shared_ptr<const ReSy::Field_surface>& surface, const Scrambled& s)
 {
   const int n = field.symmetry();
   std::vector<std::complex<double>> values(surface->number_of_vertices());

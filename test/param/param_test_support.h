@@ -23,10 +23,10 @@ constexpr double pi = 3.14159265358979323846;
 /// A surface given by its corners (a quotient of a flat or polyhedral model), with a face field.
 struct Quotient_surface
 {
-  ReSy::Triangle_soup soup;        ///< one point per vertex (the first corner seen; only for display)
-  ReSy::Corner_geometry geometry;  ///< the true per-corner positions
+  ReSy::Triangle_soup soup;                      ///< one point per vertex (the first corner seen; only for display)
+  ReSy::Corner_geometry geometry;                ///< the true per-corner positions
   std::vector<std::complex<double>> face_values; ///< unit power representatives (N = 4) in the face frames
-  std::vector<std::uint32_t> cones;             ///< vertices that must be cones
+  std::vector<std::uint32_t> cones;              ///< vertices that must be cones
 };
 
 /// RP² as the boundary of the cube [0,k]³ modulo the antipodal map (one triangle of each pair
@@ -61,8 +61,8 @@ Scrambled scrambled(const ReSy::Triangle_soup& soup, double reversed_fraction, s
 Scrambled reversed_only(const ReSy::Triangle_soup& soup, double reversed_fraction, std::uint32_t seed);
 
 /// the field `field` carried to `surface` (the scrambled soup of `s`) with the same 3D directions
-ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface,
-                                   const Scrambled& s);
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field,
+                                   const std::shared_ptr<const ReSy::Field_surface>& surface, const Scrambled& s);
 
 /// the relabelling of face f between two copies of the same face field: label j of the first copy
 /// is label g(j) of the second (found from the 3D directions)

@@ -9,7 +9,8 @@
 
 #include <cmath>
 
-TEST_CASE("Corner_geometry: the embedded geometry - isometric gluing checked - face frames as Field_surface's", "[unit][param]")
+TEST_CASE("Corner_geometry: the embedded geometry - isometric gluing checked - face frames as Field_surface's",
+          "[unit][param]")
 {
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 6, 5), 0.5, 3);
   std::shared_ptr<const ReSy::Field_surface> field_surface;

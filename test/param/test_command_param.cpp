@@ -52,7 +52,8 @@ int exit_code_of(ReSy::Error_code code) { return 10 + static_cast<int>(code); }
 
 } // namespace
 
-TEST_CASE("resy param: the built-in Klein bottle gives an exactly seamless map - as JSON - OBJ and picture", "[param][tool][nonorientable]")
+TEST_CASE("resy param: the built-in Klein bottle gives an exactly seamless map - as JSON - OBJ and picture",
+          "[param][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -64,10 +65,29 @@ TEST_CASE("resy param: the built-in Klein bottle gives an exactly seamless map -
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"mesh", "n", "faces", "cones", "cut_edges", "seam_edges", "reflection_transitions", "integer_variables",
-                         "rounding_steps", "rounding_retries", "constraint_residual", "seamless_error", "max_translation_fraction",
-                         "flipped_triangles", "degenerate_triangles", "uv_area", "max_conformal_distortion", "min_area_ratio",
-                         "max_area_ratio", "seconds_setup", "seconds_solve", "seconds_rounding", "seconds"})
+  for(const char* key : {"mesh",
+                         "n",
+                         "faces",
+                         "cones",
+                         "cut_edges",
+                         "seam_edges",
+                         "reflection_transitions",
+                         "integer_variables",
+                         "rounding_steps",
+                         "rounding_retries",
+                         "constraint_residual",
+                         "seamless_error",
+                         "max_translation_fraction",
+                         "flipped_triangles",
+                         "degenerate_triangles",
+                         "uv_area",
+                         "max_conformal_distortion",
+                         "min_area_ratio",
+                         "max_area_ratio",
+                         "seconds_setup",
+                         "seconds_solve",
+                         "seconds_rounding",
+                         "seconds"})
     CHECK(j.contains(key));
   CHECK(j["n"] == 4);
   CHECK(j["seamless"] == true);

@@ -35,7 +35,6 @@ Case make_case(const ReSy::Triangle_soup& soup, int n)
   return c;
 }
 
-
 void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, const ReSy::Cut_graph& cut)
 {
   const auto& connectivity = surface.connectivity();
@@ -63,7 +62,8 @@ void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, cons
   long graph_vertices = 0;
   for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v)
     graph_vertices += cut.cut_valence[v] > 0 ? 1 : 0;
-  CHECK(graph_vertices - static_cast<long>(cut.cut_edges.size()) == m.euler_characteristic - static_cast<long>(cut.components));
+  CHECK(graph_vertices - static_cast<long>(cut.cut_edges.size()) ==
+        m.euler_characteristic - static_cast<long>(cut.components));
   for(std::uint32_t v : cut.cones)
     CHECK(cut.cut_valence[v] >= 1);
   // the transitions composed around every vertex are the rotation by its index (tree edges are identities)
@@ -79,7 +79,8 @@ void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, cons
         const auto& t = surface.triangles()[f];
         if((t[k] == v || t[(k + 1) % 3] == v) && surface.across(3 * f + k).side / 3 == g) {
           const std::uint32_t e = connectivity.edge_of_side(3 * f + k);
-          const ReSy::Dihedral_element tau = f == m.edge_from[e] ? cut.transition[e] : ReSy::inverse(cut.transition[e], n);
+          const ReSy::Dihedral_element tau =
+              f == m.edge_from[e] ? cut.transition[e] : ReSy::inverse(cut.transition[e], n);
           total = ReSy::compose(tau, total, n);
           break;
         }
@@ -95,10 +96,11 @@ void check_cut(const ReSy::Surface& surface, const ReSy::Face_matchings& m, cons
 
 } // namespace
 
-TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the section's seam - monodromy = index", "[unit][param][nonorientable]")
+TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the section's seam - monodromy = index",
+          "[unit][param][nonorientable]")
 {
-  for(const char* name : {"sphere", "torus", "genus", "klein-figure8", "klein-bottle", "cross-cap", "boy", "boy-bryant-kusner",
-                          "torus-knot"})
+  for(const char* name : {"sphere", "torus", "genus", "klein-figure8", "klein-bottle", "cross-cap", "boy",
+                          "boy-bryant-kusner", "torus-knot"})
     for(int n : {4, 6}) {
       INFO(name << ", N = " << n);
       const Case c = make_case(ReSy_test::randomly_reversed(param_test::shape(name, 10), 0.45, 3), n);
@@ -112,7 +114,8 @@ TEST_CASE("compute_cut_graph: a disk per component - reflections exactly on the 
     }
 }
 
-TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the seam and the transitions", "[unit][param][nonorientable]")
+TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the seam and the transitions",
+          "[unit][param][nonorientable]")
 {
   const ReSy::Triangle_soup soup = param_test::shape("klein-figure8", 12);
   const Case a = make_case(soup, 4);
@@ -141,8 +144,8 @@ TEST_CASE("compute_cut_graph: reversing stored triangles keeps the cut - the sea
       CHECK(cut.section.is_seam_edge(surface->surface().connectivity(), e) ==
             cut_a.section.is_seam_edge(a.surface->surface().connectivity(), e));
     // the combed labels differ by the relabelling c of the root face (a reflection if it was reversed)
-    const ReSy::Dihedral_element c = param_test::relabelling(ReSy::corner_geometry(a.surface->surface()), a.matchings, 0,
-                                                             ReSy::corner_geometry(surface->surface()), m, 0);
+    const ReSy::Dihedral_element c = param_test::relabelling(ReSy::corner_geometry(a.surface->surface()), a.matchings,
+                                                             0, ReSy::corner_geometry(surface->surface()), m, 0);
     CHECK(c.l == (s.soup.triangles[0] != soup.triangles[0] ? 1 : 0));
     for(std::uint32_t e : cut.cut_edges)
       CHECK(cut.transition[e] == ReSy::compose(c, ReSy::compose(cut_a.transition[e], ReSy::inverse(c, 4), 4), 4));
@@ -155,11 +158,13 @@ TEST_CASE("compute_cut_graph: surfaces with boundary are refused with a message"
     const Case c = make_case(param_test::shape(name, 8), 4);
     ReSy::Cut_graph cut;
     ReSy::Error_detail detail;
-    CHECK(ReSy::compute_cut_graph(c.surface->surface(), c.matchings, cut, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+    CHECK(ReSy::compute_cut_graph(c.surface->surface(), c.matchings, cut, &detail) ==
+          ReSy::Error_code::ERROR_INVALID_ARGUMENT);
     CHECK(detail.message.find("boundary") != std::string::npos);
   }
   const Case c = make_case(param_test::shape("torus", 8), 4);
   const Case other = make_case(param_test::shape("torus", 6), 4);
   ReSy::Cut_graph cut;
-  CHECK(ReSy::compute_cut_graph(c.surface->surface(), other.matchings, cut) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_cut_graph(c.surface->surface(), other.matchings, cut) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

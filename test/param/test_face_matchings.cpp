@@ -29,7 +29,6 @@ std::shared_ptr<const ReSy::Field_surface> field_surface_of(const ReSy::Triangle
   return surface;
 }
 
-
 ReSy::Reflection_field smoothest(const std::shared_ptr<const ReSy::Field_surface>& surface, int n)
 {
   ReSy::Field_options options;
@@ -42,7 +41,8 @@ ReSy::Reflection_field smoothest(const std::shared_ptr<const ReSy::Field_surface
 
 // the field with the 3D directions `direction(p)` (angle in the xy plane) at every vertex
 template <typename Direction>
-ReSy::Reflection_field planar_field(const std::shared_ptr<const ReSy::Field_surface>& surface, int n, Direction direction)
+ReSy::Reflection_field planar_field(const std::shared_ptr<const ReSy::Field_surface>& surface, int n,
+                                    Direction direction)
 {
   std::vector<std::complex<double>> values(surface->number_of_vertices());
   for(std::uint32_t v = 0; v < values.size(); ++v) {
@@ -196,10 +196,13 @@ TEST_CASE("compute_face_matchings: a planar field turning like arg(z)/N has one 
     }
 }
 
-TEST_CASE("compute_face_matchings: Poincare-Hopf and reflections exactly on the seam on every phase-1 shape", "[unit][param][nonorientable]")
+TEST_CASE("compute_face_matchings: Poincare-Hopf and reflections exactly on the seam on every phase-1 shape",
+          "[unit][param][nonorientable]")
 {
-  for(const char* name : {"disk", "sphere", "torus", "genus", "cylinder", "mobius", "klein-figure8", "klein-bottle", "cross-cap",
-                          "roman", "boy", "boy-bryant-kusner", "cross-handle", "torus-knot", "mobius-knot"}) {
+  for(const char* name :
+      {"disk", "sphere", "torus", "genus", "cylinder", "mobius", "klein-figure8", "klein-bottle", "cross-cap", "roman",
+       "boy", "boy-bryant-kusner", "cross-handle", "torus-knot", "mobius-knot"})
+  {
     const auto surface = field_surface_of(ReSy_test::randomly_reversed(param_test::shape(name, 10), 0.4, 7));
     for(int n : {1, 2, 3, 4, 6}) {
       INFO(name << ", N = " << n);
@@ -215,7 +218,8 @@ TEST_CASE("compute_face_matchings: Poincare-Hopf and reflections exactly on the 
   }
 }
 
-TEST_CASE("compute_face_matchings: reversing and renumbering the stored triangles changes only the labels", "[unit][param][nonorientable]")
+TEST_CASE("compute_face_matchings: reversing and renumbering the stored triangles changes only the labels",
+          "[unit][param][nonorientable]")
 {
   for(const char* name : {"klein-figure8", "boy", "torus", "mobius"})
     for(std::uint32_t seed : {1u, 2u, 3u}) {
@@ -260,13 +264,15 @@ TEST_CASE("compute_face_matchings: reversing and renumbering the stored triangle
         }
         REQUIRE(eo != ReSy::Face_matchings::invalid);
         const ReSy::Dihedral_element expected =
-          ReSy::compose(relabel[g], ReSy::compose(m.matching[e], ReSy::inverse(relabel[f], 4), 4), 4);
+            ReSy::compose(relabel[g], ReSy::compose(m.matching[e], ReSy::inverse(relabel[f], 4), 4), 4);
         CHECK(mo.matching_from(eo, fo) == expected);
       }
     }
 }
 
-TEST_CASE("compute_face_matchings: the cube-axis cross field of the hemicube RP2 has its 4 cones of +1/4 at the cube corners", "[unit][param][nonorientable]")
+TEST_CASE(
+    "compute_face_matchings: the cube-axis cross field of the hemicube RP2 has its 4 cones of +1/4 at the cube corners",
+    "[unit][param][nonorientable]")
 {
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, seed);
@@ -297,27 +303,32 @@ TEST_CASE("compute_face_matchings: failures are reported", "[unit][param]")
   const auto other = field_surface_of(ReSy_test::grid_surface("torus", 4, 4));
   ReSy::Face_matchings m;
   ReSy::Error_detail detail;
-  CHECK(ReSy::compute_face_matchings(*surface, ReSy::Reflection_field(), m, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_face_matchings(*surface, ReSy::Reflection_field(), m, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(ReSy::compute_face_matchings(*surface, ReSy::Reflection_field(other, 4), m, &detail) ==
         ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   const ReSy::Corner_geometry geometry = ReSy::corner_geometry(surface->surface());
   std::vector<std::complex<double>> values(surface->number_of_faces(), 1.);
-  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 0, values, m, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 0, values, m, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   values.pop_back();
-  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 4, values, m, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 4, values, m, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   values.push_back(std::complex<double>(std::nan(""), 0.));
-  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 4, values, m, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_face_matchings(surface->surface(), geometry, 4, values, m, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   // a non-manifold soup: three triangles on one edge
   ReSy::Triangle_soup fin;
   fin.points = {{0., 0., 0.}, {1., 0., 0.}, {0., 1., 0.}, {0., -1., 0.}, {0., 0., 1.}};
   fin.triangles = {{0, 1, 2}, {0, 1, 3}, {0, 1, 4}};
   std::shared_ptr<const ReSy::Surface> bad;
   REQUIRE(ReSy::make_surface(fin, bad) == ReSy::Error_code::OK);
-  CHECK(ReSy::compute_face_matchings(*bad, ReSy::corner_geometry(*bad), 4, std::vector<std::complex<double>>(3, 1.), m, &detail) ==
-        ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
+  CHECK(ReSy::compute_face_matchings(*bad, ReSy::corner_geometry(*bad), 4, std::vector<std::complex<double>>(3, 1.), m,
+                                     &detail) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
   // corners whose edge lengths disagree are no surface
   ReSy::Corner_geometry stretched = geometry;
   stretched.corners[0][1][0] += 0.25;
-  CHECK(ReSy::compute_face_matchings(surface->surface(), stretched, 4, std::vector<std::complex<double>>(surface->number_of_faces(), 1.),
-                                     m, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_face_matchings(surface->surface(), stretched, 4,
+                                     std::vector<std::complex<double>>(surface->number_of_faces(), 1.), m,
+                                     &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -28,7 +28,8 @@ ReSy::Seamless_map klein_map(const param_test::Quotient_surface& q, std::shared_
 
 } // namespace
 
-TEST_CASE("compute_grid_lines: on the flat Klein bottle 5.3 x 3.7 the grid lines have the lengths of a 5 x 4 grid", "[unit][param][nonorientable]")
+TEST_CASE("compute_grid_lines: on the flat Klein bottle 5.3 x 3.7 the grid lines have the lengths of a 5 x 4 grid",
+          "[unit][param][nonorientable]")
 {
   for(std::uint32_t seed : {10u, 11u}) {
     std::shared_ptr<const ReSy::Surface> surface;

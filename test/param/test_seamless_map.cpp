@@ -35,11 +35,11 @@ void print(const std::string& name, const ReSy::Param_report& r)
   std::cerr << name << ": cones " << r.cones << " cut " << r.cut_edges << " seam " << r.seam_edges << " refl "
             << r.reflection_transitions << " branches " << r.branches << " ints " << r.integer_variables << " rows "
             << r.constraint_rows << " steps " << r.rounding_steps << " retries " << r.rounding_retries << " fail "
-            << r.rounding_failures << " resid " << r.constraint_residual << " seam_err " << r.seamless_error << " flips "
-            << r.flipped_triangles << " degen " << r.degenerate_triangles << " area " << r.uv_area_exact << " points "
-            << r.grid_points << " conf " << r.max_conformal_distortion << " area ratio " << r.min_area_ratio << ".."
-            << r.max_area_ratio << " E " << r.energy << " relaxed " << r.relaxed_energy << " frac " << r.max_translation_fraction
-            << " s " << r.seconds << "\n";
+            << r.rounding_failures << " resid " << r.constraint_residual << " seam_err " << r.seamless_error
+            << " flips " << r.flipped_triangles << " degen " << r.degenerate_triangles << " area " << r.uv_area_exact
+            << " points " << r.grid_points << " conf " << r.max_conformal_distortion << " area ratio "
+            << r.min_area_ratio << ".." << r.max_area_ratio << " E " << r.energy << " relaxed " << r.relaxed_energy
+            << " frac " << r.max_translation_fraction << " s " << r.seconds << "\n";
 }
 
 // the invariants of a valid integer-grid map of a closed surface (math-phase2.md §1.7, §2.1, §2.2)
@@ -64,7 +64,8 @@ void check_valid_map(const ReSy::Seamless_map& map, long euler)
 
 } // namespace
 
-TEST_CASE("compute_seamless_map: hemicube RP2 maps as a box modulo the antipodal map (phase2.md 1.4)", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: hemicube RP2 maps as a box modulo the antipodal map (phase2.md 1.4)",
+          "[unit][param][nonorientable]")
 {
   for(double per_side : {2.6, 3.4, 4.3}) {
     long quads = -1;
@@ -95,7 +96,8 @@ TEST_CASE("compute_seamless_map: hemicube RP2 maps as a box modulo the antipodal
   }
 }
 
-TEST_CASE("compute_seamless_map: flat Klein bottle 5.3 x 3.7 gives the 5 x 4 grid (phase2.md 1.4)", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: flat Klein bottle 5.3 x 3.7 gives the 5 x 4 grid (phase2.md 1.4)",
+          "[unit][param][nonorientable]")
 {
   for(std::uint32_t seed : {10u, 11u, 12u}) {
     const param_test::Quotient_surface q = param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, seed);
@@ -113,7 +115,8 @@ TEST_CASE("compute_seamless_map: flat Klein bottle 5.3 x 3.7 gives the 5 x 4 gri
   }
 }
 
-TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding ends infeasible - cones first does not", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding ends infeasible - cones first does not",
+          "[unit][param][nonorientable]")
 {
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, seed);
@@ -134,7 +137,6 @@ TEST_CASE("compute_seamless_map: on the hemicube translations-first rounding end
 
 namespace {
 
-
 struct Solved
 {
   std::shared_ptr<const ReSy::Field_surface> surface;
@@ -151,8 +153,8 @@ Solved solve_field(const std::shared_ptr<const ReSy::Field_surface>& surface, co
   out.field = field;
   ReSy::Error_detail detail;
   REQUIRE(ReSy::compute_face_matchings(*surface, field, out.matchings, &detail) == ReSy::Error_code::OK);
-  const ReSy::Error_code code =
-    ReSy::compute_seamless_map(surface->surface(), ReSy::corner_geometry(surface->surface()), out.matchings, options, out.map, &detail);
+  const ReSy::Error_code code = ReSy::compute_seamless_map(
+      surface->surface(), ReSy::corner_geometry(surface->surface()), out.matchings, options, out.map, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return out;
@@ -172,7 +174,8 @@ Solved solve_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_opt
 
 } // namespace
 
-TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - flip-free ones are valid grids", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - flip-free ones are valid grids",
+          "[unit][param][nonorientable]")
 {
   struct Shape_case
   {
@@ -180,9 +183,11 @@ TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - fli
     int n;
     bool flip_free; // at this resolution and the default cell size (measured; the others are reported)
   };
-  for(const Shape_case& c : {Shape_case{"klein-figure8", 4, true}, Shape_case{"torus", 4, true}, Shape_case{"genus", 4, true},
-                             Shape_case{"klein-bottle", 4, false}, Shape_case{"boy", 4, false}, Shape_case{"cross-cap", 4, false},
-                             Shape_case{"klein-figure8", 6, false}, Shape_case{"torus", 6, false}}) {
+  for(const Shape_case& c :
+      {Shape_case{"klein-figure8", 4, true}, Shape_case{"torus", 4, true}, Shape_case{"genus", 4, true},
+       Shape_case{"klein-bottle", 4, false}, Shape_case{"boy", 4, false}, Shape_case{"cross-cap", 4, false},
+       Shape_case{"klein-figure8", 6, false}, Shape_case{"torus", 6, false}})
+  {
     INFO(c.name << ", N = " << c.n);
     const Solved s = solve_shape(ReSy_test::randomly_reversed(param_test::shape(c.name, 20), 0.45, 5), c.n);
     const ReSy::Param_report& r = s.map.report;
@@ -193,7 +198,8 @@ TEST_CASE("compute_seamless_map: phase-1 shapes give exactly seamless maps - fli
     if(c.flip_free)
       check_valid_map(s.map, s.surface->euler_characteristic());
     else if(r.flipped_triangles > 0)
-      WARN(c.name << " N = " << c.n << ": " << r.flipped_triangles << " flipped triangles, " << r.winding_vertices << " winding vertices");
+      WARN(c.name << " N = " << c.n << ": " << r.flipped_triangles << " flipped triangles, " << r.winding_vertices
+                  << " winding vertices");
   }
 }
 
@@ -227,13 +233,16 @@ TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
   const ReSy::Corner_geometry geometry = ReSy::corner_geometry(surface);
   ReSy::Param_options options;
   options.scale = -1.;
-  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options = ReSy::Param_options();
   options.batch_threshold = 0.7;
-  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_seamless_map(surface, geometry, torus.matchings, options, map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   ReSy::Face_matchings three = torus.matchings;
   three.n = 3;
-  CHECK(ReSy::compute_seamless_map(surface, geometry, three, ReSy::Param_options(), map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_seamless_map(surface, geometry, three, ReSy::Param_options(), map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("N = 4") != std::string::npos);
   // a Moebius band: refused with a message, not cut open silently
   std::shared_ptr<const ReSy::Field_surface> band;
@@ -242,7 +251,8 @@ TEST_CASE("compute_seamless_map: refusals", "[unit][param]")
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   REQUIRE(ReSy::compute_smoothest_field(band, field_options, field, report) == ReSy::Error_code::OK);
-  CHECK(ReSy::compute_seamless_map(*band, field, ReSy::Param_options(), map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_seamless_map(*band, field, ReSy::Param_options(), map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("boundary") != std::string::npos);
   CHECK(map.corner_uv.empty());
 }
@@ -279,8 +289,10 @@ Cover_case cover_of(const ReSy::Surface& base, const ReSy::Corner_geometry& geom
     }
   for(std::uint32_t cf = 0; cf < c.soup.triangles.size(); ++cf) {
     const auto d = ReSy::face_frame_direction(geometry, cf / 2, m.face_angle[cf / 2]);
-    const auto e1 = ReSy::face_frame_direction(c.geometry, cf, 0.), e2 = ReSy::face_frame_direction(c.geometry, cf, param_test::pi / 2);
-    const double angle = std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
+    const auto e1 = ReSy::face_frame_direction(c.geometry, cf, 0.),
+               e2 = ReSy::face_frame_direction(c.geometry, cf, param_test::pi / 2);
+    const double angle =
+        std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
     c.face_values.push_back(std::polar(1., m.n * angle));
   }
   return c;
@@ -331,7 +343,8 @@ void check_lifted_map(const ReSy::Surface& cover, const ReSy::Seamless_map& map)
 
 } // namespace
 
-TEST_CASE("compute_seamless_map: the double cover is an ordinary rotation-only seamless map (oracle)", "[unit][param][nonorientable]")
+TEST_CASE("compute_seamless_map: the double cover is an ordinary rotation-only seamless map (oracle)",
+          "[unit][param][nonorientable]")
 {
   struct Base
   {
@@ -345,19 +358,22 @@ TEST_CASE("compute_seamless_map: the double cover is an ordinary rotation-only s
   {
     const param_test::Quotient_surface q = param_test::hemicube_rp2(4, 0.35, 0.45, 1);
     Base b{"hemicube", param_test::surface_of(q), q.geometry, {}, 3.4 / 4};
-    REQUIRE(ReSy::compute_face_matchings(*b.surface, q.geometry, 4, q.face_values, b.matchings) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::compute_face_matchings(*b.surface, q.geometry, 4, q.face_values, b.matchings) ==
+            ReSy::Error_code::OK);
     bases.push_back(b);
   }
   for(const char* name : {"klein-figure8", "boy"}) {
     const Solved s = solve_shape(ReSy_test::randomly_reversed(param_test::shape(name, 14), 0.45, 2), 4);
-    bases.push_back({name, s.surface->surface_pointer(), ReSy::corner_geometry(s.surface->surface()), s.matchings, s.map.scale});
+    bases.push_back(
+        {name, s.surface->surface_pointer(), ReSy::corner_geometry(s.surface->surface()), s.matchings, s.map.scale});
   }
   for(const Base& base : bases) {
     INFO(base.name);
     ReSy::Param_options options;
     options.scale = base.scale;
     ReSy::Seamless_map map;
-    REQUIRE(ReSy::compute_seamless_map(*base.surface, base.geometry, base.matchings, options, map) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::compute_seamless_map(*base.surface, base.geometry, base.matchings, options, map) ==
+            ReSy::Error_code::OK);
     REQUIRE(map.is_seamless());
     const Cover_case c = cover_of(*base.surface, base.geometry, base.matchings);
     std::shared_ptr<const ReSy::Surface> cover;

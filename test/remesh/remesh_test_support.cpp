@@ -69,13 +69,16 @@ Mapped map_quotient(const param_test::Quotient_surface& q, double scale, int n, 
       const ReSy::Point_3d e1 = ReSy::face_frame_direction(q.geometry, f, 0.);
       const ReSy::Point_3d e2 = ReSy::face_frame_direction(q.geometry, f, param_test::pi / 2);
       const ReSy::Point_3d& d = *direction;
-      const double angle = std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
+      const double angle =
+          std::atan2(d[0] * e2[0] + d[1] * e2[1] + d[2] * e2[2], d[0] * e1[0] + d[1] * e1[1] + d[2] * e1[2]);
       values[f] = std::polar(1., n * angle);
     }
-  REQUIRE(ReSy::compute_face_matchings(*m.surface, q.geometry, n, values, m.matchings, &detail) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_face_matchings(*m.surface, q.geometry, n, values, m.matchings, &detail) ==
+          ReSy::Error_code::OK);
   ReSy::Param_options options;
   options.scale = scale;
-  const ReSy::Error_code code = ReSy::compute_seamless_map(*m.surface, q.geometry, m.matchings, options, m.map, &detail);
+  const ReSy::Error_code code =
+      ReSy::compute_seamless_map(*m.surface, q.geometry, m.matchings, options, m.map, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   REQUIRE(m.map.is_seamless());
@@ -92,7 +95,8 @@ Mapped map_field(const std::shared_ptr<const ReSy::Field_surface>& surface, cons
   m.geometry = ReSy::corner_geometry(*m.surface);
   ReSy::Error_detail detail;
   REQUIRE(ReSy::compute_face_matchings(*surface, field, m.matchings, &detail) == ReSy::Error_code::OK);
-  const ReSy::Error_code code = ReSy::compute_seamless_map(*m.surface, m.geometry, m.matchings, options, m.map, &detail);
+  const ReSy::Error_code code =
+      ReSy::compute_seamless_map(*m.surface, m.geometry, m.matchings, options, m.map, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   REQUIRE(m.map.is_seamless());
@@ -128,7 +132,8 @@ ReSy::Polygon_soup extract(const Mapped& m, ReSy::Grid_mesh_report& report)
 {
   ReSy::Polygon_soup out;
   ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, ReSy::Grid_mesh_options(), out, report, &detail);
+  const ReSy::Error_code code =
+      ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, ReSy::Grid_mesh_options(), out, report, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return out;
@@ -256,15 +261,16 @@ Mapped lift_to_cover(const Mapped& base)
         if((copy == 1) != base.map.cut.section.is_reversed(f))
           x = {D[0] * x[0] + D[1] * x[1], D[2] * x[0] + D[3] * x[1]};
         const double a = static_cast<double>(x[0]) / unit, b = static_cast<double>(x[1]) / unit;
-        uv.push_back(base.map.n == 4 ? std::array<double, 2>{a, b} : std::array<double, 2>{a + b / 2., b * std::sqrt(3.) / 2.});
+        uv.push_back(base.map.n == 4 ? std::array<double, 2>{a, b}
+                                     : std::array<double, 2>{a + b / 2., b * std::sqrt(3.) / 2.});
       }
       soup.triangles.push_back(t);
       m.geometry.corners.push_back(corners);
     }
   REQUIRE(ReSy::make_surface(soup, m.surface, ReSy::Surface_requirements::manifold()) == ReSy::Error_code::OK);
   ReSy::Error_detail detail;
-  const ReSy::Error_code code = ReSy::seamless_map_from_corners(*m.surface, base.map.n, base.map.scale,
-                                                                ReSy::Section(m.surface->number_of_faces()), uv, m.map, &detail);
+  const ReSy::Error_code code = ReSy::seamless_map_from_corners(
+      *m.surface, base.map.n, base.map.scale, ReSy::Section(m.surface->number_of_faces()), uv, m.map, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   return m;

@@ -33,7 +33,8 @@ struct Mapped
 
 /// the seamless N-map of a quotient model at `scale` (the test fails if it cannot be made): with the
 /// model's 4-field, or (`direction` given) with the N-field of that constant 3D direction
-Mapped map_quotient(const param_test::Quotient_surface& q, double scale, int n = 4, const ReSy::Point_3d* direction = nullptr);
+Mapped map_quotient(const param_test::Quotient_surface& q, double scale, int n = 4,
+                    const ReSy::Point_3d* direction = nullptr);
 
 /// the smoothest N-field of `soup` and its seamless map (default options: one cell per 8 triangles)
 Mapped map_shape(const ReSy::Triangle_soup& soup, int n, const ReSy::Param_options& options = ReSy::Param_options());

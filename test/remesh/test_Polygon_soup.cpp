@@ -63,7 +63,8 @@ ReSy::Polygon_soup_report described(const ReSy::Polygon_soup& soup)
 
 } // namespace
 
-TEST_CASE("describe_polygon_soup: quad grids have the topology of their identifications, whatever the stored cycles", "[unit][remesh][nonorientable]")
+TEST_CASE("describe_polygon_soup: quad grids have the topology of their identifications, whatever the stored cycles",
+          "[unit][remesh][nonorientable]")
 {
   struct Case
   {
@@ -73,8 +74,9 @@ TEST_CASE("describe_polygon_soup: quad grids have the topology of their identifi
     std::size_t loops;
     const char* name;
   };
-  for(const Case& c : {Case{"torus", 0, ReSy::Tristate::YES, 0, "torus"}, Case{"klein", 0, ReSy::Tristate::NO, 0, "Klein bottle"},
-                       Case{"mobius", 0, ReSy::Tristate::NO, 1, "Moebius band"}, Case{"disk", 1, ReSy::Tristate::YES, 1, "disk"}})
+  for(const Case& c :
+      {Case{"torus", 0, ReSy::Tristate::YES, 0, "torus"}, Case{"klein", 0, ReSy::Tristate::NO, 0, "Klein bottle"},
+       Case{"mobius", 0, ReSy::Tristate::NO, 1, "Moebius band"}, Case{"disk", 1, ReSy::Tristate::YES, 1, "disk"}})
     for(double reversed : {0., 0.4}) {
       INFO(c.kind << ", reversed " << reversed);
       const ReSy::Polygon_soup soup = quad_grid(c.kind, 5, 4, reversed, 7);
@@ -115,8 +117,8 @@ TEST_CASE("describe_polygon_soup: quad grids have the topology of their identifi
 TEST_CASE("describe_polygon_soup: mixed degrees, non-manifold edges, two components", "[unit][remesh]")
 {
   ReSy::Polygon_soup soup;
-  soup.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {2, 0, 0}, {2, 1, 0}, {3, 0.5, 0},
-                 {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+  soup.points = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0},   {0, 1, 0}, {0, 0, 1}, {1, 0, 1},
+                 {2, 0, 0}, {2, 1, 0}, {3, 0.5, 0}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
   soup.polygons = {{0, 1, 2, 3}, {0, 1, 5, 4}, {1, 6, 7, 8, 2}, {9, 10, 11}};
   ReSy::Polygon_soup_report r = described(soup);
   CHECK(r.faces_by_degree == std::vector<std::size_t>{0, 0, 0, 1, 2, 1});
@@ -134,7 +136,8 @@ TEST_CASE("describe_polygon_soup: mixed degrees, non-manifold edges, two compone
   CHECK(ReSy::describe_polygon_soup(soup, r) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
 }
 
-TEST_CASE("star_subdivision: one centre per polygon, one triangle per side, sides keep their direction", "[unit][remesh]")
+TEST_CASE("star_subdivision: one centre per polygon, one triangle per side, sides keep their direction",
+          "[unit][remesh]")
 {
   const ReSy::Polygon_soup soup = quad_grid("klein", 4, 3, 0.5, 3);
   ReSy::Triangle_soup star;
@@ -207,5 +210,6 @@ TEST_CASE("write_polygon_soup: quads stay quads, cycles as stored, atomic, refus
   CHECK(ReSy::write_polygon_soup(ReSy_test::temporary_path(".obj"), bad) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
   bad = soup;
   bad.points[0][1] = std::nan("");
-  CHECK(ReSy::write_polygon_soup(ReSy_test::temporary_path(".off"), bad) == ReSy::Error_code::ERROR_NON_FINITE_COORDINATE);
+  CHECK(ReSy::write_polygon_soup(ReSy_test::temporary_path(".off"), bad) ==
+        ReSy::Error_code::ERROR_NON_FINITE_COORDINATE);
 }

@@ -77,7 +77,8 @@ void check_identities(const nlohmann::json& j, int n)
 
 } // namespace
 
-TEST_CASE("resy remesh: the built-in Klein bottle becomes a quad Klein bottle - JSON, OBJ with quads, picture", "[remesh][tool][nonorientable]")
+TEST_CASE("resy remesh: the built-in Klein bottle becomes a quad Klein bottle - JSON, OBJ with quads, picture",
+          "[remesh][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -89,9 +90,9 @@ TEST_CASE("resy remesh: the built-in Klein bottle becomes a quad Klein bottle - 
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"mesh", "n", "input", "output", "topology_preserved", "faces_by_degree", "expected_faces", "irregular_vertices",
-                         "cones", "hausdorff_distance", "target_edge_length", "seamless", "flipped_triangles", "output_file", "picture",
-                         "seconds"})
+  for(const char* key : {"mesh", "n", "input", "output", "topology_preserved", "faces_by_degree", "expected_faces",
+                         "irregular_vertices", "cones", "hausdorff_distance", "target_edge_length", "seamless",
+                         "flipped_triangles", "output_file", "picture", "seconds"})
     CHECK(j.contains(key));
   CHECK(j["n"] == 4);
   CHECK(j["output"]["classification"] == "Klein bottle");
@@ -124,7 +125,8 @@ TEST_CASE("resy remesh: the built-in Klein bottle becomes a quad Klein bottle - 
   std::remove(png.c_str());
 }
 
-TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6 gives triangles", "[remesh][tool][nonorientable]")
+TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6 gives triangles",
+          "[remesh][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -148,7 +150,8 @@ TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6
   const Run d = run(resy, "remesh " + mesh + " --field " + field + " --no-distance --json");
   REQUIRE(d.exit_code == 0);
   CHECK(nlohmann::json::parse(d.out)["faces_by_degree"] == ja["faces_by_degree"]);
-  CHECK(run(resy, "remesh " + mesh + " --field " + field + " -N 6").exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "remesh " + mesh + " --field " + field + " -N 6").exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   std::remove(field.c_str());
   const Run c = run(resy, "remesh --param " + param + " --no-distance --json");
   REQUIRE(c.exit_code == 0);
@@ -157,7 +160,8 @@ TEST_CASE("resy remesh: --param reads the map of resy param back exactly - N = 6
   CHECK(run(resy, "remesh " + mesh + " --param " + param + " --json").exit_code == 0);
   // triangles from a 6-map (flip-free on this shape at resolution 32)
   REQUIRE(run(resy, "generate klein-figure8 -r 32 -o " + mesh).exit_code == 0);
-  CHECK(run(resy, "remesh " + mesh + " --param " + param).exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "remesh " + mesh + " --param " + param).exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   const Run t = run(resy, "remesh " + mesh + " -N 6 --json");
   INFO(t.err);
   REQUIRE(t.exit_code == 0);
@@ -201,7 +205,8 @@ TEST_CASE("resy remesh: refusals and exit codes - nothing written", "[remesh][to
     CHECK(!std::ifstream(out).good());
   }
   CHECK(run(resy, "remesh --param " + param + " -N 4").exit_code == invalid);
-  CHECK(run(resy, "remesh --param /nonexistent/p.obj").exit_code == exit_code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
+  CHECK(run(resy, "remesh --param /nonexistent/p.obj").exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
   std::remove(out.c_str());
   std::remove(band.c_str());
   std::remove(mesh.c_str());

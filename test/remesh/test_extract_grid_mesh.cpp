@@ -16,8 +16,8 @@ namespace {
 
 void print(const std::string& name, const ReSy::Grid_mesh_report& r)
 {
-  std::cerr << name << ": pieces " << r.pieces << " glued " << r.glued_sides << " V " << r.vertices << " E " << r.edges << " F "
-            << r.faces << " expected " << r.expected_faces_exact << " seams " << r.seam_edges << " chi "
+  std::cerr << name << ": pieces " << r.pieces << " glued " << r.glued_sides << " V " << r.vertices << " E " << r.edges
+            << " F " << r.faces << " expected " << r.expected_faces_exact << " seams " << r.seam_edges << " chi "
             << r.output.topology.euler_characteristic << " " << r.output.topology.classification << " valences";
   for(std::size_t k = 0; k < r.output.interior_valence.size(); ++k)
     if(r.output.interior_valence[k] > 0)
@@ -37,13 +37,15 @@ bool is_box(long quads)
 
 } // namespace
 
-TEST_CASE("extract_grid_mesh: flat Klein bottle 5.3 x 3.7 at h = 1 gives 20 quads on 20 vertices, none irregular", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: flat Klein bottle 5.3 x 3.7 at h = 1 gives 20 quads on 20 vertices, none irregular",
+          "[unit][remesh][nonorientable]")
 {
   for(std::uint32_t seed : {10u, 11u, 12u}) {
     INFO("seed " << seed);
     remesh_test::Counts first;
     for(double reversed : {0., 0.45}) {
-      const remesh_test::Mapped m = remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, reversed, seed), 1.);
+      const remesh_test::Mapped m =
+          remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, reversed, seed), 1.);
       ReSy::Grid_mesh_report r;
       const ReSy::Polygon_soup out = remesh_test::extract(m, r);
       print("klein seed " + std::to_string(seed), r);
@@ -66,14 +68,16 @@ TEST_CASE("extract_grid_mesh: flat Klein bottle 5.3 x 3.7 at h = 1 gives 20 quad
   }
 }
 
-TEST_CASE("extract_grid_mesh: hemicube RP2 gives a box ab + bc + ca with one more vertex and 4 valence-3 cones", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: hemicube RP2 gives a box ab + bc + ca with one more vertex and 4 valence-3 cones",
+          "[unit][remesh][nonorientable]")
 {
   for(double per_side : {2.6, 3.4})
     for(std::uint32_t seed : {0u, 1u, 2u}) {
       remesh_test::Counts first;
       for(double reversed : {0., 0.45}) {
         INFO("target " << per_side << " per side, seed " << seed << ", reversed " << reversed);
-        const remesh_test::Mapped m = remesh_test::map_quotient(param_test::hemicube_rp2(4, 0.35, reversed, seed), per_side / 4);
+        const remesh_test::Mapped m =
+            remesh_test::map_quotient(param_test::hemicube_rp2(4, 0.35, reversed, seed), per_side / 4);
         ReSy::Grid_mesh_report r;
         remesh_test::extract(m, r);
         print("hemicube " + std::to_string(per_side), r);
@@ -97,11 +101,13 @@ TEST_CASE("extract_grid_mesh: hemicube RP2 gives a box ab + bc + ca with one mor
     }
 }
 
-TEST_CASE("extract_grid_mesh: flip-free phase-1 maps give closed pure quad meshes with the Euler identities", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: flip-free phase-1 maps give closed pure quad meshes with the Euler identities",
+          "[unit][remesh][nonorientable]")
 {
   for(const char* name : {"klein-figure8", "torus", "genus"}) {
     INFO(name);
-    const remesh_test::Mapped m = remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape(name, 20), 0.45, 5), 4);
+    const remesh_test::Mapped m =
+        remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape(name, 20), 0.45, 5), 4);
     REQUIRE(m.map.report.flipped_triangles == 0);
     ReSy::Grid_mesh_report r;
     remesh_test::extract(m, r);
@@ -117,7 +123,8 @@ TEST_CASE("extract_grid_mesh: flip-free phase-1 maps give closed pure quad meshe
   }
 }
 
-TEST_CASE("extract_grid_mesh: 6-maps give closed pure triangle meshes with sum(6 - valence) = 6 chi", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: 6-maps give closed pure triangle meshes with sum(6 - valence) = 6 chi",
+          "[unit][remesh][nonorientable]")
 {
   for(const char* name : {"klein-figure8", "torus"}) {
     INFO(name);
@@ -135,7 +142,8 @@ TEST_CASE("extract_grid_mesh: 6-maps give closed pure triangle meshes with sum(6
   }
   // the flat Klein bottle with the 6-field of the x direction: no cone, every vertex of valence 6
   const ReSy::Point_3d x{1., 0., 0.};
-  const remesh_test::Mapped m = remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 1., 6, &x);
+  const remesh_test::Mapped m =
+      remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 1., 6, &x);
   REQUIRE(m.map.report.flipped_triangles == 0);
   ReSy::Grid_mesh_report r;
   remesh_test::extract(m, r);
@@ -146,13 +154,18 @@ TEST_CASE("extract_grid_mesh: 6-maps give closed pure triangle meshes with sum(6
   CHECK(r.output.topology.classification == "Klein bottle");
 }
 
-TEST_CASE("extract_grid_mesh: on the double cover every count is exactly twice - an independent lattice count agrees", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: on the double cover every count is exactly twice - an independent lattice count agrees",
+          "[unit][remesh][nonorientable]")
 {
   std::vector<std::pair<std::string, remesh_test::Mapped>> cases;
   cases.emplace_back("hemicube", remesh_test::map_quotient(param_test::hemicube_rp2(4, 0.35, 0.45, 1), 3.4 / 4));
-  cases.emplace_back("flat klein", remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 11), 1.));
-  cases.emplace_back("klein-figure8", remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("klein-figure8", 20), 0.45, 2), 4));
-  cases.emplace_back("torus", remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("torus", 20), 0.45, 2), 4));
+  cases.emplace_back("flat klein",
+                     remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 11), 1.));
+  cases.emplace_back(
+      "klein-figure8",
+      remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("klein-figure8", 20), 0.45, 2), 4));
+  cases.emplace_back("torus",
+                     remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("torus", 20), 0.45, 2), 4));
   cases.emplace_back("klein-figure8 N=6", remesh_test::flip_free_map_of_shape("klein-figure8", 6, 2, {32, 36, 40}));
   for(const auto& [name, base] : cases) {
     INFO(name);
@@ -201,13 +214,15 @@ remesh_test::Mapped carried(const remesh_test::Mapped& a, const param_test::Scra
       uv[3 * g + l] = a.map.corner_uv[3 * f + k];
     }
   }
-  REQUIRE(ReSy::seamless_map_from_corners(*b.surface, a.map.n, a.map.scale, section, uv, b.map) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::seamless_map_from_corners(*b.surface, a.map.n, a.map.scale, section, uv, b.map) ==
+          ReSy::Error_code::OK);
   return b;
 }
 
 } // namespace
 
-TEST_CASE("extract_grid_mesh: reversing and renumbering the stored triangles changes no count", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: reversing and renumbering the stored triangles changes no count",
+          "[unit][remesh][nonorientable]")
 {
   const ReSy::Triangle_soup soup = param_test::shape("klein-figure8", 20);
   const remesh_test::Mapped a = remesh_test::map_shape(soup, 4);
@@ -275,8 +290,9 @@ Flat_strip flat_strip(int A, int B, int nx, int ny, bool mobius, double shift)
           c[k] = {x, y, 0.};
           // a Moebius band in space for the points (only for display); the geometry is flat
           const double angle = 2 * param_test::pi * x / A, r = 2. + (y - B / 2.) * std::cos(angle / 2);
-          soup.points[tri[k]] = mobius ? ReSy::Point_3d{r * std::cos(angle), r * std::sin(angle), (y - B / 2.) * std::sin(angle / 2)}
-                                       : ReSy::Point_3d{x, y, 0.};
+          soup.points[tri[k]] =
+              mobius ? ReSy::Point_3d{r * std::cos(angle), r * std::sin(angle), (y - B / 2.) * std::sin(angle / 2)}
+                     : ReSy::Point_3d{x, y, 0.};
           s.uv.push_back({x + shift, y + shift});
         }
         soup.triangles.push_back(tri);
@@ -292,7 +308,8 @@ remesh_test::Mapped strip_map(const Flat_strip& s, ReSy::Error_code expected = R
   remesh_test::Mapped m;
   m.surface = s.surface;
   m.geometry = s.geometry;
-  REQUIRE(ReSy::seamless_map_from_corners(*s.surface, 4, 1., ReSy::Section(s.surface->number_of_faces()), s.uv, m.map) == expected);
+  REQUIRE(ReSy::seamless_map_from_corners(*s.surface, 4, 1., ReSy::Section(s.surface->number_of_faces()), s.uv,
+                                          m.map) == expected);
   return m;
 }
 
@@ -309,7 +326,8 @@ long quad_defect(const ReSy::Polygon_soup_report& r)
 
 } // namespace
 
-TEST_CASE("extract_grid_mesh: boundary-aligned maps keep the boundary loops (disk, Moebius band)", "[unit][remesh][nonorientable]")
+TEST_CASE("extract_grid_mesh: boundary-aligned maps keep the boundary loops (disk, Moebius band)",
+          "[unit][remesh][nonorientable]")
 {
   {
     const remesh_test::Mapped m = strip_map(flat_strip(3, 2, 8, 4, false, 0.));
@@ -404,7 +422,8 @@ TEST_CASE("extract_grid_mesh: refusals - never holes or non-manifold output", "[
   }
   {
     // a grid too coarse for the surface: cells that meet themselves are refused
-    const remesh_test::Mapped coarse = remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 0.3);
+    const remesh_test::Mapped coarse =
+        remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 0.3);
     CHECK(refusal(coarse, coarse.map).find("too coarse") != std::string::npos);
   }
   // maps with flipped triangles from the param layer: refused with the count
@@ -427,7 +446,8 @@ TEST_CASE("extract_grid_mesh: a grid beyond the size limit is refused before any
   ReSy::Polygon_soup out;
   ReSy::Grid_mesh_report r;
   ReSy::Error_detail detail;
-  CHECK(ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, options, out, r, &detail) == ReSy::Error_code::ERROR_SIZE_LIMIT);
+  CHECK(ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, options, out, r, &detail) ==
+        ReSy::Error_code::ERROR_SIZE_LIMIT);
   CHECK(detail.message.find("20 cells") != std::string::npos);
   options.max_faces = 20;
   CHECK(ReSy::extract_grid_mesh(*m.surface, m.geometry, m.map, options, out, r, &detail) == ReSy::Error_code::OK);

@@ -33,19 +33,20 @@ remesh_test::Mapped round_trip(const remesh_test::Mapped& m)
   remesh_test::Mapped back;
   REQUIRE(ReSy::make_surface(obj.soup, back.surface, ReSy::Surface_requirements::manifold()) == ReSy::Error_code::OK);
   back.geometry = ReSy::corner_geometry(*back.surface);
-  REQUIRE(ReSy::seamless_map_from_corners(*back.surface, obj.n, obj.scale, obj.section, obj.corner_uv, back.map, &detail) ==
-          ReSy::Error_code::OK);
+  REQUIRE(ReSy::seamless_map_from_corners(*back.surface, obj.n, obj.scale, obj.section, obj.corner_uv, back.map,
+                                          &detail) == ReSy::Error_code::OK);
   return back;
 }
 
 } // namespace
 
-TEST_CASE("read_param_obj: the map of resy param reads back exactly (N = 4 and 6) and extracts the same mesh", "[unit][remesh][nonorientable]")
+TEST_CASE("read_param_obj: the map of resy param reads back exactly (N = 4 and 6) and extracts the same mesh",
+          "[unit][remesh][nonorientable]")
 {
   for(int n : {4, 6}) {
     INFO("N = " << n);
-    const remesh_test::Mapped m =
-      remesh_test::map_shape(ReSy_test::randomly_reversed(param_test::shape("klein-figure8", n == 4 ? 14 : 32), 0.45, 4), n);
+    const remesh_test::Mapped m = remesh_test::map_shape(
+        ReSy_test::randomly_reversed(param_test::shape("klein-figure8", n == 4 ? 14 : 32), 0.45, 4), n);
     const remesh_test::Mapped back = round_trip(m);
     CHECK(back.map.is_seamless());
     CHECK(back.map.corner_numerator == m.map.corner_numerator);
@@ -72,25 +73,31 @@ TEST_CASE("read_param_obj: the map of resy param reads back exactly (N = 4 and 6
   }
 }
 
-TEST_CASE("seamless_map_from_corners: values off the 2^-20 grid or without an exact transition are refused", "[unit][remesh]")
+TEST_CASE("seamless_map_from_corners: values off the 2^-20 grid or without an exact transition are refused",
+          "[unit][remesh]")
 {
   const remesh_test::Mapped m = remesh_test::map_quotient(param_test::flat_klein(8, 6, 5.3, 3.7, 0.5, 0.45, 10), 1.);
   std::vector<std::array<double, 2>> uv = m.map.corner_uv;
   ReSy::Seamless_map map;
   ReSy::Error_detail detail;
-  REQUIRE(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) ==
+          ReSy::Error_code::OK);
   CHECK(map.is_seamless());
   uv[5][0] += 0.1;
-  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("2^-20") != std::string::npos);
   uv = m.map.corner_uv;
   uv[5][0] += 1. / 1024;
-  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("no exact transition") != std::string::npos);
   CHECK(!map.is_seamless());
-  CHECK(ReSy::seamless_map_from_corners(*m.surface, 5, 1., m.map.cut.section, m.map.corner_uv, map) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::seamless_map_from_corners(*m.surface, 5, 1., m.map.cut.section, m.map.corner_uv, map) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   uv.pop_back();
-  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::seamless_map_from_corners(*m.surface, 4, 1., m.map.cut.section, uv, map) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("read_param_obj: malformed files", "[unit][remesh]")
@@ -110,8 +117,8 @@ TEST_CASE("read_param_obj: malformed files", "[unit][remesh]")
   std::size_t line = 0;
   CHECK(read(header + body + "f 1/1 2/2 3/3\n", line) == ReSy::Error_code::OK);
   CHECK(read(body + "f 1/1 2/2 3/3\n", line) == ReSy::Error_code::ERROR_MALFORMED_FILE);
-  CHECK(read("# resy param: seamless integer-grid map, N = 4, scale 1\n# section 01\n" + body + "f 1/1 2/2 3/3\n", line) ==
-        ReSy::Error_code::ERROR_MALFORMED_FILE);
+  CHECK(read("# resy param: seamless integer-grid map, N = 4, scale 1\n# section 01\n" + body + "f 1/1 2/2 3/3\n",
+             line) == ReSy::Error_code::ERROR_MALFORMED_FILE);
   CHECK(read(header + body + "f 1 2 3\n", line) == ReSy::Error_code::ERROR_MALFORMED_FILE);
   CHECK(line == 9);
   CHECK(read(header + body + "f 1/1 2/2 3/3 1/1\n", line) == ReSy::Error_code::ERROR_MALFORMED_FILE);

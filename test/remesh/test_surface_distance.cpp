@@ -44,9 +44,12 @@ TEST_CASE("one_sided_hausdorff_distance: refusals", "[unit][remesh]")
 {
   ReSy::Surface_distance_report r;
   ReSy::Triangle_soup empty;
-  CHECK(ReSy::one_sided_hausdorff_distance(empty, square(1., 0.), ReSy::Surface_distance_options(), r) == ReSy::Error_code::ERROR_EMPTY_MESH);
-  CHECK(ReSy::one_sided_hausdorff_distance(square(1., 0.), empty, ReSy::Surface_distance_options(), r) == ReSy::Error_code::ERROR_EMPTY_MESH);
+  CHECK(ReSy::one_sided_hausdorff_distance(empty, square(1., 0.), ReSy::Surface_distance_options(), r) ==
+        ReSy::Error_code::ERROR_EMPTY_MESH);
+  CHECK(ReSy::one_sided_hausdorff_distance(square(1., 0.), empty, ReSy::Surface_distance_options(), r) ==
+        ReSy::Error_code::ERROR_EMPTY_MESH);
   ReSy::Surface_distance_options options;
   options.spacing = -1.;
-  CHECK(ReSy::one_sided_hausdorff_distance(square(1., 0.), square(1., 0.), options, r) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::one_sided_hausdorff_distance(square(1., 0.), square(1., 0.), options, r) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -30,7 +30,8 @@ TEST_CASE("rasterize_surface: a triangulated square has no holes and no double c
   for(std::uint32_t seed : {0u, 1u}) {
     const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("disk", 23, 17), 0.5, seed);
     ReSy::Surface_frame frame;
-    REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), top_view(soup, 211), frame, 2) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), top_view(soup, 211), frame, 2) ==
+            ReSy::Error_code::OK);
     std::size_t covered = 0;
     for(int y = 0; y < frame.height(); ++y) {
       int first = -1, last = -1, count = 0;
@@ -65,7 +66,8 @@ TEST_CASE("rasterize_surface: the nearest triangle wins, whatever the thread cou
       view.elevation_degrees = 90.;
       view.orthographic = orthographic;
       ReSy::Surface_frame frame;
-      REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), ReSy::fit_camera(soup, 64, 64, view), frame, threads) == ReSy::Error_code::OK);
+      REQUIRE(ReSy::rasterize_surface(*ReSy_test::surface_of(soup), ReSy::fit_camera(soup, 64, 64, view), frame,
+                                      threads) == ReSy::Error_code::OK);
       std::size_t near = 0, far = 0;
       double depth_near = 0.;
       for(std::size_t s = 0; s < frame.keys.size(); ++s) {
@@ -108,7 +110,8 @@ TEST_CASE("fit_camera: every used point projects inside the raster, with the mar
       CHECK(xmax <= 0.96 * 300 + 1e-6);
       CHECK(ymin >= 0.04 * 200 - 1e-6);
       CHECK(ymax <= 0.96 * 200 + 1e-6);
-      const bool tight_x = std::abs(xmax - xmin - 0.92 * 300) < 1e-6, tight_y = std::abs(ymax - ymin - 0.92 * 200) < 1e-6;
+      const bool tight_x = std::abs(xmax - xmin - 0.92 * 300) < 1e-6,
+                 tight_y = std::abs(ymax - ymin - 0.92 * 200) < 1e-6;
       CHECK((tight_x || tight_y));
       // The ray through a point's projection passes through the point.
       const auto& p = soup.points[7];

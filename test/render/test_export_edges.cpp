@@ -32,7 +32,7 @@ TEST_CASE("chain_edges: boundary loops come out as closed chains", "[render]")
     INFO(kind);
     const auto soup = ReSy_test::grid_surface(kind, 20, 6);
     const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
+    const ReSy::Surface& c = *c_surface;
     const auto boundary = ReSy::select_edges(c, ReSy::Section(soup.triangles.size()), ReSy::Edge_class::BOUNDARY);
     const auto chains = ReSy::chain_edges(c, boundary);
     CHECK(chains.size() == loops);
@@ -92,7 +92,8 @@ TEST_CASE("write_edges_obj: polylines name the seam and boundary vertices", "[re
   }
   CHECK(groups == 2);
   CHECK(segments == seams.size() + boundary.size());
-  CHECK(ReSy::write_edges_obj("/nonexistent-directory/x.obj", c, {{"seams", seams}}) == ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
+  CHECK(ReSy::write_edges_obj("/nonexistent-directory/x.obj", c, {{"seams", seams}}) ==
+        ReSy::Error_code::ERROR_CANNOT_WRITE_FILE);
   CHECK(ReSy::write_edges_obj(path, c, {{"bad", {static_cast<std::uint32_t>(c.number_of_edges())}}}) ==
         ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }

@@ -18,7 +18,10 @@ namespace {
 class Constant_directions : public ReSy::Tangent_directions
 {
 public:
-  Constant_directions(int n, double base) : m_n(n), m_base(base) {}
+  Constant_directions(int n, double base)
+    : m_n(n)
+    , m_base(base)
+  {}
   int symmetry() const override { return m_n; }
   bool directions(std::uint32_t, const std::array<double, 3>&, std::vector<ReSy::Point_3d>& out) const override
   {
@@ -57,7 +60,7 @@ TEST_CASE("Surface_tracer: straight lines on a flat mesh, whatever the stored or
   for(std::uint32_t seed : {0u, 3u}) {
     const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("disk", 13, 9), 0.5, seed);
     const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
+    const ReSy::Surface& c = *c_surface;
     const ReSy::Surface_tracer tracer(c);
     // Start in the triangle containing (0.1, 0.2) and walk along a slanted line across many triangles.
     ReSy::Surface_point p;
@@ -150,7 +153,8 @@ TEST_CASE("Surface_tracer: a path crosses manifold edges of a soup and stops at 
   CHECK(distance(tracer.position(r), {1., 0.3, 0.}) < 1e-12);
 }
 
-TEST_CASE("Surface_tracer: paths do not depend on the stored vertex orders, across seams too", "[render][nonorientable]")
+TEST_CASE("Surface_tracer: paths do not depend on the stored vertex orders, across seams too",
+          "[render][nonorientable]")
 {
   for(const std::string name : {"klein-figure8", "boy", "torus"}) {
     ReSy::Triangle_soup soup;
@@ -270,7 +274,8 @@ TEST_CASE("compute_lic: the texture is smeared along the field", "[render]")
   // Looking down with azimuth 0, world x runs down the picture and world y to the right. A line
   // field along world x: neighbours down the picture agree far more than neighbours across.
   std::vector<float> along_x;
-  REQUIRE(ReSy::compute_lic(renderer, Constant_directions(2, 0.), ReSy::Lic_options(), along_x) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::compute_lic(renderer, Constant_directions(2, 0.), ReSy::Lic_options(), along_x) ==
+          ReSy::Error_code::OK);
   CHECK(roughness(along_x, 0, 1) * 3 < roughness(along_x, 1, 0));
   std::vector<float> along_y;
   REQUIRE(ReSy::compute_lic(renderer, Constant_directions(2, std::acos(-1.) / 2), ReSy::Lic_options(), along_y) ==
@@ -285,7 +290,8 @@ TEST_CASE("compute_lic: the texture is smeared along the field", "[render]")
   // Bad options are refused.
   ReSy::Lic_options bad;
   bad.kernel_length = 0.;
-  CHECK(ReSy::compute_lic(renderer, Constant_directions(2, 0.), bad, cross) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_lic(renderer, Constant_directions(2, 0.), bad, cross) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
 TEST_CASE("singularity_markers: colour by sign, size by magnitude, hidden ones not drawn", "[render]")

@@ -23,7 +23,9 @@ ReSy::Triangle_soup sphere(int nu, int nv) { return ReSy_test::outward_uv_sphere
 class Latitude_longitude : public ReSy::Tangent_directions
 {
 public:
-  explicit Latitude_longitude(const ReSy::Triangle_soup& soup) : m_soup(soup) {}
+  explicit Latitude_longitude(const ReSy::Triangle_soup& soup)
+    : m_soup(soup)
+  {}
   int symmetry() const override { return 4; }
   bool directions(std::uint32_t f, const std::array<double, 3>& b, std::vector<ReSy::Point_3d>& out) const override
   {
@@ -68,7 +70,7 @@ TEST_CASE("silhouette_curves: the silhouette of a sphere is its apparent contour
     // Stored orders at random: the silhouette is a property of the geometry alone.
     const auto soup_r = ReSy_test::randomly_reversed(soup, seed ? 0.5 : 0., seed);
     const auto c_surface = ReSy_test::surface_of(soup_r);
-  const ReSy::Surface& c = *c_surface;
+    const ReSy::Surface& c = *c_surface;
     const ReSy::Section section(soup_r.triangles.size());
     ReSy::Surface_renderer renderer(c, section, o);
     REQUIRE(renderer.rasterize() == ReSy::Error_code::OK);
@@ -105,7 +107,7 @@ TEST_CASE("silhouette_curves: on a one-sided surface the silhouette depends on n
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     const auto soup = seed == 0 ? base : ReSy_test::randomly_reversed(base, 0.4, seed);
     const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
+    const ReSy::Surface& c = *c_surface;
     for(const ReSy::Section& section : {ReSy::display_section(c), ReSy::Section(soup.triangles.size())}) {
       REQUIRE(section.number_of_seam_edges(c.connectivity()) > 0);
       ReSy::Surface_renderer renderer(c, section, o);

@@ -35,7 +35,8 @@ bool run(const std::string& arguments, Run& r)
     return false;
   }
   const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((std::string(binary) + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
+  const int status =
+      std::system((std::string(binary) + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   const auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -122,7 +123,7 @@ TEST_CASE("resy render --field: singularity numerators add up to N chi", "[rende
   Run r;
   // Boy's surface is a projective plane: chi = 1, so N = 4 gives a numerator sum of 4.
   if(!run("render --shape boy-bryant-kusner --resolution 16 -o " + png +
-            " --size 160x160 --field smooth -N 4 --singularities --streamlines --json",
+              " --size 160x160 --field smooth -N 4 --singularities --streamlines --json",
           r))
     return;
   REQUIRE(r.exit_code == 0);
@@ -136,7 +137,9 @@ TEST_CASE("resy export: the Moebius band has one boundary polyline", "[render][t
 {
   const std::string obj = ReSy_test::temporary_path(".obj"), ply = ReSy_test::temporary_path(".ply");
   Run r;
-  if(!run("export --shape mobius --resolution 16 --seams " + obj + " --boundary " + obj + " --colored " + ply + " --json", r))
+  if(!run("export --shape mobius --resolution 16 --seams " + obj + " --boundary " + obj + " --colored " + ply +
+              " --json",
+          r))
     return;
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -154,7 +157,8 @@ TEST_CASE("resy export: the Moebius band has one boundary polyline", "[render][t
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT)); // nothing to write
 }
 
-TEST_CASE("resy export --segments: every edge once as a 2-point line, the same vertices", "[render][tool][nonorientable]")
+TEST_CASE("resy export --segments: every edge once as a 2-point line, the same vertices",
+          "[render][tool][nonorientable]")
 {
   // The boundary of a Moebius band is one circle: as segments, every boundary vertex is on exactly
   // two records, there are as many records as boundary edges, and they are the edges of the chain.
@@ -164,7 +168,8 @@ TEST_CASE("resy export --segments: every edge once as a 2-point line, the same v
     return;
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  REQUIRE(run("export --shape mobius --resolution 16 --boundary " + segments + " --seams " + segments + " --segments", r));
+  REQUIRE(
+      run("export --shape mobius --resolution 16 --boundary " + segments + " --seams " + segments + " --segments", r));
   REQUIRE(r.exit_code == 0);
   const Obj_polylines a = read_obj_polylines(chains), b = read_obj_polylines(segments);
   CHECK(a.vertices == b.vertices);

@@ -126,7 +126,7 @@ TEST_CASE("render_surface: the surface covers a plausible share of the picture",
     INFO(kind);
     const auto soup = ReSy_test::grid_surface(kind, 32, 12);
     const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
+    const ReSy::Surface& c = *c_surface;
     ReSy::Render_report report;
     const Image image = render(soup, ReSy::display_section(c), small_options(), &report);
     const Census n = census(image, small_options());
@@ -188,7 +188,7 @@ TEST_CASE("render_surface: one-sided surfaces show both side colours under every
       INFO(kind << " seed " << seed);
       const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface(kind, 32, 12), 0.3, seed);
       const auto c_surface = ReSy_test::surface_of(soup);
-  const ReSy::Surface& c = *c_surface;
+      const ReSy::Surface& c = *c_surface;
       // The display section, and the section as stored (random flips: many seams).
       for(const ReSy::Section& section : {ReSy::display_section(c), ReSy::Section(soup.triangles.size())}) {
         const Census n = census(render(soup, section, o), o);
@@ -248,7 +248,8 @@ TEST_CASE("render_surface: storing every triangle reversed swaps the two side co
   }
 }
 
-TEST_CASE("render_surface: the picture depends only on the chosen copies, not on the stored orders", "[render][nonorientable]")
+TEST_CASE("render_surface: the picture depends only on the chosen copies, not on the stored orders",
+          "[render][nonorientable]")
 {
   // Random flips of the stored orders, compensated by the section, give the same chosen copies.
   const auto soup = ReSy_test::grid_surface("klein", 36, 12);
@@ -373,13 +374,15 @@ TEST_CASE("render_surface: degenerate geometry still gives a picture", "[render]
   line.points = {{0., 0., 0.}, {1., 0., 0.}, {2., 0., 0.}, {3., 0., 0.}};
   line.triangles = {{0, 1, 2}, {1, 2, 3}};
   Image image;
-  CHECK(ReSy::render_surface(*ReSy_test::surface_of(line), ReSy::Section(2), small_options(), image) == ReSy::Error_code::OK);
+  CHECK(ReSy::render_surface(*ReSy_test::surface_of(line), ReSy::Section(2), small_options(), image) ==
+        ReSy::Error_code::OK);
   CHECK(image.width == small_options().width);
   // One point repeated: a zero-size bounding box.
   ReSy::Triangle_soup point;
   point.points = {{1., 1., 1.}, {1., 1., 1.}, {1., 1., 1.}};
   point.triangles = {{0, 1, 2}};
-  CHECK(ReSy::render_surface(*ReSy_test::surface_of(point), ReSy::Section(1), small_options(), image) == ReSy::Error_code::OK);
+  CHECK(ReSy::render_surface(*ReSy_test::surface_of(point), ReSy::Section(1), small_options(), image) ==
+        ReSy::Error_code::OK);
 }
 
 TEST_CASE("render_surface: the same picture at every scale from 1e-200 to 1e200", "[render][robustness][scale]")

@@ -61,7 +61,8 @@ void check_vertex_orders_kept(const Triangle_soup& input, const Triangle_soup& o
 
 } // namespace
 
-TEST_CASE("repair_triangle_soup: vcglib kleine.ply, a Klein bottle whose neck meets the wall in shared edges", "[repair][external]")
+TEST_CASE("repair_triangle_soup: vcglib kleine.ply, a Klein bottle whose neck meets the wall in shared edges",
+          "[repair][external]")
 {
   RESY_REQUIRE_EXTERNAL_MESH(path, "vcglib_kleine_nonmanifold.ply");
   const Triangle_soup input = read_soup(path);

@@ -88,8 +88,8 @@ void check_split_bookkeeping(const Repair_report& r)
   CHECK(r.after.faces == r.before.faces);
   CHECK(static_cast<long>(r.after.vertices) == static_cast<long>(r.before.vertices + r.added_vertices));
   CHECK(r.after.edges == r.before.edges + r.added_edges + r.cut_edges);
-  CHECK(r.after.euler_characteristic ==
-        r.before.euler_characteristic + static_cast<long>(r.added_vertices) - static_cast<long>(r.added_edges + r.cut_edges));
+  CHECK(r.after.euler_characteristic == r.before.euler_characteristic + static_cast<long>(r.added_vertices) -
+                                            static_cast<long>(r.added_edges + r.cut_edges));
 }
 
 /// Two sheets crossing along the x axis from x = 0 to x = n: sheet A in the plane z = 0, sheet B in
@@ -140,7 +140,8 @@ TEST_CASE("repair_triangle_soup: a duplicate triangle stored reversed is dropped
   check_vertex_orders_kept(input, soup, r);
 }
 
-TEST_CASE("repair_triangle_soup: a book of 3 triangles on one edge keeps the flat pair, the third page gets a boundary", "[repair]")
+TEST_CASE("repair_triangle_soup: a book of 3 triangles on one edge keeps the flat pair, the third page gets a boundary",
+          "[repair]")
 {
   // Edge 0-1 along x; pages towards +y (flat with -y) and +z.
   Triangle_soup soup;
@@ -275,8 +276,8 @@ TEST_CASE("repair_triangle_soup: weld first, then judge: a fully unwelded Klein 
   CHECK(r.after.euler_characteristic == 0);
   CHECK(r.after.orientable == Tristate::NO);
   CHECK(r.after.boundary_loops == 0);
-  CHECK(r.topology_change == std::to_string(klein.triangles.size()) + " components: " +
-                               std::to_string(klein.triangles.size()) + " x disk -> Klein bottle");
+  CHECK(r.topology_change == std::to_string(klein.triangles.size()) +
+                                 " components: " + std::to_string(klein.triangles.size()) + " x disk -> Klein bottle");
   check_vertex_orders_kept(input, soup, r);
 }
 
@@ -292,7 +293,8 @@ TEST_CASE("repair_triangle_soup: noisy soups are cleaned and every surviving ver
     const std::size_t faces = soup.triangles.size();
     for(std::size_t f = 0; f < faces; f += 7, ++duplicates) {
       const auto t = soup.triangles[f];
-      soup.triangles.push_back(f % 2 ? ReSy::Triangle_indices{t[2], t[1], t[0]} : ReSy::Triangle_indices{t[1], t[2], t[0]});
+      soup.triangles.push_back(f % 2 ? ReSy::Triangle_indices{t[2], t[1], t[0]}
+                                     : ReSy::Triangle_indices{t[1], t[2], t[0]});
     }
     soup.triangles.push_back({0, 0, 1});
     const auto line = static_cast<std::uint32_t>(soup.points.size());
@@ -359,7 +361,8 @@ TEST_CASE("repair_triangle_soup: random reordering of the input does not change 
   CHECK(expected.after.nonmanifold_edges == 0);
   CHECK(expected.after.nonmanifold_vertices == 0);
   for(std::uint32_t seed = 1; seed <= 8; ++seed) {
-    Triangle_soup shuffled = ReSy_repair_test::shuffled_triangles(seed % 2 ? soup : ReSy_repair_test::shuffled_points(soup, seed), seed);
+    Triangle_soup shuffled =
+        ReSy_repair_test::shuffled_triangles(seed % 2 ? soup : ReSy_repair_test::shuffled_points(soup, seed), seed);
     const Repair_report r = repaired(shuffled);
     CAPTURE(seed);
     CHECK(same_topology(r.after, expected.after));

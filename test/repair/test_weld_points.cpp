@@ -46,7 +46,8 @@ TEST_CASE("weld_points: exact mode merges equal coordinates only, and -0 equals 
 TEST_CASE("weld_points: a tolerance merges points 1e-12 apart, exactly at the distance too", "[repair][weld]")
 {
   // Spacings that are exact in binary: 0.25 apart is within 0.25, 0.25 + 2^-40 is not.
-  const std::vector<Point_3d> points = {{0., 0., 0.}, {0.25, 0., 0.}, {0.5 + std::ldexp(1., -40), 0., 0.}, {3., 0., 1e-12}, {3., 0., 0.}};
+  const std::vector<Point_3d> points = {
+      {0., 0., 0.}, {0.25, 0., 0.}, {0.5 + std::ldexp(1., -40), 0., 0.}, {3., 0., 1e-12}, {3., 0., 0.}};
   std::vector<std::uint32_t> cls, rep;
   ReSy::internal::weld_points(points, 0.25, cls, rep);
   CHECK(cls == std::vector<std::uint32_t>{0, 0, 1, 2, 2});
@@ -97,7 +98,8 @@ TEST_CASE("weld_points: tiny tolerances on a large extent still find the close p
   CHECK(cls == std::vector<std::uint32_t>{0, 1, 1, 2});
 }
 
-TEST_CASE("pair_faces_around_edge: crossing sheets pair 0-2 and 1-3, a book leaves the odd page alone", "[repair][pairing]")
+TEST_CASE("pair_faces_around_edge: crossing sheets pair 0-2 and 1-3, a book leaves the odd page alone",
+          "[repair][pairing]")
 {
   const double pi = std::acos(-1.);
   CHECK(ReSy::internal::pair_faces_around_edge({0., pi / 2, pi, 3 * pi / 2}) == std::vector<int>{2, 3, 0, 1});
@@ -105,7 +107,8 @@ TEST_CASE("pair_faces_around_edge: crossing sheets pair 0-2 and 1-3, a book leav
   CHECK(ReSy::internal::pair_faces_around_edge({pi + pi / 3, 0., pi / 3, pi}) == std::vector<int>{2, 3, 0, 1});
   CHECK(ReSy::internal::pair_faces_around_edge({0., pi / 2, pi}) == std::vector<int>{2, -1, 0});
   // A T-junction: the wall (nearly flat, 163 degrees) stays whole, the stem ends.
-  CHECK(ReSy::internal::pair_faces_around_edge({0., -163.4 * pi / 180, 134.7 * pi / 180}) == std::vector<int>{1, 0, -1});
+  CHECK(ReSy::internal::pair_faces_around_edge({0., -163.4 * pi / 180, 134.7 * pi / 180}) ==
+        std::vector<int>{1, 0, -1});
   CHECK(ReSy::internal::pair_faces_around_edge({0.3, 1.}) == std::vector<int>{1, 0});
   CHECK(ReSy::internal::pair_faces_around_edge({0.3}) == std::vector<int>{-1});
 }

@@ -32,22 +32,22 @@ struct Expected
 const std::vector<Expected>& expected_shapes()
 {
   static const std::vector<Expected> shapes = {
-    {"disk", 2, 1, true, 1, "disk"},
-    {"sphere", 2, 2, true, 0, "sphere"},
-    {"torus", 2, 0, true, 0, "torus"},
-    {"genus", 2, -2, true, 0, "genus-2 surface"},
-    {"genus", 3, -4, true, 0, "genus-3 surface"},
-    {"cylinder", 2, 0, true, 2, "annulus"},
-    {"mobius", 2, 0, false, 1, "Moebius band"},
-    {"klein-figure8", 2, 0, false, 0, "Klein bottle"},
-    {"klein-bottle", 2, 0, false, 0, "Klein bottle"},
-    {"cross-cap", 2, 1, false, 0, "projective plane"},
-    {"roman", 2, 1, false, 0, "projective plane"},
-    {"boy", 2, 1, false, 0, "projective plane"},
-    {"boy-bryant-kusner", 2, 1, false, 0, "projective plane"},
-    {"cross-handle", 2, -1, false, 1, "non-orientable genus 2 with 1 boundary loop"},
-    {"torus-knot", 2, 0, true, 0, "torus"},
-    {"mobius-knot", 2, 0, false, 1, "Moebius band"},
+      {"disk", 2, 1, true, 1, "disk"},
+      {"sphere", 2, 2, true, 0, "sphere"},
+      {"torus", 2, 0, true, 0, "torus"},
+      {"genus", 2, -2, true, 0, "genus-2 surface"},
+      {"genus", 3, -4, true, 0, "genus-3 surface"},
+      {"cylinder", 2, 0, true, 2, "annulus"},
+      {"mobius", 2, 0, false, 1, "Moebius band"},
+      {"klein-figure8", 2, 0, false, 0, "Klein bottle"},
+      {"klein-bottle", 2, 0, false, 0, "Klein bottle"},
+      {"cross-cap", 2, 1, false, 0, "projective plane"},
+      {"roman", 2, 1, false, 0, "projective plane"},
+      {"boy", 2, 1, false, 0, "projective plane"},
+      {"boy-bryant-kusner", 2, 1, false, 0, "projective plane"},
+      {"cross-handle", 2, -1, false, 1, "non-orientable genus 2 with 1 boundary loop"},
+      {"torus-knot", 2, 0, true, 0, "torus"},
+      {"mobius-knot", 2, 0, false, 1, "Moebius band"},
   };
   return shapes;
 }
@@ -62,12 +62,12 @@ struct Mesh_facts
   long edges_with_bad_face_count = 0; // 0 or >= 3 faces
   long boundary_edges = 0;
   long boundary_loops = 0;
-  long bad_links = 0;           // vertex links that are not one cycle or one path
+  long bad_links = 0;             // vertex links that are not one cycle or one path
   long inconsistent_boundary = 0; // link is a path iff the vertex is on a boundary edge
   long components = 0;
   bool orientable = true;
-  long seams_as_stored = 0;     // interior edges traversed the same way by both faces
-  long degenerate_faces = 0;    // exactly collinear corners
+  long seams_as_stored = 0;  // interior edges traversed the same way by both faces
+  long degenerate_faces = 0; // exactly collinear corners
 };
 
 std::uint64_t key(std::uint32_t a, std::uint32_t b)
@@ -142,7 +142,7 @@ Mesh_facts analyse(const ReSy::Triangle_soup& soup)
     for(const auto& t : soup.triangles)
       for(int k = 0; k < 3; ++k)
         link[t[static_cast<std::size_t>(k)]].push_back(
-          {t[static_cast<std::size_t>((k + 1) % 3)], t[static_cast<std::size_t>((k + 2) % 3)]});
+            {t[static_cast<std::size_t>((k + 1) % 3)], t[static_cast<std::size_t>((k + 2) % 3)]});
     for(std::uint32_t v = 0; v < V; ++v) {
       if(link[v].empty())
         continue;
@@ -218,8 +218,7 @@ Mesh_facts analyse(const ReSy::Triangle_soup& soup)
             // g must traverse the edge against f
             flip[g] = (forward(g, k) == f_dir) ? 1 : 0;
             queue.push(g);
-          }
-          else if((forward(g, k) != (flip[g] == 1)) == f_dir)
+          } else if((forward(g, k) != (flip[g] == 1)) == f_dir)
             m.orientable = false;
         }
       }
@@ -279,10 +278,9 @@ double total_area(const ReSy::Triangle_soup& s)
 TEST_CASE("shape_names: lists every canonical surface once", "[unit][shapes]")
 {
   auto names = ReSy::shape_names();
-  const std::vector<std::string> required = {"disk",         "sphere", "torus",        "genus",
-                                             "cylinder",     "mobius", "klein-figure8", "klein-bottle",
-                                             "cross-cap",    "roman",  "boy",          "cross-handle",
-                                             "torus-knot",   "mobius-knot"};
+  const std::vector<std::string> required = {"disk",   "sphere",        "torus",        "genus",      "cylinder",
+                                             "mobius", "klein-figure8", "klein-bottle", "cross-cap",  "roman",
+                                             "boy",    "cross-handle",  "torus-knot",   "mobius-knot"};
   for(const auto& r : required)
     CHECK(std::count(names.begin(), names.end(), r) == 1);
   std::sort(names.begin(), names.end());
@@ -374,11 +372,11 @@ TEST_CASE("generate_shape: no degenerate triangle away from pinch points", "[uni
 TEST_CASE("generate_shape: Shape_info carries the textbook topology", "[unit][shapes]")
 {
   const std::map<std::string, std::pair<bool, int>> immersion_and_pinch = {
-    {"disk", {false, 0}},          {"sphere", {false, 0}},      {"torus", {false, 0}},
-    {"genus", {false, 0}},         {"cylinder", {false, 0}},    {"mobius", {false, 0}},
-    {"klein-figure8", {true, 0}},  {"klein-bottle", {true, 0}}, {"cross-cap", {true, 2}},
-    {"roman", {true, 6}},          {"boy", {true, 0}},          {"boy-bryant-kusner", {true, 0}},
-    {"cross-handle", {true, 0}},   {"torus-knot", {false, 0}},  {"mobius-knot", {false, 0}},
+      {"disk", {false, 0}},         {"sphere", {false, 0}},      {"torus", {false, 0}},
+      {"genus", {false, 0}},        {"cylinder", {false, 0}},    {"mobius", {false, 0}},
+      {"klein-figure8", {true, 0}}, {"klein-bottle", {true, 0}}, {"cross-cap", {true, 2}},
+      {"roman", {true, 6}},         {"boy", {true, 0}},          {"boy-bryant-kusner", {true, 0}},
+      {"cross-handle", {true, 0}},  {"torus-knot", {false, 0}},  {"mobius-knot", {false, 0}},
   };
   for(const auto& e : expected_shapes()) {
     const Generated& g = generated(e.name, 8, e.genus_option);
@@ -514,15 +512,15 @@ TEST_CASE("generate_shape: seams lie only on the orientation-reversing identific
 {
   // The number of grid edges on the reversing gluing line, from the documented grid sizes.
   const std::map<std::string, int (*)(int)> reversing_edges = {
-    {"mobius", [](int n) { return std::max(2, n / 4); }},
-    {"klein-figure8", [](int n) { return n; }},       // the v side of 2n x n
-    {"cross-handle", [](int n) { return n; }},
-    {"klein-bottle", [](int n) { return 2 * n; }},    // the v side of n x 2n
-    {"cross-cap", [](int n) { return n; }},           // half of the 2n-cell equator
-    {"roman", [](int n) { return n; }},
-    {"boy-bryant-kusner", [](int n) { return n; }},
-    {"boy", [](int n) { return 2 * n; }},             // the row v = π glued to v = 0
-    {"mobius-knot", [](int n) { return std::max(2, n / 4); }},
+      {"mobius", [](int n) { return std::max(2, n / 4); }},
+      {"klein-figure8", [](int n) { return n; }}, // the v side of 2n x n
+      {"cross-handle", [](int n) { return n; }},
+      {"klein-bottle", [](int n) { return 2 * n; }}, // the v side of n x 2n
+      {"cross-cap", [](int n) { return n; }},        // half of the 2n-cell equator
+      {"roman", [](int n) { return n; }},
+      {"boy-bryant-kusner", [](int n) { return n; }},
+      {"boy", [](int n) { return 2 * n; }}, // the row v = π glued to v = 0
+      {"mobius-knot", [](int n) { return std::max(2, n / 4); }},
   };
   for(const auto& [name, count] : reversing_edges)
     for(int n : resolutions) {

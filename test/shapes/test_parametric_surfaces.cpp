@@ -122,7 +122,8 @@ TEST_CASE("torus_knot_frame: a periodic orthonormal frame along the knot", "[uni
       // the point lies on the torus, and the tangent is the derivative's direction
       CHECK(std::hypot(std::hypot(f.point[0], f.point[1]) - R, f.point[2]) == Approx(r).margin(1e-14));
       const double h = 1e-6;
-      const auto a = ReSy::torus_knot_frame(p, q, R, r, t - h).point, b = ReSy::torus_knot_frame(p, q, R, r, t + h).point;
+      const auto a = ReSy::torus_knot_frame(p, q, R, r, t - h).point,
+                 b = ReSy::torus_knot_frame(p, q, R, r, t + h).point;
       ReSy::Point_3d d = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
       CHECK(dot(d, f.tangent) / std::sqrt(dot(d, d)) == Approx(1.).margin(1e-8));
     }

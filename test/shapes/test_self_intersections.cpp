@@ -78,7 +78,8 @@ TEST_CASE("count_self_intersections: embedded shapes have none", "[unit][surface
     }
 }
 
-TEST_CASE("count_self_intersections: closed non-orientable shapes meet themselves", "[unit][surface][shapes][nonorientable]")
+TEST_CASE("count_self_intersections: closed non-orientable shapes meet themselves",
+          "[unit][surface][shapes][nonorientable]")
 {
   // A closed non-orientable surface cannot be embedded in R³, so every generator must self-intersect.
   for(const char* name : {"klein-figure8", "klein-bottle", "boy", "boy-bryant-kusner", "roman", "cross-cap"})

@@ -21,7 +21,7 @@ ReSy::Triangle_soup moebius_strip(int n)
   auto t = [&](int i) { return static_cast<std::uint32_t>(i < n ? n + i : 0); };
   for(int i = 0; i < n; ++i) {
     const std::uint32_t b1 = i + 1 < n ? b(i + 1) : static_cast<std::uint32_t>(n); // t_0
-    const std::uint32_t t1 = i + 1 < n ? t(i + 1) : 0u;                              // b_0
+    const std::uint32_t t1 = i + 1 < n ? t(i + 1) : 0u;                            // b_0
     soup.triangles.push_back({b(i), b1, t(i)});
     soup.triangles.push_back({t(i), b1, t1});
   }

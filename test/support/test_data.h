@@ -43,14 +43,14 @@ bool external_data_required();
 
 // Skips the test with a message where the shared meshes are absent, but fails it where they are
 // required (in CI), so that a missing data folder never passes as an empty test.
-#define RESY_REQUIRE_EXTERNAL_MESH(var, name)                                                \
-  const auto var##_opt = ReSy_test::external_mesh(name);                                   \
-  if(!var##_opt) {                                                                         \
-    if(ReSy_test::external_data_required())                                                \
-      FAIL("external mesh " << name << " not found, and RESY_REQUIRE_EXTERNAL_DATA is set"); \
-    WARN("skipped: external mesh " << name << " not found (set RESY_EXTERNAL_DATA)");      \
-    return;                                                                                \
-  }                                                                                        \
+#define RESY_REQUIRE_EXTERNAL_MESH(var, name)                                                                          \
+  const auto var##_opt = ReSy_test::external_mesh(name);                                                               \
+  if(!var##_opt) {                                                                                                     \
+    if(ReSy_test::external_data_required())                                                                            \
+      FAIL("external mesh " << name << " not found, and RESY_REQUIRE_EXTERNAL_DATA is set");                           \
+    WARN("skipped: external mesh " << name << " not found (set RESY_EXTERNAL_DATA)");                                  \
+    return;                                                                                                            \
+  }                                                                                                                    \
   const std::string var = *var##_opt
 
 #endif // RESY_TEST_SUPPORT_TEST_DATA_H

@@ -15,12 +15,14 @@ long cover_euler_characteristic(const ReSy::Cover_connectivity& cover)
   for(std::uint32_t h = 0; h < cover.number_of_halfedges(); ++h)
     unglued += cover.opposite(h) == ReSy::Cover_connectivity::invalid;
   const std::size_t edges = (cover.number_of_halfedges() + unglued) / 2;
-  return static_cast<long>(cover.number_of_vertices()) - static_cast<long>(edges) + static_cast<long>(cover.number_of_faces());
+  return static_cast<long>(cover.number_of_vertices()) - static_cast<long>(edges) +
+         static_cast<long>(cover.number_of_faces());
 }
 
 } // namespace
 
-TEST_CASE("Cover_connectivity: the cover has twice the Euler characteristic and the known lifts", "[unit][nonorientable]")
+TEST_CASE("Cover_connectivity: the cover has twice the Euler characteristic and the known lifts",
+          "[unit][nonorientable]")
 {
   struct Case
   {
@@ -32,9 +34,9 @@ TEST_CASE("Cover_connectivity: the cover has twice the Euler characteristic and 
   };
   std::vector<Case> cases = {{"sphere", ReSy_test::octahedron(), 2, 2, 0},
                              {"torus", ReSy_test::grid_surface("torus", 9, 6), 0, 2, 0},
-                             {"moebius", ReSy_test::moebius_strip(9), 0, 1, 2}, // an annulus
+                             {"moebius", ReSy_test::moebius_strip(9), 0, 1, 2},           // an annulus
                              {"klein", ReSy_test::grid_surface("klein", 10, 6), 0, 1, 0}, // a torus
-                             {"rp2", ReSy_test::projective_plane_6(), 1, 1, 0}}; // a sphere
+                             {"rp2", ReSy_test::projective_plane_6(), 1, 1, 0}};          // a sphere
   for(const auto& c : cases)
     for(double fraction : {0., 0.4}) {
       INFO(c.name << " with " << fraction << " reversed");
@@ -48,7 +50,8 @@ TEST_CASE("Cover_connectivity: the cover has twice the Euler characteristic and 
     }
 }
 
-TEST_CASE("Cover_connectivity: gluing is consistent and the deck involution is fixed-point free", "[unit][nonorientable]")
+TEST_CASE("Cover_connectivity: gluing is consistent and the deck involution is fixed-point free",
+          "[unit][nonorientable]")
 {
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 8, 6), 0.5, 3);
   const ReSy::Soup_connectivity base(soup);

@@ -56,7 +56,8 @@ Made make(const ReSy::Triangle_soup& soup)
 
 } // namespace
 
-TEST_CASE("Orientation_double_cover: the cover is a valid CGAL mesh with chi(cover) = 2 chi(S)", "[unit][nonorientable]")
+TEST_CASE("Orientation_double_cover: the cover is a valid CGAL mesh with chi(cover) = 2 chi(S)",
+          "[unit][nonorientable]")
 {
   struct Case
   {
@@ -89,7 +90,8 @@ TEST_CASE("Orientation_double_cover: the cover is a valid CGAL mesh with chi(cov
     }
 }
 
-TEST_CASE("Orientation_double_cover: property maps, lifts and the deck involution agree with the base", "[unit][nonorientable]")
+TEST_CASE("Orientation_double_cover: property maps, lifts and the deck involution agree with the base",
+          "[unit][nonorientable]")
 {
   const auto soup = ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 8, 6), 0.5, 9);
   const auto cover = make(soup);
@@ -104,9 +106,11 @@ TEST_CASE("Orientation_double_cover: property maps, lifts and the deck involutio
     for(auto h : CGAL::halfedges_around_face(m.halfedge(f), m))
       cycle.push_back(get(base_vertex, m.target(h)));
     const auto& t = soup.triangles[b];
-    const bool forward = (cycle == std::vector<std::uint32_t>{t[1], t[2], t[0]}) || (cycle == std::vector<std::uint32_t>{t[0], t[1], t[2]}) ||
+    const bool forward = (cycle == std::vector<std::uint32_t>{t[1], t[2], t[0]}) ||
+                         (cycle == std::vector<std::uint32_t>{t[0], t[1], t[2]}) ||
                          (cycle == std::vector<std::uint32_t>{t[2], t[0], t[1]});
-    const bool backward = (cycle == std::vector<std::uint32_t>{t[0], t[2], t[1]}) || (cycle == std::vector<std::uint32_t>{t[2], t[1], t[0]}) ||
+    const bool backward = (cycle == std::vector<std::uint32_t>{t[0], t[2], t[1]}) ||
+                          (cycle == std::vector<std::uint32_t>{t[2], t[1], t[0]}) ||
                           (cycle == std::vector<std::uint32_t>{t[1], t[0], t[2]});
     CHECK(forward != backward);
     CHECK(get(reversed, f) == backward);
@@ -155,7 +159,8 @@ TEST_CASE("Orientation_double_cover: the one-ring of a base vertex is consistent
   }
 }
 
-TEST_CASE("Orientation_double_cover: seam editing moves the seam by the region boundary, not the cover", "[unit][nonorientable]")
+TEST_CASE("Orientation_double_cover: seam editing moves the seam by the region boundary, not the cover",
+          "[unit][nonorientable]")
 {
   const auto soup = ReSy_test::grid_surface("klein", 10, 6);
   const auto cover = make(soup);

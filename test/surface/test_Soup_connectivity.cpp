@@ -25,7 +25,9 @@ TEST_CASE("Soup_connectivity: edges, sides and seams as stored match a map built
       }
     REQUIRE(c.number_of_edges() == sides.size());
     // chi of the Klein bottle grid: V - E + F = 0.
-    CHECK(static_cast<long>(soup.points.size()) - static_cast<long>(c.number_of_edges()) + static_cast<long>(soup.triangles.size()) == 0);
+    CHECK(static_cast<long>(soup.points.size()) - static_cast<long>(c.number_of_edges()) +
+              static_cast<long>(soup.triangles.size()) ==
+          0);
     for(std::uint32_t e = 0; e < c.number_of_edges(); ++e) {
       const auto ends = c.edge_vertices(e);
       CHECK(ends.first < ends.second);
@@ -58,8 +60,8 @@ TEST_CASE("Soup_connectivity: boundary, non-manifold edges, repeated vertices an
     boundary += c.is_boundary_edge(e);
     nonmanifold += !c.is_manifold_edge(e);
   }
-  CHECK(nonmanifold == 1);          // (0, 1) has three triangles
-  CHECK(boundary == 6 + 3);         // the book's six outer edges and the lone triangle's three
+  CHECK(nonmanifold == 1);  // (0, 1) has three triangles
+  CHECK(boundary == 6 + 3); // the book's six outer edges and the lone triangle's three
   CHECK(c.is_degenerate_indexing(4));
   CHECK(c.face_component(4) == ReSy::Soup_connectivity::invalid);
   CHECK(c.edge_of_side(12) == ReSy::Soup_connectivity::invalid);

@@ -116,7 +116,8 @@ TEST_CASE("make_surface: validates indices and coordinates, and the rest only wh
   CHECK(surface->number_of_faces() == 0);
 }
 
-TEST_CASE("Surface: corner lifts, the face across a side and the deck involution agree with the soup", "[unit][surface][nonorientable]")
+TEST_CASE("Surface: corner lifts, the face across a side and the deck involution agree with the soup",
+          "[unit][surface][nonorientable]")
 {
   for(const auto& s : surfaces())
     for(std::uint32_t seed : {0u, 1u, 2u}) {
@@ -156,7 +157,8 @@ TEST_CASE("Surface: corner lifts, the face across a side and the deck involution
         // d runs between the same base vertices in the other copy layer, on the other side of the edge.
         CHECK(ReSy::Cover_connectivity::base_face(d) != ReSy::Cover_connectivity::base_face(h));
         CHECK(ReSy::Cover_connectivity::is_reversed(d) !=
-              (ReSy::Cover_connectivity::is_reversed(h) != surface->across(ReSy::Cover_connectivity::base_side(h)).seam_as_stored));
+              (ReSy::Cover_connectivity::is_reversed(h) !=
+               surface->across(ReSy::Cover_connectivity::base_side(h)).seam_as_stored));
       }
       for(std::uint32_t v = 0; v < soup.points.size(); ++v) {
         CHECK(surface->number_of_fans(v) == 1);
@@ -228,8 +230,10 @@ TEST_CASE("Surface: the same cover under random renumbering of vertices and face
     }
     const auto surface = make(renumbered);
     CHECK(surface->cover_connectivity().number_of_vertices() == reference->cover_connectivity().number_of_vertices());
-    CHECK(surface->cover_connectivity().number_of_components() == reference->cover_connectivity().number_of_components());
-    CHECK(surface->cover_connectivity().number_of_boundary_loops() == reference->cover_connectivity().number_of_boundary_loops());
+    CHECK(surface->cover_connectivity().number_of_components() ==
+          reference->cover_connectivity().number_of_components());
+    CHECK(surface->cover_connectivity().number_of_boundary_loops() ==
+          reference->cover_connectivity().number_of_boundary_loops());
     CHECK(surface->number_of_edges() == reference->number_of_edges());
     for(std::size_t v = 0; v < s.soup.points.size(); ++v)
       CHECK(surface->number_of_fans(vertex_map[v]) == reference->number_of_fans(static_cast<std::uint32_t>(v)));
@@ -237,7 +241,8 @@ TEST_CASE("Surface: the same cover under random renumbering of vertices and face
   }
 }
 
-TEST_CASE("Surface: normalized points are an exact power-of-two scaling with the largest extent between 1 and 2", "[unit][surface]")
+TEST_CASE("Surface: normalized points are an exact power-of-two scaling with the largest extent between 1 and 2",
+          "[unit][surface]")
 {
   const auto base = ReSy_test::grid_surface("klein", 6, 4);
   for(double factor : {1e-150, 1e-60, 3e-7, 1., 5.5, 1e39, 1e60, 1e150}) {
@@ -270,7 +275,8 @@ TEST_CASE("Surface: the cover mesh has two faces per triangle and none for a rep
   const auto& cover = surface->double_cover();
   CHECK(cover.cover().is_valid(false));
   CHECK(cover.cover().number_of_faces() == 2 * F);
-  const long chi = static_cast<long>(cover.cover().number_of_vertices()) - static_cast<long>(cover.cover().number_of_edges()) +
+  const long chi = static_cast<long>(cover.cover().number_of_vertices()) -
+                   static_cast<long>(cover.cover().number_of_edges()) +
                    static_cast<long>(cover.cover().number_of_faces());
   CHECK(chi == 0); // a torus covers the Klein bottle
   CHECK(cover.cover().is_removed(cover.lift(static_cast<std::uint32_t>(F), false)));

@@ -25,20 +25,21 @@ std::vector<Expected> known_surfaces()
 {
   using namespace ReSy_test;
   return {
-    {"octahedron", octahedron(), 2, Tristate::YES, 0, "sphere"},
-    {"torus grid", grid_surface("torus", 12, 7), 0, Tristate::YES, 0, "torus"},
-    {"disk grid", grid_surface("disk", 5, 4), 1, Tristate::YES, 1, "disk"},
-    {"cylinder grid", grid_surface("cylinder", 9, 3), 0, Tristate::YES, 2, "annulus"},
-    {"moebius strip", moebius_strip(11), 0, Tristate::NO, 1, "Moebius band"},
-    {"moebius grid", grid_surface("mobius", 10, 3), 0, Tristate::NO, 1, "Moebius band"},
-    {"klein grid", grid_surface("klein", 12, 8), 0, Tristate::NO, 0, "Klein bottle"},
-    {"6-vertex RP2", projective_plane_6(), 1, Tristate::NO, 0, "projective plane"},
+      {"octahedron", octahedron(), 2, Tristate::YES, 0, "sphere"},
+      {"torus grid", grid_surface("torus", 12, 7), 0, Tristate::YES, 0, "torus"},
+      {"disk grid", grid_surface("disk", 5, 4), 1, Tristate::YES, 1, "disk"},
+      {"cylinder grid", grid_surface("cylinder", 9, 3), 0, Tristate::YES, 2, "annulus"},
+      {"moebius strip", moebius_strip(11), 0, Tristate::NO, 1, "Moebius band"},
+      {"moebius grid", grid_surface("mobius", 10, 3), 0, Tristate::NO, 1, "Moebius band"},
+      {"klein grid", grid_surface("klein", 12, 8), 0, Tristate::NO, 0, "Klein bottle"},
+      {"6-vertex RP2", projective_plane_6(), 1, Tristate::NO, 0, "projective plane"},
   };
 }
 
 } // namespace
 
-TEST_CASE("compute_topology_report: Euler characteristic, orientability and classification of known surfaces", "[unit][nonorientable]")
+TEST_CASE("compute_topology_report: Euler characteristic, orientability and classification of known surfaces",
+          "[unit][nonorientable]")
 {
   for(const auto& s : known_surfaces()) {
     INFO(s.name);
@@ -58,7 +59,8 @@ TEST_CASE("compute_topology_report: Euler characteristic, orientability and clas
   }
 }
 
-TEST_CASE("compute_topology_report: unchanged when a random 30-50% of faces are stored reversed", "[unit][nonorientable]")
+TEST_CASE("compute_topology_report: unchanged when a random 30-50% of faces are stored reversed",
+          "[unit][nonorientable]")
 {
   for(const auto& s : known_surfaces()) {
     const auto reference = ReSy::compute_topology_report(s.soup);

@@ -43,13 +43,14 @@ void check_generic_cover()
     std::map<typename Mesh::Face_index, std::size_t> base_face;
     std::map<typename Mesh::Face_index, bool> reversed;
     std::map<typename Mesh::Vertex_index, std::size_t> base_vertex;
-    const auto code = ReSy::build_orientation_double_cover(points, soup.triangles, cover, boost::make_assoc_property_map(base_face),
-                                                           boost::make_assoc_property_map(reversed),
-                                                           boost::make_assoc_property_map(base_vertex));
+    const auto code = ReSy::build_orientation_double_cover(
+        points, soup.triangles, cover, boost::make_assoc_property_map(base_face),
+        boost::make_assoc_property_map(reversed), boost::make_assoc_property_map(base_vertex));
     REQUIRE(code == ReSy::Error_code::OK);
     CHECK(cover.is_valid(false));
     CHECK(static_cast<long>(cover.number_of_vertices()) - static_cast<long>(cover.number_of_edges()) +
-            static_cast<long>(cover.number_of_faces()) == 2 * c.chi);
+              static_cast<long>(cover.number_of_faces()) ==
+          2 * c.chi);
     CHECK(base_face.size() == 2 * soup.triangles.size());
     std::vector<int> copies(soup.triangles.size(), 0);
     for(auto f : cover.faces()) {
@@ -97,20 +98,24 @@ TEST_CASE("build_orientation_double_cover: generic facade on Surface_mesh with t
 TEST_CASE("build_orientation_double_cover: bad input gives an error and an empty mesh", "[unit]")
 {
   using Mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
-  const std::vector<CGAL::Simple_cartesian<double>::Point_3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
+  const std::vector<CGAL::Simple_cartesian<double>::Point_3> points = {
+      {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
   Mesh cover;
   auto base_face = cover.add_property_map<Mesh::Face_index, std::size_t>("f:b").first;
   auto reversed = cover.add_property_map<Mesh::Face_index, bool>("f:r").first;
   auto base_vertex = cover.add_property_map<Mesh::Vertex_index, std::size_t>("v:b").first;
   const std::vector<std::vector<int>> book = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  CHECK(ReSy::build_orientation_double_cover(points, book, cover, base_face, reversed, base_vertex) == ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
+  CHECK(ReSy::build_orientation_double_cover(points, book, cover, base_face, reversed, base_vertex) ==
+        ReSy::Error_code::ERROR_NON_MANIFOLD_EDGE);
   CHECK(cover.number_of_faces() == 0);
   const std::vector<std::vector<int>> out_of_range = {{0, 1, 9}};
-  CHECK(ReSy::build_orientation_double_cover(points, out_of_range, cover, base_face, reversed, base_vertex) == ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
+  CHECK(ReSy::build_orientation_double_cover(points, out_of_range, cover, base_face, reversed, base_vertex) ==
+        ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE);
   ReSy::Error_detail detail;
   const std::vector<std::vector<int>> segment = {{0, 1}};
   CHECK(ReSy::build_orientation_double_cover(points, segment, cover, base_face, reversed, base_vertex,
-                                             ReSy::parameters::error_detail(detail)) == ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
+                                             ReSy::parameters::error_detail(detail)) ==
+        ReSy::Error_code::ERROR_DEGENERATE_POLYGON);
   CHECK(detail.message == "polygon 0 has 2 vertices");
   const std::vector<std::vector<int>> repeated = {{0, 1, 2, 1}};
   CHECK(ReSy::build_orientation_double_cover(points, repeated, cover, base_face, reversed, base_vertex) ==
@@ -118,8 +123,9 @@ TEST_CASE("build_orientation_double_cover: bad input gives an error and an empty
   CHECK(cover.number_of_faces() == 0);
 }
 
-TEST_CASE("build_orientation_double_cover: polygons are split as ReSy's readers split them, points come through a point map",
-          "[unit][nonorientable]")
+TEST_CASE(
+    "build_orientation_double_cover: polygons are split as ReSy's readers split them, points come through a point map",
+    "[unit][nonorientable]")
 {
   using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
@@ -142,18 +148,21 @@ TEST_CASE("build_orientation_double_cover: polygons are split as ReSy's readers 
   std::map<Mesh::Face_index, std::size_t> base_face;
   std::map<Mesh::Face_index, bool> reversed;
   std::map<Mesh::Vertex_index, std::size_t> base_vertex;
-  REQUIRE(ReSy::build_orientation_double_cover(points, quads, cover, boost::make_assoc_property_map(base_face),
-                                               boost::make_assoc_property_map(reversed), boost::make_assoc_property_map(base_vertex),
-                                               ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
+  REQUIRE(ReSy::build_orientation_double_cover(
+              points, quads, cover, boost::make_assoc_property_map(base_face), boost::make_assoc_property_map(reversed),
+              boost::make_assoc_property_map(base_vertex),
+              ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
           ReSy::Error_code::OK);
   // an annulus: the double cover of the band, two faces per triangle, two triangles per quad
   CHECK(cover.number_of_faces() == 4 * quads.size());
   CHECK(static_cast<long>(cover.number_of_vertices()) - static_cast<long>(cover.number_of_edges()) +
-          static_cast<long>(cover.number_of_faces()) == 0);
+            static_cast<long>(cover.number_of_faces()) ==
+        0);
   std::vector<std::array<std::size_t, 3>> triangles;
   std::vector<std::size_t> polygon_of;
-  REQUIRE(ReSy::triangulate_polygons(points, quads, triangles, polygon_of,
-                                     ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
+  REQUIRE(ReSy::triangulate_polygons(
+              points, quads, triangles, polygon_of,
+              ReSy::parameters::point_map(CGAL::First_of_pair_property_map<std::pair<Epick::Point_3, int>>())) ==
           ReSy::Error_code::OK);
   for(const auto f : cover.faces()) {
     // every cover vertex of the face sits on a vertex of its base triangle, at its point

@@ -36,7 +36,8 @@ ReSy::Topology_report glued_topology(const ReSy::Triangle_soup& cut, const std::
   CHECK(glued.points.size() == expected_points);
   CHECK(glued.triangles.size() == cut.triangles.size());
   for(std::size_t i = 0; i < cut.points.size(); ++i)
-    CHECK(glued.points[point_of[i]] == cut.points[std::find(point_of.begin(), point_of.end(), point_of[i]) - point_of.begin()]);
+    CHECK(glued.points[point_of[i]] ==
+          cut.points[std::find(point_of.begin(), point_of.end(), point_of[i]) - point_of.begin()]);
   return ReSy::compute_topology_report(*ReSy_test::surface_of(glued));
 }
 
@@ -112,6 +113,7 @@ TEST_CASE("glue_triangle_soup: gluings that are not pairs of boundary edges are 
   // One square closed into a cylinder collapses its diagonal onto its side: refused too (merging
   // two vertices of a triangle always merges two of its edges).
   const ReSy::Triangle_soup square = ReSy_test::grid_surface("disk", 1, 1);
-  CHECK(ReSy::glue_triangle_soup(square, {gluing(0, 1, 2, 3)}, glued, point_of, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::glue_triangle_soup(square, {gluing(0, 1, 2, 3)}, glued, point_of, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("merges edges it does not name") != std::string::npos);
 }

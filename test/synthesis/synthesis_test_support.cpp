@@ -24,7 +24,8 @@ ReSy::Triangle_soup shape(const std::string& name, int resolution)
 
 namespace {
 
-Mapped map_of(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field, std::size_t target_faces)
+Mapped map_of(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field,
+              std::size_t target_faces)
 {
   Mapped m;
   m.surface = surface;
@@ -34,7 +35,7 @@ Mapped map_of(const std::shared_ptr<const ReSy::Field_surface>& surface, const R
   ReSy::Param_options options;
   options.target_faces = target_faces;
   const ReSy::Error_code code =
-    ReSy::compute_seamless_map(m.base(), ReSy::corner_geometry(m.base()), matchings, options, m.map, &detail);
+      ReSy::compute_seamless_map(m.base(), ReSy::corner_geometry(m.base()), matchings, options, m.map, &detail);
   INFO(detail.message);
   REQUIRE(code == ReSy::Error_code::OK);
   REQUIRE(m.map.is_seamless());
@@ -61,14 +62,15 @@ Mapped mapped(const std::shared_ptr<const ReSy::Field_surface>& surface, const R
   return map_of(surface, field, 0);
 }
 
-ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface)
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field,
+                                   const std::shared_ptr<const ReSy::Field_surface>& surface)
 {
   ReSy::Reflection_field out(surface, field.symmetry());
   for(std::uint32_t v = 0; v < field.number_of_vertices(); ++v)
     if(field.surface().is_used_vertex(v)) {
       const auto d = field.surface().vertex_direction(v, field.first_direction_angle(v));
       out.set_representative(v, std::abs(field.representative(v)) *
-                                   ReSy::power_of_angle(surface->vertex_angle_of_direction(v, d), field.symmetry()));
+                                    ReSy::power_of_angle(surface->vertex_angle_of_direction(v, d), field.symmetry()));
     }
   return out;
 }
@@ -80,7 +82,9 @@ ReSy::Image random_image(int width, int height, std::uint32_t seed)
   ReSy::Image image(width, height);
   for(int y = 0; y < height; ++y)
     for(int x = 0; x < width; ++x)
-      image.set(x, y, {static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)), 255});
+      image.set(x, y,
+                {static_cast<std::uint8_t>(byte(rng)), static_cast<std::uint8_t>(byte(rng)),
+                 static_cast<std::uint8_t>(byte(rng)), 255});
   return image;
 }
 

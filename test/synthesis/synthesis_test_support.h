@@ -32,7 +32,8 @@ Mapped mapped(const ReSy::Triangle_soup& soup, int n, std::size_t target_faces =
 /// the map of a given field
 Mapped mapped(const std::shared_ptr<const ReSy::Field_surface>& surface, const ReSy::Reflection_field& field);
 /// `field` carried to `surface` (the same soup with other stored orders) by the 3D direction of its first member
-ReSy::Reflection_field transferred(const ReSy::Reflection_field& field, const std::shared_ptr<const ReSy::Field_surface>& surface);
+ReSy::Reflection_field transferred(const ReSy::Reflection_field& field,
+                                   const std::shared_ptr<const ReSy::Field_surface>& surface);
 
 /// an image of random bytes (no symmetry at all)
 ReSy::Image random_image(int width, int height, std::uint32_t seed);

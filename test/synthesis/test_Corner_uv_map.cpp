@@ -31,7 +31,8 @@ void spit(const std::string& path, const std::string& text)
 
 } // namespace
 
-TEST_CASE("check_corner_uv_map: a seamless map has a transition on every edge - reflecting exactly on the seam", "[unit][synthesis][nonorientable]")
+TEST_CASE("check_corner_uv_map: a seamless map has a transition on every edge - reflecting exactly on the seam",
+          "[unit][synthesis][nonorientable]")
 {
   for(int n : {4, 6}) {
     INFO("N = " << n);
@@ -104,7 +105,8 @@ TEST_CASE("read_param_obj: the file of write_param_obj reads back exactly", "[un
   }
 }
 
-TEST_CASE("read_param_obj: anything write_param_obj does not write is refused with the line", "[unit][synthesis][robustness]")
+TEST_CASE("read_param_obj: anything write_param_obj does not write is refused with the line",
+          "[unit][synthesis][robustness]")
 {
   const auto m = mapped(shape("klein-figure8", 8), 4);
   const std::string good = ReSy_test::temporary_path(".obj");
@@ -118,16 +120,21 @@ TEST_CASE("read_param_obj: anything write_param_obj does not write is refused wi
   const std::size_t vt = text.find("\nvt ") + 1;
   const std::size_t f = text.find("\nf ") + 1;
   std::vector<Case> cases = {
-    {"no header", text.substr(text.find('\n') + 1), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"empty", "", ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a vt that is no lattice value", text.substr(0, vt) + "vt 0.1 0.3\n" + text.substr(vt), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a vt that is not a number", text.substr(0, vt) + "vt zero 1\n" + text.substr(vt), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a non-finite coordinate", text.substr(0, vt) + "v nan 0 0\n" + text.substr(vt), ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
-    {"a vertex index out of range", text.substr(0, f) + "f 99999/1 1/2 2/3\n" + text.substr(f), ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"a corner without texture index", text.substr(0, f) + "f 1 2 3\n" + text.substr(f), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a quad", text.substr(0, f) + "f 1/1 2/2 3/3 4/4\n" + text.substr(f), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a truncated file", text.substr(0, text.size() / 2), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"a foreign record", text + "o object\n", ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"no header", text.substr(text.find('\n') + 1), ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"empty", "", ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a vt that is no lattice value", text.substr(0, vt) + "vt 0.1 0.3\n" + text.substr(vt),
+       ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a vt that is not a number", text.substr(0, vt) + "vt zero 1\n" + text.substr(vt),
+       ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a non-finite coordinate", text.substr(0, vt) + "v nan 0 0\n" + text.substr(vt),
+       ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
+      {"a vertex index out of range", text.substr(0, f) + "f 99999/1 1/2 2/3\n" + text.substr(f),
+       ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"a corner without texture index", text.substr(0, f) + "f 1 2 3\n" + text.substr(f),
+       ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a quad", text.substr(0, f) + "f 1/1 2/2 3/3 4/4\n" + text.substr(f), ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a truncated file", text.substr(0, text.size() / 2), ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"a foreign record", text + "o object\n", ReSy::Error_code::ERROR_MALFORMED_FILE},
   };
   for(const Case& c : cases) {
     INFO(c.name);
@@ -149,7 +156,8 @@ TEST_CASE("read_param_obj: anything write_param_obj does not write is refused wi
   std::remove(good.c_str());
 }
 
-TEST_CASE("Corner_uv_map: reduced face coordinates differ from the exact ones by one lattice vector", "[unit][synthesis]")
+TEST_CASE("Corner_uv_map: reduced face coordinates differ from the exact ones by one lattice vector",
+          "[unit][synthesis]")
 {
   const auto m = mapped(shape("torus", 10), 4);
   for(std::uint32_t f = 0; f < m.base().number_of_faces(); ++f) {

@@ -46,7 +46,8 @@ double color_difference(const std::array<double, 3>& a, const std::array<double,
   return std::max({std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1]), std::fabs(a[2] - b[2])});
 }
 
-/// the largest |T(gx) − T(x)| (colour) and |h(gx) − s h(x)| (s = det for pseudo-scalars) over the group and random points
+/// the largest |T(gx) − T(x)| (colour) and |h(gx) − s h(x)| (s = det for pseudo-scalars) over the group and random
+/// points
 std::pair<double, double> worst_violation(const ReSy::Lattice_pattern& p, std::uint32_t seed)
 {
   std::mt19937 rng(seed);
@@ -65,10 +66,10 @@ std::pair<double, double> worst_violation(const ReSy::Lattice_pattern& p, std::u
   return {color, height};
 }
 
-
 } // namespace
 
-TEST_CASE("make_pattern: built-in patterns are invariant under p4m and p6m - pseudo-scalars change sign with det", "[unit][synthesis]")
+TEST_CASE("make_pattern: built-in patterns are invariant under p4m and p6m - pseudo-scalars change sign with det",
+          "[unit][synthesis]")
 {
   for(int n : {4, 6})
     for(const char* name : {"grid", "checker", "hex", "weave", "pseudo"}) {
@@ -93,7 +94,9 @@ TEST_CASE("make_pattern: built-in patterns are invariant under p4m and p6m - pse
     }
 }
 
-TEST_CASE("make_pattern: a pseudo-scalar read as an invariant height would jump - the sign law is what makes it continuous", "[unit][synthesis]")
+TEST_CASE(
+    "make_pattern: a pseudo-scalar read as an invariant height would jump - the sign law is what makes it continuous",
+    "[unit][synthesis]")
 {
   ReSy::Lattice_pattern p;
   REQUIRE(ReSy::make_pattern("pseudo", 4, ReSy::Pattern_options(), p) == ReSy::Error_code::OK);
@@ -106,22 +109,26 @@ TEST_CASE("make_pattern: a pseudo-scalar read as an invariant height would jump 
   CHECK(jump > 0.5);
 }
 
-TEST_CASE("make_pattern: unknown names - hexagons on a 4-map and bad options are refused", "[unit][synthesis][robustness]")
+TEST_CASE("make_pattern: unknown names - hexagons on a 4-map and bad options are refused",
+          "[unit][synthesis][robustness]")
 {
   ReSy::Lattice_pattern p;
   ReSy::Error_detail detail;
-  CHECK(ReSy::make_pattern("hex", 4, ReSy::Pattern_options(), p, nullptr, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::make_pattern("hex", 4, ReSy::Pattern_options(), p, nullptr, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("4-fold") != std::string::npos);
   CHECK(ReSy::make_pattern("plaid", 4, ReSy::Pattern_options(), p) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(ReSy::make_pattern("grid", 3, ReSy::Pattern_options(), p) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   ReSy::Pattern_options bad;
   bad.line_width = 0.;
   CHECK(ReSy::make_pattern("grid", 4, bad, p) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
-  CHECK(ReSy::make_pattern("image:/nonexistent/tile.png", 4, ReSy::Pattern_options(), p) == ReSy::Error_code::ERROR_CANNOT_OPEN_FILE);
+  CHECK(ReSy::make_pattern("image:/nonexistent/tile.png", 4, ReSy::Pattern_options(), p) ==
+        ReSy::Error_code::ERROR_CANNOT_OPEN_FILE);
   CHECK(ReSy::pattern_names(4).size() + 1 == ReSy::pattern_names(6).size());
 }
 
-TEST_CASE("make_tile_pattern: a tile without symmetry is averaged over the group into an invariant one", "[unit][synthesis]")
+TEST_CASE("make_tile_pattern: a tile without symmetry is averaged over the group into an invariant one",
+          "[unit][synthesis]")
 {
   for(int n : {4, 6}) {
     INFO("N = " << n);
@@ -141,14 +148,17 @@ TEST_CASE("make_tile_pattern: a tile without symmetry is averaged over the group
   }
 }
 
-TEST_CASE("make_tile_pattern: without symmetrizing a tile that is not invariant is refused - an invariant one is taken as is", "[unit][synthesis][robustness]")
+TEST_CASE(
+    "make_tile_pattern: without symmetrizing a tile that is not invariant is refused - an invariant one is taken as is",
+    "[unit][synthesis][robustness]")
 {
   ReSy::Pattern_options strict;
   strict.symmetrize = false;
   ReSy::Lattice_pattern p;
   ReSy::Error_detail detail;
   ReSy::Tile_report report;
-  CHECK(ReSy::make_tile_pattern(synthesis_test::random_image(16, 16, 2), 4, false, strict, p, &report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::make_tile_pattern(synthesis_test::random_image(16, 16, 2), 4, false, strict, p, &report, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("p4m") != std::string::npos);
   // a tile that depends only on the distance of (i, j) to the lattice (p4m on the pixel grid)
   ReSy::Image symmetric(16, 16);
@@ -167,11 +177,14 @@ TEST_CASE("make_tile_pattern: without symmetrizing a tile that is not invariant 
   CHECK(c[0] * 255. == Approx(symmetric.at(3, y)[0]).margin(1e-9));
 }
 
-TEST_CASE("make_tile_pattern: the pseudo-scalar projection changes sign under reflections - it vanishes for a symmetric tile", "[unit][synthesis]")
+TEST_CASE(
+    "make_tile_pattern: the pseudo-scalar projection changes sign under reflections - it vanishes for a symmetric tile",
+    "[unit][synthesis]")
 {
   for(int n : {4, 6}) {
     ReSy::Lattice_pattern p;
-    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(20, 20, 9), n, true, ReSy::Pattern_options(), p) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(20, 20, 9), n, true, ReSy::Pattern_options(), p) ==
+            ReSy::Error_code::OK);
     CHECK(p.is_pseudo_scalar());
     const auto [color, height] = worst_violation(p, 4);
     CHECK(color <= 1e-12);
@@ -180,7 +193,8 @@ TEST_CASE("make_tile_pattern: the pseudo-scalar projection changes sign under re
   ReSy::Image flat(8, 8, {120, 130, 140, 255});
   ReSy::Lattice_pattern p;
   ReSy::Error_detail detail;
-  CHECK(ReSy::make_tile_pattern(flat, 4, true, ReSy::Pattern_options(), p, nullptr, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::make_tile_pattern(flat, 4, true, ReSy::Pattern_options(), p, nullptr, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("pseudo-scalar") != std::string::npos);
 }
 

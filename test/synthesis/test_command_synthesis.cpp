@@ -64,7 +64,8 @@ std::string param_file(const std::string& resy, const std::string& n)
 
 } // namespace
 
-TEST_CASE("resy texture: a pattern through the map of resy param - as JSON - picture and textured OBJ", "[synthesis][tool][nonorientable]")
+TEST_CASE("resy texture: a pattern through the map of resy param - as JSON - picture and textured OBJ",
+          "[synthesis][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -74,13 +75,34 @@ TEST_CASE("resy texture: a pattern through the map of resy param - as JSON - pic
   CHECK(run(resy, "texture --help").exit_code == 0);
   const std::string param = param_file(resy, "4");
   const std::string png = ReSy_test::temporary_path(".png"), obj = ReSy_test::temporary_path(".obj");
-  const Run r = run(resy, "texture --param " + param + " --pattern weave -o " + png + " --obj " + obj + " --size 200x150 --json");
+  const Run r =
+      run(resy, "texture --param " + param + " --pattern weave -o " + png + " --obj " + obj + " --size 200x150 --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"mesh", "param", "map_source", "n", "scale", "vertices", "faces", "cut_edges", "reflection_transitions",
-                         "seam_edges", "flipped_triangles", "pattern", "pseudo_scalar", "tile", "samples_per_edge", "max_color_jump",
-                         "max_height_jump", "output", "obj", "mtl", "texture", "covered_fraction", "seconds"})
+  for(const char* key : {"mesh",
+                         "param",
+                         "map_source",
+                         "n",
+                         "scale",
+                         "vertices",
+                         "faces",
+                         "cut_edges",
+                         "reflection_transitions",
+                         "seam_edges",
+                         "flipped_triangles",
+                         "pattern",
+                         "pseudo_scalar",
+                         "tile",
+                         "samples_per_edge",
+                         "max_color_jump",
+                         "max_height_jump",
+                         "output",
+                         "obj",
+                         "mtl",
+                         "texture",
+                         "covered_fraction",
+                         "seconds"})
     CHECK(j.contains(key));
   CHECK(j["map_source"] == "file");
   CHECK(j["max_color_jump"].get<double>() <= 1e-12);
@@ -103,7 +125,8 @@ TEST_CASE("resy texture: a pattern through the map of resy param - as JSON - pic
     std::remove(f.c_str());
 }
 
-TEST_CASE("resy texture: refusals - output over input - an asymmetric tile without symmetrizing - hex on a 4-map", "[synthesis][tool][robustness]")
+TEST_CASE("resy texture: refusals - output over input - an asymmetric tile without symmetrizing - hex on a 4-map",
+          "[synthesis][tool][robustness]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -112,8 +135,10 @@ TEST_CASE("resy texture: refusals - output over input - an asymmetric tile witho
   }
   const std::string param = param_file(resy, "4");
   const std::string png = ReSy_test::temporary_path(".png");
-  CHECK(run(resy, "texture --param " + param + " -o " + param).exit_code == exit_code_of(ReSy::Error_code::ERROR_UNKNOWN_FORMAT));
-  CHECK(run(resy, "texture --param " + param + " --pattern hex -o " + png).exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "texture --param " + param + " -o " + param).exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_UNKNOWN_FORMAT));
+  CHECK(run(resy, "texture --param " + param + " --pattern hex -o " + png).exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   // a tile with a gradient has no mirror symmetry
   ReSy::Image tile(8, 8);
   for(int y = 0; y < 8; ++y)
@@ -121,11 +146,13 @@ TEST_CASE("resy texture: refusals - output over input - an asymmetric tile witho
       tile.set(x, y, {static_cast<std::uint8_t>(30 * x), static_cast<std::uint8_t>(20 * y), 100, 255});
   const std::string tile_path = ReSy_test::temporary_path(".png");
   REQUIRE(ReSy::write_png(tile_path, tile) == ReSy::Error_code::OK);
-  const Run strict = run(resy, "texture --param " + param + " --pattern image:" + tile_path + " --no-symmetrize -o " + png);
+  const Run strict =
+      run(resy, "texture --param " + param + " --pattern image:" + tile_path + " --no-symmetrize -o " + png);
   CHECK(strict.exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(strict.err.find("p4m") != std::string::npos);
   CHECK_FALSE(std::ifstream(png).good());
-  const Run averaged = run(resy, "texture --param " + param + " --pattern image:" + tile_path + " -o " + png + " --size 64x64 --json");
+  const Run averaged =
+      run(resy, "texture --param " + param + " --pattern image:" + tile_path + " -o " + png + " --size 64x64 --json");
   INFO(averaged.err);
   REQUIRE(averaged.exit_code == 0);
   const auto j = nlohmann::json::parse(averaged.out);
@@ -138,7 +165,8 @@ TEST_CASE("resy texture: refusals - output over input - an asymmetric tile witho
     std::remove(f.c_str());
 }
 
-TEST_CASE("resy displace: a pseudo-scalar height on the Klein bottle - refusal of an ordinary one without band", "[synthesis][tool][nonorientable]")
+TEST_CASE("resy displace: a pseudo-scalar height on the Klein bottle - refusal of an ordinary one without band",
+          "[synthesis][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -148,12 +176,14 @@ TEST_CASE("resy displace: a pseudo-scalar height on the Klein bottle - refusal o
   CHECK(run(resy, "displace --help").exit_code == 0);
   const std::string param = param_file(resy, "4");
   const std::string out = ReSy_test::temporary_path(".off"), png = ReSy_test::temporary_path(".png");
-  const Run r = run(resy, "displace --param " + param + " --pattern pseudo --levels 1 -o " + out + " --picture " + png + " --size 96x96 --json");
+  const Run r = run(resy, "displace --param " + param + " --pattern pseudo --levels 1 -o " + out + " --picture " + png +
+                              " --size 96x96 --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"input_vertices", "input_faces", "vertices", "faces", "pattern", "pseudo_scalar", "amplitude", "levels",
-                         "seam_band", "section", "max_corner_gap", "same_topology", "input_topology", "topology", "output", "seconds"})
+  for(const char* key :
+      {"input_vertices", "input_faces", "vertices", "faces", "pattern", "pseudo_scalar", "amplitude", "levels",
+       "seam_band", "section", "max_corner_gap", "same_topology", "input_topology", "topology", "output", "seconds"})
     CHECK(j.contains(key));
   CHECK(j["same_topology"] == true);
   CHECK(j["max_corner_gap"].get<double>() <= 1e-12);
@@ -171,7 +201,8 @@ TEST_CASE("resy displace: a pseudo-scalar height on the Klein bottle - refusal o
   CHECK(refused.exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(refused.err.find("tear") != std::string::npos);
   CHECK_FALSE(std::ifstream(out + ".obj").good());
-  const Run banded = run(resy, "displace --param " + param + " --pattern checker --seam-band 2 --levels 1 -o " + out + ".obj --json");
+  const Run banded =
+      run(resy, "displace --param " + param + " --pattern checker --seam-band 2 --levels 1 -o " + out + ".obj --json");
   INFO(banded.err);
   REQUIRE(banded.exit_code == 0);
   CHECK(nlohmann::json::parse(banded.out)["faded_vertices"].get<long>() > 0);
@@ -179,7 +210,8 @@ TEST_CASE("resy displace: a pseudo-scalar height on the Klein bottle - refusal o
     std::remove(f.c_str());
 }
 
-TEST_CASE("resy stripes: stripes of the smoothest line field - as JSON - polylines - phases and picture", "[synthesis][tool][nonorientable]")
+TEST_CASE("resy stripes: stripes of the smoothest line field - as JSON - polylines - phases and picture",
+          "[synthesis][tool][nonorientable]")
 {
   std::string resy;
   if(!have_binary(resy)) {
@@ -193,16 +225,19 @@ TEST_CASE("resy stripes: stripes of the smoothest line field - as JSON - polylin
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
-  for(const char* key : {"mesh", "field", "n", "vertices", "faces", "frequency", "eigenvalue", "iterations", "converged",
-                         "field_singularities", "half_index_singularities", "regular_faces", "branch_faces", "field_singular_faces",
-                         "stripe_lines", "output", "phases", "picture", "seconds"})
+  for(const char* key :
+      {"mesh", "field", "n", "vertices", "faces", "frequency", "eigenvalue", "iterations", "converged",
+       "field_singularities", "half_index_singularities", "regular_faces", "branch_faces", "field_singular_faces",
+       "stripe_lines", "output", "phases", "picture", "seconds"})
     CHECK(j.contains(key));
   CHECK(j["n"] == 2);
   CHECK(j["converged"] == true);
   CHECK(j["field_singular_faces"] == j["half_index_singularities"]);
-  CHECK(j["regular_faces"].get<long>() + j["branch_faces"].get<long>() + j["field_singular_faces"].get<long>() == j["faces"].get<long>());
+  CHECK(j["regular_faces"].get<long>() + j["branch_faces"].get<long>() + j["field_singular_faces"].get<long>() ==
+        j["faces"].get<long>());
   CHECK(std::ifstream(obj).good());
-  CHECK(run(resy, "stripes -o " + obj + " --frequency 1000").exit_code == exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run(resy, "stripes -o " + obj + " --frequency 1000").exit_code ==
+        exit_code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   const std::string stem = phases.substr(0, phases.size() - 4);
   for(const std::string& f : {obj, phases, png, stem + ".mtl", stem + "_texture.png"})
     std::remove(f.c_str());

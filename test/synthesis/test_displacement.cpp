@@ -28,7 +28,8 @@ ReSy::Lattice_pattern pattern(const std::string& name, int n)
 
 } // namespace
 
-TEST_CASE("refine_with_map: 1-to-4 splits keep the topology - the refined map stays exactly seamless", "[unit][synthesis][nonorientable]")
+TEST_CASE("refine_with_map: 1-to-4 splits keep the topology - the refined map stays exactly seamless",
+          "[unit][synthesis][nonorientable]")
 {
   const auto m = mapped(ReSy_test::randomly_reversed(shape("klein-figure8", 10), 0.4, 5), 4);
   const ReSy::Topology_report before = ReSy::compute_topology_report(m.base());
@@ -68,7 +69,8 @@ TEST_CASE("refine_with_map: 1-to-4 splits keep the topology - the refined map st
   CHECK(ReSy::refine_with_map(m.base(), m.uv, 7, refined) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("displace_surface: a pseudo-scalar height leaves no tear on a one-sided surface - the topology is kept", "[unit][synthesis][nonorientable]")
+TEST_CASE("displace_surface: a pseudo-scalar height leaves no tear on a one-sided surface - the topology is kept",
+          "[unit][synthesis][nonorientable]")
 {
   for(int n : {4, 6}) {
     INFO("N = " << n);
@@ -79,7 +81,8 @@ TEST_CASE("displace_surface: a pseudo-scalar height leaves no tear on a one-side
     ReSy::Triangle_soup out;
     ReSy::Displacement_report report;
     ReSy::Error_detail detail;
-    const ReSy::Error_code code = ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", n), options, out, report, &detail);
+    const ReSy::Error_code code =
+        ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", n), options, out, report, &detail);
     INFO(detail.message);
     REQUIRE(code == ReSy::Error_code::OK);
     CHECK(report.pseudo_scalar);
@@ -93,11 +96,13 @@ TEST_CASE("displace_surface: a pseudo-scalar height leaves no tear on a one-side
     // the output's own report, from scratch
     const auto displaced = ReSy_test::surface_of(out);
     CHECK(ReSy::compute_topology_report(*displaced).classification == report.input_topology.classification);
-    WARN("N=" << n << ": corners of a vertex agree to " << report.max_corner_gap << " (amplitude " << options.amplitude << ")");
+    WARN("N=" << n << ": corners of a vertex agree to " << report.max_corner_gap << " (amplitude " << options.amplitude
+              << ")");
   }
 }
 
-TEST_CASE("displace_surface: an ordinary height on a non-orientable surface is refused without a seam band", "[unit][synthesis][nonorientable]")
+TEST_CASE("displace_surface: an ordinary height on a non-orientable surface is refused without a seam band",
+          "[unit][synthesis][nonorientable]")
 {
   const auto m = mapped(shape("klein-figure8", 12), 4);
   ReSy::Displacement_options options;
@@ -139,7 +144,8 @@ TEST_CASE("displace_surface: an ordinary height on an orientable surface needs n
   CHECK(report.output_topology.classification == "torus");
 }
 
-TEST_CASE("displace_surface: reversing stored triangles changes no count and no displaced point", "[unit][synthesis][nonorientable]")
+TEST_CASE("displace_surface: reversing stored triangles changes no count and no displaced point",
+          "[unit][synthesis][nonorientable]")
 {
   const auto soup = shape("klein-figure8", 10);
   ReSy::Displacement_options options;
@@ -155,7 +161,8 @@ TEST_CASE("displace_surface: reversing stored triangles changes no count and no 
   REQUIRE(ReSy::compute_smoothest_field(base.surface, field_options, field, field_report) == ReSy::Error_code::OK);
   for(std::uint32_t seed : {0u, 1u, 2u}) {
     std::shared_ptr<const ReSy::Field_surface> surface;
-    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) ==
+            ReSy::Error_code::OK);
     // the same field on every copy (a recomputed one may differ: the eigenvalue is not simple on a symmetric shape)
     const auto m = mapped(surface, synthesis_test::transferred(field, surface));
     ReSy::Triangle_soup out;
@@ -191,12 +198,15 @@ TEST_CASE("displace_surface: bad options and maps that would tear are refused", 
   ReSy::Displacement_report report;
   ReSy::Displacement_options options;
   options.amplitude = std::nan("");
-  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 4), options, out, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 4), options, out, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options = ReSy::Displacement_options();
   options.levels = 9;
-  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 4), options, out, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 4), options, out, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   options = ReSy::Displacement_options();
-  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 6), options, out, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::displace_surface(m.base(), m.uv, pattern("pseudo", 6), options, out, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   ReSy::Corner_uv_map broken = m.uv;
   broken.corner_numerator[5][1] += 3;
   ReSy::Error_detail detail;

@@ -38,7 +38,8 @@ ReSy::Reflection_field smoothest_line_field(const std::shared_ptr<const ReSy::Fi
 }
 
 /// the line field with the 3D direction `d[v]` at every vertex
-ReSy::Reflection_field field_of_directions(const std::shared_ptr<const ReSy::Field_surface>& s, const std::vector<ReSy::Vector_3d>& d)
+ReSy::Reflection_field field_of_directions(const std::shared_ptr<const ReSy::Field_surface>& s,
+                                           const std::vector<ReSy::Vector_3d>& d)
 {
   ReSy::Reflection_field field(s, 2);
   for(std::uint32_t v = 0; v < s->number_of_vertices(); ++v)
@@ -92,7 +93,8 @@ double max_edge_disagreement(const ReSy::Surface& surface, const ReSy::Stripe_pa
 
 } // namespace
 
-TEST_CASE("compute_stripe_pattern: a parallel field on a flat cylinder gives straight stripes without branch points", "[unit][synthesis]")
+TEST_CASE("compute_stripe_pattern: a parallel field on a flat cylinder gives straight stripes without branch points",
+          "[unit][synthesis]")
 {
   // The prism over a regular 24-gon is flat (every interior vertex has angle 2π, every boundary
   // vertex π), and the axis direction is parallel: the phase ν z is exact and has no energy.
@@ -127,7 +129,8 @@ TEST_CASE("compute_stripe_pattern: a parallel field on a flat cylinder gives str
   CHECK(max_edge_disagreement(s->surface(), pattern) < 1e-9);
 }
 
-TEST_CASE("compute_stripe_pattern: stripes are continuous across every edge - the phases agree up to sign and 2 pi", "[unit][synthesis][nonorientable]")
+TEST_CASE("compute_stripe_pattern: stripes are continuous across every edge - the phases agree up to sign and 2 pi",
+          "[unit][synthesis][nonorientable]")
 {
   for(const char* name : {"klein-figure8", "sphere", "boy"}) {
     INFO(name);
@@ -156,12 +159,13 @@ TEST_CASE("compute_stripe_pattern: stripes are continuous across every edge - th
       }
     }
     CHECK(worst < 1e-9);
-    WARN(name << ": " << report.branch_faces << " branch faces, " << report.field_singular_faces << " field-singular faces, "
-              << report.iterations << " iterations, eigenvalue " << report.eigenvalue);
+    WARN(name << ": " << report.branch_faces << " branch faces, " << report.field_singular_faces
+              << " field-singular faces, " << report.iterations << " iterations, eigenvalue " << report.eigenvalue);
   }
 }
 
-TEST_CASE("compute_stripe_pattern: field-singular triangles are exactly those of half-integer index", "[unit][synthesis][nonorientable]")
+TEST_CASE("compute_stripe_pattern: field-singular triangles are exactly those of half-integer index",
+          "[unit][synthesis][nonorientable]")
 {
   for(const char* name : {"sphere", "boy", "cross-cap", "klein-bottle"}) {
     INFO(name);
@@ -205,7 +209,8 @@ TEST_CASE("compute_stripe_pattern: reversing stored triangles changes no count",
   }
 }
 
-TEST_CASE("compute_stripe_pattern: too high a frequency and fields that are not line fields are refused", "[unit][synthesis][robustness]")
+TEST_CASE("compute_stripe_pattern: too high a frequency and fields that are not line fields are refused",
+          "[unit][synthesis][robustness]")
 {
   const auto s = field_surface(shape("torus", 10));
   ReSy::Stripe_options options;
@@ -213,13 +218,15 @@ TEST_CASE("compute_stripe_pattern: too high a frequency and fields that are not 
   ReSy::Stripe_pattern pattern;
   ReSy::Stripe_report report;
   ReSy::Error_detail detail;
-  CHECK(ReSy::compute_stripe_pattern(smoothest_line_field(s), options, pattern, report, &detail) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_stripe_pattern(smoothest_line_field(s), options, pattern, report, &detail) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(detail.message.find("alias") != std::string::npos);
   ReSy::Field_options four;
   ReSy::Reflection_field cross;
   ReSy::Field_report field_report;
   REQUIRE(ReSy::compute_smoothest_field(s, four, cross, field_report) == ReSy::Error_code::OK);
-  CHECK(ReSy::compute_stripe_pattern(cross, ReSy::Stripe_options(), pattern, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::compute_stripe_pattern(cross, ReSy::Stripe_options(), pattern, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(ReSy::compute_stripe_pattern(ReSy::Reflection_field(), ReSy::Stripe_options(), pattern, report) ==
         ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
@@ -249,4 +256,3 @@ TEST_CASE("write_stripe_phases_obj: one vt per corner - the stripe curves as pol
   for(const std::string& f : {phases, lines_path, stem + ".mtl", stem + "_texture.png"})
     std::remove(f.c_str());
 }
-

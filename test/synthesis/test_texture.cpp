@@ -20,14 +20,17 @@ using synthesis_test::shape;
 
 } // namespace
 
-TEST_CASE("measure_pattern_jumps: built-in patterns and symmetrized tiles do not jump across any cut edge", "[unit][synthesis][nonorientable]")
+TEST_CASE("measure_pattern_jumps: built-in patterns and symmetrized tiles do not jump across any cut edge",
+          "[unit][synthesis][nonorientable]")
 {
   struct Case
   {
     const char* shape;
     int resolution, n;
   };
-  for(const Case& c : {Case{"klein-figure8", 14, 4}, Case{"klein-figure8", 14, 6}, Case{"torus", 12, 4}, Case{"boy", 12, 4}}) {
+  for(const Case& c :
+      {Case{"klein-figure8", 14, 4}, Case{"klein-figure8", 14, 6}, Case{"torus", 12, 4}, Case{"boy", 12, 4}})
+  {
     INFO(c.shape << " N = " << c.n);
     const auto m = mapped(ReSy_test::randomly_reversed(shape(c.shape, c.resolution), 0.45, 2), c.n);
     std::vector<ReSy::Lattice_pattern> patterns;
@@ -37,7 +40,8 @@ TEST_CASE("measure_pattern_jumps: built-in patterns and symmetrized tiles do not
         patterns.push_back(p);
     }
     ReSy::Lattice_pattern tile;
-    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(32, 32, 4), c.n, false, ReSy::Pattern_options(), tile) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_tile_pattern(synthesis_test::random_image(32, 32, 4), c.n, false, ReSy::Pattern_options(),
+                                    tile) == ReSy::Error_code::OK);
     patterns.push_back(tile);
     for(const auto& p : patterns) {
       INFO(p.name());
@@ -69,7 +73,8 @@ TEST_CASE("measure_pattern_jumps: the measure sees a map that is not seamless", 
   CHECK(ReSy::measure_pattern_jumps(m.base(), m.uv, six, 9, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
 }
 
-TEST_CASE("render_texture: the pattern colours the picture - the renderer shows the map's seam", "[unit][synthesis][nonorientable]")
+TEST_CASE("render_texture: the pattern colours the picture - the renderer shows the map's seam",
+          "[unit][synthesis][nonorientable]")
 {
   const auto m = mapped(shape("klein-figure8", 12), 4);
   ReSy::Lattice_pattern p;
@@ -135,7 +140,8 @@ TEST_CASE("write_textured_obj: an OBJ with one vt per corner - its material and 
     std::remove(file.c_str());
 }
 
-TEST_CASE("render_texture: the picture does not depend on the stored orders of the triangles", "[unit][synthesis][nonorientable]")
+TEST_CASE("render_texture: the picture does not depend on the stored orders of the triangles",
+          "[unit][synthesis][nonorientable]")
 {
   const auto soup = shape("klein-figure8", 12);
   std::shared_ptr<const ReSy::Field_surface> first;
@@ -152,7 +158,8 @@ TEST_CASE("render_texture: the picture does not depend on the stored orders of t
   std::vector<ReSy::Image> images;
   for(std::uint32_t seed : {0u, 5u}) {
     std::shared_ptr<const ReSy::Field_surface> surface;
-    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) == ReSy::Error_code::OK);
+    REQUIRE(ReSy::make_field_surface(seed == 0 ? soup : ReSy_test::randomly_reversed(soup, 0.5, seed), surface) ==
+            ReSy::Error_code::OK);
     const auto m = mapped(surface, synthesis_test::transferred(field, surface));
     ReSy::Image image;
     REQUIRE(ReSy::render_texture(m.base(), m.uv, p, options, image) == ReSy::Error_code::OK);

@@ -24,8 +24,8 @@ TEST_CASE("resy info: the built-in Klein bottle as JSON", "[tool][nonorientable]
   CHECK(j["orientable"] == false);
   CHECK(j["boundary_loops"] == 0);
   CHECK(j["classification"] == "Klein bottle");
-  for(const char* key : {"vertices", "faces", "edges", "components", "seam_edges", "nonmanifold_edges", "nonmanifold_vertices",
-                         "degenerate_faces", "component_reports", "diagnosis"})
+  for(const char* key : {"vertices", "faces", "edges", "components", "seam_edges", "nonmanifold_edges",
+                         "nonmanifold_vertices", "degenerate_faces", "component_reports", "diagnosis"})
     CHECK(j.contains(key));
 }
 
@@ -47,14 +47,16 @@ TEST_CASE("resy info: bad input gets a clear message and its own exit code, neve
     ReSy::Error_code expected;
   };
   const std::vector<Case> cases = {
-    {"missing file", "/nonexistent/dir/mesh.off", ReSy::Error_code::ERROR_CANNOT_OPEN_FILE},
-    {"unknown extension", write_file(".xyz", "hello"), ReSy::Error_code::ERROR_UNKNOWN_FORMAT},
-    {"malformed", write_file(".off", "OFF\nthree 1 0\n"), ReSy::Error_code::ERROR_MALFORMED_FILE},
-    {"truncated", write_file(".off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), ReSy::Error_code::ERROR_TRUNCATED_FILE},
-    {"NaN coordinate", write_file(".off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"), ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
-    {"index out of range", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"), ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
-    {"empty mesh", write_file(".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), ReSy::Error_code::ERROR_EMPTY_MESH},
-    {"huge claimed count", write_file(".off", "OFF\n1000000000000 1 0\n"), ReSy::Error_code::ERROR_SIZE_LIMIT},
+      {"missing file", "/nonexistent/dir/mesh.off", ReSy::Error_code::ERROR_CANNOT_OPEN_FILE},
+      {"unknown extension", write_file(".xyz", "hello"), ReSy::Error_code::ERROR_UNKNOWN_FORMAT},
+      {"malformed", write_file(".off", "OFF\nthree 1 0\n"), ReSy::Error_code::ERROR_MALFORMED_FILE},
+      {"truncated", write_file(".off", "OFF\n4 2 0\n0 0 0\n1 0 0\n"), ReSy::Error_code::ERROR_TRUNCATED_FILE},
+      {"NaN coordinate", write_file(".off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
+       ReSy::Error_code::ERROR_NON_FINITE_COORDINATE},
+      {"index out of range", write_file(".off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+       ReSy::Error_code::ERROR_INDEX_OUT_OF_RANGE},
+      {"empty mesh", write_file(".off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), ReSy::Error_code::ERROR_EMPTY_MESH},
+      {"huge claimed count", write_file(".off", "OFF\n1000000000000 1 0\n"), ReSy::Error_code::ERROR_SIZE_LIMIT},
   };
   for(const auto& c : cases) {
     INFO(c.name);
@@ -68,7 +70,8 @@ TEST_CASE("resy info: bad input gets a clear message and its own exit code, neve
   CHECK(run("no-such-command").exit_code == 2);
 }
 
-TEST_CASE("resy orient: a misoriented torus comes back with no seam, a Klein bottle with a short one", "[tool][nonorientable]")
+TEST_CASE("resy orient: a misoriented torus comes back with no seam, a Klein bottle with a short one",
+          "[tool][nonorientable]")
 {
   const std::string torus = ReSy_test::temporary_path(".off"), oriented = ReSy_test::temporary_path(".off");
   REQUIRE(run("generate torus -o " + torus).exit_code == 0);
@@ -115,7 +118,9 @@ TEST_CASE("resy orient: a misoriented torus comes back with no seam, a Klein bot
 
 TEST_CASE("resy generate: every shape's measured topology matches the textbook value", "[tool]")
 {
-  for(const char* shape : {"sphere", "mobius", "klein-figure8", "klein-bottle", "boy", "cross-cap", "roman", "cross-handle", "genus"}) {
+  for(const char* shape :
+      {"sphere", "mobius", "klein-figure8", "klein-bottle", "boy", "cross-cap", "roman", "cross-handle", "genus"})
+  {
     INFO(shape);
     const std::string out = ReSy_test::temporary_path(".ply");
     const Run r = run(std::string("generate ") + shape + " --resolution 12 --json -o " + out);
@@ -128,10 +133,12 @@ TEST_CASE("resy generate: every shape's measured topology matches the textbook v
     CHECK(nlohmann::json::parse(again.out)["euler_characteristic"] == j["expected_euler_characteristic"]);
   }
   CHECK(run("generate no-such-shape -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
-  CHECK(run("generate sphere --resolution 2 -o x.off").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run("generate sphere --resolution 2 -o x.off").exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 }
 
-TEST_CASE("resy repair: the non-manifold Klein bottle becomes a manifold, the unwelded one a Klein bottle", "[tool][nonorientable]")
+TEST_CASE("resy repair: the non-manifold Klein bottle becomes a manifold, the unwelded one a Klein bottle",
+          "[tool][nonorientable]")
 {
   RESY_REQUIRE_EXTERNAL_MESH(kleine, "vcglib_kleine_nonmanifold.ply");
   RESY_REQUIRE_EXTERNAL_MESH(unwelded, "mesh_handler_klein_bottle_unwelded.obj");
@@ -162,7 +169,8 @@ TEST_CASE("resy repair: the non-manifold Klein bottle becomes a manifold, the un
   CHECK(run("repair " + unwelded).exit_code == 2); // -o is required
 }
 
-TEST_CASE("resy demo: the main job writes index.html, report.json and pictures on the built-in Klein bottle", "[tool][nonorientable]")
+TEST_CASE("resy demo: the main job writes index.html, report.json and pictures on the built-in Klein bottle",
+          "[tool][nonorientable]")
 {
   const std::string dir = ReSy_test::temporary_path("_demo");
   const Run r = run("demo --json --size 200x200 --out " + dir);
@@ -173,7 +181,8 @@ TEST_CASE("resy demo: the main job writes index.html, report.json and pictures o
   // Poincare-Hopf on a closed surface: the numerators sum to N chi = 0, and the demo says so.
   CHECK(j["stages"]["smoothest_field"]["index_sum_numerator"] == 0);
   CHECK(j["poincare_hopf_holds"] == true);
-  for(const char* file : {"index.html", "report.json", "surface.png", "field.png", "oriented.off", "field_smooth.txt"}) {
+  for(const char* file : {"index.html", "report.json", "surface.png", "field.png", "oriented.off", "field_smooth.txt"})
+  {
     INFO(file);
     CHECK(std::ifstream(dir + "/" + file).good());
   }
@@ -181,7 +190,8 @@ TEST_CASE("resy demo: the main job writes index.html, report.json and pictures o
   const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   CHECK(page.find("<img src=\"field.png\"") != std::string::npos);
   CHECK(page.find("Klein bottle") != std::string::npos);
-  CHECK(run("demo /nonexistent.off --out " + dir).exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
+  CHECK(run("demo /nonexistent.off --out " + dir).exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
 }
 
 TEST_CASE("resy field --method curvature: a torus of revolution has no umbilics, so no singularities", "[tool]")

@@ -115,7 +115,8 @@ bool is_nonempty_png(const std::string& path)
 
 } // namespace
 
-TEST_CASE("resy demo: the map, quad, synthesis, cover and viewer stages on the built-in Klein bottle", "[tool][nonorientable]")
+TEST_CASE("resy demo: the map, quad, synthesis, cover and viewer stages on the built-in Klein bottle",
+          "[tool][nonorientable]")
 {
   const std::string dir = ReSy_test::temporary_path("_demo");
   const Run r = run("demo --json --size 160x160 --out " + dir);
@@ -134,9 +135,9 @@ TEST_CASE("resy demo: the map, quad, synthesis, cover and viewer stages on the b
 
   { // the quad mesh is a closed non-orientable quad mesh with the surface's chi: V - F = chi
     // the check itself: a cube with consistently ordered quads is closed and orientable, V - F = 2
-    const Obj_polygons cube = read_obj_polygons(resy_tool_test::write_file(
-      ".obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
-              "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"));
+    const Obj_polygons cube = read_obj_polygons(
+        resy_tool_test::write_file(".obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n"));
     bool cube_closed = false;
     std::size_t cube_edges = 0;
     CHECK(orientable(cube, cube_closed, cube_edges));
@@ -181,24 +182,27 @@ TEST_CASE("resy demo: the map, quad, synthesis, cover and viewer stages on the b
     CHECK(cover["riemann_hurwitz"]["holds"] == true);
     // the field has singularities, so the cover branches, at no more points than it has
     CHECK(cover["riemann_hurwitz"]["branch_points"].get<long>() > 0);
-    CHECK(cover["riemann_hurwitz"]["branch_points"].get<std::size_t>() <= stages["smoothest_field"]["singularities"].size());
+    CHECK(cover["riemann_hurwitz"]["branch_points"].get<std::size_t>() <=
+          stages["smoothest_field"]["singularities"].size());
   }
 
   { // index.html links the viewer and shows the new pictures; they are PNGs
     const std::string page = slurp(dir + "/index.html");
-    CHECK(page.find("<a id=\"viewer-link\" href=\"view/index.html\">open the interactive viewer</a>") != std::string::npos);
+    CHECK(page.find("<a id=\"viewer-link\" href=\"view/index.html\">open the interactive viewer</a>") !=
+          std::string::npos);
     CHECK(std::filesystem::file_size(dir + "/view/index.html") > 0);
     CHECK(std::filesystem::file_size(dir + "/view/scene.js") > 0);
     CHECK(std::filesystem::exists(dir + "/view/lib/three.min.js"));
-    for(const char* picture : {"param.png", "quads.png", "synthesis_texture.png", "synthesis_displaced.png", "synthesis_stripes.png",
-                               "cover.png"}) {
+    for(const char* picture : {"param.png", "quads.png", "synthesis_texture.png", "synthesis_displaced.png",
+                               "synthesis_stripes.png", "cover.png"})
+    {
       INFO(picture);
       CHECK(is_nonempty_png(dir + "/" + picture));
       CHECK(page.find(std::string("<img src=\"") + picture + "\"") != std::string::npos);
     }
     // the key numbers of the sections, as the commands report them
-    CHECK(page.find("id=\"quads-count\"><th>quads</th><td data-value=\"" + stages["remesh"]["faces_by_degree"]["4"].dump() + "\"") !=
-          std::string::npos);
+    CHECK(page.find("id=\"quads-count\"><th>quads</th><td data-value=\"" +
+                    stages["remesh"]["faces_by_degree"]["4"].dump() + "\"") != std::string::npos);
     CHECK(page.find("id=\"cover-chi\"><th>&chi; of the cover</th><td data-value=\"" +
                     stages["cover"]["cover"]["euler_characteristic"].dump() + "\"") != std::string::npos);
     for(const char* file : {"param.obj", "quads.obj", "displaced.obj", "cover.obj", "stripes.obj"}) {
@@ -251,6 +255,8 @@ TEST_CASE("resy demo -N 3: no curvature-aligned field for odd N, and the 3-fold 
   const Json& cover = j["stages"]["cover"];
   REQUIRE(cover["exit_code"] == 0);
   CHECK(cover["n"] == 3);
-  const long missing = 3 * (cover["base"]["vertices"].get<long>() + cover["refined_edges"].get<long>()) - cover["cover"]["vertices"].get<long>();
-  CHECK(cover["cover"]["euler_characteristic"].get<long>() == 3 * cover["base"]["euler_characteristic"].get<long>() - missing);
+  const long missing = 3 * (cover["base"]["vertices"].get<long>() + cover["refined_edges"].get<long>()) -
+                       cover["cover"]["vertices"].get<long>();
+  CHECK(cover["cover"]["euler_characteristic"].get<long>() ==
+        3 * cover["base"]["euler_characteristic"].get<long>() - missing);
 }

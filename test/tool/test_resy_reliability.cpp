@@ -109,11 +109,13 @@ TEST_CASE("resy field files: refused on the same mesh stored with other vertex o
   for(const std::string command : {"streamlines", "render"}) {
     INFO(command);
     const std::string out = ReSy_test::temporary_path(command == "render" ? ".png" : ".obj");
-    const Run r = run(command + " " + restored + " --field " + field + " -o " + out + (command == "render" ? " --size 32x32" : ""));
+    const Run r = run(command + " " + restored + " --field " + field + " -o " + out +
+                      (command == "render" ? " --size 32x32" : ""));
     CHECK(r.exit_code == code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
     CHECK(r.err.find("fingerprint") != std::string::npos);
     // the mesh it belongs to is accepted
-    CHECK(run(command + " " + mesh + " --field " + field + " -o " + out + (command == "render" ? " --size 32x32" : "")).exit_code == 0);
+    CHECK(run(command + " " + mesh + " --field " + field + " -o " + out + (command == "render" ? " --size 32x32" : ""))
+              .exit_code == 0);
   }
   // an old file (format version 1, no fingerprint) is read on counts alone, with a warning
   std::string text = slurp(field);
@@ -136,8 +138,9 @@ TEST_CASE("resy demo: the field files of the folder belong to the mesh they are 
   const std::string mesh = j["field_mesh"].get<std::string>();
   CHECK(std::filesystem::path(mesh).parent_path() == std::filesystem::path(dir));
   // the oriented copy and the smoothest field drawn together: the field's own singularities
-  const Run drawn = run("render " + dir + "/oriented.off --field " + dir + "/field_smooth.txt --singularities --size 32x32 --json -o " +
-                        ReSy_test::temporary_path(".png"));
+  const Run drawn =
+      run("render " + dir + "/oriented.off --field " + dir +
+          "/field_smooth.txt --singularities --size 32x32 --json -o " + ReSy_test::temporary_path(".png"));
   REQUIRE(drawn.exit_code == 0);
   CHECK(Json::parse(drawn.out)["singularities"] == j["stages"]["smoothest_field"]["singularities"].size());
   CHECK(Json::parse(drawn.out)["index_numerator_sum"] == 0);
@@ -153,19 +156,20 @@ TEST_CASE("resy: an output that names an input is refused and the input is untou
   const std::string field = dir + "/field.txt";
   REQUIRE(run("field " + mesh + " -o " + field).exit_code == 0);
   const std::string mesh_bytes = slurp(mesh), field_bytes = slurp(field);
-  const std::string same = dir + "/../" + std::filesystem::path(dir).filename().string() + "/mesh.off"; // another spelling
+  const std::string same =
+      dir + "/../" + std::filesystem::path(dir).filename().string() + "/mesh.off"; // another spelling
   const std::vector<std::string> commands = {
-    "field " + mesh + " -o " + mesh,
-    "field " + mesh + " -o " + same,
-    "field " + mesh + " -o " + dir + "/f.txt --glyphs " + dir + "/f.txt",
-    "orient " + mesh + " -o " + dir + "/./mesh.off",
-    "repair " + mesh + " -o " + same,
-    "streamlines " + mesh + " --field " + field + " -o " + field,
-    "edit " + mesh + " --field " + field + " --reduce -o " + field,
-    "render " + mesh + " --field " + field + " -o " + field,
-    "hatch " + mesh + " --field " + field + " -o " + dir + "/h.svg --preview " + mesh,
-    "export " + mesh + " --seams " + mesh,
-    "demo " + dir + "/oriented.off --out " + dir + " --size 32x32", // the demo writes oriented.off there
+      "field " + mesh + " -o " + mesh,
+      "field " + mesh + " -o " + same,
+      "field " + mesh + " -o " + dir + "/f.txt --glyphs " + dir + "/f.txt",
+      "orient " + mesh + " -o " + dir + "/./mesh.off",
+      "repair " + mesh + " -o " + same,
+      "streamlines " + mesh + " --field " + field + " -o " + field,
+      "edit " + mesh + " --field " + field + " --reduce -o " + field,
+      "render " + mesh + " --field " + field + " -o " + field,
+      "hatch " + mesh + " --field " + field + " -o " + dir + "/h.svg --preview " + mesh,
+      "export " + mesh + " --seams " + mesh,
+      "demo " + dir + "/oriented.off --out " + dir + " --size 32x32", // the demo writes oriented.off there
   };
   std::filesystem::copy_file(mesh, dir + "/oriented.off");
   for(const auto& command : commands) {
@@ -219,7 +223,8 @@ TEST_CASE("resy demo: a stage that refuses legitimate input gives its own code, 
 
   // an unreadable file: its own code, and still a report
   const std::string missing = ReSy_test::temporary_path("_demo");
-  CHECK(run("demo /nonexistent/mesh.off --size 32x32 --out " + missing).exit_code == code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
+  CHECK(run("demo /nonexistent/mesh.off --size 32x32 --out " + missing).exit_code ==
+        code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
   CHECK(Json::parse(slurp(missing + "/report.json"))["failed_stages"] == Json::array({"topology"}));
   CHECK(std::filesystem::exists(missing + "/index.html"));
 }
@@ -287,17 +292,18 @@ TEST_CASE("resy --json: every error is also one JSON object on stdout", "[tool]"
     int code;
   };
   const std::vector<Case> cases = {
-    {"info /nonexistent/mesh.off --json", code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE)},
-    {"info " + write_file(".off", "OFF\n3 1 0\n0 0 0\n") + " --json", code_of(ReSy::Error_code::ERROR_TRUNCATED_FILE)},
-    {"info --no-such-flag --json", 2},
-    {"no-such-command --json", 2},
-    {"orient " + mesh + " --json", 2},
-    {"field " + mesh + " -N 0 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
-    {"field " + write_file(".off", bowtie) + " --json", code_of(ReSy::Error_code::ERROR_NON_MANIFOLD_VERTEX)},
-    {"streamlines " + mesh + " --lines=-3 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
-    {"render " + mesh + " --json", 2},
-    {"orient " + mesh + " -o " + mesh + " --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
-    {"edit " + mesh + " --cancel 0 0 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
+      {"info /nonexistent/mesh.off --json", code_of(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE)},
+      {"info " + write_file(".off", "OFF\n3 1 0\n0 0 0\n") + " --json",
+       code_of(ReSy::Error_code::ERROR_TRUNCATED_FILE)},
+      {"info --no-such-flag --json", 2},
+      {"no-such-command --json", 2},
+      {"orient " + mesh + " --json", 2},
+      {"field " + mesh + " -N 0 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
+      {"field " + write_file(".off", bowtie) + " --json", code_of(ReSy::Error_code::ERROR_NON_MANIFOLD_VERTEX)},
+      {"streamlines " + mesh + " --lines=-3 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
+      {"render " + mesh + " --json", 2},
+      {"orient " + mesh + " -o " + mesh + " --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
+      {"edit " + mesh + " --cancel 0 0 --json", code_of(ReSy::Error_code::ERROR_INVALID_ARGUMENT)},
   };
   for(const auto& c : cases) {
     INFO(c.arguments);
@@ -319,7 +325,8 @@ TEST_CASE("resy info: several meshes or a folder give one JSON line per mesh", "
   std::filesystem::copy_file(generated("mobius", 8, ".ply"), dir + "/b.ply");
   std::filesystem::copy_file(generated("klein-bottle", 8, ".obj"), dir + "/c.obj");
   std::ofstream(dir + "/notes.txt") << "not a mesh";
-  for(const std::string& arguments : std::vector<std::string>{dir + "/a.off " + dir + "/b.ply " + dir + "/c.obj", dir}) {
+  for(const std::string& arguments : std::vector<std::string>{dir + "/a.off " + dir + "/b.ply " + dir + "/c.obj", dir})
+  {
     INFO(arguments);
     const Run r = run("info --json " + arguments);
     REQUIRE(r.exit_code == 0);
@@ -379,9 +386,10 @@ TEST_CASE("resy: progress lines on stderr for long stages, nothing for quick one
 
 TEST_CASE("resy info and field agree on non-manifold vertices, and --repair gets past them", "[tool]")
 {
-  const std::vector<std::string> meshes = {write_file(".off", bowtie), generated("sphere", 8), generated("mobius", 8),
-                                           write_file(".off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
-                                                              "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n")};
+  const std::vector<std::string> meshes = {
+      write_file(".off", bowtie), generated("sphere", 8), generated("mobius", 8),
+      write_file(".off", "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                         "3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n")};
   for(const auto& mesh : meshes) {
     INFO(mesh);
     const Run info = run("info --json " + mesh);
@@ -493,10 +501,10 @@ TEST_CASE("resy: sentinel indices never reach a message", "[tool]")
   const std::string mesh = generated("sphere", 8);
   const std::string far = write_file(".txt", "regular point 1e200 1e200 1e200 direction 1 0 0\n");
   const std::vector<std::string> commands = {
-    "field " + mesh + " --method design --constraints " + far,
-    "edit " + mesh + " --move 0 --to 1e300,1e300,1e300",
-    "edit " + mesh + " --cancel 0 99999",
-    "streamlines " + mesh + " --lines=-1",
+      "field " + mesh + " --method design --constraints " + far,
+      "edit " + mesh + " --move 0 --to 1e300,1e300,1e300",
+      "edit " + mesh + " --cancel 0 99999",
+      "streamlines " + mesh + " --lines=-1",
   };
   for(const auto& command : commands) {
     INFO(command);
@@ -545,7 +553,9 @@ TEST_CASE("resy info: what a reader ignored is reported, and a byte-order mark c
   REQUIRE(r.exit_code == 0);
   CHECK(Json::parse(r.out)["ignored_trailing_records"] == 2);
   CHECK(r.err.find("warning") != std::string::npos);
-  const Run marked = run("info --json " + write_file(".obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"));
+  const Run marked =
+      run("info --json " +
+          write_file(".obj", "\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"));
   REQUIRE(marked.exit_code == 0);
   const Json j = Json::parse(marked.out);
   CHECK(j["vertices"] == 4);

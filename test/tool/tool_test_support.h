@@ -40,7 +40,7 @@ inline Run run(const std::string& arguments, const std::string& input = "/dev/nu
 {
   const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
   const int status =
-    std::system((prefix + resy_binary() + " " + arguments + " >" + out + " 2>" + err + " <" + input).c_str());
+      std::system((prefix + resy_binary() + " " + arguments + " >" + out + " 2>" + err + " <" + input).c_str());
   Run r;
   r.signaled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

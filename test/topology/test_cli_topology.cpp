@@ -67,7 +67,8 @@ std::size_t count_records(const std::string& text, const std::string& record)
 }
 
 /// the `v` lines and the index lists of the `l` records of an OBJ file
-void read_obj_polylines(const std::string& path, std::vector<std::string>& vertices, std::vector<std::vector<std::size_t>>& lines)
+void read_obj_polylines(const std::string& path, std::vector<std::string>& vertices,
+                        std::vector<std::vector<std::size_t>>& lines)
 {
   std::ifstream in(path);
   for(std::string line; std::getline(in, line);) {
@@ -86,10 +87,10 @@ void read_obj_polylines(const std::string& path, std::vector<std::string>& verti
 
 } // namespace
 
-#define RESY_REQUIRE_BINARY()                                                                  \
-  if(!have_binary()) {                                                                         \
-    WARN("skipped: set RESY_BINARY to the resy tool (ctest does)");                            \
-    return;                                                                                    \
+#define RESY_REQUIRE_BINARY()                                                                                          \
+  if(!have_binary()) {                                                                                                 \
+    WARN("skipped: set RESY_BINARY to the resy tool (ctest does)");                                                    \
+    return;                                                                                                            \
   }
 
 TEST_CASE("resy streamlines: polylines and separatrices of the smoothest field on the built-in Klein bottle", "[tool]")
@@ -189,7 +190,8 @@ TEST_CASE("resy edit: cancel, move and reduce keep the index sum; refusals exit 
         }
       }
   REQUIRE(best < 1e300);
-  const Run cancel = run("edit --field " + field + " --cancel " + std::to_string(bi) + " " + std::to_string(bj) + " --json -o " + edited);
+  const Run cancel = run("edit --field " + field + " --cancel " + std::to_string(bi) + " " + std::to_string(bj) +
+                         " --json -o " + edited);
   INFO(cancel.out << cancel.err);
   CHECK(!cancel.signaled);
   const auto c = nlohmann::json::parse(cancel.out);
@@ -204,7 +206,8 @@ TEST_CASE("resy edit: cancel, move and reduce keep the index sum; refusals exit 
     CHECK(cancel.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 
   const auto& s = list[0];
-  const std::string to = std::to_string(s["position"][0].get<double>()) + "," + std::to_string(s["position"][1].get<double>()) + "," +
+  const std::string to = std::to_string(s["position"][0].get<double>()) + "," +
+                         std::to_string(s["position"][1].get<double>()) + "," +
                          std::to_string(s["position"][2].get<double>());
   const Run move = run("edit --field " + field + " --move 0 --to " + to + " --json");
   CHECK(!move.signaled);
@@ -218,7 +221,8 @@ TEST_CASE("resy edit: cancel, move and reduce keep the index sum; refusals exit 
   CHECK(r["index_sum_numerator_after"] == r["index_sum_numerator_before"]);
   CHECK(r["singularities_after"].get<int>() <= r["singularities_before"].get<int>());
 
-  CHECK(run("edit --field " + field + " --cancel 0 0").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
+  CHECK(run("edit --field " + field + " --cancel 0 0").exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run("edit --field " + field).exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(run("edit --field " + field + " --move 0 --to 1,2").exit_code ==
         ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));

@@ -48,7 +48,8 @@ std::size_t nearest_singularity(const ReSy::Singularity_report& report, std::com
 }
 
 /// vertices that some triangle outside the region uses (their values must not change)
-std::vector<std::uint32_t> outside_vertices(const ReSy::Field_surface& surface, const std::vector<std::uint32_t>& region)
+std::vector<std::uint32_t> outside_vertices(const ReSy::Field_surface& surface,
+                                            const std::vector<std::uint32_t>& region)
 {
   std::vector<std::uint8_t> in(surface.number_of_faces(), 0);
   for(std::uint32_t f : region)
@@ -61,7 +62,8 @@ std::vector<std::uint32_t> outside_vertices(const ReSy::Field_surface& surface, 
   return {out.begin(), out.end()};
 }
 
-double max_change(const ReSy::Reflection_field& a, const ReSy::Reflection_field& b, const std::vector<std::uint32_t>& vertices)
+double max_change(const ReSy::Reflection_field& a, const ReSy::Reflection_field& b,
+                  const std::vector<std::uint32_t>& vertices)
 {
   double worst = 0.;
   for(std::uint32_t v : vertices)
@@ -176,9 +178,8 @@ TEST_CASE("cancel_singularity_pair: refuses what it cannot do, with a reason, an
   const auto surface = surface_of(ReSy_test::grid_surface("disk", 24, 24));
   const std::complex<double> a(0.3, 0.5), b(0.7, 0.5), c(0.5, 0.51), d(0.5, 0.3);
   // + at a and c, − at b and d: cancelling a with b would sweep over c.
-  const auto field = planar_field(surface, 4, [&](std::complex<double> z) {
-    return (z - a) * (z - c) * std::conj(z - b) * std::conj(z - d);
-  });
+  const auto field = planar_field(
+      surface, 4, [&](std::complex<double> z) { return (z - a) * (z - c) * std::conj(z - b) * std::conj(z - d); });
   const auto before = singularities_of(field);
   const std::size_t ia = nearest_singularity(before, a), ib = nearest_singularity(before, b);
   const std::size_t ic = nearest_singularity(before, c);
@@ -193,10 +194,13 @@ TEST_CASE("cancel_singularity_pair: refuses what it cannot do, with a reason, an
   CHECK(report.reason.find("another singularity") != std::string::npos);
   CHECK(result.representatives() == field.representatives());
   // Same signs, the same singularity twice, an index out of range: invalid requests.
-  CHECK(ReSy::cancel_singularity_pair(field, ia, ic, options, result, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::cancel_singularity_pair(field, ia, ic, options, result, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   CHECK(report.reason.find("do not cancel") != std::string::npos);
-  CHECK(ReSy::cancel_singularity_pair(field, ia, ia, options, result, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
-  CHECK(ReSy::cancel_singularity_pair(field, ia, 1000, options, result, report) == ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::cancel_singularity_pair(field, ia, ia, options, result, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
+  CHECK(ReSy::cancel_singularity_pair(field, ia, 1000, options, result, report) ==
+        ReSy::Error_code::ERROR_INVALID_ARGUMENT);
   // The neighbours c and b cancel (the region around their short path avoids a and d).
   REQUIRE(ReSy::cancel_singularity_pair(field, ic, ib, ReSy::Edit_options(), result, report) == ReSy::Error_code::OK);
   INFO(report.reason);
@@ -254,7 +258,8 @@ TEST_CASE("move_singularity: the zero lands exactly on the target and nothing ou
   const auto surface = surface_of(ReSy_test::grid_surface("disk", 24, 24));
   for(int k : {+1, -1}) {
     const std::complex<double> a(0.43, 0.48);
-    const auto field = planar_field(surface, 4, [&](std::complex<double> z) { return k > 0 ? z - a : std::conj(z - a); });
+    const auto field =
+        planar_field(surface, 4, [&](std::complex<double> z) { return k > 0 ? z - a : std::conj(z - a); });
     const auto before = singularities_of(field);
     const std::size_t i = nearest_singularity(before, a);
     REQUIRE(before.singularities[i].index_numerator == k);
@@ -358,9 +363,9 @@ TEST_CASE("reduce_singularities: noise pairs on a torus with Gaussian vertex noi
   REQUIRE(ReSy::reduce_singularities(field, ReSy::Reduction_options(), reduced, report) == ReSy::Error_code::OK);
   const auto after = singularities_of(reduced);
   INFO("torus with noise 0.2 h: " << report.singularities_before << " singular triangles before, "
-                                  << report.singularities_after << " after, " << report.cancellations << " cancellations, "
-                                  << report.refused_pairs << " refused, threshold " << report.max_distance << ", "
-                                  << report.seconds << " s");
+                                  << report.singularities_after << " after, " << report.cancellations
+                                  << " cancellations, " << report.refused_pairs << " refused, threshold "
+                                  << report.max_distance << ", " << report.seconds << " s");
   CHECK(report.singularities_before == before.singularities.size());
   CHECK(report.singularities_after == after.singularities.size());
   // Measured (threshold 4 h): σ = 0.2 h 146 -> 4 in 54 cancellations, 0.3 h 464 -> 10, 0.5 h 797 -> 237

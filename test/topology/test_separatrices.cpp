@@ -73,8 +73,9 @@ TEST_CASE("radial_directions: N - k directions at a planar zero of index k/N")
           expected.push_back(phi);
       }
       std::sort(expected.begin(), expected.end());
-      expected.erase(std::unique(expected.begin(), expected.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }),
-                     expected.end());
+      expected.erase(
+          std::unique(expected.begin(), expected.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }),
+          expected.end());
       REQUIRE(angles.size() == expected.size());
       for(std::size_t i = 0; i < angles.size(); ++i)
         CHECK(std::abs(std::remainder(angles[i] - expected[i], 2 * pi)) < 1e-7);
@@ -123,7 +124,8 @@ TEST_CASE("trace_separatrices: at least N - k separatrices at each singularity o
       const auto field = smoothest(surface, n);
       const auto report = singularities_of(field);
       std::vector<ReSy::Separatrix> separatrices;
-      REQUIRE(ReSy::trace_separatrices(field, report, ReSy::Streamline_options(), separatrices) == ReSy::Error_code::OK);
+      REQUIRE(ReSy::trace_separatrices(field, report, ReSy::Streamline_options(), separatrices) ==
+              ReSy::Error_code::OK);
       std::vector<int> count(report.singularities.size(), 0);
       for(const auto& x : separatrices) {
         ++count[x.singularity];

@@ -32,7 +32,8 @@ int member_towards(const ReSy::Reflection_field& field, std::uint32_t f, const R
 /// the face of `soup` that contains the corners `a, b, c` in any order, with the barycentric
 /// coordinates `w` of (a, b, c) rearranged to its stored order
 std::pair<std::uint32_t, std::array<double, 3>> same_point(const ReSy::Triangle_soup& soup, std::uint32_t f,
-                                                           const ReSy::Triangle_soup& other, const std::array<double, 3>& w)
+                                                           const ReSy::Triangle_soup& other,
+                                                           const std::array<double, 3>& w)
 {
   const auto& t = soup.triangles[f];
   const auto& s = other.triangles[f];
@@ -44,7 +45,8 @@ std::pair<std::uint32_t, std::array<double, 3>> same_point(const ReSy::Triangle_
   return {f, b};
 }
 
-double max_distance_to_line(const ReSy::Streamline& line, const ReSy::Point_3d& origin, const ReSy::Vector_3d& direction)
+double max_distance_to_line(const ReSy::Streamline& line, const ReSy::Point_3d& origin,
+                            const ReSy::Vector_3d& direction)
 {
   double worst = 0.;
   for(const auto& p : line.points) {
@@ -102,9 +104,10 @@ TEST_CASE("Streamline_tracer: a constant field on a flat square gives a straight
     for(std::size_t i = 0; i < line.faces.size(); ++i) {
       // Both ends of every segment lie in its triangle (barycentric coordinates ≥ -1e-9).
       for(const auto& p : {line.points[i], line.points[i + 1]}) {
-        const auto x = charts.to_2d(line.faces[i], {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
-                                                             p[1] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][1],
-                                                             p[2] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][2]});
+        const auto x = charts.to_2d(line.faces[i],
+                                    {p[0] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][0],
+                                     p[1] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][1],
+                                     p[2] - surface->soup().points[surface->soup().triangles[line.faces[i]][0]][2]});
         const auto b = charts.to_barycentric(line.faces[i], x);
         CHECK(*std::min_element(b.begin(), b.end()) > -1e-9);
       }
@@ -168,7 +171,9 @@ TEST_CASE("Streamline_tracer: a triangle without area is degenerate, and lines s
   REQUIRE(glued != ReSy::Field_surface::invalid);
   std::shared_ptr<const ReSy::Field_surface> surface;
   REQUIRE(ReSy::make_field_surface(soup, surface) == ReSy::Error_code::OK);
-  const auto field = field_from_directions(surface, 4, [](const ReSy::Point_3d&) { return ReSy::Vector_3d{1., 0., 0.}; });
+  const auto field = field_from_directions(surface, 4, [](const ReSy::Point_3d&) {
+    return ReSy::Vector_3d{1., 0., 0.};
+  });
   const ReSy::Streamline_tracer tracer(field);
   for(std::uint32_t f = 0; f < glued; ++f)
     CHECK_FALSE(tracer.is_degenerate(f));
@@ -184,7 +189,7 @@ TEST_CASE("Streamline_tracer: a triangle without area is degenerate, and lines s
     for(const std::uint32_t f : l.faces)
       CHECK(f != glued);
     const std::pair<ReSy::Streamline_stop, ReSy::Point_3d> ends[2] = {{l.stop_forward, l.points.back()},
-                                                                     {l.stop_backward, l.points.front()}};
+                                                                      {l.stop_backward, l.points.front()}};
     for(const auto& [stop, end] : ends)
       if(stop == ReSy::Streamline_stop::DEGENERATE_FACE) {
         ++stopped;
@@ -284,7 +289,8 @@ void turns_of(const ReSy::internal::Face_charts& charts, const ReSy::Streamline&
     if(f != g) {
       std::uint32_t side = ReSy::internal::Face_charts::invalid;
       for(std::uint32_t k = 0; k < 3; ++k)
-        if(charts.opposite_side(3 * f + k) != ReSy::internal::Face_charts::invalid && charts.opposite_side(3 * f + k) / 3 == g)
+        if(charts.opposite_side(3 * f + k) != ReSy::internal::Face_charts::invalid &&
+           charts.opposite_side(3 * f + k) / 3 == g)
           side = 3 * f + k;
       if(side == ReSy::internal::Face_charts::invalid)
         continue; // a pass through a vertex
@@ -346,7 +352,8 @@ TEST_CASE("Streamline_tracer: streamlines do not depend on the stored vertex ord
       const auto other_members = copy.member_directions_in_face(f, other_seed.barycentric);
       double best = -2.;
       for(std::size_t j = 0; j < other_members.size(); ++j) {
-        const double d = other_members[j][0] * members[1][0] + other_members[j][1] * members[1][1] + other_members[j][2] * members[1][2];
+        const double d = other_members[j][0] * members[1][0] + other_members[j][1] * members[1][1] +
+                         other_members[j][2] * members[1][2];
         if(d > best) {
           best = d;
           other_seed.member = static_cast<int>(j);
@@ -509,7 +516,8 @@ TEST_CASE("trace_streamlines: every line ends, lies on the surface and is writte
       for(std::size_t i = 0; i < line.faces.size(); ++i)
         for(const auto& p : {line.points[i], line.points[i + 1]}) {
           const auto& o = surface->soup().points[surface->soup().triangles[line.faces[i]][0]];
-          const auto b = charts.to_barycentric(line.faces[i], charts.to_2d(line.faces[i], {p[0] - o[0], p[1] - o[1], p[2] - o[2]}));
+          const auto b = charts.to_barycentric(line.faces[i],
+                                               charts.to_2d(line.faces[i], {p[0] - o[0], p[1] - o[1], p[2] - o[2]}));
           CHECK(*std::min_element(b.begin(), b.end()) > -1e-9);
         }
     }

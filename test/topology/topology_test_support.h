@@ -32,8 +32,9 @@ using field_test::shape;
 using field_test::surface_of;
 
 /// the field whose first direction at every vertex is `direction(p)` (projected into the star by the field layer)
-inline ReSy::Reflection_field field_from_directions(const std::shared_ptr<const ReSy::Field_surface>& surface, int n,
-                                                    const std::function<ReSy::Vector_3d(const ReSy::Point_3d&)>& direction)
+inline ReSy::Reflection_field field_from_directions(
+    const std::shared_ptr<const ReSy::Field_surface>& surface, int n,
+    const std::function<ReSy::Vector_3d(const ReSy::Point_3d&)>& direction)
 {
   ReSy::Reflection_field field(surface, n);
   for(std::uint32_t v = 0; v < surface->number_of_vertices(); ++v)

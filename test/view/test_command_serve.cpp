@@ -152,8 +152,8 @@ Http_reply get(int port, const std::string& target)
 Http_reply post(int port, const std::string& target, const std::string& body)
 {
   return http(port, "POST " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
-                      "\r\nX-ReSy-Request: 1\r\nContent-Type: text/plain\r\nContent-Length: " +
-                      std::to_string(body.size()) + "\r\n\r\n" + body);
+                        "\r\nX-ReSy-Request: 1\r\nContent-Type: text/plain\r\nContent-Length: " +
+                        std::to_string(body.size()) + "\r\n\r\n" + body);
 }
 
 std::set<std::string> listing(const fs::path& dir)
@@ -166,7 +166,8 @@ std::set<std::string> listing(const fs::path& dir)
 
 } // namespace
 
-TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing written outside, clean stop on SIGINT", "[view][serve][tool]")
+TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing written outside, clean stop on SIGINT",
+          "[view][serve][tool]")
 {
   // root/ holds the viewer folder, a secret beside it and the server's working folder.
   const fs::path root = temporary_folder("serve");
@@ -189,7 +190,9 @@ TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing writte
   CHECK(get(port, "/lib/three.min.js").status == 200);
   CHECK(get(port, "/view.json").json["format"] == "resy-view");
   // Paths outside the folder.
-  for(const char* target : {"/../secret.txt", "/%2e%2e/secret.txt", "/data/%2E%2E/%2e%2e/secret.txt", "/escape/secret.txt"}) {
+  for(const char* target :
+      {"/../secret.txt", "/%2e%2e/secret.txt", "/data/%2E%2E/%2e%2e/secret.txt", "/escape/secret.txt"})
+  {
     r = get(port, target);
     INFO(target << " -> " << r.status << " " << r.body);
     CHECK(r.status == 403);
@@ -223,7 +226,8 @@ TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing writte
   CHECK(r.status == 400);
   CHECK(r.json["error"] == "ERROR_INDEX_OUT_OF_RANGE");
   // A good request: the designed field, which satisfies Poincare-Hopf (chi = 0 on the Klein bottle).
-  r = post(port, "/api/field", "symmetry 4\nsingular face 5000 1 1 1 index 1\nregular face 1000 0.2 0.3 0.5 direction 0 0 1\n");
+  r = post(port, "/api/field",
+           "symmetry 4\nsingular face 5000 1 1 1 index 1\nregular face 1000 0.2 0.3 0.5 direction 0 0 1\n");
   INFO(r.body.substr(0, 400));
   REQUIRE(r.status == 200);
   CHECK(r.json["ok"] == true);
@@ -237,7 +241,8 @@ TEST_CASE("resy serve: files of the folder, 4xx for bad requests, nothing writte
   CHECK(plus > 0);
   CHECK(fs::is_regular_file(dir / "design" / "field.txt"));
   // resy field reads back what the server kept.
-  const Run check = resy("field " + (dir / "mesh.ply").string() + " --method design --constraints " + (dir / "design" / "constraints.txt").string() + " --json");
+  const Run check = resy("field " + (dir / "mesh.ply").string() + " --method design --constraints " +
+                         (dir / "design" / "constraints.txt").string() + " --json");
   CHECK(check.exit_code == 0);
 
   CHECK(server.interrupt() == 0);
@@ -258,7 +263,8 @@ TEST_CASE("resy serve: the page shows the field recomputed by the server", "[vie
   REQUIRE(made.exit_code == 0);
   Server_process server(dir, dir, {});
   const Page_result page = page_result("http://127.0.0.1:" + std::to_string(server.port) +
-                                       "/index.html?test=recompute&face=1000&bary=0.2,0.3,0.5&face2=5000&k=1", 30000);
+                                           "/index.html?test=recompute&face=1000&bary=0.2,0.3,0.5&face2=5000&k=1",
+                                       30000);
   INFO(page.output.dump().substr(0, 600));
   REQUIRE(page.title == "RESY_TEST_DONE");
   CHECK(page.output["status"] == 200);
@@ -271,7 +277,9 @@ TEST_CASE("resy serve: the page shows the field recomputed by the server", "[vie
 TEST_CASE("resy serve: refuses a folder that resy view did not write", "[view][serve][tool]")
 {
   const fs::path dir = temporary_folder("serve-empty");
-  CHECK(resy("serve " + dir.string() + " --port 0").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_MALFORMED_FILE));
-  CHECK(resy("serve " + (dir / "missing").string()).exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
+  CHECK(resy("serve " + dir.string() + " --port 0").exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_MALFORMED_FILE));
+  CHECK(resy("serve " + (dir / "missing").string()).exit_code ==
+        ReSy::exit_code(ReSy::Error_code::ERROR_CANNOT_OPEN_FILE));
   CHECK(resy("serve").exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
 }

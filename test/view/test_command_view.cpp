@@ -40,7 +40,12 @@ std::vector<std::uint8_t> base64_decode(const std::string& s)
   std::uint32_t buffer = 0;
   int bits = 0;
   for(const char c : s) {
-    int v = c >= 'A' && c <= 'Z' ? c - 'A' : c >= 'a' && c <= 'z' ? c - 'a' + 26 : c >= '0' && c <= '9' ? c - '0' + 52 : c == '+' ? 62 : c == '/' ? 63 : -1;
+    int v = c >= 'A' && c <= 'Z'   ? c - 'A'
+            : c >= 'a' && c <= 'z' ? c - 'a' + 26
+            : c >= '0' && c <= '9' ? c - '0' + 52
+            : c == '+'             ? 62
+            : c == '/'             ? 63
+                                   : -1;
     if(v < 0)
       continue;
     buffer = (buffer << 6) | static_cast<std::uint32_t>(v);
@@ -109,15 +114,18 @@ Pixel_counts count_pixels(const std::string& png)
   return c;
 }
 
-std::string page_url(const fs::path& dir, const std::string& query) { return "file://" + dir.string() + "/index.html?" + query; }
+std::string page_url(const fs::path& dir, const std::string& query)
+{
+  return "file://" + dir.string() + "/index.html?" + query;
+}
 
 } // namespace
 
 TEST_CASE("resy view: a self-contained folder with the page, three.js and the data", "[view][tool][nonorientable]")
 {
   const fs::path& dir = klein_folder();
-  for(const char* file : {"index.html", "viewer.js", "viewer.css", "lib/three.min.js", "lib/OrbitControls.js", "scene.js", "view.json",
-                          "mesh.ply", "data/surface.js", "data/field.js"})
+  for(const char* file : {"index.html", "viewer.js", "viewer.css", "lib/three.min.js", "lib/OrbitControls.js",
+                          "scene.js", "view.json", "mesh.ply", "data/surface.js", "data/field.js"})
     CHECK(fs::is_regular_file(dir / file));
   // No network at run time: the page loads its scripts from the folder only.
   for(const char* file : {"index.html", "scene.js"}) {
@@ -138,7 +146,8 @@ TEST_CASE("resy view: a self-contained folder with the page, three.js and the da
   CHECK(manifest["n"] == 4);
 }
 
-TEST_CASE("resy view: the surface buffers show one copy per triangle, glued except across the seam", "[view][tool][nonorientable]")
+TEST_CASE("resy view: the surface buffers show one copy per triangle, glued except across the seam",
+          "[view][tool][nonorientable]")
 {
   const fs::path& dir = klein_folder();
   const ReSy::Triangle_soup soup = read_mesh(dir / "mesh.ply");
@@ -181,20 +190,24 @@ TEST_CASE("resy view: the surface buffers show one copy per triangle, glued exce
   CHECK(manifest["buffer_vertices"].get<std::size_t>() == soup.points.size() + seam_edges.size());
 }
 
-TEST_CASE("resy view page: the Klein bottle shows both side colours, and the seam layer its green pixels", "[view][chromium][nonorientable]")
+TEST_CASE("resy view page: the Klein bottle shows both side colours, and the seam layer its green pixels",
+          "[view][chromium][nonorientable]")
 {
   RESY_REQUIRE_CHROMIUM();
   const fs::path& dir = klein_folder();
-  const std::string with = ReSy_test::temporary_path("-with-seam.png"), without = ReSy_test::temporary_path("-without-seam.png");
+  const std::string with = ReSy_test::temporary_path("-with-seam.png"),
+                    without = ReSy_test::temporary_path("-without-seam.png");
   run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities"), "--screenshot=" + with);
-  run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities&toggle=seam"), "--screenshot=" + without); // its checkbox
+  run_chromium(page_url(dir, "test=render&bare=1&hide=streamlines,singularities&toggle=seam"),
+               "--screenshot=" + without); // its checkbox
   const Pixel_counts a = count_pixels(with), b = count_pixels(without);
-  INFO("covered " << a.covered << " orange " << a.orange << " blue " << a.blue << " green " << a.green << " / without seam: green " << b.green);
-  CHECK(a.covered > a.total / 10);   // not blank
-  CHECK(a.orange > a.total / 100);   // the front of the shown copy
-  CHECK(a.blue > a.total / 100);     // its back: a one-sided surface shows both
-  CHECK(a.green > 40);               // the seam, where the colour flips
-  CHECK(b.green * 10 < a.green);     // toggling the seam layer removes them
+  INFO("covered " << a.covered << " orange " << a.orange << " blue " << a.blue << " green " << a.green
+                  << " / without seam: green " << b.green);
+  CHECK(a.covered > a.total / 10); // not blank
+  CHECK(a.orange > a.total / 100); // the front of the shown copy
+  CHECK(a.blue > a.total / 100);   // its back: a one-sided surface shows both
+  CHECK(a.green > 40);             // the seam, where the colour flips
+  CHECK(b.green * 10 < a.green);   // toggling the seam layer removes them
   CHECK(b.covered > a.total / 10);
   // The same split of sides as the CPU renderer from the same direction (both pictures show the
   // section of display_section(); framing and lighting differ, the side of each triangle does not).
@@ -206,12 +219,14 @@ TEST_CASE("resy view page: the Klein bottle shows both side colours, and the sea
   CHECK(std::abs(cpu_front - page_front) < 0.04); // 0.005 seen; swapped sides would give about 0.4
 }
 
-TEST_CASE("resy view page: placed design elements make a constraint file that resy field reads and reproduces", "[view][chromium][field]")
+TEST_CASE("resy view page: placed design elements make a constraint file that resy field reads and reproduces",
+          "[view][chromium][field]")
 {
   RESY_REQUIRE_CHROMIUM();
   const fs::path& dir = klein_folder();
   const std::uint32_t face = 1000, face2 = 5000;
-  const Page_result page = page_result(page_url(dir, "test=place-element&face=1000&bary=0.2,0.3,0.5&face2=5000&bary2=0.3,0.3,0.4&k=1"));
+  const Page_result page =
+      page_result(page_url(dir, "test=place-element&face=1000&bary=0.2,0.3,0.5&face2=5000&bary2=0.3,0.3,0.4&k=1"));
   REQUIRE(page.title == "RESY_TEST_DONE");
   const Json& placed = page.output["placed"];
   // The clicks at the projected points hit the intended triangles at the intended points
@@ -224,9 +239,11 @@ TEST_CASE("resy view page: placed design elements make a constraint file that re
 
   const std::string constraints = page.output["constraints"].get<std::string>();
   INFO(constraints);
-  const std::string file = ReSy_test::temporary_path("-constraints.txt"), field_file = ReSy_test::temporary_path("-field.txt");
+  const std::string file = ReSy_test::temporary_path("-constraints.txt"),
+                    field_file = ReSy_test::temporary_path("-field.txt");
   std::ofstream(file) << constraints;
-  const Run r = resy("field " + (dir / "mesh.ply").string() + " --method design --constraints " + file + " -o " + field_file + " --json");
+  const Run r = resy("field " + (dir / "mesh.ply").string() + " --method design --constraints " + file + " -o " +
+                     field_file + " --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const Json j = Json::parse(r.out);
@@ -254,7 +271,8 @@ TEST_CASE("resy view page: placed design elements make a constraint file that re
   ReSy::Vector_3d edge{p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]};
   const auto& d = elements[0].direction;
   const double cosine = (edge[0] * d[0] + edge[1] * d[1] + edge[2] * d[2]) /
-                        std::sqrt((edge[0] * edge[0] + edge[1] * edge[1] + edge[2] * edge[2]) * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+                        std::sqrt((edge[0] * edge[0] + edge[1] * edge[1] + edge[2] * edge[2]) *
+                                  (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
   CHECK(cosine > 0.99);
 
   ReSy::Reflection_field field;
@@ -355,7 +373,8 @@ TEST_CASE("resy view: frame meshes in the folder play as an animation of the sur
       x *= 1.6;
   REQUIRE(ReSy::write_triangle_soup((dir / "frame_0000.obj").string(), soup) == ReSy::Error_code::OK);
   REQUIRE(ReSy::write_triangle_soup((dir / "frame_0001.obj").string(), scaled) == ReSy::Error_code::OK);
-  REQUIRE(ReSy::write_triangle_soup((dir / "frame_0003.obj").string(), scaled) == ReSy::Error_code::OK); // after a gap: not read
+  REQUIRE(ReSy::write_triangle_soup((dir / "frame_0003.obj").string(), scaled) ==
+          ReSy::Error_code::OK); // after a gap: not read
   const Run r = resy("view " + (klein_folder() / "mesh.ply").string() + " --field none -o " + dir.string() + " --json");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -385,8 +404,10 @@ TEST_CASE("resy view --remesh: a quad soup is a layer with its quad edges, not t
   for(int j = 0; j < ny; ++j)
     for(int i = 0; i < nx; ++i) {
       const int a = j * (nx + 1) + i + 1, b = a + 1, c = a + nx + 2, d = a + nx + 1;
-      obj << ((i + j) % 2 ? "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d)
-                          : "f " + std::to_string(d) + "/1 " + std::to_string(c) + "/2 " + std::to_string(b) + "//3 " + std::to_string(a))
+      obj << ((i + j) % 2 ? "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + " " +
+                                std::to_string(d)
+                          : "f " + std::to_string(d) + "/1 " + std::to_string(c) + "/2 " + std::to_string(b) + "//3 " +
+                                std::to_string(a))
           << "\n";
     }
   const std::string quads = ReSy_test::temporary_path("-quads.obj");
@@ -400,7 +421,8 @@ TEST_CASE("resy view --remesh: a quad soup is a layer with its quad edges, not t
   CHECK(j["soups"][0]["faces"] == 2 * nx * ny);
   CHECK(j["soups"][0]["edges"] == nx * (ny + 1) + ny * (nx + 1));
   const Json layer = data_script(dir / "data" / "soup_remesh.js");
-  CHECK(buffer<std::uint32_t>(layer["buffers"]["edges"]).size() == 2 * static_cast<std::size_t>(nx * (ny + 1) + ny * (nx + 1)));
+  CHECK(buffer<std::uint32_t>(layer["buffers"]["edges"]).size() ==
+        2 * static_cast<std::size_t>(nx * (ny + 1) + ny * (nx + 1)));
   RESY_REQUIRE_CHROMIUM();
   const Page_result page = page_result(page_url(dir, "test=render"));
   REQUIRE(page.title == "RESY_TEST_DONE");
@@ -414,7 +436,8 @@ TEST_CASE("resy view: refusals", "[view][tool]")
 {
   const fs::path dir = temporary_folder("view-refusals");
   const fs::path mesh = dir / "mesh.ply";
-  REQUIRE(ReSy::write_triangle_soup(mesh.string(), read_mesh(klein_folder() / "mesh.ply"), {true, 17}) == ReSy::Error_code::OK);
+  REQUIRE(ReSy::write_triangle_soup(mesh.string(), read_mesh(klein_folder() / "mesh.ply"), {true, 17}) ==
+          ReSy::Error_code::OK);
   // the output would overwrite the input
   Run r = resy("view " + mesh.string() + " --field none -o " + dir.string());
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
@@ -424,13 +447,15 @@ TEST_CASE("resy view: refusals", "[view][tool]")
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   // a field file of another mesh
   const std::string field = ReSy_test::temporary_path("-other.txt");
-  std::ofstream(field) << "RESY_FIELD 1\nsymmetry 4\nframe resy-flattened-lift-1\nvertices 3\nfaces 1\nvalues\n1 0\n1 0\n1 0\n";
+  std::ofstream(field)
+      << "RESY_FIELD 1\nsymmetry 4\nframe resy-flattened-lift-1\nvertices 3\nfaces 1\nvalues\n1 0\n1 0\n1 0\n";
   r = resy("view --field " + field + " -o " + (dir / "out").string());
   CHECK(r.exit_code == ReSy::exit_code(ReSy::Error_code::ERROR_INVALID_ARGUMENT));
   CHECK(resy("view --help").exit_code == 0);
 }
 
-TEST_CASE("resy view page: hovering a singularity shows its index k/N, the clipping plane cuts the surface", "[view][chromium][field]")
+TEST_CASE("resy view page: hovering a singularity shows its index k/N, the clipping plane cuts the surface",
+          "[view][chromium][field]")
 {
   RESY_REQUIRE_CHROMIUM();
   const fs::path& dir = klein_folder();
@@ -442,7 +467,8 @@ TEST_CASE("resy view page: hovering a singularity shows its index k/N, the clipp
   std::set<std::string> expected, shown;
   const Json field = Json::parse(r.out);
   for(const auto& s : field["singularities"])
-    expected.insert("index " + s["index_fraction"].get<std::string>() + "  (triangle " + std::to_string(s["face"].get<int>()) + ")");
+    expected.insert("index " + s["index_fraction"].get<std::string>() + "  (triangle " +
+                    std::to_string(s["face"].get<int>()) + ")");
   for(const auto& t : page.output["tooltips"])
     if(t.is_string())
       shown.insert(t.get<std::string>());
@@ -450,7 +476,8 @@ TEST_CASE("resy view page: hovering a singularity shows its index k/N, the clipp
   CHECK(shown == expected);
   CHECK(expected.size() > 0);
 
-  const std::string whole = ReSy_test::temporary_path("-whole.png"), clipped = ReSy_test::temporary_path("-clipped.png");
+  const std::string whole = ReSy_test::temporary_path("-whole.png"),
+                    clipped = ReSy_test::temporary_path("-clipped.png");
   run_chromium(page_url(dir, "test=render&bare=1"), "--screenshot=" + whole);
   run_chromium(page_url(dir, "test=render&bare=1&clip=z,0.1"), "--screenshot=" + clipped);
   const Pixel_counts a = count_pixels(whole), b = count_pixels(clipped);

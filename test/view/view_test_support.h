@@ -83,11 +83,12 @@ inline std::string chromium()
 inline Run run_chromium(const std::string& url, const std::string& mode, int budget_ms = 20000)
 {
   const fs::path profile = temporary_folder("chromium-profile");
-  const std::string command = "timeout 180 " + chromium() +
-                              " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-quic --no-first-run"
-                              " --disable-background-networking --disable-component-update --disable-sync --hide-scrollbars"
-                              " --window-size=900,700 --user-data-dir=" + profile.string() +
-                              " --virtual-time-budget=" + std::to_string(budget_ms) + " " + mode + " '" + url + "'";
+  const std::string command =
+      "timeout 180 " + chromium() +
+      " --headless --no-sandbox --disable-gpu --enable-unsafe-swiftshader --disable-quic --no-first-run"
+      " --disable-background-networking --disable-component-update --disable-sync --hide-scrollbars"
+      " --window-size=900,700 --user-data-dir=" +
+      profile.string() + " --virtual-time-budget=" + std::to_string(budget_ms) + " " + mode + " '" + url + "'";
   Run r = run_shell(command);
   fs::remove_all(profile);
   return r;
@@ -102,7 +103,8 @@ struct Page_result
 
 inline std::string html_unescape(std::string s)
 {
-  const std::pair<const char*, const char*> entities[] = {{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&#39;", "'"}, {"&amp;", "&"}};
+  const std::pair<const char*, const char*> entities[] = {
+      {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&#39;", "'"}, {"&amp;", "&"}};
   for(const auto& [from, to] : entities)
     for(std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + std::strlen(to)))
       s.replace(at, std::strlen(from), to);
@@ -125,7 +127,8 @@ inline Page_result page_result(const std::string& url, int budget_ms = 20000)
       p.output = text;
     }
   }
-  INFO("chromium exit " << r.exit_code << ", title '" << p.title << "', stderr tail: " << r.err.substr(r.err.size() > 800 ? r.err.size() - 800 : 0));
+  INFO("chromium exit " << r.exit_code << ", title '" << p.title
+                        << "', stderr tail: " << r.err.substr(r.err.size() > 800 ? r.err.size() - 800 : 0));
   CHECK(r.exit_code == 0);
   return p;
 }
@@ -134,12 +137,12 @@ inline Page_result page_result(const std::string& url, int budget_ms = 20000)
 
 /// Skips the test with a message where Chromium is not installed, but fails it in CI (where
 /// RESY_REQUIRE_EXTERNAL_DATA is set and .ci/packages installs chromium).
-#define RESY_REQUIRE_CHROMIUM()                                                               \
-  if(ReSy_view_test::chromium().empty()) {                                                    \
-    if(ReSy_test::external_data_required())                                                   \
-      FAIL("chromium not found, and RESY_REQUIRE_EXTERNAL_DATA is set (.ci/packages installs it)"); \
-    WARN("skipped: chromium not found (apt-get install chromium, or set RESY_CHROMIUM)");     \
-    return;                                                                                   \
+#define RESY_REQUIRE_CHROMIUM()                                                                                        \
+  if(ReSy_view_test::chromium().empty()) {                                                                             \
+    if(ReSy_test::external_data_required())                                                                            \
+      FAIL("chromium not found, and RESY_REQUIRE_EXTERNAL_DATA is set (.ci/packages installs it)");                    \
+    WARN("skipped: chromium not found (apt-get install chromium, or set RESY_CHROMIUM)");                              \
+    return;                                                                                                            \
   }
 
 #endif // RESY_TEST_VIEW_VIEW_TEST_SUPPORT_H

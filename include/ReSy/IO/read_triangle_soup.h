@@ -58,8 +58,8 @@ struct Read_report
   /// records after the ones the file declares, ignored: non-blank, non-comment lines after the last
   /// OFF face or ASCII PLY element, whole 50-byte triangles after the count of a binary STL
   std::size_t ignored_trailing_records = 0;
-  std::size_t ignored_trailing_bytes = 0;      ///< binary STL and PLY: bytes after the declared data, ignored
-  Error_detail error;                          ///< on failure: one line naming the problem (without the path) and, for text formats, its line
+  std::size_t ignored_trailing_bytes = 0; ///< binary STL and PLY: bytes after the declared data, ignored
+  Error_detail error; ///< on failure: one line naming the problem (without the path) and, for text formats, its line
 };
 
 /*!
@@ -83,19 +83,13 @@ struct Read_report
  * On failure `soup` is left empty and the counts of `report`
  * are zero.
  */
-Error_code read_triangle_soup(const std::string& path,
-                              Triangle_soup& soup,
-                              Read_report& report,
+Error_code read_triangle_soup(const std::string& path, Triangle_soup& soup, Read_report& report,
                               const Read_options& options = Read_options());
 
 /// the same from a memory buffer with a known format (`PLY_ASCII` and `STL_ASCII` also detect
 /// binary content); used by the fuzzing targets and tests
-Error_code read_triangle_soup_from_buffer(const char* data,
-                                          std::size_t size,
-                                          Mesh_format format,
-                                          Triangle_soup& soup,
-                                          Read_report& report,
-                                          const Read_options& options = Read_options());
+Error_code read_triangle_soup_from_buffer(const char* data, std::size_t size, Mesh_format format, Triangle_soup& soup,
+                                          Read_report& report, const Read_options& options = Read_options());
 
 } // namespace ReSy
 

@@ -15,7 +15,7 @@ namespace ReSy {
 /// Knobs of `write_triangle_soup()`.
 struct Write_options
 {
-  bool binary = false;   ///< PLY only: write binary little-endian instead of ASCII
+  bool binary = false; ///< PLY only: write binary little-endian instead of ASCII
   /// significant digits of coordinates in text formats (17 round-trips a double; larger values act
   /// as 17); 0 or less writes the shortest text that reads back to the same double
   int precision = 17;
@@ -31,16 +31,13 @@ struct Write_options
  * (nothing is left behind), or, before anything is written, `ERROR_NON_FINITE_COORDINATE`
  * or `ERROR_INDEX_OUT_OF_RANGE` for a soup that the readers would reject
  */
-Error_code write_triangle_soup(const std::string& path,
-                               const Triangle_soup& soup,
+Error_code write_triangle_soup(const std::string& path, const Triangle_soup& soup,
                                const Write_options& options = Write_options());
 
 /// the same to a stream (for example standard output) in the named `format`: `OFF`, `OBJ`,
 /// `PLY_ASCII` (binary little-endian with `Write_options::binary`) or `PLY_BINARY_LITTLE_ENDIAN`;
 /// other formats give `ERROR_UNKNOWN_FORMAT`. Binary PLY needs a stream opened in binary mode.
-Error_code write_triangle_soup(std::ostream& out,
-                               Mesh_format format,
-                               const Triangle_soup& soup,
+Error_code write_triangle_soup(std::ostream& out, Mesh_format format, const Triangle_soup& soup,
                                const Write_options& options = Write_options());
 
 } // namespace ReSy

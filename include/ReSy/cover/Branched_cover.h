@@ -50,12 +50,12 @@ struct Cover_base
 /// The Riemann–Hurwitz check of a cover: `χ(cover) = N·χ(S) − Σ_p (N − gcd(k_p, N))` (math.md §6.2).
 struct Riemann_hurwitz
 {
-  long predicted = 0;             ///< `N·χ(S) − branching`
-  long branching = 0;             ///< `Σ_p (N − gcd(k_p, N))` over the interior vertices
-  long measured = 0;              ///< χ of the cover soup (V − E + F)
-  std::size_t branch_points = 0;  ///< vertices with `k_p ≢ 0 (mod N)`
-  bool holds = false;             ///< `predicted == measured`
-  bool lifts_hold = false;        ///< every interior vertex has `gcd(k_p, N)` lifts, every boundary vertex N
+  long predicted = 0;            ///< `N·χ(S) − branching`
+  long branching = 0;            ///< `Σ_p (N − gcd(k_p, N))` over the interior vertices
+  long measured = 0;             ///< χ of the cover soup (V − E + F)
+  std::size_t branch_points = 0; ///< vertices with `k_p ≢ 0 (mod N)`
+  bool holds = false;            ///< `predicted == measured`
+  bool lifts_hold = false;       ///< every interior vertex has `gcd(k_p, N)` lifts, every boundary vertex N
 };
 
 /// Knobs of `compute_branched_cover()`.
@@ -83,14 +83,14 @@ struct Cover_options
 struct Branched_cover
 {
   int n = 0;
-  Cover_base base;                         ///< the (possibly refined) base
-  Triangle_soup soup;                      ///< N triangles per base face
-  std::vector<std::uint32_t> base_face;    ///< per cover face: `c / N`, its face of `base`
-  std::vector<std::uint32_t> sheet;        ///< per cover face: `c mod N`, its label in the base face
-  std::vector<std::uint32_t> base_vertex;  ///< per cover vertex: the vertex of `base` under it
-  std::vector<Vector_3d> direction;        ///< per cover face: the lifted unit vector
-  std::shared_ptr<const Surface> surface;  ///< the cover soup as a `Surface` (default requirements)
-  Topology_report topology;                ///< the phase-1 report of `surface`
+  Cover_base base;                        ///< the (possibly refined) base
+  Triangle_soup soup;                     ///< N triangles per base face
+  std::vector<std::uint32_t> base_face;   ///< per cover face: `c / N`, its face of `base`
+  std::vector<std::uint32_t> sheet;       ///< per cover face: `c mod N`, its label in the base face
+  std::vector<std::uint32_t> base_vertex; ///< per cover vertex: the vertex of `base` under it
+  std::vector<Vector_3d> direction;       ///< per cover face: the lifted unit vector
+  std::shared_ptr<const Surface> surface; ///< the cover soup as a `Surface` (default requirements)
+  Topology_report topology;               ///< the phase-1 report of `surface`
   Riemann_hurwitz riemann_hurwitz;
 
   std::size_t number_of_faces() const { return soup.triangles.size(); }

@@ -37,11 +37,11 @@ enum class Cover_path_kind
 struct Cover_group
 {
   Cover_group_kind kind = Cover_group_kind::PAIR;
-  std::vector<std::uint32_t> cones;      ///< base vertices, in the order of the linear graph
-  std::vector<int> numerators;           ///< their index numerators `k`
-  std::vector<std::uint32_t> paths;      ///< the cut paths whose edges were routed for this group
-  bool polygon = false;                  ///< closed into a polygon and flipped inside (polygonal cut graph)
-  std::size_t inside_faces = 0;          ///< faces inside the polygon
+  std::vector<std::uint32_t> cones; ///< base vertices, in the order of the linear graph
+  std::vector<int> numerators;      ///< their index numerators `k`
+  std::vector<std::uint32_t> paths; ///< the cut paths whose edges were routed for this group
+  bool polygon = false;             ///< closed into a polygon and flipped inside (polygonal cut graph)
+  std::size_t inside_faces = 0;     ///< faces inside the polygon
 };
 
 /*!
@@ -58,15 +58,15 @@ struct Cover_group
 struct Cover_cut_path
 {
   Cover_path_kind kind = Cover_path_kind::GROUP;
-  std::vector<std::uint32_t> vertices;   ///< base vertices; a closed path repeats its first at the end
-  std::vector<std::uint32_t> edges;      ///< `edges[i]` joins `vertices[i]` and `vertices[i+1]`
-  std::vector<std::uint32_t> side_a;     ///< per edge: its face on side A
-  std::vector<int> jump;                 ///< permutation of the layers, from side A to side B
+  std::vector<std::uint32_t> vertices; ///< base vertices; a closed path repeats its first at the end
+  std::vector<std::uint32_t> edges;    ///< `edges[i]` joins `vertices[i]` and `vertices[i+1]`
+  std::vector<std::uint32_t> side_a;   ///< per edge: its face on side A
+  std::vector<int> jump;               ///< permutation of the layers, from side A to side B
   bool closed = false;
-  bool one_sided = false;                ///< a closed path whose side A comes back as side B
-  int group = -1;                        ///< the group it was routed for, −1 for loops
-  std::size_t transpositions = 0;        ///< 2-cycles of `jump`: tubes in the pairwise layout
-  std::size_t fixed_sheets = 0;          ///< fixed points of `jump`: layers sealed along the path
+  bool one_sided = false;         ///< a closed path whose side A comes back as side B
+  int group = -1;                 ///< the group it was routed for, −1 for loops
+  std::size_t transpositions = 0; ///< 2-cycles of `jump`: tubes in the pairwise layout
+  std::size_t fixed_sheets = 0;   ///< fixed points of `jump`: layers sealed along the path
   std::size_t longest_cycle = 0;
 
   bool is_involution() const { return longest_cycle <= 2; }
@@ -114,17 +114,17 @@ struct Cover_cut_graph
   static constexpr std::uint32_t invalid = std::numeric_limits<std::uint32_t>::max();
 
   int n = 0;
-  std::vector<Dihedral_element> gauge;   ///< per face of the cover base: `g_f`
-  std::vector<Dihedral_element> jump;    ///< per edge: `τ_e` from `edge_from` to `edge_to` (identity on boundary edges)
+  std::vector<Dihedral_element> gauge; ///< per face of the cover base: `g_f`
+  std::vector<Dihedral_element> jump;  ///< per edge: `τ_e` from `edge_from` to `edge_to` (identity on boundary edges)
   std::vector<std::uint32_t> path_of_edge; ///< per edge: its cut path, or invalid
   std::vector<Cover_cut_path> paths;
   std::vector<Cover_group> groups;
-  std::vector<std::uint32_t> ungrouped;  ///< branch points in the mixed group (neither paired nor chained)
-  std::size_t generator_loops = 0;       ///< loops of the tree–cotree decomposition
-  std::size_t essential_loops = 0;       ///< paths of kind LOOP (loops with a jump other than the identity)
-  Section section;                       ///< reversed where the gauge is a reflection
+  std::vector<std::uint32_t> ungrouped; ///< branch points in the mixed group (neither paired nor chained)
+  std::size_t generator_loops = 0;      ///< loops of the tree–cotree decomposition
+  std::size_t essential_loops = 0;      ///< paths of kind LOOP (loops with a jump other than the identity)
+  Section section;                      ///< reversed where the gauge is a reflection
   bool polygonal = false;
-  std::vector<std::string> notes;        ///< what could not be done (a group left linear, a loop left of order > 2)
+  std::vector<std::string> notes; ///< what could not be done (a group left linear, a loop left of order > 2)
 
   /// the layer of cover face `c` of a cover with this base
   int layer_of(std::uint32_t c) const { return apply(gauge[c / n], static_cast<int>(c % n), n); }
@@ -139,7 +139,8 @@ struct Cover_cut_graph
  * gauge is not the identity off the cut (which the construction rules out; `detail` names the edge)
  */
 Error_code compute_cover_cut_graph(const Cover_base& base, Cover_cut_graph& cut,
-                                   const Cover_cut_options& options = Cover_cut_options(), Error_detail* detail = nullptr);
+                                   const Cover_cut_options& options = Cover_cut_options(),
+                                   Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions

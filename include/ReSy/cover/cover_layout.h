@@ -42,8 +42,8 @@ struct Cover_layout_options
   /// DOCKING, PAIRWISE: the distance between consecutive layers along the axis of least extent of
   /// the base's bounding box; 0: that extent plus half the largest extent
   double spacing = 0.;
-  int tube_segments = 8;     ///< rings from one end of a tube (or collar) to the other, at least 1
-  double slit_width = 0.25;  ///< PAIRWISE: half-width of an opened slit, relative to the shorter path edge at the vertex
+  int tube_segments = 8;    ///< rings from one end of a tube (or collar) to the other, at least 1
+  double slit_width = 0.25; ///< PAIRWISE: half-width of an opened slit, relative to the shorter path edge at the vertex
   bool count_self_intersections = true; ///< count the intersecting triangle pairs of the result (exact, can be slow)
 };
 
@@ -60,11 +60,11 @@ struct Cover_tube
 /// layers meet (or two layers in a piece that is no annulus).
 struct Cover_station
 {
-  std::vector<int> layers;       ///< the layers it joins
-  std::size_t holes = 0;         ///< its boundary loops, one per opening of a layer
+  std::vector<int> layers; ///< the layers it joins
+  std::size_t holes = 0;   ///< its boundary loops, one per opening of a layer
   long euler_characteristic = 0;
   bool orientable = true;
-  int genus = 0;                 ///< orientable genus, or number of cross-caps
+  int genus = 0; ///< orientable genus, or number of cross-caps
   std::size_t faces = 0;
 };
 
@@ -99,15 +99,16 @@ struct Cover_layout
   Cover_layout_kind kind = Cover_layout_kind::COINCIDENT;
   int n = 0;
   Triangle_soup soup;
-  std::vector<int> face_layer;               ///< per face: its layer (LAYER faces), else −1
-  std::vector<std::uint8_t> face_piece;      ///< per face: a `Cover_piece_kind`
-  std::vector<std::uint32_t> face_part;      ///< per face: its tube or station index (LAYER: the layer; COLLAR: the piece it joins)
-  std::vector<std::uint32_t> cover_face;     ///< per face: the cover face it places, or invalid (swept faces)
+  std::vector<int> face_layer;          ///< per face: its layer (LAYER faces), else −1
+  std::vector<std::uint8_t> face_piece; ///< per face: a `Cover_piece_kind`
+  std::vector<std::uint32_t>
+      face_part; ///< per face: its tube or station index (LAYER: the layer; COLLAR: the piece it joins)
+  std::vector<std::uint32_t> cover_face; ///< per face: the cover face it places, or invalid (swept faces)
   std::vector<Cover_tube> tubes;
   std::vector<Cover_station> stations;
-  std::size_t openings = 0;                  ///< holes opened in layers
-  std::size_t sealed_openings = 0;           ///< per cut path, the layers its jump fixes (not opened there)
-  Topology_report topology;                  ///< of `soup`
+  std::size_t openings = 0;        ///< holes opened in layers
+  std::size_t sealed_openings = 0; ///< per cut path, the layers its jump fixes (not opened there)
+  Topology_report topology;        ///< of `soup`
   bool matches_cover = false;
   bool self_intersections_counted = false;
   std::size_t self_intersecting_pairs = 0;
@@ -121,8 +122,9 @@ struct Cover_layout
  * layout whose topology differs from the cover's (`matches_cover` false; `layout` is filled so that
  * it can be inspected, `detail` says what differs)
  */
-Error_code compute_cover_layout(const Branched_cover& cover, const Cover_cut_graph& cut, const Cover_layout_options& options,
-                                Cover_layout& layout, Error_detail* detail = nullptr);
+Error_code compute_cover_layout(const Branched_cover& cover, const Cover_cut_graph& cut,
+                                const Cover_layout_options& options, Cover_layout& layout,
+                                Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

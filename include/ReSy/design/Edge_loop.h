@@ -39,16 +39,17 @@ const char* loop_kind_name(Loop_kind kind);
 struct Loop_report
 {
   std::size_t vertices = 0;
-  double length = 0.;              ///< Euclidean length of the edge path
-  bool two_sided = false;          ///< the lift to the double cover closes after one turn
-  bool separating = false;         ///< cutting leaves two components
+  double length = 0.;      ///< Euclidean length of the edge path
+  bool two_sided = false;  ///< the lift to the double cover closes after one turn
+  bool separating = false; ///< cutting leaves two components
   Loop_kind kind = Loop_kind::ONE_SIDED;
   /// for a separating loop: the faces of each side. Side `a` is the side with fewer faces (with
   /// equal counts, the side of the lowest face index); it is what `attach_part()` removes by default.
   /// For a non-separating loop: the faces touching the loop on each side (two-sided), or all faces
   /// touching it (one-sided, in `side_a_faces`).
   std::size_t side_a_faces = 0, side_b_faces = 0;
-  long side_a_euler_characteristic = 0, side_b_euler_characteristic = 0; ///< separating only: V - E + F of each side with the loop
+  long side_a_euler_characteristic = 0,
+       side_b_euler_characteristic = 0; ///< separating only: V - E + F of each side with the loop
 };
 
 /// Knobs of the loop builders.
@@ -75,11 +76,8 @@ struct Loop_build_report
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` with the reason in `detail`: fewer than 3 distinct ids,
  * an id out of range or unused, no interior edge path, or a loop that `check_loop()` refuses
  */
-Error_code make_loop_from_vertices(const Surface& surface,
-                                   const std::vector<std::uint32_t>& ids,
-                                   Edge_loop& loop,
-                                   const Loop_options& options = Loop_options(),
-                                   Loop_build_report* report = nullptr,
+Error_code make_loop_from_vertices(const Surface& surface, const std::vector<std::uint32_t>& ids, Edge_loop& loop,
+                                   const Loop_options& options = Loop_options(), Loop_build_report* report = nullptr,
                                    Error_detail* detail = nullptr);
 
 /*!
@@ -88,11 +86,8 @@ Error_code make_loop_from_vertices(const Surface& surface,
  * repeated consecutive snaps, and joins them with `make_loop_from_vertices()`.
  * \returns as `make_loop_from_vertices()`; also `ERROR_NON_FINITE_COORDINATE` for a point with a NaN
  */
-Error_code make_loop_from_points(const Surface& surface,
-                                 const std::vector<Point_3d>& points,
-                                 Edge_loop& loop,
-                                 const Loop_options& options = Loop_options(),
-                                 Loop_build_report* report = nullptr,
+Error_code make_loop_from_points(const Surface& surface, const std::vector<Point_3d>& points, Edge_loop& loop,
+                                 const Loop_options& options = Loop_options(), Loop_build_report* report = nullptr,
                                  Error_detail* detail = nullptr);
 
 /*!
@@ -110,7 +105,8 @@ Error_code check_loop(const Surface& surface, const Edge_loop& loop, Error_detai
  * closes after one turn, separating iff cutting along it leaves two components. Neither answer
  * depends on the stored vertex orders.
  */
-Error_code classify_loop(const Surface& surface, const Edge_loop& loop, Loop_report& report, Error_detail* detail = nullptr);
+Error_code classify_loop(const Surface& surface, const Edge_loop& loop, Loop_report& report,
+                         Error_detail* detail = nullptr);
 
 /// The result of `cut_along_loop()`.
 struct Loop_cut
@@ -152,7 +148,8 @@ struct Loop_file_info
  * \returns `OK`, `ERROR_CANNOT_OPEN_FILE`, `ERROR_MALFORMED_FILE`, `ERROR_TRUNCATED_FILE` or
  * `ERROR_SIZE_LIMIT` (more than 2^26 ids), with the line in `detail`
  */
-Error_code read_loop_file(const std::string& path, Edge_loop& loop, Loop_file_info& info, Error_detail* detail = nullptr);
+Error_code read_loop_file(const std::string& path, Edge_loop& loop, Loop_file_info& info,
+                          Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -160,11 +157,8 @@ Error_code read_loop_file(const std::string& path, Edge_loop& loop, Loop_file_in
  * counts or an open path (`ERROR_INVALID_ARGUMENT`), and joins ids that are not adjacent by shortest
  * paths (loops written by hand may list only some vertices) with `make_loop_from_vertices()`
  */
-Error_code read_loop_file(const std::string& path,
-                          const Surface& surface,
-                          Edge_loop& loop,
-                          Loop_build_report* report = nullptr,
-                          Error_detail* detail = nullptr);
+Error_code read_loop_file(const std::string& path, const Surface& surface, Edge_loop& loop,
+                          Loop_build_report* report = nullptr, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -172,11 +166,8 @@ Error_code read_loop_file(const std::string& path,
  * is then renamed over `path`
  * \returns `OK` or `ERROR_CANNOT_WRITE_FILE`
  */
-Error_code write_loop_file(const std::string& path,
-                           const Surface& surface,
-                           const Edge_loop& loop,
-                           const std::string& comment = std::string(),
-                           Error_detail* detail = nullptr);
+Error_code write_loop_file(const std::string& path, const Surface& surface, const Edge_loop& loop,
+                           const std::string& comment = std::string(), Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -15,12 +15,13 @@ namespace ReSy {
 /// The canonical parts of surface design (the paper's Fig. 10), each with one boundary loop.
 enum class Part_kind
 {
-  DISK = 0,      ///< a disk (χ 1): a spherical-looking cap
-  MOBIUS,        ///< a Möbius band (χ 0), embedded: the Sudanese band projected from S³, whose boundary is a round circle
-  CROSS_CAP,     ///< a Möbius band (χ 0) as the cross-cap immersion of the projective plane minus a disk
-  HANDLE,        ///< a torus minus a disk (χ −1)
-  CROSS_HANDLE,  ///< a Klein bottle minus a disk (χ −1): the figure-8 immersion minus a block, as phase 1's `cross-handle`
-  KLEIN_BOTTLE   ///< a Klein bottle minus a disk (χ −1): the classic bottle immersion minus a block
+  DISK = 0, ///< a disk (χ 1): a spherical-looking cap
+  MOBIUS,   ///< a Möbius band (χ 0), embedded: the Sudanese band projected from S³, whose boundary is a round circle
+  CROSS_CAP,    ///< a Möbius band (χ 0) as the cross-cap immersion of the projective plane minus a disk
+  HANDLE,       ///< a torus minus a disk (χ −1)
+  CROSS_HANDLE, ///< a Klein bottle minus a disk (χ −1): the figure-8 immersion minus a block, as phase 1's
+                ///< `cross-handle`
+  KLEIN_BOTTLE  ///< a Klein bottle minus a disk (χ −1): the classic bottle immersion minus a block
 };
 
 /// the stable names: `disk, mobius, cross-cap, handle, cross-handle, klein-bottle`
@@ -59,11 +60,8 @@ struct Part_options
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` for fewer than 3 (disk) or 6 (other parts) boundary
  * vertices or more than 2^20
  */
-Error_code make_canonical_part(Part_kind kind,
-                               std::size_t boundary_vertices,
-                               Canonical_part& part,
-                               const Part_options& options = Part_options(),
-                               Error_detail* detail = nullptr);
+Error_code make_canonical_part(Part_kind kind, std::size_t boundary_vertices, Canonical_part& part,
+                               const Part_options& options = Part_options(), Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -71,7 +69,8 @@ Error_code make_canonical_part(Part_kind kind,
  * with one triangle), sorted by their smallest vertex id and starting there
  * \returns `OK`, or `ERROR_NON_MANIFOLD_VERTEX` when a vertex has other than two boundary edges
  */
-Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std::uint32_t>>& loops, Error_detail* detail = nullptr);
+Error_code boundary_loops(const Triangle_soup& soup, std::vector<std::vector<std::uint32_t>>& loops,
+                          Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -20,7 +20,8 @@ bool is_same_file(const std::string& a, const std::string& b);
  * refuses an output path that names one of `inputs` (`ERROR_INVALID_ARGUMENT`, "the output would
  * overwrite an input"); empty input names (built-in surfaces) are skipped
  */
-Error_code check_output_path(const std::string& output, const std::vector<std::string>& inputs, Error_detail* detail = nullptr);
+Error_code check_output_path(const std::string& output, const std::vector<std::string>& inputs,
+                             Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions

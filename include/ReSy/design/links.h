@@ -38,9 +38,9 @@ struct Link_component
 struct Linking_entry
 {
   std::size_t first = 0, second = 0;
-  double gauss_integral = 0.;  ///< the discretized Gauss integral (exact solid angles of segment pairs)
-  long linking_number = 0;     ///< rounded
-  double residual = 0.;        ///< |integral − rounded|: far from 0 when the curves meet or are badly sampled
+  double gauss_integral = 0.; ///< the discretized Gauss integral (exact solid angles of segment pairs)
+  long linking_number = 0;    ///< rounded
+  double residual = 0.;       ///< |integral − rounded|: far from 0 when the curves meet or are badly sampled
 };
 
 /// What `assemble_link()` built.
@@ -69,11 +69,8 @@ double gauss_linking_integral(const std::vector<Point_3d>& a, const std::vector<
  * \returns `OK`, `ERROR_EMPTY_MESH` for no component, `ERROR_INVALID_ARGUMENT` for a non-finite
  * transform or a scale of 0, `ERROR_SIZE_LIMIT` beyond 32-bit indices
  */
-Error_code assemble_link(const std::vector<Link_component>& components,
-                         Triangle_soup& scene,
-                         Link_report& report,
-                         bool count_self_intersections = true,
-                         Error_detail* detail = nullptr);
+Error_code assemble_link(const std::vector<Link_component>& components, Triangle_soup& scene, Link_report& report,
+                         bool count_self_intersections = true, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -82,11 +79,8 @@ Error_code assemble_link(const std::vector<Link_component>& components,
  * `mobius-knot`.
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` for a shape without a closed core curve or fewer than 3 samples
  */
-Error_code shape_core_curve(const std::string& shape,
-                            const Shape_options& options,
-                            std::size_t samples,
-                            std::vector<Point_3d>& core,
-                            Error_detail* detail = nullptr);
+Error_code shape_core_curve(const std::string& shape, const Shape_options& options, std::size_t samples,
+                            std::vector<Point_3d>& core, Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -31,21 +31,15 @@ struct Seam_edit_report
  * being one); the double cover, hence every topological quantity, does not change.
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` for a face id out of range or given twice
  */
-Error_code flip_region(const Surface& surface,
-                       const std::vector<std::uint32_t>& faces,
-                       Triangle_soup& result,
-                       Seam_edit_report& report,
-                       Error_detail* detail = nullptr);
+Error_code flip_region(const Surface& surface, const std::vector<std::uint32_t>& faces, Triangle_soup& result,
+                       Seam_edit_report& report, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
  * the triangles on side a (or b) of a separating loop (sides as in `Loop_report`)
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` when the loop is refused by `check_loop()` or does not separate
  */
-Error_code faces_on_side(const Surface& surface,
-                         const Edge_loop& loop,
-                         bool side_b,
-                         std::vector<std::uint32_t>& faces,
+Error_code faces_on_side(const Surface& surface, const Edge_loop& loop, bool side_b, std::vector<std::uint32_t>& faces,
                          Error_detail* detail = nullptr);
 
 /// the triangles whose centroid lies within `radius` of `center` (a ball region)

@@ -31,10 +31,8 @@ struct Face_pair
  * With `subset` (one flag per triangle), only pairs with at least one flagged triangle are listed.
  * `points` must be finite. The result is sorted.
  */
-void find_intersecting_pairs(const std::vector<Point_3d>& points,
-                             const std::vector<Triangle_indices>& triangles,
-                             std::vector<Face_pair>& pairs,
-                             const std::vector<std::uint8_t>* subset = nullptr);
+void find_intersecting_pairs(const std::vector<Point_3d>& points, const std::vector<Triangle_indices>& triangles,
+                             std::vector<Face_pair>& pairs, const std::vector<std::uint8_t>* subset = nullptr);
 
 /// the number of `pairs` with a triangle outside `allowed` (one flag per triangle)
 std::size_t count_pairs_outside(const std::vector<Face_pair>& pairs, const std::vector<std::uint8_t>& allowed);
@@ -71,14 +69,14 @@ void double_curve_segments(const Triangle_soup& soup, std::vector<Double_curve_s
 /// How far the double curve lies from the seam (the paper's "self-intersections match the seams").
 struct Curve_seam_distance
 {
-  std::size_t curve_segments = 0;  ///< segments of the double curve
+  std::size_t curve_segments = 0; ///< segments of the double curve
   std::size_t seam_edges = 0;
-  double curve_to_seam_max = 0.;   ///< largest distance from a sample of the double curve to the seam
-  double curve_to_seam_mean = 0.;  ///< mean of those distances (samples uniform along the curve)
-  double seam_to_curve_max = 0.;   ///< largest distance from a sample of the seam to the double curve
+  double curve_to_seam_max = 0.;  ///< largest distance from a sample of the double curve to the seam
+  double curve_to_seam_mean = 0.; ///< mean of those distances (samples uniform along the curve)
+  double seam_to_curve_max = 0.;  ///< largest distance from a sample of the seam to the double curve
   double seam_to_curve_mean = 0.;
-  double hausdorff = 0.;           ///< the larger of the two maxima
-  double bounding_diagonal = 0.;   ///< of the surface, the natural unit of the distances
+  double hausdorff = 0.;         ///< the larger of the two maxima
+  double bounding_diagonal = 0.; ///< of the surface, the natural unit of the distances
 };
 
 /*!
@@ -87,7 +85,8 @@ struct Curve_seam_distance
  * both at `samples_per_segment` points per segment and edge (distances to segments are exact
  * point–segment distances in doubles). Both sets empty: all zero; one empty: infinite distances.
  */
-Curve_seam_distance double_curve_seam_distance(const Surface& surface, const Section& section, int samples_per_segment = 4);
+Curve_seam_distance double_curve_seam_distance(const Surface& surface, const Section& section,
+                                               int samples_per_segment = 4);
 
 } // namespace ReSy
 

@@ -38,17 +38,17 @@ enum class Seam_term
 /// Knobs of `smooth_surface()`.
 struct Smoothing_options
 {
-  int frames = 10;                     ///< frames after the first (frame 0 is the input)
+  int frames = 10; ///< frames after the first (frame 0 is the input)
   int steps_per_frame = 1;
-  double tau = 1e-3;                   ///< time step of (M − τL) p' = M p (+ τ seam term), see `Smoothing_weights`
+  double tau = 1e-3; ///< time step of (M − τL) p' = M p (+ τ seam term), see `Smoothing_weights`
   Smoothing_weights weights = Smoothing_weights::COTANGENT;
   Seam_term seam_term = Seam_term::NONE;
-  double seam_weight = 1.;             ///< the seam term's factor
-  bool preserve_area = true;           ///< after each step, scale about the centroid back to the initial area
+  double seam_weight = 1.;   ///< the seam term's factor
+  bool preserve_area = true; ///< after each step, scale about the centroid back to the initial area
   /// self-intersection control: a step that creates an intersecting pair with a triangle outside
   /// `allowed` is halved up to `max_halvings` times, then rejected (the surface stops there)
   bool control = false;
-  std::vector<std::uint8_t> allowed;   ///< one flag per triangle (required with control)
+  std::vector<std::uint8_t> allowed; ///< one flag per triangle (required with control)
   int max_halvings = 6;
   bool count_self_intersections = true; ///< intersecting pairs of every frame (exact)
   bool measure_seam_distance = false;   ///< distance of the double curve to the seam in every frame
@@ -57,12 +57,12 @@ struct Smoothing_options
 /// One frame of a smoothing sequence.
 struct Smoothing_frame
 {
-  long self_intersecting_pairs = -1;  ///< -1: not counted
-  long pairs_outside_allowed = -1;    ///< with `allowed` given
-  int halvings = 0;                   ///< control: steps of this frame that were shortened
-  bool rejected = false;              ///< control stopped the surface before this frame
+  long self_intersecting_pairs = -1; ///< -1: not counted
+  long pairs_outside_allowed = -1;   ///< with `allowed` given
+  int halvings = 0;                  ///< control: steps of this frame that were shortened
+  bool rejected = false;             ///< control stopped the surface before this frame
   double area = 0.;
-  Curve_seam_distance seam_distance;  ///< with `measure_seam_distance`
+  Curve_seam_distance seam_distance; ///< with `measure_seam_distance`
 };
 
 /// What `smooth_surface()` did.
@@ -83,11 +83,8 @@ struct Smoothing_report
  * [1, 1000], τ > 0 and finite, an `allowed` of the wrong size with control) or a section of the wrong
  * size; `ERROR_EMPTY_MESH`; `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` when a factorization fails
  */
-Error_code smooth_surface(const Surface& surface,
-                          const Section& section,
-                          const Smoothing_options& options,
-                          std::vector<std::vector<Point_3d>>& frames,
-                          Smoothing_report& report,
+Error_code smooth_surface(const Surface& surface, const Section& section, const Smoothing_options& options,
+                          std::vector<std::vector<Point_3d>>& frames, Smoothing_report& report,
                           Error_detail* detail = nullptr);
 
 } // namespace ReSy

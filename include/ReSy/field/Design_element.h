@@ -19,8 +19,8 @@ struct Surface_location
     VERTEX = 1
   };
   Kind kind = Kind::VERTEX;
-  std::uint32_t index = 0;                            ///< the face or the vertex
-  std::array<double, 3> barycentric{{1., 0., 0.}};    ///< FACE only: weights of the face's stored vertices
+  std::uint32_t index = 0;                         ///< the face or the vertex
+  std::array<double, 3> barycentric{{1., 0., 0.}}; ///< FACE only: weights of the face's stored vertices
 
   static Surface_location in_face(std::uint32_t f, const std::array<double, 3>& b) { return {Kind::FACE, f, b}; }
   static Surface_location at_vertex(std::uint32_t v) { return {Kind::VERTEX, v, {{1., 0., 0.}}}; }

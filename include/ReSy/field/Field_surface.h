@@ -90,8 +90,14 @@ public:
   /// connected component (faces joined through edges) of a used vertex, or `invalid`
   std::uint32_t vertex_component(std::uint32_t v) const { return m_vertex_component[v]; }
   /// the edges incident to `v`, as a pointer range
-  const std::uint32_t* vertex_edges_begin(std::uint32_t v) const { return m_vertex_edges.data() + m_vertex_edge_offsets[v]; }
-  const std::uint32_t* vertex_edges_end(std::uint32_t v) const { return m_vertex_edges.data() + m_vertex_edge_offsets[v + 1]; }
+  const std::uint32_t* vertex_edges_begin(std::uint32_t v) const
+  {
+    return m_vertex_edges.data() + m_vertex_edge_offsets[v];
+  }
+  const std::uint32_t* vertex_edges_end(std::uint32_t v) const
+  {
+    return m_vertex_edges.data() + m_vertex_edge_offsets[v + 1];
+  }
 
   // ---- corners (c = 3f+k: vertex k of triangle f) -----------------------------------------
   static std::uint32_t corner_face(std::uint32_t c) { return c / 3; }
@@ -105,9 +111,15 @@ public:
   /// the angle, in the vertex frame, of the first edge of the corner in fan order
   double fan_angle(std::uint32_t c) const { return m_fan_angle[c]; }
   /// the angle, in the frame of the corner's vertex `v_k`, of the edge `v_k -> v_{k+1}`
-  double edge_angle_next(std::uint32_t c) const { return m_corner_orientation[c] > 0 ? m_fan_angle[c] : m_fan_angle[c] + m_flattened_angle[c]; }
+  double edge_angle_next(std::uint32_t c) const
+  {
+    return m_corner_orientation[c] > 0 ? m_fan_angle[c] : m_fan_angle[c] + m_flattened_angle[c];
+  }
   /// the angle, in the frame of the corner's vertex `v_k`, of the edge `v_k -> v_{k+2}`
-  double edge_angle_previous(std::uint32_t c) const { return m_corner_orientation[c] > 0 ? m_fan_angle[c] + m_flattened_angle[c] : m_fan_angle[c]; }
+  double edge_angle_previous(std::uint32_t c) const
+  {
+    return m_corner_orientation[c] > 0 ? m_fan_angle[c] + m_flattened_angle[c] : m_fan_angle[c];
+  }
   /// `γ_c`: a vertex value `u` (N-th power representative) in the face frame is
   /// `exp(iNγ_c)·u` if the corner orientation is +1, `exp(iNγ_c)·conj(u)` otherwise
   double vertex_to_face_angle(std::uint32_t c) const { return m_vertex_to_face_angle[c]; }
@@ -224,16 +236,14 @@ private:
  * with `detail` naming the element. On failure `field_surface` is reset.
  */
 Error_code make_field_surface(const std::shared_ptr<const Surface>& surface,
-                              std::shared_ptr<const Field_surface>& field_surface,
-                              Error_detail* detail = nullptr);
+                              std::shared_ptr<const Field_surface>& field_surface, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
  * the same for a soup: `make_surface()` (which validates it) followed by the function above.
  * \returns also the errors of `make_surface()`
  */
-Error_code make_field_surface(const Triangle_soup& soup,
-                              std::shared_ptr<const Field_surface>& field_surface,
+Error_code make_field_surface(const Triangle_soup& soup, std::shared_ptr<const Field_surface>& field_surface,
                               Error_detail* detail = nullptr);
 
 } // namespace ReSy

@@ -35,10 +35,14 @@ public:
   Reflection_field() = default;
   /// a field of symmetry `n` with all representatives zero
   Reflection_field(std::shared_ptr<const Field_surface> surface, int n)
-    : m_surface(std::move(surface)), m_n(n), m_values(m_surface ? m_surface->number_of_vertices() : 0)
+    : m_surface(std::move(surface))
+    , m_n(n)
+    , m_values(m_surface ? m_surface->number_of_vertices() : 0)
   {}
   Reflection_field(std::shared_ptr<const Field_surface> surface, int n, std::vector<std::complex<double>> values)
-    : m_surface(std::move(surface)), m_n(n), m_values(std::move(values))
+    : m_surface(std::move(surface))
+    , m_n(n)
+    , m_values(std::move(values))
   {}
 
   bool is_empty() const { return !m_surface; }

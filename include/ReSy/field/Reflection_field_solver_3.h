@@ -46,10 +46,12 @@ namespace ReSy {
 template <typename FaceDescriptor, typename Point_3>
 struct Singular_point
 {
-  FaceDescriptor face;                 ///< the face (for a soup: the triangle index, see `compute_reflection_field()`)
-  std::array<double, 3> barycentric;   ///< weights of `source(halfedge(face))`, `target(halfedge(face))`, `target(next(halfedge(face)))` (for a soup: of the triangle's vertices as stored)
-  Point_3 point;                       ///< the same point in space
-  int index_numerator;                 ///< `k`: the index of the singularity is `k/N`
+  FaceDescriptor face; ///< the face (for a soup: the triangle index, see `compute_reflection_field()`)
+  std::array<double, 3>
+      barycentric; ///< weights of `source(halfedge(face))`, `target(halfedge(face))`, `target(next(halfedge(face)))`
+                   ///< (for a soup: of the triangle's vertices as stored)
+  Point_3 point;   ///< the same point in space
+  int index_numerator; ///< `k`: the index of the singularity is `k/N`
 };
 
 namespace internal {
@@ -142,7 +144,8 @@ Error_code solve_and_write(Field_facade_core& core, const GeomTraits& traits, Ke
   Field_report* report = get_output<Field_report>(np, internal_np::solver_report);
   if(!core.surface)
     return fail(Error_code::ERROR_INVALID_ARGUMENT, detail, "no mesh was set");
-  if(const Error_code code = core.solver.solve(core.field, report ? *report : local_report, detail); code != Error_code::OK)
+  if(const Error_code code = core.solver.solve(core.field, report ? *report : local_report, detail);
+     code != Error_code::OK)
     return code;
   auto normals = vertex_normal_output<Key, Vector_3>(np);
   for(std::size_t i = 0; i < core.soup_vertex.size(); ++i) {
@@ -162,7 +165,7 @@ Error_code solve_and_write(Field_facade_core& core, const GeomTraits& traits, Ke
     auto out = singularity_output(np);
     for(const Singularity& x : s.singularities)
       *out++ = Singular_point<FaceKey, typename GeomTraits::Point_3>{face_of(x.face), x.barycentric,
-                                                                      to_point_3(traits, x.position), x.index_numerator};
+                                                                     to_point_3(traits, x.position), x.index_numerator};
   }
   if(Reflection_field* field = get_output<Reflection_field>(np, internal_np::reflection_field))
     *field = core.field;
@@ -219,7 +222,9 @@ public:
   /// the value type of the singularity output iterator of `solve()`
   using Singular_point = ReSy::Singular_point<face_descriptor, Point_3>;
 
-  explicit Reflection_field_solver_3(const Geom_traits& traits = Geom_traits()) : m_traits(traits) {}
+  explicit Reflection_field_solver_3(const Geom_traits& traits = Geom_traits())
+    : m_traits(traits)
+  {}
 
   /*!
    * binds `tmesh` as it is: its faces, traversed as their halfedges run, form a consistently
@@ -230,27 +235,20 @@ public:
    * \cgalNamedParamsBegin
    *   \cgalParamNBegin{vertex_point_map}
    *     \cgalParamDescription{the points of the vertices}
-   *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `Point_3` as value type}
-   *     \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`}
-   *   \cgalParamNEnd
-   *   \cgalParamNBegin{vertex_index_map}
+   *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `Point_3` as value
+   * type} \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`} \cgalParamNEnd \cgalParamNBegin{vertex_index_map}
    *     \cgalParamDescription{the numbering of the vertices used by `Design_element` locations}
-   *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and an integer value type: a numbering 0..n-1}
-   *     \cgalParamDefault{`CGAL::get_initialized_vertex_index_map(tmesh)`}
-   *   \cgalParamNEnd
+   *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and an integer value type:
+   * a numbering 0..n-1} \cgalParamDefault{`CGAL::get_initialized_vertex_index_map(tmesh)`} \cgalParamNEnd
    *   \cgalParamNBegin{face_index_map}
    *     \cgalParamDescription{the numbering of the faces used by `Design_element` locations}
    *     \cgalParamType{as `vertex_index_map`, with `face_descriptor` as key type}
    *     \cgalParamDefault{`CGAL::get_initialized_face_index_map(tmesh)`}
    *   \cgalParamNEnd
-   *   \cgalParamNBegin{symmetry_order, boundary_condition, laplacian_weights, linear_solver, eigen_tolerance, linear_tolerance, number_of_iterations, random_seed, field_options}
-   *     \cgalParamDescription{the field knobs, as in `compute_reflection_field()`}
-   *   \cgalParamNEnd
-   *   \cgalParamNBegin{error_detail}
-   *     \cgalParamDescription{receives a one-line description of a failure}
-   *     \cgalParamType{`ReSy::Error_detail&`}
-   *   \cgalParamNEnd
-   * \cgalNamedParamsEnd
+   *   \cgalParamNBegin{symmetry_order, boundary_condition, laplacian_weights, linear_solver, eigen_tolerance,
+   * linear_tolerance, number_of_iterations, random_seed, field_options} \cgalParamDescription{the field knobs, as in
+   * `compute_reflection_field()`} \cgalParamNEnd \cgalParamNBegin{error_detail} \cgalParamDescription{receives a
+   * one-line description of a failure} \cgalParamType{`ReSy::Error_detail&`} \cgalParamNEnd \cgalNamedParamsEnd
    *
    * \returns `OK`; `ERROR_DEGENERATE_POLYGON` for a face that is not a triangle or has a repeated
    * vertex; `ERROR_NON_MANIFOLD_EDGE` for two edges between the same vertices; `ERROR_INVALID_ARGUMENT`
@@ -269,8 +267,9 @@ public:
     const Soup_connectivity& edges = m_core.surface->surface().connectivity();
     if(edges.number_of_edges() != static_cast<std::size_t>(num_edges(tmesh))) {
       m_core.surface.reset();
-      return internal::fail(Error_code::ERROR_NON_MANIFOLD_EDGE, detail,
-                            "the mesh has two edges between the same two vertices; ReSy identifies an edge by its vertices");
+      return internal::fail(
+          Error_code::ERROR_NON_MANIFOLD_EDGE, detail,
+          "the mesh has two edges between the same two vertices; ReSy identifies an edge by its vertices");
     }
     return Error_code::OK;
   }
@@ -404,19 +403,15 @@ public:
    * \cgalNamedParamsBegin
    *   \cgalParamNBegin{singularity_output_iterator}
    *     \cgalParamDescription{receives every triangle of nonzero index as a `Singular_point`}
-   *     \cgalParamType{a model of `SingularityOutputIterator`; copied, so use one whose copies write to the same place (`std::back_inserter`)}
-   *     \cgalParamDefault{none: singularities are not computed}
-   *   \cgalParamNEnd
+   *     \cgalParamType{a model of `SingularityOutputIterator`; copied, so use one whose copies write to the same place
+   * (`std::back_inserter`)} \cgalParamDefault{none: singularities are not computed} \cgalParamNEnd
    *   \cgalParamNBegin{vertex_normal_map}
    *     \cgalParamDescription{receives the unit normal of the tangent plane of each direction}
-   *     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key type and `Vector_3` as value type}
-   *     \cgalParamDefault{none}
-   *   \cgalParamNEnd
-   *   \cgalParamNBegin{solver_report, singularity_report, reflection_field, error_detail}
-   *     \cgalParamDescription{receive the `Field_report`, the `Singularity_report` (with `euler_characteristic`
-   *       and `boundary_turning_sum`, in the surface's numbering), the `Reflection_field` itself, a failure's description}
-   *     \cgalParamType{a reference to the object, kept by reference}
-   *   \cgalParamNEnd
+   *     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key type and `Vector_3` as value
+   * type} \cgalParamDefault{none} \cgalParamNEnd \cgalParamNBegin{solver_report, singularity_report, reflection_field,
+   * error_detail} \cgalParamDescription{receive the `Field_report`, the `Singularity_report` (with
+   * `euler_characteristic` and `boundary_turning_sum`, in the surface's numbering), the `Reflection_field` itself, a
+   * failure's description} \cgalParamType{a reference to the object, kept by reference} \cgalParamNEnd
    * \cgalNamedParamsEnd
    *
    * \returns `OK`; `ERROR_INVALID_ARGUMENT` before `set_mesh()` or for a bad element; the errors of
@@ -426,8 +421,8 @@ public:
   Error_code solve(VertexDirectionMap directions, const NamedParameters& np = CGAL::parameters::default_values())
   {
     return internal::solve_and_write<Geom_traits, face_descriptor>(
-      m_core, m_traits, [this](std::size_t i) { return m_vertices[i]; }, [this](std::uint32_t t) { return m_faces[t]; },
-      directions, np);
+        m_core, m_traits, [this](std::size_t i) { return m_vertices[i]; },
+        [this](std::uint32_t t) { return m_faces[t]; }, directions, np);
   }
 
   /// the field of the last solve (empty before), with its surface (`field().surface().surface()`
@@ -469,8 +464,8 @@ private:
       if(!is_border(h, tmesh) || !is_border(g, tmesh))
         return internal::fail(Error_code::ERROR_INVALID_ARGUMENT, detail,
                               "a gluing names a halfedge that is not a border halfedge (from vertex " +
-                                std::to_string(index(source(h, tmesh))) + " to vertex " +
-                                std::to_string(index(target(h, tmesh))) + ")");
+                                  std::to_string(index(source(h, tmesh))) + " to vertex " +
+                                  std::to_string(index(target(h, tmesh))) + ")");
       const bool flip = get(seam, edge(h, tmesh));
       Edge_gluing e;
       e.first = {index(source(h, tmesh)), index(target(h, tmesh))};
@@ -488,7 +483,8 @@ private:
   template <typename LocationFT>
   Surface_location surface_location(const std::pair<face_descriptor, std::array<LocationFT, 3>>& location) const
   {
-    const std::uint32_t t = m_face_index ? static_cast<std::uint32_t>(m_face_index(location.first)) : Field_surface::invalid;
+    const std::uint32_t t =
+        m_face_index ? static_cast<std::uint32_t>(m_face_index(location.first)) : Field_surface::invalid;
     return Surface_location::in_face(t, {CGAL::to_double(location.second[0]), CGAL::to_double(location.second[1]),
                                          CGAL::to_double(location.second[2])});
   }

@@ -72,20 +72,17 @@ constexpr bool is_map_then_parameters()
  * \cgalNamedParamsBegin
  *   \cgalParamNBegin{vertex_point_map}
  *     \cgalParamDescription{the points of the vertices of `tmesh`}
- *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `%Point_3` as value type}
- *     \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{geom_traits}
+ *     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key type and `%Point_3` as value
+ * type} \cgalParamDefault{`get(CGAL::vertex_point, tmesh)`} \cgalParamNEnd \cgalParamNBegin{geom_traits}
  *     \cgalParamDescription{an instance of a geometric traits class}
  *     \cgalParamType{a model of `ReflectionFieldTraits_3`}
  *     \cgalParamDefault{the CGAL kernel of the point type, from `CGAL::Kernel_traits`}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_index_map, face_index_map}
  *     \cgalParamDescription{the numberings used by the locations of `design_elements`}
- *     \cgalParamType{models of `ReadablePropertyMap` with `vertex_descriptor` (`face_descriptor`) as key type and an integer value type, a numbering 0..n-1}
- *     \cgalParamDefault{`CGAL::get_initialized_vertex_index_map(tmesh)`, `CGAL::get_initialized_face_index_map(tmesh)`}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{symmetry_order}
+ *     \cgalParamType{models of `ReadablePropertyMap` with `vertex_descriptor` (`face_descriptor`) as key type and an
+ * integer value type, a numbering 0..n-1} \cgalParamDefault{`CGAL::get_initialized_vertex_index_map(tmesh)`,
+ * `CGAL::get_initialized_face_index_map(tmesh)`} \cgalParamNEnd \cgalParamNBegin{symmetry_order}
  *     \cgalParamDescription{the symmetry order N (`Field_options::n`)}
  *     \cgalParamType{`int`, 1 ≤ N ≤ `Field_options::max_symmetry`}
  *     \cgalParamDefault{4}
@@ -130,9 +127,8 @@ constexpr bool is_map_then_parameters()
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_normal_map}
  *     \cgalParamDescription{receives the unit normal `n` of each vertex's tangent plane (see above)}
- *     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key type and `Vector_3` as value type}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{solver_report, singularity_report, reflection_field, error_detail}
+ *     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key type and `Vector_3` as value
+ * type} \cgalParamNEnd \cgalParamNBegin{solver_report, singularity_report, reflection_field, error_detail}
  *     \cgalParamDescription{receive the `ReSy::Field_report`, the `ReSy::Singularity_report`, the
  *       `ReSy::Reflection_field` itself (for interpolation, streamlines, files) and a failure's one-line description}
  *     \cgalParamType{a reference to the object (kept by reference)}
@@ -217,15 +213,16 @@ Error_code compute_reflection_field(const TriangleMesh& tmesh, BorderGluingMap g
 template <typename PointRange, typename PolygonRange, typename PointDirectionMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters,
           std::enable_if_t<internal::is_map_then_parameters<PointDirectionMap, NamedParameters>(), int> = 0>
-Error_code compute_reflection_field(const PointRange& points, const PolygonRange& polygons, PointDirectionMap directions,
+Error_code compute_reflection_field(const PointRange& points, const PolygonRange& polygons,
+                                    PointDirectionMap directions,
                                     const NamedParameters& np = CGAL::parameters::default_values())
 {
   using Geometry = internal::Soup_geometry<PointRange, NamedParameters>;
   const typename Geometry::Geom_traits traits = Geometry::traits(np);
   Error_detail* detail = internal::get_output<Error_detail>(np, internal_np::error_detail);
   Triangle_soup soup;
-  if(const Error_code code = internal::gather_polygon_soup(points, polygons, Geometry::point_map(np), traits, soup,
-                                                           nullptr, detail);
+  if(const Error_code code =
+         internal::gather_polygon_soup(points, polygons, Geometry::point_map(np), traits, soup, nullptr, detail);
      code != Error_code::OK)
     return code;
   internal::Field_facade_core core;
@@ -234,8 +231,8 @@ Error_code compute_reflection_field(const PointRange& points, const PolygonRange
     return code;
   internal::add_design_elements(np, [&](const Design_element& e) { core.solver.add_design_element(e); });
   return internal::solve_and_write<typename Geometry::Geom_traits, std::size_t>(
-    core, traits, [](std::size_t i) { return i; }, [](std::uint32_t t) { return static_cast<std::size_t>(t); },
-    directions, np);
+      core, traits, [](std::size_t i) { return i; }, [](std::uint32_t t) { return static_cast<std::size_t>(t); },
+      directions, np);
 }
 
 } // namespace ReSy

@@ -46,11 +46,8 @@ std::complex<double> transport_along_edge(const Field_surface& surface, std::uin
  * triangles are written, duplicates are not summed. `mass` receives the vertex masses (the
  * diagonal of `M`, once per vertex; `M = diag(mass) ⊗ I₂`).
  */
-void assemble_connection_laplacian(const Field_surface& surface,
-                                   int n,
-                                   Laplacian_weights weights,
-                                   std::vector<Matrix_entry>& laplacian,
-                                   std::vector<double>& mass);
+void assemble_connection_laplacian(const Field_surface& surface, int n, Laplacian_weights weights,
+                                   std::vector<Matrix_entry>& laplacian, std::vector<double>& mass);
 
 /// `uᵀ L u` for the field's representatives
 double connection_energy(const Reflection_field& field, Laplacian_weights weights);

@@ -24,14 +24,14 @@ namespace ReSy {
  */
 struct Principal_curvatures
 {
-  double k_max = 0.;               ///< k_max ≥ k_min
+  double k_max = 0.; ///< k_max ≥ k_min
   double k_min = 0.;
-  Vector_3d d_max{{0., 0., 0.}};   ///< unit tangent directions (defined up to sign)
+  Vector_3d d_max{{0., 0., 0.}}; ///< unit tangent directions (defined up to sign)
   Vector_3d d_min{{0., 0., 0.}};
   Vector_3d normal{{0., 0., 0.}};
-  bool valid = false;              ///< false for unused vertices and failed fits
-  std::size_t points = 0;          ///< neighbourhood size used by the fit
-  int rings = 0;                   ///< the rings gathered
+  bool valid = false;     ///< false for unused vertices and failed fits
+  std::size_t points = 0; ///< neighbourhood size used by the fit
+  int rings = 0;          ///< the rings gathered
 
   /// the curvature of largest magnitude and its direction (orientation independent)
   double k_largest_magnitude() const { return std::abs(k_max) >= std::abs(k_min) ? k_max : k_min; }
@@ -41,10 +41,10 @@ struct Principal_curvatures
 /// Knobs of `estimate_principal_curvatures()`.
 struct Curvature_options
 {
-  int degree = 2;               ///< jet degree of the fit (1 to 4); the Monge form is of degree 2
-  int min_rings = 2;            ///< rings gathered at least
-  int max_rings = 6;            ///< rings gathered at most (low valence or boundaries grow the ring)
-  std::size_t min_points = 0;   ///< points needed; 0: max(12, 2·(d+1)(d+2)/2)
+  int degree = 2;             ///< jet degree of the fit (1 to 4); the Monge form is of degree 2
+  int min_rings = 2;          ///< rings gathered at least
+  int max_rings = 6;          ///< rings gathered at most (low valence or boundaries grow the ring)
+  std::size_t min_points = 0; ///< points needed; 0: max(12, 2·(d+1)(d+2)/2)
 };
 
 /*!

@@ -20,8 +20,8 @@ namespace ReSy {
 /// independent: none of them asks which principal direction is the "maximal" one.
 enum class Curvature_alignment
 {
-  AUTOMATIC = 0,       ///< `PRINCIPAL_CROSS` when 4 divides N, else `LARGEST_MAGNITUDE`
-  PRINCIPAL_CROSS = 1, ///< both principal directions (N a multiple of 4); weight |k_max − k_min|
+  AUTOMATIC = 0,         ///< `PRINCIPAL_CROSS` when 4 divides N, else `LARGEST_MAGNITUDE`
+  PRINCIPAL_CROSS = 1,   ///< both principal directions (N a multiple of 4); weight |k_max − k_min|
   LARGEST_MAGNITUDE = 2, ///< the direction of the curvature of largest |k| (N even); weight ||k_max| − |k_min||
   SMALLEST_MAGNITUDE = 3 ///< the direction of the curvature of smallest |k| (N even); same weight
 };
@@ -29,7 +29,7 @@ enum class Curvature_alignment
 /// Knobs of `compute_curvature_aligned_field()`.
 struct Curvature_field_options
 {
-  Field_options field;                 ///< N, weights, boundary condition (the eigensolver knobs are unused)
+  Field_options field; ///< N, weights, boundary condition (the eigensolver knobs are unused)
   Curvature_options curvature;
   Curvature_alignment alignment = Curvature_alignment::AUTOMATIC;
   /// μ in `(L + μ·diag(w)·M) x = μ·diag(w)·M·x*`, relative to the spectral scale `tr L / tr M`
@@ -44,10 +44,10 @@ struct Curvature_field_report
 {
   Field_report solve;
   Curvature_alignment alignment = Curvature_alignment::AUTOMATIC; ///< the alignment actually used
-  std::size_t estimated_vertices = 0;  ///< vertices with a valid curvature fit
-  std::size_t failed_vertices = 0;     ///< used vertices whose fit failed (no target there)
+  std::size_t estimated_vertices = 0;                             ///< vertices with a valid curvature fit
+  std::size_t failed_vertices = 0;                                ///< used vertices whose fit failed (no target there)
   double median_anisotropy = 0.;
-  double mu = 0.;                      ///< the absolute alignment weight
+  double mu = 0.; ///< the absolute alignment weight
   double seconds_curvature = 0.;
   double seconds_solve = 0.;
 };
@@ -62,8 +62,9 @@ struct Curvature_field_report
  * \returns `OK`, or `ERROR_INVALID_ARGUMENT` when the alignment does not suit N (odd N, or a
  * cross with N not a multiple of 4) or the sizes differ
  */
-Error_code curvature_alignment_targets(const Field_surface& surface, const std::vector<Principal_curvatures>& curvatures,
-                                       int n, Curvature_alignment alignment, double weak_anisotropy,
+Error_code curvature_alignment_targets(const Field_surface& surface,
+                                       const std::vector<Principal_curvatures>& curvatures, int n,
+                                       Curvature_alignment alignment, double weak_anisotropy,
                                        std::vector<std::complex<double>>& targets, std::vector<double>& weights,
                                        double* median_anisotropy = nullptr, Error_detail* detail = nullptr);
 

@@ -16,27 +16,27 @@ namespace ReSy {
 struct Singularity
 {
   std::uint32_t face = 0;
-  int index_numerator = 0;                     ///< k: the index is k/N
+  int index_numerator = 0;                                     ///< k: the index is k/N
   std::array<double, 3> barycentric{{1. / 3, 1. / 3, 1. / 3}}; ///< the zero of the interpolated representative
   Point_3d position{{0., 0., 0.}};
-  bool zero_inside = false;                    ///< false when the zero fell outside and was clamped (or the solve was singular)
+  bool zero_inside = false; ///< false when the zero fell outside and was clamped (or the solve was singular)
 };
 
 /// Indices of a field, triangle by triangle, with the identities they satisfy.
 struct Singularity_report
 {
   int n = 0;
-  std::vector<int> face_numerators;            ///< N·I(f) for every triangle
-  std::vector<Singularity> singularities;      ///< the triangles with N·I(f) ≠ 0, by face
-  long numerator_sum = 0;                      ///< Σ_f N·I(f)
-  long euler_characteristic = 0;               ///< V − E + F of the surface
+  std::vector<int> face_numerators;       ///< N·I(f) for every triangle
+  std::vector<Singularity> singularities; ///< the triangles with N·I(f) ≠ 0, by face
+  long numerator_sum = 0;                 ///< Σ_f N·I(f)
+  long euler_characteristic = 0;          ///< V − E + F of the surface
   /// per boundary loop: (1/2π) Σ Δ over its edges, rounded: the turning of the field against the
   /// transport along the loop; `numerator_sum = N·χ + Σ boundary_turning` holds exactly
   std::vector<long> boundary_turning;
   long boundary_turning_sum = 0;
-  double max_rounding_residual = 0.;           ///< largest |x − round(x)| of a triangle (and of a boundary loop)
-  std::size_t inexact_faces = 0;               ///< triangles whose residual exceeds `index_rounding_tolerance`
-  std::size_t substituted_zero_vertices = 0;   ///< vertices with u = 0 exactly, read as direction 0
+  double max_rounding_residual = 0.;         ///< largest |x − round(x)| of a triangle (and of a boundary loop)
+  std::size_t inexact_faces = 0;             ///< triangles whose residual exceeds `index_rounding_tolerance`
+  std::size_t substituted_zero_vertices = 0; ///< vertices with u = 0 exactly, read as direction 0
 };
 
 /// the rounding residual above which a triangle's index counts as inexact

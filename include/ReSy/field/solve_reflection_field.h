@@ -28,12 +28,17 @@ enum class Boundary_condition
 /// How the sparse systems are solved.
 enum class Linear_solver_kind
 {
-  AUTOMATIC = 0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns) and, with CHOLMOD, for constrained systems from `direct_constrained_limit` unknowns; ITERATIVE otherwise
-  DIRECT = 1,    ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
-  ITERATIVE = 2  ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
+  AUTOMATIC =
+      0, ///< DIRECT for eigenproblems (with CHOLMOD at every size, else up to `direct_solver_limit` unknowns) and, with
+         ///< CHOLMOD, for constrained systems from `direct_constrained_limit` unknowns; ITERATIVE otherwise
+  DIRECT = 1, ///< one sparse factorization: CHOLMOD supernodal Cholesky (METIS on the vertex graph) when the library
+              ///< was built with CHOLMOD, else Eigen SimplicialLDLT (AMD on the vertex graph)
+  ITERATIVE =
+      2 ///< Jacobi-preconditioned conjugate gradients (linear memory; the eigensolver uses it as preconditioner)
 };
 
-/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without CHOLMOD
+/// number of real unknowns (2 per free vertex) up to which AUTOMATIC factorizes eigenproblems in a build without
+/// CHOLMOD
 constexpr std::size_t direct_solver_limit = 20000;
 /// number of real unknowns from which AUTOMATIC also factorizes constrained (designed) systems with CHOLMOD
 constexpr std::size_t direct_constrained_limit = 100000;
@@ -49,25 +54,25 @@ constexpr double near_zero_threshold = 1e-3;
 /// Where a field solve is (for `Field_options::progress`).
 struct Field_progress
 {
-  const char* stage;    ///< "assembly", "factorization", "solve" (constrained components) or "iterations" (eigensolver)
-  int iteration;        ///< "iterations": the eigensolver iteration (0 first)
-  double residual;      ///< "iterations": the largest relative residual of the eigen-solved components
-  double seconds;       ///< seconds since the stage began
+  const char* stage; ///< "assembly", "factorization", "solve" (constrained components) or "iterations" (eigensolver)
+  int iteration;     ///< "iterations": the eigensolver iteration (0 first)
+  double residual;   ///< "iterations": the largest relative residual of the eigen-solved components
+  double seconds;    ///< seconds since the stage began
 };
 
 /// Knobs of the field solvers.
 struct Field_options
 {
-  int n = 4;                                   ///< symmetry order N ≥ 1 (at most `max_symmetry`)
+  int n = 4; ///< symmetry order N ≥ 1 (at most `max_symmetry`)
   Laplacian_weights weights = Laplacian_weights::COTAN;
   Boundary_condition boundary = Boundary_condition::FREE;
-  double tolerance = 1e-8;                     ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
-  int max_iterations = 500;                    ///< cap of the eigensolver iterations
-  int block_size = 1;                          ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
-  std::uint32_t seed = 1;                      ///< seed of the start vectors
+  double tolerance = 1e-8;  ///< relative residual `‖Lx − λMx‖_{M⁻¹} / (λ + ε)` of the eigenvector
+  int max_iterations = 500; ///< cap of the eigensolver iterations
+  int block_size = 1;       ///< vectors iterated together (LOBPCG); larger blocks can speed up some clustered spectra
+  std::uint32_t seed = 1;   ///< seed of the start vectors
   Linear_solver_kind solver = Linear_solver_kind::AUTOMATIC;
-  double linear_tolerance = 1e-8;              ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
-  int preconditioner_iterations = 20;          ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
+  double linear_tolerance = 1e-8;     ///< ITERATIVE: relative residual of the constrained (Dirichlet) solve
+  int preconditioner_iterations = 20; ///< ITERATIVE: conjugate-gradient steps per eigensolver preconditioning
   /// called at the end of each stage and after every eigensolver iteration (empty: not called);
   /// the CLI prints it on stderr for solves over ~2 s
   std::function<void(const Field_progress&)> progress;
@@ -78,16 +83,18 @@ struct Field_options
 /// What a solve did.
 struct Field_report
 {
-  double energy = 0.;              ///< Rayleigh quotient `xᵀLx / xᵀMx` of the result
-  double eigenvalue = std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
-  std::vector<double> component_eigenvalues; ///< per component; NaN for a component solved with constraints
-  int iterations = 0;              ///< block inverse iterations
-  double residual = 0.;            ///< largest relative residual of an eigen-solved component
-  bool converged = true;           ///< false if the iteration cap was reached first
-  double shift = 0.;               ///< ε
-  bool direct_solver = true;       ///< whether the systems were factorized (else conjugate gradients)
-  std::string factorization;       ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
-  long linear_iterations = 0;      ///< conjugate-gradient iterations in total (ITERATIVE)
+  double energy = 0.; ///< Rayleigh quotient `xᵀLx / xᵀMx` of the result
+  double eigenvalue =
+      std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
+  std::vector<double> component_eigenvalues;    ///< per component; NaN for a component solved with constraints
+  int iterations = 0;                           ///< block inverse iterations
+  double residual = 0.;                         ///< largest relative residual of an eigen-solved component
+  bool converged = true;                        ///< false if the iteration cap was reached first
+  double shift = 0.;                            ///< ε
+  bool direct_solver = true;                    ///< whether the systems were factorized (else conjugate gradients)
+  std::string factorization;  ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without
+                              ///< handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
+  long linear_iterations = 0; ///< conjugate-gradient iterations in total (ITERATIVE)
   /// the fraction of used vertices where |u| < `near_zero_threshold` × the largest |u| of their
   /// component: near 0 for a field that lives everywhere; a large value means a localized
   /// eigenvector (directions are then unreliable where |u| is tiny)
@@ -98,8 +105,9 @@ struct Field_report
   std::vector<std::vector<std::uint32_t>> element_vertices; ///< per design element: the vertices it constrains
   double seconds_assembly = 0.;
   double seconds_factorization = 0.; ///< ordering and numeric factorization (or the Jacobi set-up)
-  double seconds_ordering = 0.;      ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
-  double seconds_solve = 0.;         ///< constrained solve and eigensolver iterations
+  double seconds_ordering =
+      0.; ///< the part of `seconds_factorization` spent on the fill-reducing ordering and symbolic analysis
+  double seconds_solve = 0.; ///< constrained solve and eigensolver iterations
 };
 
 /// the BLAS that the sparse factorizations run on, as loaded in this process (for example
@@ -124,11 +132,8 @@ std::string field_blas_library();
  * \returns `OK` (also when not converged: see `report.converged`), `ERROR_INVALID_ARGUMENT` for bad
  * options, `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM` if the factorization fails.
  */
-Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface,
-                                   const Field_options& options,
-                                   Reflection_field& field,
-                                   Field_report& report,
-                                   Error_detail* detail = nullptr);
+Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& surface, const Field_options& options,
+                                   Reflection_field& field, Field_report& report, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
@@ -141,11 +146,8 @@ Error_code compute_smoothest_field(const std::shared_ptr<const Field_surface>& s
  * a non-finite or zero direction, k = 0, a negative weight), `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`.
  */
 Error_code compute_designed_field(const std::shared_ptr<const Field_surface>& surface,
-                                  const std::vector<Design_element>& elements,
-                                  const Field_options& options,
-                                  Reflection_field& field,
-                                  Field_report& report,
-                                  Error_detail* detail = nullptr);
+                                  const std::vector<Design_element>& elements, const Field_options& options,
+                                  Reflection_field& field, Field_report& report, Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

@@ -60,8 +60,8 @@ inline void append_triangulated(const std::uint32_t* v, std::size_t n, const std
 /// three vertices or a repeated one, with `detail` naming the polygon.
 template <typename PointRange, typename PolygonRange, typename PointMap, typename GeomTraits>
 Error_code gather_polygon_soup(const PointRange& points, const PolygonRange& polygons, const PointMap& point_map,
-                               const GeomTraits& traits, Triangle_soup& soup, std::vector<std::size_t>* triangle_polygon,
-                               Error_detail* detail)
+                               const GeomTraits& traits, Triangle_soup& soup,
+                               std::vector<std::size_t>* triangle_polygon, Error_detail* detail)
 {
   soup.points.clear();
   soup.triangles.clear();
@@ -79,7 +79,7 @@ Error_code gather_polygon_soup(const PointRange& points, const PolygonRange& pol
       if(static_cast<std::size_t>(i) >= soup.points.size())
         return fail(Error_code::ERROR_INDEX_OUT_OF_RANGE, detail,
                     "polygon " + std::to_string(ordinal) + " refers to point " + std::to_string(i) + " but there are " +
-                      std::to_string(soup.points.size()) + " points");
+                        std::to_string(soup.points.size()) + " points");
       v.push_back(static_cast<std::uint32_t>(i));
     }
     bool repeated = false;
@@ -87,9 +87,10 @@ Error_code gather_polygon_soup(const PointRange& points, const PolygonRange& pol
       for(std::size_t b = a + 1; b < v.size() && !repeated; ++b)
         repeated = v[a] == v[b];
     if(v.size() < 3 || repeated)
-      return fail(Error_code::ERROR_DEGENERATE_POLYGON, detail,
-                  "polygon " + std::to_string(ordinal) +
-                    (repeated ? std::string(" has a repeated vertex") : " has " + std::to_string(v.size()) + " vertices"));
+      return fail(
+          Error_code::ERROR_DEGENERATE_POLYGON, detail,
+          "polygon " + std::to_string(ordinal) +
+              (repeated ? std::string(" has a repeated vertex") : " has " + std::to_string(v.size()) + " vertices"));
     if(v.size() == 3)
       soup.triangles.push_back({v[0], v[1], v[2]});
     else
@@ -142,7 +143,7 @@ Error_code gather_mesh_soup(const TriangleMesh& tmesh, const VertexPointMap& vpm
     if(degree != 3)
       return fail(Error_code::ERROR_DEGENERATE_POLYGON, detail,
                   "face " + std::to_string(t) + " has " + std::to_string(degree) +
-                    " vertices; triangulate the mesh first (CGAL::Polygon_mesh_processing::triangulate_faces)");
+                      " vertices; triangulate the mesh first (CGAL::Polygon_mesh_processing::triangulate_faces)");
     soup.triangles[t] = {static_cast<std::uint32_t>(get(vertex_index, source(h, tmesh))),
                          static_cast<std::uint32_t>(get(vertex_index, target(h, tmesh))),
                          static_cast<std::uint32_t>(get(vertex_index, target(next(h, tmesh), tmesh)))};

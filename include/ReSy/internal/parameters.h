@@ -30,37 +30,76 @@ namespace ReSy {
 
 /// Tags of ReSy's named parameters (one enum per name, as CGAL's).
 namespace internal_np {
-enum field_options_t { field_options };
-enum symmetry_order_t { symmetry_order };
-enum boundary_condition_t { boundary_condition };
-enum laplacian_weights_t { laplacian_weights };
-enum linear_solver_t { linear_solver };
-enum eigen_tolerance_t { eigen_tolerance };
-enum linear_tolerance_t { linear_tolerance };
-enum design_elements_t { design_elements };
-enum singularity_output_iterator_t { singularity_output_iterator };
-enum solver_report_t { solver_report };
-enum singularity_report_t { singularity_report };
-enum reflection_field_t { reflection_field };
-enum error_detail_t { error_detail };
+enum field_options_t
+{
+  field_options
+};
+enum symmetry_order_t
+{
+  symmetry_order
+};
+enum boundary_condition_t
+{
+  boundary_condition
+};
+enum laplacian_weights_t
+{
+  laplacian_weights
+};
+enum linear_solver_t
+{
+  linear_solver
+};
+enum eigen_tolerance_t
+{
+  eigen_tolerance
+};
+enum linear_tolerance_t
+{
+  linear_tolerance
+};
+enum design_elements_t
+{
+  design_elements
+};
+enum singularity_output_iterator_t
+{
+  singularity_output_iterator
+};
+enum solver_report_t
+{
+  solver_report
+};
+enum singularity_report_t
+{
+  singularity_report
+};
+enum reflection_field_t
+{
+  reflection_field
+};
+enum error_detail_t
+{
+  error_detail
+};
 
 // CGAL's tags for the CGAL names ReSy reads, under ReSy's roof
-using CGAL::internal_np::face_index_t;
-using CGAL::internal_np::geom_traits_t;
-using CGAL::internal_np::number_of_iterations_t;
-using CGAL::internal_np::point_t;
-using CGAL::internal_np::random_seed_t;
-using CGAL::internal_np::vertex_index_t;
-using CGAL::internal_np::vertex_normal_map_t;
-using CGAL::internal_np::vertex_point_t;
 using CGAL::internal_np::face_index;
+using CGAL::internal_np::face_index_t;
 using CGAL::internal_np::geom_traits;
+using CGAL::internal_np::geom_traits_t;
 using CGAL::internal_np::number_of_iterations;
+using CGAL::internal_np::number_of_iterations_t;
 using CGAL::internal_np::point_map;
+using CGAL::internal_np::point_t;
 using CGAL::internal_np::random_seed;
+using CGAL::internal_np::random_seed_t;
 using CGAL::internal_np::vertex_index;
+using CGAL::internal_np::vertex_index_t;
 using CGAL::internal_np::vertex_normal_map;
+using CGAL::internal_np::vertex_normal_map_t;
 using CGAL::internal_np::vertex_point;
+using CGAL::internal_np::vertex_point_t;
 } // namespace internal_np
 
 /*!
@@ -79,39 +118,109 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   using next = Named_function_parameters<K, KTag, self>;
 
   Named_function_parameters() = default;
-  explicit Named_function_parameters(const T& value) : CGAL_parameters(value) {}
-  Named_function_parameters(const T& value, const Base& rest) : CGAL_parameters(value, rest) {}
+  explicit Named_function_parameters(const T& value)
+    : CGAL_parameters(value)
+  {}
+  Named_function_parameters(const T& value, const Base& rest)
+    : CGAL_parameters(value, rest)
+  {}
 
   // ReSy's names
-  template <typename K> next<K, internal_np::field_options_t> field_options(const K& k) const { return {k, *this}; }
+  template <typename K>
+  next<K, internal_np::field_options_t> field_options(const K& k) const
+  {
+    return {k, *this};
+  }
   next<int, internal_np::symmetry_order_t> symmetry_order(int n) const { return {n, *this}; }
-  template <typename K> next<K, internal_np::boundary_condition_t> boundary_condition(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::laplacian_weights_t> laplacian_weights(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::linear_solver_t> linear_solver(const K& k) const { return {k, *this}; }
+  template <typename K>
+  next<K, internal_np::boundary_condition_t> boundary_condition(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::laplacian_weights_t> laplacian_weights(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::linear_solver_t> linear_solver(const K& k) const
+  {
+    return {k, *this};
+  }
   next<double, internal_np::eigen_tolerance_t> eigen_tolerance(double t) const { return {t, *this}; }
   next<double, internal_np::linear_tolerance_t> linear_tolerance(double t) const { return {t, *this}; }
-  template <typename K> next<K, internal_np::design_elements_t> design_elements(const K& k) const { return {k, *this}; }
   template <typename K>
-  next<K, internal_np::singularity_output_iterator_t> singularity_output_iterator(const K& k) const { return {k, *this}; }
+  next<K, internal_np::design_elements_t> design_elements(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::singularity_output_iterator_t> singularity_output_iterator(const K& k) const
+  {
+    return {k, *this};
+  }
   // outputs are kept by reference
   template <typename K>
-  next<std::reference_wrapper<K>, internal_np::solver_report_t> solver_report(K& k) const { return {std::ref(k), *this}; }
+  next<std::reference_wrapper<K>, internal_np::solver_report_t> solver_report(K& k) const
+  {
+    return {std::ref(k), *this};
+  }
   template <typename K>
-  next<std::reference_wrapper<K>, internal_np::singularity_report_t> singularity_report(K& k) const { return {std::ref(k), *this}; }
+  next<std::reference_wrapper<K>, internal_np::singularity_report_t> singularity_report(K& k) const
+  {
+    return {std::ref(k), *this};
+  }
   template <typename K>
-  next<std::reference_wrapper<K>, internal_np::reflection_field_t> reflection_field(K& k) const { return {std::ref(k), *this}; }
-  next<std::reference_wrapper<Error_detail>, internal_np::error_detail_t> error_detail(Error_detail& d) const { return {std::ref(d), *this}; }
+  next<std::reference_wrapper<K>, internal_np::reflection_field_t> reflection_field(K& k) const
+  {
+    return {std::ref(k), *this};
+  }
+  next<std::reference_wrapper<Error_detail>, internal_np::error_detail_t> error_detail(Error_detail& d) const
+  {
+    return {std::ref(d), *this};
+  }
 
   // CGAL's names that ReSy reads, re-declared so that the chain stays ReSy's
-  template <typename K> next<K, internal_np::vertex_point_t> vertex_point_map(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::point_t> point_map(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::geom_traits_t> geom_traits(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::vertex_index_t> vertex_index_map(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::face_index_t> face_index_map(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::vertex_normal_map_t> vertex_normal_map(const K& k) const { return {k, *this}; }
   template <typename K>
-  next<K, internal_np::number_of_iterations_t> number_of_iterations(const K& k) const { return {k, *this}; }
-  template <typename K> next<K, internal_np::random_seed_t> random_seed(const K& k) const { return {k, *this}; }
+  next<K, internal_np::vertex_point_t> vertex_point_map(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::point_t> point_map(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::geom_traits_t> geom_traits(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::vertex_index_t> vertex_index_map(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::face_index_t> face_index_map(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::vertex_normal_map_t> vertex_normal_map(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::number_of_iterations_t> number_of_iterations(const K& k) const
+  {
+    return {k, *this};
+  }
+  template <typename K>
+  next<K, internal_np::random_seed_t> random_seed(const K& k) const
+  {
+    return {k, *this};
+  }
 };
 
 namespace internal {
@@ -224,8 +333,8 @@ ReSy::internal::np_start<std::reference_wrapper<K>, ReSy::internal_np::reflectio
 {
   return ReSy::internal::np_start<std::reference_wrapper<K>, ReSy::internal_np::reflection_field_t>(std::ref(k));
 }
-inline ReSy::internal::np_start<std::reference_wrapper<Error_detail>, ReSy::internal_np::error_detail_t>
-error_detail(Error_detail& d)
+inline ReSy::internal::np_start<std::reference_wrapper<Error_detail>, ReSy::internal_np::error_detail_t> error_detail(
+    Error_detail& d)
 {
   return ReSy::internal::np_start<std::reference_wrapper<Error_detail>, ReSy::internal_np::error_detail_t>(std::ref(d));
 }
@@ -293,18 +402,19 @@ using parameter_type = typename CGAL::internal_np::Lookup_named_param_def<Tag, N
 /// the output iterator of singularities, or one that discards
 template <typename NamedParameters>
 using Singularity_output_iterator =
-  parameter_type<NamedParameters, internal_np::singularity_output_iterator_t, CGAL::Emptyset_iterator>;
+    parameter_type<NamedParameters, internal_np::singularity_output_iterator_t, CGAL::Emptyset_iterator>;
 
 template <typename NamedParameters>
 Singularity_output_iterator<NamedParameters> singularity_output(const NamedParameters& np)
 {
   return CGAL::parameters::choose_parameter<CGAL::Emptyset_iterator>(
-    CGAL::parameters::get_parameter(np, internal_np::singularity_output_iterator));
+      CGAL::parameters::get_parameter(np, internal_np::singularity_output_iterator));
 }
 
 /// the vertex normal output map, or one that discards (`put` does nothing)
 template <typename NamedParameters, typename Key, typename Vector>
-using Vertex_normal_map = parameter_type<NamedParameters, internal_np::vertex_normal_map_t, CGAL::Constant_property_map<Key, Vector>>;
+using Vertex_normal_map =
+    parameter_type<NamedParameters, internal_np::vertex_normal_map_t, CGAL::Constant_property_map<Key, Vector>>;
 
 template <typename Key, typename Vector, typename NamedParameters>
 Vertex_normal_map<NamedParameters, Key, Vector> vertex_normal_output(const NamedParameters& np)
@@ -344,7 +454,8 @@ public:
   }
   static Geom_traits traits(const NamedParameters& np)
   {
-    return CGAL::parameters::choose_parameter<Geom_traits>(CGAL::parameters::get_parameter(np, internal_np::geom_traits));
+    return CGAL::parameters::choose_parameter<Geom_traits>(
+        CGAL::parameters::get_parameter(np, internal_np::geom_traits));
   }
 };
 
@@ -390,7 +501,8 @@ public:
   }
   static Geom_traits traits(const NamedParameters& np)
   {
-    return CGAL::parameters::choose_parameter<Geom_traits>(CGAL::parameters::get_parameter(np, internal_np::geom_traits));
+    return CGAL::parameters::choose_parameter<Geom_traits>(
+        CGAL::parameters::get_parameter(np, internal_np::geom_traits));
   }
 };
 

@@ -42,22 +42,22 @@ struct Cut_graph
 {
   static constexpr std::uint32_t invalid = std::numeric_limits<std::uint32_t>::max();
 
-  int n = 0;                                   ///< symmetry order N
-  std::vector<std::uint32_t> tree_parent;      ///< per face: the parent face across a tree edge, invalid for a root
-  std::vector<std::uint32_t> tree_edge;        ///< per face: the tree edge to the parent, invalid for a root
-  std::vector<std::uint32_t> face_order;       ///< the faces in breadth-first order (parents first)
+  int n = 0;                                      ///< symmetry order N
+  std::vector<std::uint32_t> tree_parent;         ///< per face: the parent face across a tree edge, invalid for a root
+  std::vector<std::uint32_t> tree_edge;           ///< per face: the tree edge to the parent, invalid for a root
+  std::vector<std::uint32_t> face_order;          ///< the faces in breadth-first order (parents first)
   std::vector<Dihedral_element> face_relabelling; ///< per face: `g_f`
-  std::vector<double> combed_angle;            ///< per face: the angle of `X_f` in the section chart
-  Section section;                             ///< `is_reversed(f)` iff `g_f` is a reflection
-  std::vector<std::uint8_t> is_cut;            ///< per edge
-  std::vector<std::uint32_t> cut_edges;        ///< the cut edges, increasing
-  std::vector<Dihedral_element> transition;    ///< per edge: `τ_e` (identity off the cut)
-  std::vector<std::uint32_t> cut_valence;      ///< per vertex: number of incident cut edges
-  std::vector<std::uint32_t> cones;            ///< `Face_matchings::cones`
-  std::vector<int> cone_numerator;             ///< per cone: its index numerator
-  std::size_t seam_edges = 0;                  ///< seam edges of `section`
-  std::size_t reflection_transitions = 0;      ///< cut edges with `l = 1`
-  std::size_t components = 0;                  ///< connected components (one disk each)
+  std::vector<double> combed_angle;               ///< per face: the angle of `X_f` in the section chart
+  Section section;                                ///< `is_reversed(f)` iff `g_f` is a reflection
+  std::vector<std::uint8_t> is_cut;               ///< per edge
+  std::vector<std::uint32_t> cut_edges;           ///< the cut edges, increasing
+  std::vector<Dihedral_element> transition;       ///< per edge: `τ_e` (identity off the cut)
+  std::vector<std::uint32_t> cut_valence;         ///< per vertex: number of incident cut edges
+  std::vector<std::uint32_t> cones;               ///< `Face_matchings::cones`
+  std::vector<int> cone_numerator;                ///< per cone: its index numerator
+  std::size_t seam_edges = 0;                     ///< seam edges of `section`
+  std::size_t reflection_transitions = 0;         ///< cut edges with `l = 1`
+  std::size_t components = 0;                     ///< connected components (one disk each)
 };
 
 /*!

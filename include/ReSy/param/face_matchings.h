@@ -77,24 +77,24 @@ struct Face_matchings
 {
   static constexpr std::uint32_t invalid = std::numeric_limits<std::uint32_t>::max();
 
-  int n = 0;                                       ///< symmetry order N
-  std::vector<std::complex<double>> face_value;    ///< per face: `u_f` in the face frame (not normalized)
-  std::vector<double> face_angle;                  ///< per face: `θ_f = arg(u_f)/N`, the angle of direction 0
-  std::vector<std::uint32_t> edge_from;            ///< per edge: the smaller face index (invalid on a boundary edge)
-  std::vector<std::uint32_t> edge_to;              ///< per edge: the larger face index (invalid on a boundary edge)
-  std::vector<Dihedral_element> matching;          ///< per edge: `σ_e`, from `edge_from` to `edge_to`
-  std::vector<double> mismatch;                    ///< per edge: N times the angle from `d_{σ(j)}` of `to` to the transported `d_j`
-  std::vector<int> vertex_numerator;               ///< per vertex: `k_v` (index `k_v/N`); 0 on boundary and unused vertices
-  std::vector<std::uint32_t> cones;                ///< interior vertices with `k_v ≠ 0`, increasing
-  std::vector<long> boundary_turning;              ///< per base boundary loop (numbered by their smallest boundary edge)
+  int n = 0;                                    ///< symmetry order N
+  std::vector<std::complex<double>> face_value; ///< per face: `u_f` in the face frame (not normalized)
+  std::vector<double> face_angle;               ///< per face: `θ_f = arg(u_f)/N`, the angle of direction 0
+  std::vector<std::uint32_t> edge_from;         ///< per edge: the smaller face index (invalid on a boundary edge)
+  std::vector<std::uint32_t> edge_to;           ///< per edge: the larger face index (invalid on a boundary edge)
+  std::vector<Dihedral_element> matching;       ///< per edge: `σ_e`, from `edge_from` to `edge_to`
+  std::vector<double> mismatch;       ///< per edge: N times the angle from `d_{σ(j)}` of `to` to the transported `d_j`
+  std::vector<int> vertex_numerator;  ///< per vertex: `k_v` (index `k_v/N`); 0 on boundary and unused vertices
+  std::vector<std::uint32_t> cones;   ///< interior vertices with `k_v ≠ 0`, increasing
+  std::vector<long> boundary_turning; ///< per base boundary loop (numbered by their smallest boundary edge)
   std::vector<std::uint32_t> boundary_loop_of_edge; ///< per edge: its boundary loop, or invalid for an interior edge
-  long numerator_sum = 0;                          ///< Σ_v k_v
-  long boundary_turning_sum = 0;                   ///< Σ_L boundary_turning[L]
-  long euler_characteristic = 0;                   ///< V − E + F over the used vertices
-  std::size_t reflection_edges = 0;                ///< edges whose matching is a reflection (the seam edges as stored)
-  double max_rounding_residual = 0.;               ///< largest |x − round(x)| of a vertex or loop sum x
-  std::size_t inexact_vertices = 0;                ///< vertices (and loops) whose residual exceeds `index_rounding_tolerance`
-  std::size_t zero_faces = 0;                      ///< faces with `u_f = 0` exactly (read as direction 0)
+  long numerator_sum = 0;                           ///< Σ_v k_v
+  long boundary_turning_sum = 0;                    ///< Σ_L boundary_turning[L]
+  long euler_characteristic = 0;                    ///< V − E + F over the used vertices
+  std::size_t reflection_edges = 0;                 ///< edges whose matching is a reflection (the seam edges as stored)
+  double max_rounding_residual = 0.;                ///< largest |x − round(x)| of a vertex or loop sum x
+  std::size_t inexact_vertices = 0; ///< vertices (and loops) whose residual exceeds `index_rounding_tolerance`
+  std::size_t zero_faces = 0;       ///< faces with `u_f = 0` exactly (read as direction 0)
 
   std::size_t number_of_faces() const { return face_value.size(); }
   std::size_t number_of_edges() const { return matching.size(); }

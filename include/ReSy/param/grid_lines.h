@@ -18,8 +18,9 @@ namespace ReSy {
 struct Grid_line_segment
 {
   std::uint32_t face = 0;
-  int family = 0;      ///< N = 4: 0 for `u ∈ Z`, 1 for `v ∈ Z`; N = 6: 0 for `a`, 1 for `b`, 2 for `a + b` (lattice coordinates)
-  long value = 0;      ///< the integer value of the family's coordinate on the line
+  int family =
+      0; ///< N = 4: 0 for `u ∈ Z`, 1 for `v ∈ Z`; N = 6: 0 for `a`, 1 for `b`, 2 for `a + b` (lattice coordinates)
+  long value = 0;                            ///< the integer value of the family's coordinate on the line
   Point_3d a{{0., 0., 0.}}, b{{0., 0., 0.}}; ///< the ends on the triangle's sides (positions from `geometry`)
 };
 

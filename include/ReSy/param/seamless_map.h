@@ -34,56 +34,58 @@ struct Param_options
   /// cell per 8 input triangles
   std::size_t target_faces = 0;
   Param_rounding rounding = Param_rounding::GREEDY;
-  double batch_threshold = 0.1;  ///< GREEDY_BATCH: fix at once every variable this close to an integer
-  bool cones_first = true;       ///< round the cone coordinates before the translations (false reproduces the failing order)
-  bool retry = true;             ///< when a fix makes the constraints infeasible, try the other neighbouring integer
+  double batch_threshold = 0.1; ///< GREEDY_BATCH: fix at once every variable this close to an integer
+  bool cones_first = true; ///< round the cone coordinates before the translations (false reproduces the failing order)
+  bool retry = true;       ///< when a fix makes the constraints infeasible, try the other neighbouring integer
   /// when the greedy rounding ends infeasible, round again in an integer basis of the lattice of
   /// solutions of the closure rows (always feasible)
   bool lattice_fallback = true;
-  int stiffening_iterations = 5; ///< at most this many re-solves with the integers kept while triangles are flipped (their weight + 5 each time, MIQ's d = 5)
+  int stiffening_iterations = 5; ///< at most this many re-solves with the integers kept while triangles are flipped
+                                 ///< (their weight + 5 each time, MIQ's d = 5)
 };
 
 /// What `compute_seamless_map()` did and what the map is like (the JSON keys of `resy param`).
 struct Param_report
 {
   int n = 0;
-  double scale = 0.;                         ///< h used
+  double scale = 0.; ///< h used
   std::size_t faces = 0;
   std::size_t cones = 0;
   std::size_t cut_edges = 0;
-  std::size_t seam_edges = 0;                ///< seam edges of the cut graph's section
-  std::size_t reflection_transitions = 0;    ///< cut edges with det M = −1 (equal to `seam_edges`)
-  std::size_t branches = 0;                  ///< cut paths with one translation each
-  std::size_t integer_variables = 0;         ///< translation components and cone coordinates (the anchor cone excluded)
-  std::size_t constraint_rows = 0;           ///< closure rows at cones and cut-graph nodes
-  std::size_t rounding_steps = 0;            ///< variables fixed by the rounding (the others were implied)
-  std::size_t rounding_retries = 0;          ///< fixes undone because they made the constraints infeasible
-  std::size_t rounding_failures = 0;         ///< fixes for which neither neighbouring integer was feasible
-  bool lattice_rounding = false;             ///< the greedy rounding ended infeasible; the lattice-basis rounding was used
-  long constraint_residual = 0;              ///< max |closure row| after rounding, exact (integers): 0 on success
-  double seamless_error = 0.;                ///< max |uv_to − (M uv_from + t)| over cut-edge endpoints, exact: 0 on success
-  double max_translation_fraction = 0.;      ///< largest distance to an integer of an integer variable in the relaxed solution
-  std::size_t flipped_triangles = 0;         ///< uv triangles of negative orientation in the section order (exact)
-  std::size_t degenerate_triangles = 0;      ///< uv triangles of zero area (exact)
+  std::size_t seam_edges = 0;             ///< seam edges of the cut graph's section
+  std::size_t reflection_transitions = 0; ///< cut edges with det M = −1 (equal to `seam_edges`)
+  std::size_t branches = 0;               ///< cut paths with one translation each
+  std::size_t integer_variables = 0;      ///< translation components and cone coordinates (the anchor cone excluded)
+  std::size_t constraint_rows = 0;        ///< closure rows at cones and cut-graph nodes
+  std::size_t rounding_steps = 0;         ///< variables fixed by the rounding (the others were implied)
+  std::size_t rounding_retries = 0;       ///< fixes undone because they made the constraints infeasible
+  std::size_t rounding_failures = 0;      ///< fixes for which neither neighbouring integer was feasible
+  bool lattice_rounding = false;          ///< the greedy rounding ended infeasible; the lattice-basis rounding was used
+  long constraint_residual = 0;           ///< max |closure row| after rounding, exact (integers): 0 on success
+  double seamless_error = 0.; ///< max |uv_to − (M uv_from + t)| over cut-edge endpoints, exact: 0 on success
+  double max_translation_fraction =
+      0.;                            ///< largest distance to an integer of an integer variable in the relaxed solution
+  std::size_t flipped_triangles = 0; ///< uv triangles of negative orientation in the section order (exact)
+  std::size_t degenerate_triangles = 0; ///< uv triangles of zero area (exact)
   /// vertices whose uv corner angles (signed, section orientation) do not sum to 2π(1 − k/N): the map
   /// folds or winds there although no triangle need be flipped; 0 for a valid integer-grid map
   std::size_t winding_vertices = 0;
-  double uv_area = 0.;                       ///< Σ signed uv area in lattice units (quads for N = 4, half the triangles for N = 6)
-  std::string uv_area_exact;                 ///< the same as an exact rational "p/q" (or "p")
-  long grid_cells = 0;                       ///< quads (N = 4) or triangles (N = 6) if the area is an integer, else −1
-  std::size_t grid_points = 0;               ///< lattice points on the surface (deduplicated by vertex, edge and face)
-  double max_conformal_distortion = 0.;      ///< max σ₁/σ₂ of the chart → plane Jacobians
-  double min_area_ratio = 0.;                ///< min σ₁σ₂ / mean(σ₁σ₂)
+  double uv_area = 0.;         ///< Σ signed uv area in lattice units (quads for N = 4, half the triangles for N = 6)
+  std::string uv_area_exact;   ///< the same as an exact rational "p/q" (or "p")
+  long grid_cells = 0;         ///< quads (N = 4) or triangles (N = 6) if the area is an integer, else −1
+  std::size_t grid_points = 0; ///< lattice points on the surface (deduplicated by vertex, edge and face)
+  double max_conformal_distortion = 0.; ///< max σ₁/σ₂ of the chart → plane Jacobians
+  double min_area_ratio = 0.;           ///< min σ₁σ₂ / mean(σ₁σ₂)
   double max_area_ratio = 0.;
-  double energy = 0.;                        ///< the MIQ energy of the final map
-  double relaxed_energy = 0.;                ///< the energy before rounding
-  int stiffening_iterations = 0;             ///< re-solves done
-  double seconds_setup = 0.;                 ///< matchings excluded: cut graph, reduction, assembly
-  double seconds_solve = 0.;                 ///< factorization, Schur complement, final solves (and stiffening)
-  double seconds_factorization = 0.;         ///< the sparse factorization (part of `seconds_solve`)
+  double energy = 0.;                ///< the MIQ energy of the final map
+  double relaxed_energy = 0.;        ///< the energy before rounding
+  int stiffening_iterations = 0;     ///< re-solves done
+  double seconds_setup = 0.;         ///< matchings excluded: cut graph, reduction, assembly
+  double seconds_solve = 0.;         ///< factorization, Schur complement, final solves (and stiffening)
+  double seconds_factorization = 0.; ///< the sparse factorization (part of `seconds_solve`)
   double seconds_rounding = 0.;
-  double seconds_validity = 0.;              ///< exact corner values, seamless check, flips, grid points, distortion
-  double seconds = 0.;                       ///< everything in `compute_seamless_map()`
+  double seconds_validity = 0.; ///< exact corner values, seamless check, flips, grid points, distortion
+  double seconds = 0.;          ///< everything in `compute_seamless_map()`
 };
 
 /// An affine transition of the parameter plane in lattice coordinates: `x ↦ L x + translation`,
@@ -128,13 +130,16 @@ struct Seamless_map
   int n = 0;
   double scale = 0.;
   Cut_graph cut;
-  std::vector<Grid_transition> transition;              ///< per edge (identity off the cut)
+  std::vector<Grid_transition> transition;                   ///< per edge (identity off the cut)
   std::vector<std::array<std::int64_t, 2>> corner_numerator; ///< per corner 3f+k: lattice coordinates × 2^20
-  std::vector<std::array<double, 2>> corner_uv;           ///< per corner 3f+k: the point of the plane
+  std::vector<std::array<double, 2>> corner_uv;              ///< per corner 3f+k: the point of the plane
   Param_report report;
 
   /// true when the transitions hold exactly and the closure rows are satisfied
-  bool is_seamless() const { return report.constraint_residual == 0 && report.seamless_error == 0. && !corner_uv.empty(); }
+  bool is_seamless() const
+  {
+    return report.constraint_residual == 0 && report.seamless_error == 0. && !corner_uv.empty();
+  }
   /// the exact lattice coordinates of corner `c` as doubles (exact: they are dyadic with at most 53 bits)
   std::array<double, 2> corner_lattice(std::uint32_t c) const
   {
@@ -156,16 +161,17 @@ struct Seamless_map
  * is no disk, or a map too large to quantize; `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`; the errors of
  * `check_corner_geometry()`
  */
-Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& geometry, const Face_matchings& matchings,
-                                const Param_options& options, Seamless_map& map, Error_detail* detail = nullptr);
+Error_code compute_seamless_map(const Surface& surface, const Corner_geometry& geometry,
+                                const Face_matchings& matchings, const Param_options& options, Seamless_map& map,
+                                Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions
  * the same from a vertex field: `compute_face_matchings()` then the function above with the
  * surface's own corner geometry.
  */
-Error_code compute_seamless_map(const Field_surface& surface, const Reflection_field& field, const Param_options& options,
-                                Seamless_map& map, Error_detail* detail = nullptr);
+Error_code compute_seamless_map(const Field_surface& surface, const Reflection_field& field,
+                                const Param_options& options, Seamless_map& map, Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions

@@ -44,17 +44,18 @@ struct Polygon_soup
  * disk, each polygon side keeps its direction), so the triangle-soup topology report applies to it.
  * \pre every index is below `soup.points.size()`
  */
-void star_subdivision(const Polygon_soup& soup, Triangle_soup& triangles, std::vector<std::uint32_t>* polygon_of = nullptr);
+void star_subdivision(const Polygon_soup& soup, Triangle_soup& triangles,
+                      std::vector<std::uint32_t>* polygon_of = nullptr);
 
 /// What `describe_polygon_soup()` counts: the shape of a polygon mesh.
 struct Polygon_soup_report
 {
-  std::size_t vertices = 0;                  ///< points used by some polygon
-  std::size_t edges = 0;                     ///< undirected edges (vertex pairs of consecutive cycle entries)
-  std::size_t faces = 0;                     ///< polygons
-  std::size_t boundary_edges = 0;            ///< edges with one polygon side
-  std::size_t nonmanifold_edges = 0;         ///< edges with three or more polygon sides
-  std::size_t repeated_vertex_polygons = 0;  ///< polygons with an index twice in their cycle
+  std::size_t vertices = 0;                 ///< points used by some polygon
+  std::size_t edges = 0;                    ///< undirected edges (vertex pairs of consecutive cycle entries)
+  std::size_t faces = 0;                    ///< polygons
+  std::size_t boundary_edges = 0;           ///< edges with one polygon side
+  std::size_t nonmanifold_edges = 0;        ///< edges with three or more polygon sides
+  std::size_t repeated_vertex_polygons = 0; ///< polygons with an index twice in their cycle
   /// `faces_by_degree[d]`: polygons with `d` vertices
   std::vector<std::size_t> faces_by_degree;
   /// `interior_valence[k]`: used vertices off the boundary with `k` incident edges
@@ -86,8 +87,8 @@ Error_code describe_polygon_soup(const Polygon_soup& soup, Polygon_soup_report& 
  * `ERROR_DEGENERATE_POLYGON` (fewer than three vertices, or more than 255: the PLY count is a byte) for
  * a soup the readers would reject
  */
-Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup, const Write_options& options = Write_options(),
-                              Error_detail* detail = nullptr);
+Error_code write_polygon_soup(const std::string& path, const Polygon_soup& soup,
+                              const Write_options& options = Write_options(), Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

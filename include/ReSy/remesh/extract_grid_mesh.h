@@ -29,34 +29,34 @@ struct Grid_mesh_options
 /// A cone of the map and the vertex it became.
 struct Grid_mesh_cone
 {
-  std::uint32_t vertex = 0;      ///< input vertex
-  int index_numerator = 0;       ///< k (index k/N)
+  std::uint32_t vertex = 0; ///< input vertex
+  int index_numerator = 0;  ///< k (index k/N)
   std::uint32_t output_vertex = 0;
-  std::size_t valence = 0;       ///< its valence in the output (N − k for a valid map)
+  std::size_t valence = 0; ///< its valence in the output (N − k for a valid map)
 };
 
 /// What `extract_grid_mesh()` did and what the result is.
 struct Grid_mesh_report
 {
-  int n = 0;                           ///< 4: quads, 6: triangles
-  std::size_t pieces = 0;              ///< (triangle, grid cell) pairs with a common interior
-  std::size_t glued_sides = 0;         ///< piece adjacencies across triangle sides
+  int n = 0;                   ///< 4: quads, 6: triangles
+  std::size_t pieces = 0;      ///< (triangle, grid cell) pairs with a common interior
+  std::size_t glued_sides = 0; ///< piece adjacencies across triangle sides
   std::size_t grid_points_at_vertices = 0, grid_points_on_edges = 0, grid_points_in_faces = 0;
   /// the cells the parameter area promises: the exact uv area in cell units (quads for N = 4,
   /// twice the lattice area for N = 6), −1 if it is no integer
   long expected_faces = -1;
-  std::string expected_faces_exact;    ///< the same as an exact rational "p" or "p/q"
+  std::string expected_faces_exact; ///< the same as an exact rational "p" or "p/q"
   std::size_t faces = 0, vertices = 0, edges = 0;
-  std::size_t seam_edges = 0;          ///< output edges whose two polygons traverse them in the same direction
+  std::size_t seam_edges = 0; ///< output edges whose two polygons traverse them in the same direction
   /// polygons whose normal (the vector area of their vertex cycle) points against the surface they
   /// cover (the section normals of their pieces' triangles, each turned into the polygon's
   /// orientation): geometric fold-overs of the output; 0 is
   /// expected but not guaranteed where the grid is coarse against the curvature (reported, not refused);
   /// meaningful for embedded surfaces (a quotient model places a vertex by one of its triangles)
   std::size_t inverted_faces = 0;
-  std::vector<Grid_mesh_cone> cones;   ///< the map's cones (from `map.cut`, or found from the uv angle sums)
-  Polygon_soup_report output;          ///< degrees, valences and topology of the result
-  bool topology_preserved = false;     ///< χ, orientability, components and boundary loops equal to the input's
+  std::vector<Grid_mesh_cone> cones; ///< the map's cones (from `map.cut`, or found from the uv angle sums)
+  Polygon_soup_report output;        ///< degrees, valences and topology of the result
+  bool topology_preserved = false;   ///< χ, orientability, components and boundary loops equal to the input's
   double seconds = 0.;
 };
 

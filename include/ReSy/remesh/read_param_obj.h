@@ -16,11 +16,11 @@ namespace ReSy {
 /// The content of an OBJ written by `write_param_obj()` (`resy param -o`).
 struct Param_obj
 {
-  Triangle_soup soup;                             ///< the points and triangles, as stored
-  int n = 0;                                      ///< N from the header comment
-  double scale = 0.;                              ///< the scale from the header comment
-  Section section;                                ///< the section bits from the comments
-  std::vector<std::array<double, 2>> corner_uv;   ///< per corner 3f+k, the `vt` the face refers to
+  Triangle_soup soup;                           ///< the points and triangles, as stored
+  int n = 0;                                    ///< N from the header comment
+  double scale = 0.;                            ///< the scale from the header comment
+  Section section;                              ///< the section bits from the comments
+  std::vector<std::array<double, 2>> corner_uv; ///< per corner 3f+k, the `vt` the face refers to
 };
 
 /*!

@@ -16,18 +16,18 @@ namespace ReSy {
 /// Knobs of `remesh_surface()`.
 struct Remesh_options
 {
-  Param_options param;                 ///< the seamless map (`scale` or `target_faces`)
+  Param_options param; ///< the seamless map (`scale` or `target_faces`)
   Grid_mesh_options extraction;
-  bool measure_distance = true;        ///< the one-sided Hausdorff distance of the result to the input
-  Surface_distance_options distance;   ///< spacing 0: an eighth of the target edge length `1/scale`
+  bool measure_distance = true;      ///< the one-sided Hausdorff distance of the result to the input
+  Surface_distance_options distance; ///< spacing 0: an eighth of the target edge length `1/scale`
 };
 
 /// What `remesh_surface()` did, stage by stage.
 struct Remesh_report
 {
   Grid_mesh_report mesh;
-  Surface_distance_report distance;    ///< output → input (0 samples if not measured)
-  double target_edge_length = 0.;      ///< `1/scale`, in the units of the stored points
+  Surface_distance_report distance; ///< output → input (0 samples if not measured)
+  double target_edge_length = 0.;   ///< `1/scale`, in the units of the stored points
   double seconds_matchings = 0., seconds_map = 0., seconds_extraction = 0., seconds_distance = 0., seconds = 0.;
 };
 
@@ -41,7 +41,8 @@ struct Remesh_report
  * `ERROR_NOT_CONVERGED` when the map is not exactly seamless; the refusals of `extract_grid_mesh()`
  */
 Error_code remesh_surface(const Field_surface& surface, const Reflection_field& field, const Remesh_options& options,
-                          Polygon_soup& output, Seamless_map& map, Remesh_report& report, Error_detail* detail = nullptr);
+                          Polygon_soup& output, Seamless_map& map, Remesh_report& report,
+                          Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

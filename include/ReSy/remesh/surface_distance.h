@@ -23,10 +23,11 @@ struct Surface_distance_options
 /// What `one_sided_hausdorff_distance()` measured.
 struct Surface_distance_report
 {
-  double max_distance = 0.;   ///< the largest sampled distance (a lower bound of the Hausdorff distance, within `spacing`)
+  double max_distance =
+      0.; ///< the largest sampled distance (a lower bound of the Hausdorff distance, within `spacing`)
   double mean_distance = 0.;
   std::size_t samples = 0;
-  double spacing = 0.;        ///< the spacing used
+  double spacing = 0.; ///< the spacing used
   double seconds = 0.;
 };
 
@@ -42,8 +43,9 @@ struct Surface_distance_report
  * `ERROR_INVALID_ARGUMENT` for a negative or non-finite spacing;
  * \pre every index is in range and every used coordinate is finite
  */
-Error_code one_sided_hausdorff_distance(const Triangle_soup& from, const Triangle_soup& to, const Surface_distance_options& options,
-                                        Surface_distance_report& report, Error_detail* detail = nullptr);
+Error_code one_sided_hausdorff_distance(const Triangle_soup& from, const Triangle_soup& to,
+                                        const Surface_distance_options& options, Surface_distance_report& report,
+                                        Error_detail* detail = nullptr);
 
 } // namespace ReSy
 

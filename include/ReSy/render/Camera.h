@@ -36,9 +36,9 @@ struct Camera
   bool orthographic = false;
   Point_3d eye{0., 0., 0.};
   Point_3d right{1., 0., 0.}, up{0., 1., 0.}, forward{0., 0., -1.}; ///< orthonormal, right = forward x up
-  double scale = 1.;                 ///< pixels per unit of the image plane (at depth 1 for perspective)
+  double scale = 1.;                               ///< pixels per unit of the image plane (at depth 1 for perspective)
   double plane_center_u = 0., plane_center_v = 0.; ///< image-plane point shown at the raster centre
-  int unit_exponent = 0;             ///< world coordinates = camera units × 2^unit_exponent
+  int unit_exponent = 0;                           ///< world coordinates = camera units × 2^unit_exponent
 
   struct Projection
   {

@@ -27,7 +27,9 @@ struct Image
 
   Image() = default;
   Image(int w, int h, const Color_rgba8& fill = {255, 255, 255, 255})
-    : width(w), height(h), pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4)
+    : width(w)
+    , height(h)
+    , pixels(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4)
   {
     for(std::size_t i = 0; i < pixels.size(); i += 4)
       for(int c = 0; c < 4; ++c)

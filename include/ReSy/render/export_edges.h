@@ -65,8 +65,7 @@ struct Vertex_color_options
 
 /// per soup vertex: the colour of the most important edge class it touches (non-manifold, then
 /// boundary, then seam), else `plain`
-std::vector<Color_rgba8> edge_class_vertex_colors(const Surface& surface,
-                                                  const Section& section,
+std::vector<Color_rgba8> edge_class_vertex_colors(const Surface& surface, const Section& section,
                                                   const Vertex_color_options& options = Vertex_color_options());
 
 /*!
@@ -77,9 +76,7 @@ std::vector<Color_rgba8> edge_class_vertex_colors(const Surface& surface,
  * \returns `Error_code::OK`, `ERROR_INVALID_ARGUMENT` when `colors` or `section` do not match the
  * soup's sizes, `ERROR_INDEX_OUT_OF_RANGE`, or `ERROR_CANNOT_WRITE_FILE`
  */
-Error_code write_colored_ply(const std::string& path,
-                             const Triangle_soup& soup,
-                             const Section& section,
+Error_code write_colored_ply(const std::string& path, const Triangle_soup& soup, const Section& section,
                              const std::vector<Color_rgba8>& colors);
 
 } // namespace ReSy

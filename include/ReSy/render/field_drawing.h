@@ -47,16 +47,17 @@ struct Marked_singularity
 /// Looks of `singularity_markers()`.
 struct Singularity_marker_options
 {
-  double radius = 4.5;                        ///< output pixels for |index| = 1/N; grows as sqrt(|k|)
-  Color_rgba8 positive{215, 25, 28, 255};     ///< positive index (red)
-  Color_rgba8 negative{40, 40, 170, 255};     ///< negative index (dark blue)
+  double radius = 4.5;                    ///< output pixels for |index| = 1/N; grows as sqrt(|k|)
+  Color_rgba8 positive{215, 25, 28, 255}; ///< positive index (red)
+  Color_rgba8 negative{40, 40, 170, 255}; ///< negative index (dark blue)
   Color_rgba8 outline{255, 255, 255, 255};
   double outline_width = 1.5;
 };
 
 /// one marker per singularity: coloured by the sign of the index, sized by its magnitude
-std::vector<Render_marker> singularity_markers(const std::vector<Marked_singularity>& singularities,
-                                               const Singularity_marker_options& options = Singularity_marker_options());
+std::vector<Render_marker> singularity_markers(
+    const std::vector<Marked_singularity>& singularities,
+    const Singularity_marker_options& options = Singularity_marker_options());
 
 /// A point on the soup: a triangle and barycentric coordinates of its stored vertices.
 struct Surface_point
@@ -106,16 +107,16 @@ private:
 /// Knobs of `place_streamlines()`, in output pixels.
 struct Screen_streamline_options
 {
-  double separation = 10.;      ///< Jobard–Lefer d_sep between neighbouring lines of one family
-  double test_ratio = 0.5;      ///< d_test / d_sep: a line stops when it comes this close to another
-  double step = 0.;             ///< integration step, 0 = separation / 5
-  double min_length = 0.;       ///< shorter lines are dropped, 0 = 2 separation
-  int max_steps = 5000;         ///< per direction of one line
+  double separation = 10.; ///< Jobard–Lefer d_sep between neighbouring lines of one family
+  double test_ratio = 0.5; ///< d_test / d_sep: a line stops when it comes this close to another
+  double step = 0.;        ///< integration step, 0 = separation / 5
+  double min_length = 0.;  ///< shorter lines are dropped, 0 = 2 separation
+  int max_steps = 5000;    ///< per direction of one line
   std::size_t max_lines = 100000;
   /// with tone spacing the separation at a point is `separation * (1 + tone_spread * tone)`, tone =
   /// Lambert term in [0, 1], so dark parts get dense lines; lines stop where tone > `highlight`
   double tone_spread = 0.;
-  double highlight = 2.;        ///< above 1: never stop for brightness
+  double highlight = 2.; ///< above 1: never stop for brightness
 };
 
 /// A streamline: its visible points on the surface and in output pixel coordinates.
@@ -135,9 +136,9 @@ struct Screen_streamline
  * New seeds sit at d_sep on both sides of accepted lines, then on a coarse grid over the picture,
  * so every visible part gets lines. Deterministic. `renderer` must be rasterized.
  */
-std::vector<Screen_streamline> place_streamlines(const Surface_renderer& renderer,
-                                                 const Tangent_directions& field,
-                                                 const Screen_streamline_options& options = Screen_streamline_options());
+std::vector<Screen_streamline> place_streamlines(
+    const Surface_renderer& renderer, const Tangent_directions& field,
+    const Screen_streamline_options& options = Screen_streamline_options());
 
 /// Knobs of `compute_lic()`.
 struct Lic_options

@@ -77,11 +77,11 @@ struct Hatching_options
     o.highlight = 0.93;
     return o;
   }();
-  double hatch_width = 0.6;      ///< output pixels
-  double outline_width = 1.6;    ///< silhouettes and boundaries
+  double hatch_width = 0.6;   ///< output pixels
+  double outline_width = 1.6; ///< silhouettes and boundaries
   bool draw_silhouettes = true;
   bool draw_boundary = true;
-  bool draw_seams = false;       ///< the section's seam, in `seam_color`
+  bool draw_seams = false; ///< the section's seam, in `seam_color`
   Color_rgba8 seam_color{0, 160, 60, 255};
   double seam_width = 1.2;
 };
@@ -105,11 +105,8 @@ struct Hatching_report
  * \returns `Error_code::OK`, or `ERROR_INVALID_ARGUMENT` for an unrasterized renderer or widths
  * outside [0.05, 20]
  */
-Error_code hatch_surface(const Surface_renderer& renderer,
-                         const Tangent_directions& field,
-                         const Hatching_options& options,
-                         Vector_drawing& drawing,
-                         Hatching_report* report = nullptr);
+Error_code hatch_surface(const Surface_renderer& renderer, const Tangent_directions& field,
+                         const Hatching_options& options, Vector_drawing& drawing, Hatching_report* report = nullptr);
 
 } // namespace ReSy
 

@@ -26,7 +26,8 @@ class Reflection_field_directions : public Tangent_directions
 {
 public:
   /// `field` must outlive this object
-  explicit Reflection_field_directions(const Reflection_field& field, double min_modulus = 1e-4) : m_field(&field)
+  explicit Reflection_field_directions(const Reflection_field& field, double min_modulus = 1e-4)
+    : m_field(&field)
   {
     double sum = 0.;
     std::size_t count = 0;

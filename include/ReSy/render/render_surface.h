@@ -19,29 +19,29 @@ namespace ReSy {
 /// Knobs of `render_surface()` and `Surface_renderer`.
 struct Render_options
 {
-  int width = 800, height = 800;   ///< output size in pixels, each in [1, 16384]
+  int width = 800, height = 800; ///< output size in pixels, each in [1, 16384]
   View_options view;
   /// samples per pixel along each axis (anti-aliasing), in [1, 8]; lowered automatically (down to
   /// 1) while the sample raster exceeds 2^26 samples. Buffers take about 16 bytes per sample, so
   /// 16384 x 16384 at one sample per pixel needs about 4 GB
   int supersampling = 2;
-  int threads = 0;                 ///< worker threads, 0 = hardware concurrency (at most 8)
-  bool draw_seams = false;         ///< the section's seam edges (where the side colour flips)
-  bool draw_boundary = false;      ///< boundary edges (one triangle)
-  bool draw_nonmanifold = false;   ///< edges with three or more triangles
+  int threads = 0;               ///< worker threads, 0 = hardware concurrency (at most 8)
+  bool draw_seams = false;       ///< the section's seam edges (where the side colour flips)
+  bool draw_boundary = false;    ///< boundary edges (one triangle)
+  bool draw_nonmanifold = false; ///< edges with three or more triangles
   /// per-pixel normals interpolated from oriented one-rings (never averaged across the seam);
   /// false: one normal per triangle
   bool smooth_shading = true;
   bool transparent_background = false;
   Color_rgba8 background{255, 255, 255, 255};
-  Color_rgba8 front_color{236, 150, 70, 255};   ///< side of the chosen copy its normal points to (warm)
-  Color_rgba8 back_color{80, 140, 212, 255};    ///< the other side (cool)
+  Color_rgba8 front_color{236, 150, 70, 255}; ///< side of the chosen copy its normal points to (warm)
+  Color_rgba8 back_color{80, 140, 212, 255};  ///< the other side (cool)
   Color_rgba8 seam_color{0, 160, 60, 255};
   Color_rgba8 boundary_color{20, 20, 20, 255};
   Color_rgba8 nonmanifold_color{220, 20, 60, 255};
-  double line_width = 3.;          ///< seam/boundary width in output pixels, in [0.5, 64]
-  double ambient = 0.3;            ///< light that reaches every point, in [0, 1]
-  double specular = 0.15;          ///< strength of the white highlight, in [0, 1]
+  double line_width = 3.; ///< seam/boundary width in output pixels, in [0.5, 64]
+  double ambient = 0.3;   ///< light that reaches every point, in [0, 1]
+  double specular = 0.15; ///< strength of the white highlight, in [0, 1]
   /// how far behind the visible surface a line may be and still show, as a fraction of the
   /// bounding radius (lines lie on the surface, so they need a little slack)
   double line_depth_tolerance = 0.01;
@@ -51,14 +51,14 @@ struct Render_options
 struct Render_report
 {
   int width = 0, height = 0;
-  int supersampling = 0;           ///< the factor used (after the memory bound)
-  std::size_t triangles = 0;       ///< triangles with three distinct vertices
+  int supersampling = 0;     ///< the factor used (after the memory bound)
+  std::size_t triangles = 0; ///< triangles with three distinct vertices
   std::size_t visible_triangles = 0;
-  std::size_t seam_edges = 0;      ///< seam edges of the section (drawn if `draw_seams`)
+  std::size_t seam_edges = 0; ///< seam edges of the section (drawn if `draw_seams`)
   std::size_t boundary_edges = 0;
   std::size_t nonmanifold_edges = 0;
-  double covered_fraction = 0.;    ///< share of samples showing the surface
-  double front_fraction = 0.;      ///< share of the covered samples showing the front side
+  double covered_fraction = 0.; ///< share of samples showing the surface
+  double front_fraction = 0.;   ///< share of the covered samples showing the front side
   double seconds = 0.;
 };
 
@@ -67,7 +67,7 @@ struct Render_polyline
 {
   std::vector<Point_3d> points;
   Color_rgba8 color{0, 0, 0, 255};
-  double width = 2.;               ///< in output pixels
+  double width = 2.; ///< in output pixels
   bool closed = false;
 };
 
@@ -76,9 +76,9 @@ struct Render_marker
 {
   Point_3d position{0., 0., 0.};
   Color_rgba8 color{200, 30, 30, 255};
-  double radius = 5.;              ///< in output pixels
+  double radius = 5.; ///< in output pixels
   Color_rgba8 outline{255, 255, 255, 255};
-  double outline_width = 1.5;      ///< in output pixels, 0 for none
+  double outline_width = 1.5; ///< in output pixels, 0 for none
 };
 
 /*!
@@ -164,10 +164,7 @@ private:
  * renders `surface` with the chosen copies of `section` into `image` (see `Surface_renderer`).
  * \returns as `Surface_renderer::rasterize()`
  */
-Error_code render_surface(const Surface& surface,
-                          const Section& section,
-                          const Render_options& options,
-                          Image& image,
+Error_code render_surface(const Surface& surface, const Section& section, const Render_options& options, Image& image,
                           Render_report* report = nullptr);
 
 /*!

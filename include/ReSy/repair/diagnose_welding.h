@@ -15,14 +15,14 @@ namespace ReSy {
 struct Weld_diagnosis
 {
   std::size_t used_vertices = 0;
-  std::size_t boundary_vertices = 0;      ///< used vertices on an edge with one triangle
+  std::size_t boundary_vertices = 0; ///< used vertices on an edge with one triangle
   /// boundary vertices at exactly the position of another boundary vertex (they merge with
   /// `resy repair`, whose default weld is exact)
   std::size_t coincident_boundary_points = 0;
   /// boundary vertices that merge with another one within `tolerance` times the bounding-box diagonal
   /// (coincident ones included)
   std::size_t close_boundary_points = 0;
-  double tolerance = 0.;                  ///< the relative tolerance used for `close_boundary_points`
+  double tolerance = 0.; ///< the relative tolerance used for `close_boundary_points`
   /// true when at least a tenth of the boundary vertices (and at least two) coincide or nearly
   /// coincide with others: the boundary is most likely a seam that was never welded
   bool looks_unwelded = false;

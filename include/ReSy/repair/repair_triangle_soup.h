@@ -42,33 +42,33 @@ struct Repair_report
 {
   std::size_t input_points = 0;
   std::size_t input_triangles = 0;
-  double weld_distance = 0.;                  ///< the absolute merge distance used (T x diagonal; 0 for exact)
-  std::size_t merged_points = 0;              ///< points merged into another one (input points that disappeared)
-  double max_merge_distance = 0.;             ///< largest distance from a merged point to the point it became
-  std::size_t dropped_degenerate_faces = 0;   ///< repeated index or zero area, after merging
-  std::size_t dropped_zero_area_faces = 0;    ///< of which: distinct indices but collinear points
+  double weld_distance = 0.;                ///< the absolute merge distance used (T x diagonal; 0 for exact)
+  std::size_t merged_points = 0;            ///< points merged into another one (input points that disappeared)
+  double max_merge_distance = 0.;           ///< largest distance from a merged point to the point it became
+  std::size_t dropped_degenerate_faces = 0; ///< repeated index or zero area, after merging
+  std::size_t dropped_zero_area_faces = 0;  ///< of which: distinct indices but collinear points
   /// of which: faces whose distinct input vertices were merged (a sign of a too large weld tolerance)
   std::size_t collapsed_faces = 0;
   std::size_t dropped_duplicate_faces = 0;
   std::size_t dropped_unreferenced_vertices = 0;
-  std::size_t split_nonmanifold_edges = 0;    ///< edges with 3 or more faces that were split
-  std::size_t added_edges = 0;                ///< edges added by those splits (an edge of k pairs and singles becomes k edges)
-  std::size_t unpaired_sides = 0;             ///< faces at a split edge left without partner: each now has a boundary edge there
+  std::size_t split_nonmanifold_edges = 0; ///< edges with 3 or more faces that were split
+  std::size_t added_edges = 0;    ///< edges added by those splits (an edge of k pairs and singles becomes k edges)
+  std::size_t unpaired_sides = 0; ///< faces at a split edge left without partner: each now has a boundary edge there
   /// edges cut open where two face pairs of a split edge would still have shared both endpoints (the
   /// soup cannot store two edges between the same two vertices); 0 on any reasonable mesh
   std::size_t cut_edges = 0;
   std::size_t split_nonmanifold_vertices = 0; ///< vertices whose faces formed several fans, now one vertex per fan
   std::size_t added_vertices = 0;             ///< point copies added by the splits (the only duplication repair does)
 
-  Topology_report before;                     ///< `compute_topology_report()` of the input
-  Topology_report after;                      ///< of the result
+  Topology_report before; ///< `compute_topology_report()` of the input
+  Topology_report after;  ///< of the result
   /// true when the surface itself changed (classification, chi, orientability, components or
   /// boundary loops): welding a parametrisation grid or splitting a non-manifold edge does this on purpose
   bool topology_changed = false;
-  std::string topology_change;                ///< one line such as "disk -> Klein bottle", empty if unchanged
+  std::string topology_change; ///< one line such as "disk -> Klein bottle", empty if unchanged
 
-  std::vector<std::uint32_t> vertex_source;   ///< per output point: the input point whose coordinates it has
-  std::vector<std::uint32_t> face_source;     ///< per output triangle: the input triangle it is
+  std::vector<std::uint32_t> vertex_source; ///< per output point: the input point whose coordinates it has
+  std::vector<std::uint32_t> face_source;   ///< per output triangle: the input triangle it is
 
   /// true when nothing was changed (all counts zero)
   bool is_unchanged() const;
@@ -90,7 +90,8 @@ struct Repair_report
  * tolerance) or `ERROR_SIZE_LIMIT` (more than 2^32 - 1 points after splitting). On failure `soup`
  * is unchanged.
  */
-Error_code repair_triangle_soup(Triangle_soup& soup, Repair_report& report, const Repair_options& options = Repair_options());
+Error_code repair_triangle_soup(Triangle_soup& soup, Repair_report& report,
+                                const Repair_options& options = Repair_options());
 
 /// one line describing the change between two topology reports, e.g. "disk -> Klein bottle", or
 /// an empty string when they describe the same surface

@@ -26,9 +26,9 @@ struct Shape_info
   int euler_characteristic = 0;
   bool orientable = true;
   int boundary_loops = 0;
-  bool immersion = false;                 ///< true when the shape meets itself in space
-  int pinch_points = 0;                   ///< Whitney umbrellas of the formula (Roman surface, cross-cap)
-  double max_identification_error = 0.;   ///< largest distance between positions of identified grid nodes
+  bool immersion = false;               ///< true when the shape meets itself in space
+  int pinch_points = 0;                 ///< Whitney umbrellas of the formula (Roman surface, cross-cap)
+  double max_identification_error = 0.; ///< largest distance between positions of identified grid nodes
 };
 
 /// the names `generate_shape()` accepts, in a stable order
@@ -45,8 +45,8 @@ std::vector<std::string> shape_names();
  * | `disk` | unit disk, polar | 2n x max(2, n/2) |
  * | `sphere` | unit sphere | 2n x n |
  * | `torus` | R = 1, r = 0.4 | 2n x n |
- * | `genus` | `options.genus` tori (R = 1, r = 0.4) in a row along x, joined by straight tubes glued to rectangular holes | per torus 4⌈n/2⌉ x 2⌈n/2⌉ |
- * | `cylinder` | unit radius, z in [-1,1], two boundary loops | 2n x max(2, n/2) |
+ * | `genus` | `options.genus` tori (R = 1, r = 0.4) in a row along x, joined by straight tubes glued to rectangular
+ * holes | per torus 4⌈n/2⌉ x 2⌈n/2⌉ | | `cylinder` | unit radius, z in [-1,1], two boundary loops | 2n x max(2, n/2) |
  * | `mobius` | Möbius band | 2n x max(2, n/4) |
  * | `klein-figure8` | figure-8 Klein bottle, R = 3 | 2n x n |
  * | `klein-bottle` | the classic bottle immersion | n x 2n |
@@ -68,9 +68,7 @@ std::vector<std::string> shape_names();
  * absolute value, or not coprime (that would be a link). `soup` and `info` are left unchanged
  * on failure.
  */
-Error_code generate_shape(const std::string& name,
-                          Triangle_soup& soup,
-                          Shape_info& info,
+Error_code generate_shape(const std::string& name, Triangle_soup& soup, Shape_info& info,
                           const Shape_options& options = Shape_options());
 
 } // namespace ReSy

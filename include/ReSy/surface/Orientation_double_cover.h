@@ -70,7 +70,10 @@ public:
   Seam_map seam_as_stored_map() const { return m_seam; }
 
   /// the cover face over base face `f`: the stored order (`reversed == false`) or the reversed copy
-  face_descriptor lift(std::uint32_t f, bool reversed) const { return face_descriptor(Surface::cover_face(f, reversed)); }
+  face_descriptor lift(std::uint32_t f, bool reversed) const
+  {
+    return face_descriptor(Surface::cover_face(f, reversed));
+  }
   /// the copy of `f` that `section` shows
   face_descriptor lift(std::uint32_t f, const Section& section) const { return lift(f, section.is_reversed(f)); }
   /// the cover vertex over base vertex `v` at its corner in copy `reversed` of base face `f`
@@ -85,7 +88,10 @@ public:
   }
 
   /// the deck involution: the other copy of the same base face, vertex or (oriented) edge
-  face_descriptor deck(face_descriptor f) const { return face_descriptor(Surface::deck_face(static_cast<std::uint32_t>(f))); }
+  face_descriptor deck(face_descriptor f) const
+  {
+    return face_descriptor(Surface::deck_face(static_cast<std::uint32_t>(f)));
+  }
   vertex_descriptor deck(vertex_descriptor v) const;
   /// maps a cover halfedge a->b to the cover halfedge a->b over the same base edge in the other copy
   /// layer (the involution reverses orientation, so the image has the deck face on its right)

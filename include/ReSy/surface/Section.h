@@ -23,7 +23,9 @@ class Section
 public:
   Section() = default;
   /// the section that shows every triangle as stored
-  explicit Section(std::size_t number_of_faces) : m_reversed(number_of_faces, 0) {}
+  explicit Section(std::size_t number_of_faces)
+    : m_reversed(number_of_faces, 0)
+  {}
 
   std::size_t size() const { return m_reversed.size(); }
   bool is_reversed(std::uint32_t f) const { return m_reversed[f] != 0; }
@@ -62,7 +64,7 @@ struct Orientation_report
   std::size_t seam_edges_after = 0;
   double seam_length_before = 0.;
   double seam_length_after = 0.;
-  std::size_t reversed_faces = 0;    ///< faces whose chosen copy is the reversed one
+  std::size_t reversed_faces = 0; ///< faces whose chosen copy is the reversed one
   int improvement_passes = 0;
 };
 
@@ -73,8 +75,7 @@ struct Orientation_report
  * the seam. An orientable component gets no seam at all; a non-orientable one keeps a seam that
  * no section can remove. Nothing is cut, welded or duplicated.
  */
-Orientation_report orient_with_few_seams(const Soup_connectivity& connectivity,
-                                         Section& section,
+Orientation_report orient_with_few_seams(const Soup_connectivity& connectivity, Section& section,
                                          const Orientation_options& options = Orientation_options());
 
 } // namespace ReSy

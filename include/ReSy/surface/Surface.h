@@ -25,10 +25,11 @@ class Orientation_double_cover;
 /// need more ask the built surface with `Surface::check()` instead of validating again.
 struct Surface_requirements
 {
-  bool allow_empty = true;                 ///< false: a soup without triangles is `ERROR_EMPTY_MESH`
-  bool allow_repeated_vertices = true;     ///< false: a triangle with a repeated index is `ERROR_DEGENERATE_POLYGON`
-  bool allow_nonmanifold_edges = true;     ///< false: an edge with three or more triangles is `ERROR_NON_MANIFOLD_EDGE`
-  bool allow_nonmanifold_vertices = true;  ///< false: a vertex whose triangles form several fans is `ERROR_NON_MANIFOLD_VERTEX`
+  bool allow_empty = true;             ///< false: a soup without triangles is `ERROR_EMPTY_MESH`
+  bool allow_repeated_vertices = true; ///< false: a triangle with a repeated index is `ERROR_DEGENERATE_POLYGON`
+  bool allow_nonmanifold_edges = true; ///< false: an edge with three or more triangles is `ERROR_NON_MANIFOLD_EDGE`
+  bool allow_nonmanifold_vertices =
+      true; ///< false: a vertex whose triangles form several fans is `ERROR_NON_MANIFOLD_VERTEX`
 
   /// what tangent-plane algorithms need (fields, tracers, parameterizations): a non-empty manifold
   /// soup with three distinct vertices per triangle
@@ -67,8 +68,9 @@ public:
   /// the triangle side on the other side of an edge
   struct Across
   {
-    std::uint32_t side = invalid; ///< the side `3g+j` of the neighbour on the same edge, `invalid` on a boundary or non-manifold edge
-    bool seam_as_stored = false;  ///< the two triangles traverse the edge in the same direction (a seam as stored)
+    std::uint32_t side =
+        invalid; ///< the side `3g+j` of the neighbour on the same edge, `invalid` on a boundary or non-manifold edge
+    bool seam_as_stored = false; ///< the two triangles traverse the edge in the same direction (a seam as stored)
   };
 
   Surface(const Surface&) = delete;
@@ -115,7 +117,10 @@ public:
     return reversed ? cover_halfedge(f, true, k) : cover_halfedge(f, false, (k + 2) % 3);
   }
   /// the cover vertex over corner `c` in copy `reversed` of its triangle
-  std::uint32_t corner_lift(std::uint32_t c, bool reversed) const { return m_cover->target(incoming_halfedge(c, reversed)); }
+  std::uint32_t corner_lift(std::uint32_t c, bool reversed) const
+  {
+    return m_cover->target(incoming_halfedge(c, reversed));
+  }
   /// the neighbour across side `3f+k`, with the flip bit
   Across across(std::uint32_t side) const
   {
@@ -141,7 +146,8 @@ public:
    * whose incoming halfedge is `start` (any incoming halfedge of `lift`; `invalid`: the vertex's
    * first corner), a fan with boundary at its clockwise end. `closed` tells which.
    */
-  void oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan, bool& closed, std::uint32_t start = invalid) const;
+  void oriented_fan(std::uint32_t lift, std::vector<Oriented_corner>& fan, bool& closed,
+                    std::uint32_t start = invalid) const;
   /// an incoming cover halfedge of cover vertex `lift` (the first in halfedge order)
   std::uint32_t incoming_halfedge_of(std::uint32_t lift) const { return m_cover->incoming_halfedge(lift); }
 
@@ -212,8 +218,7 @@ private:
  * `ERROR_DEGENERATE_POLYGON`, `ERROR_NON_MANIFOLD_EDGE`, `ERROR_NON_MANIFOLD_VERTEX`. `detail`
  * names the first offending element. On failure `surface` is reset.
  */
-Error_code make_surface(Triangle_soup soup,
-                        std::shared_ptr<const Surface>& surface,
+Error_code make_surface(Triangle_soup soup, std::shared_ptr<const Surface>& surface,
                         const Surface_requirements& requirements = Surface_requirements(),
                         Error_detail* detail = nullptr);
 

@@ -25,25 +25,25 @@ enum class Tristate
 /// Counts of one connected component (faces joined through shared edges, manifold or not).
 struct Component_report
 {
-  std::size_t vertices = 0;          ///< distinct vertices used by the component's faces
+  std::size_t vertices = 0; ///< distinct vertices used by the component's faces
   std::size_t edges = 0;
   std::size_t faces = 0;
-  std::size_t boundary_loops = 0;    ///< closed chains of boundary edges (counted on the double cover)
-  long euler_characteristic = 0;     ///< V - E + F as stored
+  std::size_t boundary_loops = 0; ///< closed chains of boundary edges (counted on the double cover)
+  long euler_characteristic = 0;  ///< V - E + F as stored
   Tristate orientable = Tristate::UNKNOWN;
-  std::size_t seam_edges = 0;        ///< edges whose two faces traverse them in the same direction, as stored
+  std::size_t seam_edges = 0; ///< edges whose two faces traverse them in the same direction, as stored
   double seam_length = 0.;
   std::size_t nonmanifold_edges = 0;    ///< edges with three or more faces
   std::size_t nonmanifold_vertices = 0; ///< vertices whose faces form more than one fan
   std::size_t degenerate_faces = 0;     ///< zero area (exact collinearity test) or a repeated vertex
-  int genus = -1;                    ///< orientable genus, or number of cross-caps when non-orientable; -1 if unknown
-  std::string classification;       ///< "sphere", "torus", "Klein bottle", "Moebius band", ...
+  int genus = -1;             ///< orientable genus, or number of cross-caps when non-orientable; -1 if unknown
+  std::string classification; ///< "sphere", "torus", "Klein bottle", "Moebius band", ...
 };
 
 /// The topology of a whole triangle soup, plus one `Component_report` per connected component.
 struct Topology_report
 {
-  std::size_t vertices = 0;          ///< vertices used by some face
+  std::size_t vertices = 0; ///< vertices used by some face
   std::size_t unreferenced_vertices = 0;
   std::size_t edges = 0;
   std::size_t faces = 0;
@@ -56,7 +56,7 @@ struct Topology_report
   std::size_t nonmanifold_edges = 0;
   std::size_t nonmanifold_vertices = 0;
   std::size_t degenerate_faces = 0;
-  std::string classification;       ///< the component's name, or a summary for several components
+  std::string classification; ///< the component's name, or a summary for several components
   std::vector<Component_report> component_reports;
 };
 

@@ -80,11 +80,9 @@ CoverPoint cover_point(const Point& p, const GeomTraits& traits)
  *     \cgalParamDefault{the CGAL kernel of the soup's point type}
  *   \cgalParamNEnd
  *   \cgalParamNBegin{vertex_point_map}
- *     \cgalParamDescription{the points of `cover` (written): copies of the soup's points if the types agree, else built from their coordinates as doubles}
- *     \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key type}
- *     \cgalParamDefault{`get(CGAL::vertex_point, cover)`}
- *   \cgalParamNEnd
- *   \cgalParamNBegin{error_detail}
+ *     \cgalParamDescription{the points of `cover` (written): copies of the soup's points if the types agree, else built
+ * from their coordinates as doubles} \cgalParamType{a model of `WritablePropertyMap` with `vertex_descriptor` as key
+ * type} \cgalParamDefault{`get(CGAL::vertex_point, cover)`} \cgalParamNEnd \cgalParamNBegin{error_detail}
  *     \cgalParamDescription{receives a one-line description of a failure}
  *     \cgalParamType{`ReSy::Error_detail&`}
  *   \cgalParamNEnd
@@ -94,15 +92,10 @@ CoverPoint cover_point(const Point& p, const GeomTraits& traits)
  * `ERROR_NON_MANIFOLD_EDGE` when an edge has three or more faces (no double cover exists); `cover` is then empty.
  * \sa `Surface::double_cover()`, the same cover as a `CGAL::Surface_mesh` inside the one surface value
  */
-template <typename PointRange, typename PolygonRange, typename PolygonMesh, typename BaseFaceMap,
-          typename ReversedMap, typename BaseVertexMap,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Error_code build_orientation_double_cover(const PointRange& points,
-                                          const PolygonRange& polygons,
-                                          PolygonMesh& cover,
-                                          BaseFaceMap base_face,
-                                          ReversedMap reversed,
-                                          BaseVertexMap base_vertex,
+template <typename PointRange, typename PolygonRange, typename PolygonMesh, typename BaseFaceMap, typename ReversedMap,
+          typename BaseVertexMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Error_code build_orientation_double_cover(const PointRange& points, const PolygonRange& polygons, PolygonMesh& cover,
+                                          BaseFaceMap base_face, ReversedMap reversed, BaseVertexMap base_vertex,
                                           const NamedParameters& np = CGAL::parameters::default_values())
 {
   using vertex_descriptor = typename boost::graph_traits<PolygonMesh>::vertex_descriptor;

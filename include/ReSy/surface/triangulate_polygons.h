@@ -37,17 +37,19 @@ namespace ReSy {
  * \returns `OK`; `ERROR_INDEX_OUT_OF_RANGE` or `ERROR_DEGENERATE_POLYGON` (fewer than three vertices, a
  * repeated vertex), with `error_detail` naming the polygon; the outputs are then incomplete
  */
-template <typename PointRange, typename PolygonRange, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+template <typename PointRange, typename PolygonRange,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Error_code triangulate_polygons(const PointRange& points, const PolygonRange& polygons,
-                                std::vector<std::array<std::size_t, 3>>& triangles, std::vector<std::size_t>& polygon_of,
+                                std::vector<std::array<std::size_t, 3>>& triangles,
+                                std::vector<std::size_t>& polygon_of,
                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
   using Geometry = internal::Soup_geometry<PointRange, NamedParameters>;
   Triangle_soup soup;
   polygon_of.clear();
   const Error_code code =
-    internal::gather_polygon_soup(points, polygons, Geometry::point_map(np), Geometry::traits(np), soup, &polygon_of,
-                                  internal::get_output<Error_detail>(np, internal_np::error_detail));
+      internal::gather_polygon_soup(points, polygons, Geometry::point_map(np), Geometry::traits(np), soup, &polygon_of,
+                                    internal::get_output<Error_detail>(np, internal_np::error_detail));
   triangles.clear();
   triangles.reserve(soup.triangles.size());
   for(const auto& t : soup.triangles)

@@ -29,9 +29,9 @@ namespace ReSy {
  */
 struct Corner_uv_map
 {
-  int n = 0;                    ///< 4 (lattice Z²) or 6 (lattice Z[ω])
+  int n = 0; ///< 4 (lattice Z²) or 6 (lattice Z[ω])
   int quantization_bits = Seamless_map::quantization_bits;
-  Section section;              ///< the map is positive in this orientation; its seam carries the reflections
+  Section section; ///< the map is positive in this orientation; its seam carries the reflections
   std::vector<std::array<std::int64_t, 2>> corner_numerator; ///< per corner: lattice coordinates × 2^quantization_bits
 
   std::size_t number_of_faces() const { return corner_numerator.size() / 3; }
@@ -55,12 +55,12 @@ Corner_uv_map corner_uv_map(const Seamless_map& map);
 struct Uv_map_check
 {
   std::size_t interior_edges = 0;
-  std::size_t cut_edges = 0;               ///< interior edges whose two sides differ by a transition other than the identity
-  std::size_t reflection_transitions = 0;  ///< edges whose transition reflects (det = −1)
-  std::size_t seam_edges = 0;              ///< seam edges of the map's section
-  std::size_t degenerate_edges = 0;        ///< edges of zero uv length on one side (the transition is not unique there)
-  std::size_t flipped_triangles = 0;       ///< uv triangles of negative orientation in the section order (exact)
-  bool seamless = false;                   ///< every edge has a transition in D_N ⋉ lattice, reflecting exactly on the seam
+  std::size_t cut_edges = 0; ///< interior edges whose two sides differ by a transition other than the identity
+  std::size_t reflection_transitions = 0; ///< edges whose transition reflects (det = −1)
+  std::size_t seam_edges = 0;             ///< seam edges of the map's section
+  std::size_t degenerate_edges = 0;       ///< edges of zero uv length on one side (the transition is not unique there)
+  std::size_t flipped_triangles = 0;      ///< uv triangles of negative orientation in the section order (exact)
+  bool seamless = false; ///< every edge has a transition in D_N ⋉ lattice, reflecting exactly on the seam
   std::uint32_t first_bad_edge = Surface::invalid; ///< the first edge that breaks it, or `invalid`
 };
 
@@ -81,7 +81,7 @@ Error_code check_corner_uv_map(const Surface& surface, const Corner_uv_map& map,
 struct Param_obj_info
 {
   int n = 0;
-  double scale = 0.;        ///< grid lines per unit length, from the header comment
+  double scale = 0.; ///< grid lines per unit length, from the header comment
   std::size_t vertices = 0;
   std::size_t faces = 0;
 };

@@ -16,8 +16,9 @@ namespace ReSy {
 /// The patterns `make_pattern()` builds.
 enum class Pattern_kind
 {
-  GRID = 0,        ///< grid lines: u, v ∈ Z (N = 4), the three families of the triangle grid (N = 6)
-  CHECKER = 1,     ///< N = 4: smooth checker of cos 2πu · cos 2πv (four squares per cell); N = 6: cos 2πa + cos 2πb + cos 2π(a+b)
+  GRID = 0, ///< grid lines: u, v ∈ Z (N = 4), the three families of the triangle grid (N = 6)
+  CHECKER =
+      1, ///< N = 4: smooth checker of cos 2πu · cos 2πv (four squares per cell); N = 6: cos 2πa + cos 2πb + cos 2π(a+b)
   HEX = 2,         ///< N = 6 only: honeycomb, one hexagon around every lattice point
   WEAVE = 3,       ///< threads along the grid directions, equal at crossings (see `doc/synthesis.md`)
   IMAGE = 4,       ///< a user tile averaged over the group
@@ -28,10 +29,10 @@ enum class Pattern_kind
 /// Knobs of `make_pattern()`.
 struct Pattern_options
 {
-  double line_width = 0.08;               ///< grid and hex: line width in cell sides (in (0, 0.5])
-  double sharpness = 3.;                  ///< checker: steepness of the smooth colour change (in [0.1, 20])
-  Color_rgba8 ink{70, 35, 25, 255};       ///< line / dark colour
-  Color_rgba8 paper{240, 228, 205, 255};  ///< background / light colour
+  double line_width = 0.08;              ///< grid and hex: line width in cell sides (in (0, 0.5])
+  double sharpness = 3.;                 ///< checker: steepness of the smooth colour change (in [0.1, 20])
+  Color_rgba8 ink{70, 35, 25, 255};      ///< line / dark colour
+  Color_rgba8 paper{240, 228, 205, 255}; ///< background / light colour
   /// image tiles: average over the group (true) or refuse a tile that is not exactly invariant (false)
   bool symmetrize = true;
   /// image tiles are resampled to a square of this many pixels per side (0: the larger side of the
@@ -43,13 +44,13 @@ struct Pattern_options
 struct Tile_report
 {
   int image_width = 0, image_height = 0;
-  int tile_size = 0;               ///< pixels per side of the square tile used
-  bool resampled = false;          ///< the image was not square of `tile_size` and was resampled (bilinear)
-  int group_order = 0;             ///< 8 (p4m) or 12 (p6m)
+  int tile_size = 0;      ///< pixels per side of the square tile used
+  bool resampled = false; ///< the image was not square of `tile_size` and was resampled (bilinear)
+  int group_order = 0;    ///< 8 (p4m) or 12 (p6m)
   /// max over pixels, channels and group elements of |T(g x) − T(x)| in 8-bit units, before
   /// symmetrization: 0 for a tile that is already invariant
   int asymmetry = 0;
-  bool symmetrized = false;        ///< the tile was averaged (or, pseudo-scalar, projected)
+  bool symmetrized = false; ///< the tile was averaged (or, pseudo-scalar, projected)
 };
 
 /*!
@@ -91,8 +92,8 @@ private:
   double m_pseudo_normalization = 1.;
   int m_tile_size = 0;
   int m_tile_channels = 0;
-  double m_tile_scale = 1.;                 ///< divides the integer sums
-  std::vector<std::int32_t> m_tile;         ///< per pixel and channel: the sum over the group (exact)
+  double m_tile_scale = 1.;         ///< divides the integer sums
+  std::vector<std::int32_t> m_tile; ///< per pixel and channel: the sum over the group (exact)
 };
 
 /*!
@@ -114,7 +115,8 @@ Error_code make_pattern(const std::string& spec, int n, const Pattern_options& o
 
 /// the same for a tile already in memory (`pseudo_scalar`: the projection instead of the average)
 Error_code make_tile_pattern(const Image& tile, int n, bool pseudo_scalar, const Pattern_options& options,
-                             Lattice_pattern& pattern, Tile_report* tile_report = nullptr, Error_detail* detail = nullptr);
+                             Lattice_pattern& pattern, Tile_report* tile_report = nullptr,
+                             Error_detail* detail = nullptr);
 
 /// the names `make_pattern()` accepts for N = `n` (the file forms as `image:FILE`, `pseudo-image:FILE`)
 std::vector<std::string> pattern_names(int n);

@@ -28,8 +28,8 @@ namespace ReSy {
 struct Refined_surface
 {
   Triangle_soup soup;
-  Corner_uv_map map;                                  ///< the section is the coarse map's, face by face
-  std::vector<std::uint32_t> coarse_face;             ///< per refined face: the input face it lies in
+  Corner_uv_map map;                      ///< the section is the coarse map's, face by face
+  std::vector<std::uint32_t> coarse_face; ///< per refined face: the input face it lies in
   /// per refined corner: its barycentric coordinates in the input face, times 2^levels (exact)
   std::vector<std::array<std::uint32_t, 3>> coarse_barycentric;
   int levels = 0;
@@ -47,8 +47,8 @@ Error_code refine_with_map(const Surface& surface, const Corner_uv_map& map, int
 /// Knobs of `displace_surface()`.
 struct Displacement_options
 {
-  double amplitude = 0.05;     ///< the largest displacement, in the units of the points (the height is in [−1, 1])
-  int levels = 2;              ///< 1-to-4 splits before displacing, in [0, 6]
+  double amplitude = 0.05; ///< the largest displacement, in the units of the points (the height is in [−1, 1])
+  int levels = 2;          ///< 1-to-4 splits before displacing, in [0, 6]
   /// rings of input edges around the seam over which the height fades to 0 (smoothstep of the edge
   /// distance / R); 0 for none. An ordinary (invariant) height needs R ≥ 1 when the section has a seam
   int seam_band = 0;
@@ -66,17 +66,17 @@ struct Displacement_report
   int levels = 0;
   int seam_band = 0;
   bool pseudo_scalar = false;
-  bool map_section = true;              ///< the normals are those of the map's section
+  bool map_section = true; ///< the normals are those of the map's section
   double amplitude = 0.;
   std::size_t input_vertices = 0, input_faces = 0;
   std::size_t output_vertices = 0, output_faces = 0;
-  std::size_t seam_edges = 0;           ///< seam edges (input) of the section whose normals are used
-  std::size_t faded_vertices = 0;       ///< output vertices with a fade weight below 1
-  double max_corner_gap = 0.;           ///< max over vertices of the distance between displaced corner positions
+  std::size_t seam_edges = 0;     ///< seam edges (input) of the section whose normals are used
+  std::size_t faded_vertices = 0; ///< output vertices with a fade weight below 1
+  double max_corner_gap = 0.;     ///< max over vertices of the distance between displaced corner positions
   std::uint32_t worst_vertex = Surface::invalid;
-  double max_displacement = 0.;         ///< largest |displacement| applied
+  double max_displacement = 0.; ///< largest |displacement| applied
   Topology_report input_topology, output_topology;
-  bool same_topology = false;           ///< χ, orientability, components and boundary loops agree
+  bool same_topology = false; ///< χ, orientability, components and boundary loops agree
   double seconds_refine = 0., seconds_displace = 0., seconds_topology = 0.;
 };
 

@@ -24,17 +24,17 @@ struct Stripe_options
   /// stripes per unit length (of the stored points) along the field; 0: one stripe per 8 mean edge
   /// lengths, or fewer so that the longest edge spans at most a quarter period
   double frequency = 0.;
-  double tolerance = 1e-6;   ///< relative residual of the eigenvector
-  int max_iterations = 300;  ///< block inverse iterations per component
-  std::uint32_t seed = 1;    ///< seed of the start vectors
+  double tolerance = 1e-6;  ///< relative residual of the eigenvector
+  int max_iterations = 300; ///< block inverse iterations per component
+  std::uint32_t seed = 1;   ///< seed of the start vectors
 };
 
 /// What kind of triangle the stripes cross.
 enum class Stripe_face_kind : std::uint8_t
 {
-  REGULAR = 0,        ///< the phases are one linear function (up to sign and 2π) on the triangle
-  BRANCH = 1,         ///< the line field is regular but the phase winds by 2π·winding around the triangle (a zero of ψ)
-  FIELD_SINGULAR = 2  ///< the line field's directions do not close up around the triangle (odd index numerator)
+  REGULAR = 0, ///< the phases are one linear function (up to sign and 2π) on the triangle
+  BRANCH = 1,  ///< the line field is regular but the phase winds by 2π·winding around the triangle (a zero of ψ)
+  FIELD_SINGULAR = 2 ///< the line field's directions do not close up around the triangle (odd index numerator)
 };
 
 /*!
@@ -60,7 +60,7 @@ struct Stripe_pattern
   std::vector<double> corner_phase;               ///< α per corner 3f+k
   std::vector<std::int8_t> corner_sign;           ///< per corner: the phase is measured along corner_sign · X_v
   std::vector<Stripe_face_kind> face_kind;
-  std::vector<int> face_winding;                  ///< per face: the winding of the phase (stored order), 0 for FIELD_SINGULAR
+  std::vector<int> face_winding; ///< per face: the winding of the phase (stored order), 0 for FIELD_SINGULAR
   /// per edge: the phases at its two ends (smaller vertex first) along the direction of the smaller
   /// vertex, ω included: the one function both triangles show along the edge
   std::vector<std::array<double, 2>> edge_phase;
@@ -74,16 +74,16 @@ struct Stripe_report
 {
   double frequency = 0.;
   std::size_t vertices = 0, faces = 0, components = 0;
-  double eigenvalue = 0.;            ///< the largest over components of the smallest eigenvalue of L x = λ M x
-  int iterations = 0;                ///< the most any component needed
-  double residual = 0.;              ///< the largest final relative residual
+  double eigenvalue = 0.; ///< the largest over components of the smallest eigenvalue of L x = λ M x
+  int iterations = 0;     ///< the most any component needed
+  double residual = 0.;   ///< the largest final relative residual
   bool converged = true;
   std::size_t regular_faces = 0, branch_faces = 0, field_singular_faces = 0;
-  long absolute_winding_sum = 0;     ///< Σ |winding| over the BRANCH faces
+  long absolute_winding_sum = 0; ///< Σ |winding| over the BRANCH faces
   /// edges where the two vertices' directions X point opposite ways (depends on which of its two
   /// directions the field's representative picks at each vertex; the pattern does not)
   std::size_t sign_flip_edges = 0;
-  double max_edge_phase = 0.;        ///< max |ω| over the edges (π would be one stripe per two edges)
+  double max_edge_phase = 0.;              ///< max |ω| over the edges (π would be one stripe per two edges)
   double max_corner_phase_difference = 0.; ///< max over REGULAR faces of the spread of the corner phases
   double seconds_assembly = 0., seconds_solve = 0., seconds_phases = 0.;
   double seconds_factorization = 0.; ///< the sparse factorizations (part of `seconds_solve`)
@@ -124,7 +124,8 @@ struct Stripe_polyline
 void compute_stripe_lines(const Surface& surface, const Stripe_pattern& pattern, std::vector<Stripe_polyline>& lines);
 
 /// writes the stripe curves as an OBJ of polylines (`l` records); temporary file and rename
-Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Stripe_polyline>& lines, Error_detail* detail = nullptr);
+Error_code write_stripe_lines_obj(const std::string& path, const std::vector<Stripe_polyline>& lines,
+                                  Error_detail* detail = nullptr);
 
 /*!
  * \ingroup PkgReSyFunctions

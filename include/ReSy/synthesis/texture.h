@@ -19,13 +19,13 @@ namespace ReSy {
 struct Pattern_jump_report
 {
   std::size_t interior_edges = 0;
-  std::size_t cut_edges = 0;         ///< interior edges whose two sides have different uv
+  std::size_t cut_edges = 0; ///< interior edges whose two sides have different uv
   std::size_t samples_per_edge = 0;
-  double max_color_jump = 0.;        ///< max over cut edges and samples of the largest channel difference (colours in [0, 1])
+  double max_color_jump = 0.; ///< max over cut edges and samples of the largest channel difference (colours in [0, 1])
   /// max over cut edges of |h_g − s h_f|, s = det of the transition for a pseudo-scalar pattern (−1
   /// exactly on the seam of the map's section), else 1
   double max_height_jump = 0.;
-  double max_color_jump_uncut = 0.;  ///< the same over the uncut interior edges (rounding of the lattice shift only)
+  double max_color_jump_uncut = 0.; ///< the same over the uncut interior edges (rounding of the lattice shift only)
   std::uint32_t worst_edge = Surface::invalid;
 };
 
@@ -44,7 +44,7 @@ Error_code measure_pattern_jumps(const Surface& surface, const Corner_uv_map& ma
 /// Knobs of `render_texture()`.
 struct Texture_options
 {
-  Render_options render;           ///< size, view, lighting; `render.draw_seams` draws the map's seam (green)
+  Render_options render; ///< size, view, lighting; `render.draw_seams` draws the map's seam (green)
   Texture_options() { render.draw_seams = true; }
 };
 

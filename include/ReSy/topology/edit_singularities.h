@@ -20,10 +20,10 @@ struct Region_topology
   std::size_t vertices = 0;
   std::size_t edges = 0;
   std::size_t faces = 0;
-  long euler_characteristic = 0;   ///< V − E + F of the set
-  std::size_t boundary_loops = 0;  ///< cycles of edges with one side in the set (surface boundary included)
-  std::size_t components = 0;      ///< connected through edges
-  bool manifold_boundary = true;   ///< every boundary vertex has exactly two boundary edges
+  long euler_characteristic = 0;  ///< V − E + F of the set
+  std::size_t boundary_loops = 0; ///< cycles of edges with one side in the set (surface boundary included)
+  std::size_t components = 0;     ///< connected through edges
+  bool manifold_boundary = true;  ///< every boundary vertex has exactly two boundary edges
   /// a topological disk: connected, χ = 1, one boundary loop that does not touch itself
   bool is_disk() const
   {
@@ -37,8 +37,8 @@ Region_topology region_topology(const Field_surface& surface, const std::vector<
 /// Knobs of the topological edits.
 struct Edit_options
 {
-  int initial_rings = 1;  ///< the region is the dual path dilated by this many vertex rings …
-  int max_rings = 6;      ///< … grown one ring at a time up to this many while the edit fails
+  int initial_rings = 1; ///< the region is the dual path dilated by this many vertex rings …
+  int max_rings = 6;     ///< … grown one ring at a time up to this many while the edit fails
   Laplacian_weights weights = Laplacian_weights::COTAN;
 };
 
@@ -46,13 +46,13 @@ struct Edit_options
 struct Edit_report
 {
   bool success = false;
-  std::string reason;                       ///< one sentence on success or refusal
-  int rings = 0;                            ///< the dilation of the region that was used (or tried last)
-  std::vector<std::uint32_t> region_faces;  ///< the region R (sorted)
-  std::size_t free_vertices = 0;            ///< vertices re-solved: those of R's interior
+  std::string reason;                      ///< one sentence on success or refusal
+  int rings = 0;                           ///< the dilation of the region that was used (or tried last)
+  std::vector<std::uint32_t> region_faces; ///< the region R (sorted)
+  std::size_t free_vertices = 0;           ///< vertices re-solved: those of R's interior
   std::size_t singularities_before = 0;
   std::size_t singularities_after = 0;
-  long numerator_sum_before = 0;            ///< Σ N·I(f) before (N·χ plus boundary turning)
+  long numerator_sum_before = 0; ///< Σ N·I(f) before (N·χ plus boundary turning)
   long numerator_sum_after = 0;
   std::uint32_t target_face = Field_surface::invalid; ///< `move_singularity()`: the triangle of the new zero
   double seconds = 0.;
@@ -116,11 +116,11 @@ struct Reduction_report
 {
   std::size_t singularities_before = 0;
   std::size_t singularities_after = 0;
-  std::size_t cancellations = 0;         ///< regions re-solved; each removed a pair or a zero-sum cluster
-  std::size_t refused_pairs = 0;         ///< close pairs whose cancellation was refused
+  std::size_t cancellations = 0; ///< regions re-solved; each removed a pair or a zero-sum cluster
+  std::size_t refused_pairs = 0; ///< close pairs whose cancellation was refused
   long numerator_sum_before = 0;
   long numerator_sum_after = 0;
-  double max_distance = 0.;              ///< the threshold used
+  double max_distance = 0.; ///< the threshold used
   double seconds = 0.;
 };
 
@@ -135,8 +135,8 @@ struct Reduction_report
  * \returns `OK`, `ERROR_INVALID_ARGUMENT` (empty field, negative distance, bad rings) or
  * `ERROR_CANNOT_SOLVE_LINEAR_SYSTEM`
  */
-Error_code reduce_singularities(const Reflection_field& field, const Reduction_options& options, Reflection_field& result,
-                                Reduction_report& report);
+Error_code reduce_singularities(const Reflection_field& field, const Reduction_options& options,
+                                Reflection_field& result, Reduction_report& report);
 
 } // namespace ReSy
 

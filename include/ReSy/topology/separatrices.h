@@ -18,7 +18,7 @@ namespace ReSy {
 /// A direction at a zero of the field along which one of the N directions is radial.
 struct Radial_direction
 {
-  double angle = 0.;  ///< in the frame of the zero's triangle (`Field_surface::face_direction()`)
+  double angle = 0.; ///< in the frame of the zero's triangle (`Field_surface::face_direction()`)
   Vector_3d direction{{0., 0., 0.}};
   bool outgoing = true; ///< the member points away from the zero; for even N always (±d are both members)
 };
@@ -38,11 +38,11 @@ std::vector<Radial_direction> radial_directions(const Reflection_field& field, s
 /// One separatrix: the streamline leaving a singularity along a radial direction.
 struct Separatrix
 {
-  std::size_t singularity = 0;  ///< index into `Singularity_report::singularities`
+  std::size_t singularity = 0; ///< index into `Singularity_report::singularities`
   std::uint32_t face = 0;
   int index_numerator = 0;
   Radial_direction radial;
-  Streamline line;              ///< starts at the zero (`points.front()`); only `stop_forward` is meaningful
+  Streamline line; ///< starts at the zero (`points.front()`); only `stop_forward` is meaningful
 };
 
 /*!

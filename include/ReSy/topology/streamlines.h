@@ -18,15 +18,15 @@ namespace ReSy {
 /// Why one end of a streamline stopped.
 enum class Streamline_stop
 {
-  LENGTH_LIMIT = 0,  ///< `Streamline_options::max_length` reached
-  BOUNDARY = 1,      ///< reached a boundary edge of the surface
-  SINGULAR_FACE = 2, ///< entered a triangle with a nonzero index
-  WEAK_FIELD = 3,    ///< the interpolated representative is too small to carry a direction
-  SHARP_TURN = 4,    ///< the direction turned by more than `max_turn_degrees` in one step
-  CLOSED = 5,        ///< came back to its seed point in its seed direction (a closed line)
-  STEP_LIMIT = 6,    ///< `max_steps` steps or `max_crossings` edge crossings
-  REVISITS = 7,      ///< entered one triangle more than `max_face_visits` times
-  STUCK = 8,         ///< no progress (the field points back across the edge it just crossed)
+  LENGTH_LIMIT = 0,   ///< `Streamline_options::max_length` reached
+  BOUNDARY = 1,       ///< reached a boundary edge of the surface
+  SINGULAR_FACE = 2,  ///< entered a triangle with a nonzero index
+  WEAK_FIELD = 3,     ///< the interpolated representative is too small to carry a direction
+  SHARP_TURN = 4,     ///< the direction turned by more than `max_turn_degrees` in one step
+  CLOSED = 5,         ///< came back to its seed point in its seed direction (a closed line)
+  STEP_LIMIT = 6,     ///< `max_steps` steps or `max_crossings` edge crossings
+  REVISITS = 7,       ///< entered one triangle more than `max_face_visits` times
+  STUCK = 8,          ///< no progress (the field points back across the edge it just crossed)
   DEGENERATE_FACE = 9 ///< a triangle of zero area
 };
 
@@ -36,15 +36,15 @@ const char* streamline_stop_name(Streamline_stop stop);
 /// Knobs of the tracer. Lengths are absolute; 0 means the automatic value.
 struct Streamline_options
 {
-  double step = 0.;               ///< integration step; 0: a quarter of the mean edge length
-  double max_length = 0.;         ///< per direction; 0: 10·√(surface area)
-  int max_steps = 200000;         ///< per direction
-  int max_crossings = 1000000;    ///< edge crossings per direction
-  int max_face_visits = 64;       ///< per triangle and streamline (guards against endless spirals)
-  double max_turn_degrees = 45.;  ///< per step
-  double weak_field = 1e-6;       ///< a representative below this fraction of the RMS vertex modulus has no direction
+  double step = 0.;              ///< integration step; 0: a quarter of the mean edge length
+  double max_length = 0.;        ///< per direction; 0: 10·√(surface area)
+  int max_steps = 200000;        ///< per direction
+  int max_crossings = 1000000;   ///< edge crossings per direction
+  int max_face_visits = 64;      ///< per triangle and streamline (guards against endless spirals)
+  double max_turn_degrees = 45.; ///< per step
+  double weak_field = 1e-6;      ///< a representative below this fraction of the RMS vertex modulus has no direction
   bool stop_at_singular_faces = true;
-  bool detect_closed = true;      ///< stop when the line returns to its seed (within a tenth of a step)
+  bool detect_closed = true; ///< stop when the line returns to its seed (within a tenth of a step)
 };
 
 /// Where to start: a point in a triangle and which of the N directions to follow there.
@@ -52,7 +52,7 @@ struct Streamline_seed
 {
   std::uint32_t face = 0;
   std::array<double, 3> barycentric{{1. / 3, 1. / 3, 1. / 3}};
-  int member = 0;            ///< j: the direction `arg(U)/N + 2πj/N` of the interpolated representative U
+  int member = 0;              ///< j: the direction `arg(U)/N + 2πj/N` of the interpolated representative U
   bool both_directions = true; ///< also trace backwards from the seed
 };
 
@@ -68,8 +68,8 @@ struct Streamline
   std::vector<std::uint32_t> faces;
   std::size_t seed_point = 0;
   std::uint32_t seed_face = 0;
-  int member = 0;             ///< the member followed at the seed
-  int family = 0;             ///< `member mod line_families` (a local notion: families are not global on a non-combable field)
+  int member = 0; ///< the member followed at the seed
+  int family = 0; ///< `member mod line_families` (a local notion: families are not global on a non-combable field)
   Streamline_stop stop_backward = Streamline_stop::LENGTH_LIMIT; ///< at `points.front()`
   Streamline_stop stop_forward = Streamline_stop::LENGTH_LIMIT;  ///< at `points.back()`
   double length = 0.;
@@ -133,8 +133,8 @@ public:
                       std::array<double, 2>& member) const;
 
 private:
-  struct Walk;           // the charts and the walker of the field's surface
-  struct Trace;          // one trace from a seed
+  struct Walk;  // the charts and the walker of the field's surface
+  struct Trace; // one trace from a seed
   const Reflection_field* m_field;
   Streamline_options m_options;
   std::unique_ptr<const Walk> m_walk;
@@ -147,8 +147,8 @@ private:
 /// Knobs of `trace_streamlines()`.
 struct Streamline_placement
 {
-  std::size_t lines = 200;      ///< how many lines (each family of each seed is one line)
-  std::uint32_t seed = 1;       ///< of the order in which triangles are tried as seeds
+  std::size_t lines = 200; ///< how many lines (each family of each seed is one line)
+  std::uint32_t seed = 1;  ///< of the order in which triangles are tried as seeds
 };
 
 /*!
