@@ -301,6 +301,129 @@ Error_code read_reflection_field(const std::string& path, const std::shared_ptr<
 
 // ---- constraint files ----------------------------------------------------------------------------
 
+namespace {
+
+#define RESY_FIELD_IO_TRY(expression)                                                                                  \
+  do {                                                                                                                 \
+    if(const Error_code resy_code = (expression); resy_code != Error_code::OK)                                         \
+      return resy_code;                                                                                                \
+  } while(false)
+
+/// one line of a constraint file: its tokens, the next one to read, and the error report
+struct Constraint_line
+{
+  const std::vector<std::string>& t;
+  std::size_t line;
+  Error_detail& report;
+  std::size_t at = 0;
+
+  Error_code number(const char* what, double& x)
+  {
+    if(at >= t.size())
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
+    if(!parse_double(t[at], x))
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                  std::string("expected a number for ") + what + ", got '" + t[at] + "'");
+    if(!std::isfinite(x))
+      return fail(report, line, Error_code::ERROR_NON_FINITE_COORDINATE, std::string(what) + " is not finite");
+    ++at;
+    return Error_code::OK;
+  }
+  Error_code integer(const char* what, long& x)
+  {
+    if(at >= t.size())
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
+    if(!parse_long(t[at], x))
+      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
+                  std::string("expected an integer for ") + what + ", got '" + t[at] + "'");
+    ++at;
+    return Error_code::OK;
+  }
+  Error_code error(Error_code code, const std::string& message) { return fail(report, line, code, message); }
+};
+
+/// `face f b0 b1 b2`, `vertex v` or `point x y z` into `element.location`
+Error_code read_location(Constraint_line& l, const Field_surface& surface, Design_element& element)
+{
+  if(l.at >= l.t.size())
+    return l.error(Error_code::ERROR_MALFORMED_FILE, "missing location (face, vertex or point)");
+  const std::string where = l.t[l.at++];
+  if(where == "face") {
+    long f = 0;
+    RESY_FIELD_IO_TRY(l.integer("the face", f));
+    if(f < 0 || f >= static_cast<long>(surface.number_of_faces()))
+      return l.error(Error_code::ERROR_INDEX_OUT_OF_RANGE, "face " + std::to_string(f) +
+                                                               " does not exist (the mesh has " +
+                                                               std::to_string(surface.number_of_faces()) + ")");
+    std::array<double, 3> b{};
+    for(double& x : b)
+      RESY_FIELD_IO_TRY(l.number("a barycentric coordinate", x));
+    if(b[0] < 0 || b[1] < 0 || b[2] < 0 || !(b[0] + b[1] + b[2] > 0))
+      return l.error(Error_code::ERROR_INVALID_ARGUMENT,
+                     "barycentric coordinates must be non-negative with a positive sum");
+    element.location = Surface_location::in_face(static_cast<std::uint32_t>(f), b);
+  } else if(where == "vertex") {
+    long v = 0;
+    RESY_FIELD_IO_TRY(l.integer("the vertex", v));
+    if(v < 0 || v >= static_cast<long>(surface.number_of_vertices()) ||
+       !surface.is_used_vertex(static_cast<std::uint32_t>(v)))
+      return l.error(Error_code::ERROR_INDEX_OUT_OF_RANGE,
+                     "vertex " + std::to_string(v) + " is not a vertex of the mesh");
+    element.location = Surface_location::at_vertex(static_cast<std::uint32_t>(v));
+  } else if(where == "point") {
+    Point_3d p{};
+    for(double& x : p)
+      RESY_FIELD_IO_TRY(l.number("a point coordinate", x));
+    const std::uint32_t nearest = nearest_vertex(surface, p);
+    if(nearest == Field_surface::invalid) // squared distances beyond the double range (or no vertex)
+      return l.error(Error_code::ERROR_INVALID_ARGUMENT,
+                     "no mesh vertex can be found nearest to the point: it is too far away from the mesh");
+    element.location = Surface_location::at_vertex(nearest);
+  } else
+    return l.error(Error_code::ERROR_MALFORMED_FILE,
+                   "unknown location '" + where + "' (expected face, vertex or point)");
+  return Error_code::OK;
+}
+
+/// the options after the location (`direction`, `index`, `weight`, `rings`), checked for the element's kind
+Error_code read_element_options(Constraint_line& l, Design_element& element)
+{
+  bool has_direction = false, has_index = false;
+  while(l.at < l.t.size()) {
+    const std::string key = l.t[l.at++];
+    if(key == "direction") {
+      for(double& x : element.direction)
+        RESY_FIELD_IO_TRY(l.number("a direction component", x));
+      has_direction = true;
+    } else if(key == "index" && element.kind == Design_element_kind::SINGULAR) {
+      long k = 0;
+      RESY_FIELD_IO_TRY(l.integer("the index numerator k", k));
+      if(k == 0 || k < -1000 || k > 1000)
+        return l.error(Error_code::ERROR_INVALID_ARGUMENT, "the index numerator k must be nonzero (|k| <= 1000)");
+      element.index_numerator = static_cast<int>(k);
+      has_index = true;
+    } else if(key == "weight") {
+      RESY_FIELD_IO_TRY(l.number("the weight", element.weight));
+      if(element.weight < 0)
+        return l.error(Error_code::ERROR_INVALID_ARGUMENT, "the weight must be non-negative (0 = hard)");
+    } else if(key == "rings") {
+      long r = 0;
+      RESY_FIELD_IO_TRY(l.integer("the number of rings", r));
+      if(r < 0 || r > 16)
+        return l.error(Error_code::ERROR_INVALID_ARGUMENT, "rings must be between 0 and 16");
+      element.rings = static_cast<int>(r);
+    } else
+      return l.error(Error_code::ERROR_MALFORMED_FILE, "unknown option '" + key + "'");
+  }
+  if(element.kind == Design_element_kind::REGULAR && (!has_direction || !(internal::norm(element.direction) > 0.)))
+    return l.error(Error_code::ERROR_INVALID_ARGUMENT, "a regular element needs 'direction dx dy dz' (nonzero)");
+  if(element.kind == Design_element_kind::SINGULAR && !has_index)
+    return l.error(Error_code::ERROR_MALFORMED_FILE, "a singular element needs 'index k'");
+  return Error_code::OK;
+}
+
+} // namespace
+
 Error_code read_design_elements(std::istream& in, const Field_surface& surface, std::vector<Design_element>& elements,
                                 int& symmetry, Error_detail& report)
 {
@@ -310,125 +433,30 @@ Error_code read_design_elements(std::istream& in, const Field_surface& surface, 
   Token_lines lines(in);
   std::vector<std::string> t;
   while(lines.next(t)) {
-    const std::size_t line = lines.line();
-    std::size_t at = 0;
-    auto number = [&](const char* what, double& x) -> Error_code {
-      if(at >= t.size())
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
-      if(!parse_double(t[at], x))
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
-                    std::string("expected a number for ") + what + ", got '" + t[at] + "'");
-      if(!std::isfinite(x))
-        return fail(report, line, Error_code::ERROR_NON_FINITE_COORDINATE, std::string(what) + " is not finite");
-      ++at;
-      return Error_code::OK;
-    };
-    auto integer = [&](const char* what, long& x) -> Error_code {
-      if(at >= t.size())
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, std::string("missing ") + what);
-      if(!parse_long(t[at], x))
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
-                    std::string("expected an integer for ") + what + ", got '" + t[at] + "'");
-      ++at;
-      return Error_code::OK;
-    };
-#define RESY_FIELD_IO_TRY(expression)                                                                                  \
-  do {                                                                                                                 \
-    if(const Error_code resy_code = (expression); resy_code != Error_code::OK)                                         \
-      return resy_code;                                                                                                \
-  } while(false)
-
-    const std::string keyword = t[at++];
+    Constraint_line l{t, lines.line(), report};
+    const std::string keyword = t[l.at++];
     if(keyword == "symmetry") {
       long n = 0;
-      RESY_FIELD_IO_TRY(integer("the symmetry order", n));
+      RESY_FIELD_IO_TRY(l.integer("the symmetry order", n));
       if(n < 1 || n > 360)
-        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the symmetry order must be between 1 and 360");
-      if(at != t.size())
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "unexpected '" + t[at] + "'");
+        return l.error(Error_code::ERROR_INVALID_ARGUMENT, "the symmetry order must be between 1 and 360");
+      if(l.at != t.size())
+        return l.error(Error_code::ERROR_MALFORMED_FILE, "unexpected '" + t[l.at] + "'");
       symmetry = static_cast<int>(n);
       continue;
     }
     if(keyword != "regular" && keyword != "singular")
-      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
-                  "unknown keyword '" + keyword + "' (expected 'regular', 'singular' or 'symmetry')");
+      return l.error(Error_code::ERROR_MALFORMED_FILE,
+                     "unknown keyword '" + keyword + "' (expected 'regular', 'singular' or 'symmetry')");
     Design_element element;
     element.kind = keyword == "regular" ? Design_element_kind::REGULAR : Design_element_kind::SINGULAR;
-    if(at >= t.size())
-      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "missing location (face, vertex or point)");
-    const std::string where = t[at++];
-    if(where == "face") {
-      long f = 0;
-      RESY_FIELD_IO_TRY(integer("the face", f));
-      if(f < 0 || f >= static_cast<long>(surface.number_of_faces()))
-        return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
-                    "face " + std::to_string(f) + " does not exist (the mesh has " +
-                        std::to_string(surface.number_of_faces()) + ")");
-      std::array<double, 3> b{};
-      for(double& x : b)
-        RESY_FIELD_IO_TRY(number("a barycentric coordinate", x));
-      if(b[0] < 0 || b[1] < 0 || b[2] < 0 || !(b[0] + b[1] + b[2] > 0))
-        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
-                    "barycentric coordinates must be non-negative with a positive sum");
-      element.location = Surface_location::in_face(static_cast<std::uint32_t>(f), b);
-    } else if(where == "vertex") {
-      long v = 0;
-      RESY_FIELD_IO_TRY(integer("the vertex", v));
-      if(v < 0 || v >= static_cast<long>(surface.number_of_vertices()) ||
-         !surface.is_used_vertex(static_cast<std::uint32_t>(v)))
-        return fail(report, line, Error_code::ERROR_INDEX_OUT_OF_RANGE,
-                    "vertex " + std::to_string(v) + " is not a vertex of the mesh");
-      element.location = Surface_location::at_vertex(static_cast<std::uint32_t>(v));
-    } else if(where == "point") {
-      Point_3d p{};
-      for(double& x : p)
-        RESY_FIELD_IO_TRY(number("a point coordinate", x));
-      const std::uint32_t nearest = nearest_vertex(surface, p);
-      if(nearest == Field_surface::invalid) // squared distances beyond the double range (or no vertex)
-        return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
-                    "no mesh vertex can be found nearest to the point: it is too far away from the mesh");
-      element.location = Surface_location::at_vertex(nearest);
-    } else
-      return fail(report, line, Error_code::ERROR_MALFORMED_FILE,
-                  "unknown location '" + where + "' (expected face, vertex or point)");
-    bool has_direction = false, has_index = false;
-    while(at < t.size()) {
-      const std::string key = t[at++];
-      if(key == "direction") {
-        for(double& x : element.direction)
-          RESY_FIELD_IO_TRY(number("a direction component", x));
-        has_direction = true;
-      } else if(key == "index" && element.kind == Design_element_kind::SINGULAR) {
-        long k = 0;
-        RESY_FIELD_IO_TRY(integer("the index numerator k", k));
-        if(k == 0 || k < -1000 || k > 1000)
-          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
-                      "the index numerator k must be nonzero (|k| <= 1000)");
-        element.index_numerator = static_cast<int>(k);
-        has_index = true;
-      } else if(key == "weight") {
-        RESY_FIELD_IO_TRY(number("the weight", element.weight));
-        if(element.weight < 0)
-          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "the weight must be non-negative (0 = hard)");
-      } else if(key == "rings") {
-        long r = 0;
-        RESY_FIELD_IO_TRY(integer("the number of rings", r));
-        if(r < 0 || r > 16)
-          return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT, "rings must be between 0 and 16");
-        element.rings = static_cast<int>(r);
-      } else
-        return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "unknown option '" + key + "'");
-    }
-#undef RESY_FIELD_IO_TRY
-    if(element.kind == Design_element_kind::REGULAR && (!has_direction || !(internal::norm(element.direction) > 0.)))
-      return fail(report, line, Error_code::ERROR_INVALID_ARGUMENT,
-                  "a regular element needs 'direction dx dy dz' (nonzero)");
-    if(element.kind == Design_element_kind::SINGULAR && !has_index)
-      return fail(report, line, Error_code::ERROR_MALFORMED_FILE, "a singular element needs 'index k'");
+    RESY_FIELD_IO_TRY(read_location(l, surface, element));
+    RESY_FIELD_IO_TRY(read_element_options(l, element));
     elements.push_back(element);
   }
   return Error_code::OK;
 }
+#undef RESY_FIELD_IO_TRY
 
 Error_code read_design_elements(const std::string& path, const Field_surface& surface,
                                 std::vector<Design_element>& elements, int& symmetry, Error_detail& report)
