@@ -3,6 +3,7 @@
 // `resy cover` as a user runs it (skipped when the tool is not built: RESY_BINARY).
 #include <ReSy/Error_code.h>
 
+#include "command_run.h"
 #include "test_data.h"
 
 #include <catch2/catch.hpp>
@@ -16,41 +17,11 @@
 
 namespace {
 
-struct Run
-{
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& p)
-{
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-bool have_binary(std::string& path)
-{
-  const char* p = std::getenv("RESY_BINARY");
-  if(!p || !std::ifstream(p))
-    return false;
-  path = p;
-  return true;
-}
-
-Run run(const std::string& binary, const std::string& arguments)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((binary + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
-
-int exit_code_of(ReSy::Error_code code) { return 10 + static_cast<int>(code); }
+using ReSy_test::exit_code_of;
+using ReSy_test::have_binary;
+using ReSy_test::Run;
+using ReSy_test::run;
+using ReSy_test::slurp;
 
 // a small mesh written by `resy generate`
 std::string generated(const std::string& resy, const std::string& shape, int resolution)

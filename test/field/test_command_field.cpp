@@ -4,6 +4,7 @@
 #include <ReSy/Error_code.h>
 
 #include "hand_made.h"
+#include "command_run.h"
 #include "test_data.h"
 
 #include <catch2/catch.hpp>
@@ -16,37 +17,10 @@
 
 namespace {
 
-struct Run
-{
-  int exit_code = -1;
-  std::string out, err;
-};
-
-bool have_binary(std::string& path)
-{
-  const char* p = std::getenv("RESY_BINARY");
-  if(!p || !std::ifstream(p))
-    return false;
-  path = p;
-  return true;
-}
-
-Run run(const std::string& binary, const std::string& arguments)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((binary + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
+using ReSy_test::exit_code_of;
+using ReSy_test::have_binary;
+using ReSy_test::Run;
+using ReSy_test::run;
 
 /// an OFF file of `soup` (written here: the field tests do not link the IO layer)
 std::string write_off(const ReSy::Triangle_soup& soup)

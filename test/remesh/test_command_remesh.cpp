@@ -3,6 +3,7 @@
 // `resy remesh` as a user runs it (skipped when the tool is not built: RESY_BINARY).
 #include <ReSy/Error_code.h>
 
+#include "command_run.h"
 #include "test_data.h"
 
 #include <catch2/catch.hpp>
@@ -17,39 +18,10 @@
 
 namespace {
 
-struct Run
-{
-  int exit_code = -1;
-  std::string out, err;
-};
-
-bool have_binary(std::string& path)
-{
-  const char* p = std::getenv("RESY_BINARY");
-  if(!p || !std::ifstream(p))
-    return false;
-  path = p;
-  return true;
-}
-
-Run run(const std::string& binary, const std::string& arguments)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((binary + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
-
-int exit_code_of(ReSy::Error_code code) { return 10 + static_cast<int>(code); }
+using ReSy_test::exit_code_of;
+using ReSy_test::have_binary;
+using ReSy_test::Run;
+using ReSy_test::run;
 
 // the closed-mesh identities read from the JSON: V − F = χ (quads) or 2V − F = 2χ (triangles),
 // Σ(N' − valence) = N'χ (N' = 4 or 6), every cone of index k/N at a vertex of valence N' − k

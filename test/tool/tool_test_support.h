@@ -5,6 +5,7 @@
 
 // Runs the resy binary (RESY_BINARY) as a user would, and reads what it printed.
 
+#include "command_run.h"
 #include "test_data.h"
 
 #include <cstdio>
@@ -16,12 +17,8 @@
 
 namespace resy_tool_test {
 
-struct Run
-{
-  int exit_code = -1;
-  bool signaled = false;
-  std::string out, err;
-};
+using ReSy_test::Run;
+using ReSy_test::slurp;
 
 inline std::string resy_binary()
 {
@@ -29,26 +26,10 @@ inline std::string resy_binary()
   return path ? path : "resy";
 }
 
-inline std::string slurp(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 /// runs `prefix resy arguments` through the shell; `input` is a file for stdin (default /dev/null)
 inline Run run(const std::string& arguments, const std::string& input = "/dev/null", const std::string& prefix = "")
 {
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status =
-      std::system((prefix + resy_binary() + " " + arguments + " >" + out + " 2>" + err + " <" + input).c_str());
-  Run r;
-  r.signaled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
+  return ReSy_test::run(resy_binary(), arguments, input, prefix);
 }
 
 inline std::string write_file(const std::string& suffix, const std::string& content)
