@@ -53,12 +53,6 @@ if(TARGET resy_tests_remesh)
   target_include_directories(resy_tests_remesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/param)
 endif()
 
-# GCC 12 at -O1 with the sanitizers reports std::regex's own std::function members (used by the view
-# tests' support) as "maybe uninitialized", a false positive inside libstdc++: printed, not an error.
-if(TARGET resy_tests_view AND RESY_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(resy_tests_view PRIVATE -Wno-error=maybe-uninitialized)
-endif()
-
 # Every public header alone and all of them together (a compile check run by ctest).
 add_subdirectory(headers)
 # The cover tests build their quotient models (hemicube RP², flat Klein bottle) with the param test support.

@@ -411,16 +411,28 @@ Singularity_output_iterator<NamedParameters> singularity_output(const NamedParam
       CGAL::parameters::get_parameter(np, internal_np::singularity_output_iterator));
 }
 
+/// a writable property map that discards what is put (it holds no value, so nothing in it is
+/// uninitialized: a `CGAL::Constant_property_map` would hold a default-constructed `Vector_3`)
+template <typename Key, typename Value>
+struct Discarding_property_map
+{
+  using key_type = Key;
+  using value_type = Value;
+  using reference = void;
+  using category = boost::writable_property_map_tag;
+  friend void put(const Discarding_property_map&, const Key&, const Value&) {}
+};
+
 /// the vertex normal output map, or one that discards (`put` does nothing)
 template <typename NamedParameters, typename Key, typename Vector>
 using Vertex_normal_map =
-    parameter_type<NamedParameters, internal_np::vertex_normal_map_t, CGAL::Constant_property_map<Key, Vector>>;
+    parameter_type<NamedParameters, internal_np::vertex_normal_map_t, Discarding_property_map<Key, Vector>>;
 
 template <typename Key, typename Vector, typename NamedParameters>
 Vertex_normal_map<NamedParameters, Key, Vector> vertex_normal_output(const NamedParameters& np)
 {
   return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::vertex_normal_map),
-                                            CGAL::Constant_property_map<Key, Vector>());
+                                            Discarding_property_map<Key, Vector>());
 }
 
 // ---- geometry of a mesh -----------------------------------------------------------------------
