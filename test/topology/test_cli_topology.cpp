@@ -1,6 +1,7 @@
 // Copyright (c) 2026 ReSy developers. All rights reserved.
 // SPDX-License-Identifier: MIT
 // resy streamlines and resy edit as a user runs them (skipped when the binary is not built).
+#include "command_run.h"
 #include "test_data.h"
 
 #include <ReSy/Error_code.h>
@@ -19,12 +20,8 @@
 
 namespace {
 
-struct Run
-{
-  int exit_code = -1;
-  bool signaled = false;
-  std::string out, err;
-};
+using ReSy_test::Run;
+using ReSy_test::slurp;
 
 std::string resy_binary()
 {
@@ -38,25 +35,7 @@ bool have_binary()
   return !resy_binary().empty() && stat(resy_binary().c_str(), &info) == 0;
 }
 
-std::string slurp(const std::string& p)
-{
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-Run run(const std::string& arguments)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((resy_binary() + " " + arguments + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.signaled = WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) >= 128);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
+Run run(const std::string& arguments) { return ReSy_test::run(resy_binary(), arguments); }
 
 std::size_t count_records(const std::string& text, const std::string& record)
 {

@@ -4,6 +4,7 @@
 #ifndef RESY_TEST_VIEW_VIEW_TEST_SUPPORT_H
 #define RESY_TEST_VIEW_VIEW_TEST_SUPPORT_H
 
+#include "command_run.h"
 #include "test_data.h"
 
 #include <catch2/catch.hpp>
@@ -24,17 +25,8 @@ namespace ReSy_view_test {
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-struct Run
-{
-  int exit_code = -1;
-  std::string out, err;
-};
-
-inline std::string slurp(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using ReSy_test::Run;
+using ReSy_test::slurp;
 
 inline std::string resy_binary()
 {
@@ -43,18 +35,7 @@ inline std::string resy_binary()
 }
 
 /// runs `command` through the shell with stdout and stderr captured
-inline Run run_shell(const std::string& command)
-{
-  const std::string out = ReSy_test::temporary_path(".out"), err = ReSy_test::temporary_path(".err");
-  const int status = std::system((command + " >" + out + " 2>" + err + " </dev/null").c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::remove(out.c_str());
-  std::remove(err.c_str());
-  return r;
-}
+inline Run run_shell(const std::string& command) { return ReSy_test::run(command, ""); }
 
 inline Run resy(const std::string& arguments) { return run_shell(resy_binary() + " " + arguments); }
 
