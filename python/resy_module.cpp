@@ -188,6 +188,8 @@ py::dict field_dict(const ReSy::Reflection_field& field, const ReSy::Field_repor
   out["eigenvalue"] = report.eigenvalue;
   out["iterations"] = report.iterations;
   out["converged"] = report.converged;
+  out["near_zero_fraction"] = report.near_zero_fraction;
+  out["normalization_iterations"] = report.normalization_iterations;
   return out;
 }
 
@@ -202,14 +204,18 @@ std::shared_ptr<const ReSy::Field_surface> field_surface(const Points& points, c
 }
 
 py::dict smoothest_field(const Points& points, const Triangles& triangles, int n, const std::string& weights,
-                         const std::string& boundary, double tolerance)
+                         const std::string& boundary, double tolerance, int normalization_iterations)
 {
   const auto surface = field_surface(points, triangles);
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   ReSy::Error_detail detail;
-  if(const auto code =
-         ReSy::compute_smoothest_field(surface, field_options(n, weights, boundary, tolerance), field, report, &detail);
+  ReSy::Field_options options = field_options(n, weights, boundary, tolerance);
+  if(normalization_iterations < 0 || normalization_iterations > ReSy::max_normalization_iterations)
+    throw py::value_error("normalization_iterations must be between 0 and " +
+                          std::to_string(ReSy::max_normalization_iterations));
+  options.normalization_iterations = normalization_iterations;
+  if(const auto code = ReSy::compute_smoothest_field(surface, options, field, report, &detail);
      code != ReSy::Error_code::OK)
     raise(code, "smoothest field", detail.message);
   return field_dict(field, report);
@@ -346,7 +352,9 @@ PYBIND11_MODULE(resy, m)
       py::arg("points"), py::arg("triangles"), "vertex orders with a short seam (nothing cut or welded)");
   m.def("smoothest_field", &smoothest_field, py::arg("points"), py::arg("triangles"), py::arg("n") = 4,
         py::arg("weights") = "cotan", py::arg("boundary") = "free", py::arg("tolerance") = 1e-8,
-        "the smoothest N-ReSy field: first direction per vertex (V,3), representatives, singularities");
+        py::arg("normalization_iterations") = 0,
+        "the smoothest N-ReSy field: first direction per vertex (V,3), representatives, singularities; with "
+        "normalization_iterations = k > 0 the normalized field (unit length everywhere, for localized eigenvectors)");
   m.def(
       "designed_field", &designed_field, py::arg("points"), py::arg("triangles"), py::arg("elements"), py::arg("n") = 4,
       py::arg("weights") = "cotan", py::arg("boundary") = "free",

@@ -48,6 +48,20 @@ def main():
             lengths = np.linalg.norm(d, axis=1)
             check(np.all(np.abs(lengths - 1) < 1e-9), "%s N=%d: unit directions" % (shape, n))
 
+    # The normalized field on a Klein bottle whose smoothest field is localized: no near-zero vertex
+    # left, and Poincare-Hopf still holds.
+    p, t = resy.generate("klein-bottle", 16)
+    smooth = resy.smoothest_field(p, t)
+    normalized = resy.smoothest_field(p, t, normalization_iterations=3)
+    check(smooth["near_zero_fraction"] > 0.05, "the smoothest field of the Klein bottle is localized (%.3f)" % smooth["near_zero_fraction"])
+    check(normalized["near_zero_fraction"] == 0 and normalized["normalization_iterations"] == 3, "the normalized field has no near-zero vertex")
+    check(normalized["index_sum"] == 0, "normalized field: index sum 0 = 4 chi")
+    try:
+        resy.smoothest_field(p, t, normalization_iterations=-1)
+        check(False, "a negative normalization count raises")
+    except ValueError:
+        check(True, "a negative normalization count raises ValueError")
+
     # A designed singular element of index +1/4 on a sphere: the indices still sum to 4 chi = 8.
     p, t = resy.generate("sphere", 12)
     designed = resy.designed_field(p, t, [{"vertex": 0, "index_numerator": 1}], n=4)
