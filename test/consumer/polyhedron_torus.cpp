@@ -1,7 +1,6 @@
 // A CGAL user's program: the smoothest 4-field of a torus held in a CGAL::Polyhedron_3, written into
-// the user's vertex map; prints the index sum = N chi = 0.
+// the user's vertex map as unit Vector_3 directions; prints the index sum = N chi = 0.
 #include <ReSy/field/compute_reflection_field.h>
-#include <ReSy/field/singularities.h>
 #include <ReSy/shapes/generate_shape.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -10,7 +9,6 @@
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <boost/property_map/property_map.hpp>
 
-#include <complex>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -35,21 +33,17 @@ int main()
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, torus);
 
   using vertex_descriptor = boost::graph_traits<Polyhedron>::vertex_descriptor;
-  std::map<vertex_descriptor, std::complex<double>> values;
-  ReSy::Field_options options;
-  options.n = 4;
-  ReSy::Reflection_field field;
-  if(ReSy::compute_reflection_field(torus, boost::make_assoc_property_map(values), options, {}, nullptr, &field) !=
+  std::map<vertex_descriptor, Kernel::Vector_3> directions;
+  ReSy::Singularity_report singularities;
+  if(ReSy::compute_reflection_field(torus, boost::make_assoc_property_map(directions),
+                                    ReSy::parameters::symmetry_order(4).singularity_report(singularities)) !=
      ReSy::Error_code::OK)
     return EXIT_FAILURE;
-  ReSy::Singularity_report singularities;
-  if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
-    return EXIT_FAILURE;
-  std::cout << "Polyhedron_3 torus: " << torus.size_of_facets() << " faces, " << values.size()
+  std::cout << "Polyhedron_3 torus: " << torus.size_of_facets() << " faces, " << directions.size()
             << " vertex values, index sum = " << singularities.numerator_sum
             << "/4 (N chi = " << 4 * singularities.euler_characteristic << ")\n";
   return singularities.numerator_sum == 4 * singularities.euler_characteristic &&
-                 values.size() == torus.size_of_vertices()
+                 directions.size() == torus.size_of_vertices()
              ? EXIT_SUCCESS
              : EXIT_FAILURE;
 }
