@@ -325,7 +325,9 @@ double smallest_eigenvalue(const Json& field)
 std::string html_page(const Json& report, const Demo_run& run, const Demo_settings& settings, double seconds)
 {
   const Json& stages = run.stages;
-  const Json t = stages.contains("topology") ? stages["topology"] : Json::object();
+  // a mutable copy: a failed topology stage has none of the keys, and a const operator[] on a missing key
+  // is undefined behaviour
+  Json t = stages.contains("topology") ? stages["topology"] : Json::object();
   const int n = settings.n;
   const std::string N = std::to_string(n);
   const bool poincare_hopf = report.value("poincare_hopf_holds", false);
@@ -462,7 +464,9 @@ std::string html_page(const Json& report, const Demo_run& run, const Demo_settin
 std::string summary_line(const Demo_run& run, const Demo_settings& settings, Json& report, double seconds)
 {
   const Json& stages = run.stages;
-  const Json t = stages.contains("topology") ? stages["topology"] : Json::object();
+  // a mutable copy: a failed topology stage has none of the keys, and a const operator[] on a missing key
+  // is undefined behaviour
+  Json t = stages.contains("topology") ? stages["topology"] : Json::object();
   std::ostringstream summary;
   summary << "resy demo: " << number(t["classification"]) << " (chi " << number(t["euler_characteristic"]) << ", "
           << (t["orientable"].is_boolean() ? (t["orientable"].get<bool>() ? "orientable" : "non-orientable")
