@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "IO/read_support.h"
 
+#include <ReSy/internal/triangulate_polygon.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
@@ -227,24 +229,7 @@ void Soup_builder::process(const std::uint32_t* v, std::size_t n, std::size_t li
     return;
   }
   ++m_report.triangulated_polygons;
-  if(n == 4) {
-    // the shorter diagonal gives the better-shaped pair; both pairs keep the quad's direction
-    const auto& points = m_soup.points;
-    auto squared_distance = [&](std::uint32_t a, std::uint32_t b) {
-      const double dx = points[a][0] - points[b][0], dy = points[a][1] - points[b][1], dz = points[a][2] - points[b][2];
-      return dx * dx + dy * dy + dz * dz;
-    };
-    if(squared_distance(v[0], v[2]) <= squared_distance(v[1], v[3])) {
-      triangles.push_back({v[0], v[1], v[2]});
-      triangles.push_back({v[0], v[2], v[3]});
-    } else {
-      triangles.push_back({v[1], v[2], v[3]});
-      triangles.push_back({v[3], v[0], v[1]});
-    }
-    return;
-  }
-  for(std::size_t i = 1; i + 1 < n; ++i)
-    triangles.push_back({v[0], v[i], v[i + 1]});
+  internal::append_triangulated(v, n, m_soup.points, triangles);
 }
 
 void Soup_builder::finish()

@@ -5,6 +5,7 @@
 
 #include <ReSy/Error_code.h>
 #include <ReSy/Triangle_soup.h>
+#include <ReSy/internal/triangulate_polygon.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -26,30 +27,6 @@ Point_3d point_coordinates(const GeomTraits& traits, const Point& p)
 {
   return {CGAL::to_double(traits.compute_x_3_object()(p)), CGAL::to_double(traits.compute_y_3_object()(p)),
           CGAL::to_double(traits.compute_z_3_object()(p))};
-}
-
-/// appends the triangles of polygon `v[0..n)` as ReSy's readers split it (src/IO/read_support.cpp):
-/// a quad along its shorter diagonal, any other polygon as a fan from its first vertex; the
-/// polygon's vertex order is kept. The indices are checked by the caller.
-inline void append_triangulated(const std::uint32_t* v, std::size_t n, const std::vector<Point_3d>& points,
-                                std::vector<Triangle_indices>& triangles)
-{
-  if(n == 4) {
-    auto squared_distance = [&](std::uint32_t a, std::uint32_t b) {
-      const double dx = points[a][0] - points[b][0], dy = points[a][1] - points[b][1], dz = points[a][2] - points[b][2];
-      return dx * dx + dy * dy + dz * dz;
-    };
-    if(squared_distance(v[0], v[2]) <= squared_distance(v[1], v[3])) {
-      triangles.push_back({v[0], v[1], v[2]});
-      triangles.push_back({v[0], v[2], v[3]});
-    } else {
-      triangles.push_back({v[1], v[2], v[3]});
-      triangles.push_back({v[3], v[0], v[1]});
-    }
-    return;
-  }
-  for(std::size_t i = 1; i + 1 < n; ++i)
-    triangles.push_back({v[0], v[i], v[i + 1]});
 }
 
 /// Copies a CGAL polygon soup (a range of points read through `point_map`, a range of ranges of
