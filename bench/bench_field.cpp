@@ -8,6 +8,8 @@
 #include <ReSy/field/singularities.h>
 #include <ReSy/field/solve_reflection_field.h>
 
+#include "bench_support.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -85,14 +87,14 @@ void run(const char* name, bool klein, int nu, int nv)
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   t = Clock::now();
-  ReSy::compute_smoothest_field(surface, options, field, report);
+  ReSy_bench::require_ok(ReSy::compute_smoothest_field(surface, options, field, report), "the smoothest field");
   std::printf("  smoothest 4-field:                     %8.3f s  (assembly %.3f, factorization %.3f, eigensolver %.3f; "
               "lambda %.6g, %d iterations, residual %.2g%s, cg %ld)\n",
               since(t), report.seconds_assembly, report.seconds_factorization, report.seconds_solve, report.eigenvalue,
               report.iterations, report.residual, report.converged ? "" : ", NOT converged", report.linear_iterations);
   ReSy::Singularity_report singularities;
   t = Clock::now();
-  ReSy::compute_singularities(field, singularities);
+  ReSy_bench::require_ok(ReSy::compute_singularities(field, singularities), "the singularities");
   std::printf("  singularities:                         %8.3f s  (%zu singular triangles, sum %ld = 4 chi, max "
               "residual %.2g)\n",
               since(t), singularities.singularities.size(), singularities.numerator_sum,
@@ -104,12 +106,12 @@ void run(const char* name, bool klein, int nu, int nv)
       ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
       ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
   t = Clock::now();
-  ReSy::compute_designed_field(surface, elements, options, field, report);
+  ReSy_bench::require_ok(ReSy::compute_designed_field(surface, elements, options, field, report), "the designed field");
   std::printf(
       "  designed 4-field:                      %8.3f s  (assembly %.3f, factorization %.3f, solve %.3f, cg %ld)\n",
       since(t), report.seconds_assembly, report.seconds_factorization, report.seconds_solve, report.linear_iterations);
   t = Clock::now();
-  ReSy::compute_singularities(field, singularities);
+  ReSy_bench::require_ok(ReSy::compute_singularities(field, singularities), "the singularities");
   std::printf("  singularities:                         %8.3f s  (%zu singular triangles, sum %ld)\n", since(t),
               singularities.singularities.size(), singularities.numerator_sum);
   std::printf("  peak memory so far:                    %8.0f MB\n", peak_megabytes());

@@ -17,6 +17,8 @@
 #include <ReSy/shapes/generate_shape.h>
 #include <ReSy/surface/Surface.h>
 
+#include "bench_support.h"
+
 #include "field/connection_system.h"
 #include "field/linear_solver.h"
 
@@ -121,7 +123,7 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   seconds[5] = cpu_end - cpu_factorization;
   c = cpu_now();
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
+  ReSy_bench::require_ok(ReSy::compute_singularities(field, singularities), "the singularities");
   seconds[6] = cpu_now() - c;
   seconds[7] = seconds[0] + seconds[1] + (cpu_end - (cpu_assembly - seconds[2])) + seconds[6];
   std::fprintf(log, "  %s R=%d: %zu faces, lambda %.10g, %d iterations, residual %.2g%s, %zu singular triangles\n",
@@ -134,7 +136,8 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
         ReSy::Design_element::singular(ReSy::Surface_location::in_face((3 * F) / 7, {0.3, 0.3, 0.4}), -1),
         ReSy::Design_element::regular(ReSy::Surface_location::in_face((5 * F) / 7, {0.3, 0.3, 0.4}), {0., 0., 1.})};
     c = cpu_now();
-    ReSy::compute_designed_field(field_surface, elements, options, field, report);
+    ReSy_bench::require_ok(ReSy::compute_designed_field(field_surface, elements, options, field, report),
+                           "the designed field");
     seconds[8] = cpu_now() - c;
   }
   // The same matrix A = L + εM, solved once by a plain SimplicialLDLT and once by CHOLMOD.

@@ -10,6 +10,8 @@
 #include <ReSy/field/solve_reflection_field.h>
 #include <ReSy/shapes/generate_shape.h>
 
+#include "bench_support.h"
+
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -38,12 +40,12 @@ Result solve(const std::shared_ptr<const ReSy::Field_surface>& surface, double t
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   const auto t = std::chrono::steady_clock::now();
-  ReSy::compute_smoothest_field(surface, options, field, report);
+  ReSy_bench::require_ok(ReSy::compute_smoothest_field(surface, options, field, report), "the smoothest field");
   Result r;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
   r.iterations = report.iterations;
   ReSy::Singularity_report s;
-  ReSy::compute_singularities(field, s);
+  ReSy_bench::require_ok(ReSy::compute_singularities(field, s), "the singularities");
   for(const auto& x : s.singularities)
     r.singular[x.face] = x.index_numerator;
   r.u = field.representatives();

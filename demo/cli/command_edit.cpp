@@ -93,7 +93,8 @@ int run_edit(const std::vector<std::string>& args)
   if(!load_or_compute_field(vm, surface, field, source, code))
     return code;
   ReSy::Singularity_report before;
-  ReSy::compute_singularities(field, before);
+  if(const auto e = ReSy::compute_singularities(field, before); e != ReSy::Error_code::OK)
+    return fail(e, source, "the field has no singularities to edit");
 
   ReSy::Reflection_field result;
   ReSy::Edit_report edit;
@@ -126,7 +127,8 @@ int run_edit(const std::vector<std::string>& args)
   if(error != ReSy::Error_code::OK)
     return fail(error, operation, reason);
   ReSy::Singularity_report after;
-  ReSy::compute_singularities(result, after);
+  if(const auto e = ReSy::compute_singularities(result, after); e != ReSy::Error_code::OK)
+    return fail(e, operation, "the edited field is empty");
   if(success && vm.count("output")) {
     const std::string out = vm["output"].as<std::string>();
     if(const auto e = ReSy::write_reflection_field(out, result, &after); e != ReSy::Error_code::OK)

@@ -329,7 +329,8 @@ int run_field(const std::vector<std::string>& args)
               << " iterations with relative residual " << report.residual << " (tolerance " << field_options.tolerance
               << "); the field is usable but not an eigenvector to that accuracy\n";
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
+  if(const auto e = ReSy::compute_singularities(field, singularities); e != ReSy::Error_code::OK)
+    return fail(e, mesh_name, "the field is empty");
   if(singularities.inexact_faces > 0)
     std::cerr << "resy field: warning: " << singularities.inexact_faces
               << " triangle indices were far from integers (max residual " << singularities.max_rounding_residual

@@ -83,7 +83,8 @@ bool load_component(const std::string& item, ReSy::Link_component& component, in
     code = fail(e, item, "unknown shape or parameters out of range (resy generate --help)");
     return false;
   }
-  ReSy::shape_core_curve(name, options, 256, component.core); // shapes without a core curve keep none
+  if(ReSy::shape_core_curve(name, options, 256, component.core) != ReSy::Error_code::OK)
+    component.core.clear(); // shapes without a core curve keep none
   return true;
 }
 

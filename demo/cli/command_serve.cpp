@@ -315,11 +315,11 @@ Response compute_field(const Server& server, const Request& request)
   std::error_code ec;
   fs::create_directories(server.root / "design", ec);
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
   std::ostringstream field_text;
-  ReSy::write_reflection_field(field_text, field, &singularities);
+  const bool written = ReSy::compute_singularities(field, singularities) == ReSy::Error_code::OK &&
+                       ReSy::write_reflection_field(field_text, field, &singularities) == ReSy::Error_code::OK;
   const bool saved =
-      !ec &&
+      !ec && written &&
       write_file_atomically((server.root / "design" / "constraints.txt").string(), request.body) ==
           ReSy::Error_code::OK &&
       write_file_atomically((server.root / "design" / "field.txt").string(), field_text.str()) == ReSy::Error_code::OK;

@@ -150,7 +150,8 @@ int run_streamlines(const std::vector<std::string>& args)
     return fail(e, "streamlines");
   std::vector<ReSy::Separatrix> separatrices;
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
+  if(const auto e = ReSy::compute_singularities(field, singularities); e != ReSy::Error_code::OK)
+    return fail(e, "singularities");
   if(vm.count("separatrices"))
     if(const auto e = ReSy::trace_separatrices(field, singularities, line_options, separatrices);
        e != ReSy::Error_code::OK)

@@ -109,7 +109,8 @@ int run_stripes(const std::vector<std::string>& args)
   }
   const double seconds_field = seconds_since(clock);
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
+  if(const auto e = ReSy::compute_singularities(field, singularities); e != ReSy::Error_code::OK)
+    return fail(e, "singularities", "the line field is empty");
   std::size_t half_index = 0;
   for(int k : singularities.face_numerators)
     half_index += (k % 2 != 0) ? 1 : 0;

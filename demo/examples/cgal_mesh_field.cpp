@@ -59,9 +59,10 @@ int main()
   const std::size_t element =
       solver.add_design_element(solver.regular_element(v0, mesh.point(mesh.source(h)) - mesh.point(v0)));
   for(int round = 0; round < 2; ++round) {
-    if(round == 1)
-      solver.set_design_element(element,
-                                solver.regular_element(v0, mesh.point(mesh.target(mesh.next(h))) - mesh.point(v0)));
+    if(round == 1 && solver.set_design_element(
+                         element, solver.regular_element(v0, mesh.point(mesh.target(mesh.next(h))) - mesh.point(v0))) !=
+                         ReSy::Error_code::OK)
+      return EXIT_FAILURE;
     singular.clear();
     if(solver.solve(directions, ReSy::parameters::singularity_output_iterator(std::back_inserter(singular))) !=
        ReSy::Error_code::OK)

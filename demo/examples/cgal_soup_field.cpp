@@ -23,7 +23,8 @@ int main()
   {
     ReSy::Triangle_soup klein;
     ReSy::Shape_info info;
-    ReSy::generate_shape("klein-bottle", klein, info);
+    if(ReSy::generate_shape("klein-bottle", klein, info) != ReSy::Error_code::OK)
+      return EXIT_FAILURE;
     std::vector<Kernel::Point_3> points;
     for(const auto& p : klein.points)
       points.emplace_back(p[0], p[1], p[2]);

@@ -12,7 +12,8 @@ int main(int argc, char** argv)
 {
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
-  ReSy::generate_shape("klein-figure8", soup, info);
+  if(ReSy::generate_shape("klein-figure8", soup, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
   const std::string output = argc > 1 ? argv[1] : "oriented.off";
 
   const ReSy::Soup_connectivity connectivity(soup);

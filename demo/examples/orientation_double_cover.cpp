@@ -10,7 +10,8 @@ int main()
 {
   ReSy::Triangle_soup band;
   ReSy::Shape_info info;
-  ReSy::generate_shape("mobius", band, info);
+  if(ReSy::generate_shape("mobius", band, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
 
   std::shared_ptr<const ReSy::Surface> surface; // the one surface value: soup, edges, cover
   if(ReSy::make_surface(band, surface) != ReSy::Error_code::OK)

@@ -12,7 +12,8 @@ int main(int argc, char** argv)
 {
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
-  ReSy::generate_shape("boy", soup, info);
+  if(ReSy::generate_shape("boy", soup, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
   const std::string output = argc > 1 ? argv[1] : "boy.png";
 
   std::shared_ptr<const ReSy::Surface> surface;

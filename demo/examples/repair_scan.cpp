@@ -10,7 +10,8 @@ int main()
 {
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
-  ReSy::generate_shape("klein-figure8", soup, info);
+  if(ReSy::generate_shape("klein-figure8", soup, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
   // Unweld: every triangle gets its own three copies of its points.
   ReSy::Triangle_soup unwelded;
   for(const auto& t : soup.triangles) {

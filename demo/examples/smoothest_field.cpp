@@ -14,7 +14,8 @@ int main()
 {
   ReSy::Triangle_soup soup;
   ReSy::Shape_info info;
-  ReSy::generate_shape("klein-bottle", soup, info);
+  if(ReSy::generate_shape("klein-bottle", soup, info) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
   std::mt19937 rng(7);
   for(auto& t : soup.triangles) // the field does not care how the triangles are stored
     if(rng() % 2)
@@ -36,7 +37,8 @@ int main()
   }
 
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
+  if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
+    return EXIT_FAILURE;
   for(const auto& s : singularities.singularities)
     std::cout << "triangle " << s.face << ": index " << s.index_numerator << "/" << options.n << "\n";
   std::cout << singularities.singularities.size() << " singularities, numerators sum to " << singularities.numerator_sum

@@ -17,7 +17,8 @@ int main(int argc, char** argv)
     }
   } else {
     ReSy::Shape_info info;
-    ReSy::generate_shape("klein-bottle", soup, info);
+    if(ReSy::generate_shape("klein-bottle", soup, info) != ReSy::Error_code::OK)
+      return EXIT_FAILURE;
   }
 
   const ReSy::Topology_report report = ReSy::compute_topology_report(soup);

@@ -13,9 +13,12 @@ namespace ReSy {
  * \ingroup PkgReSyRef
  * Input-dependent failures. Every ReSy function that can fail on user data returns one of these;
  * contract violations are `CGAL_precondition`s instead. The command-line tool maps each value to
- * its own exit code (`exit_code()`).
+ * its own exit code (`exit_code()`). The type is `[[nodiscard]]`: a call whose code is ignored is
+ * a compiler warning (an error in the CI's strict build).
  */
-enum class Error_code
+// (clang-format 14 reads the attribute as the start of an initializer list)
+// clang-format off
+enum class [[nodiscard]] Error_code
 {
   OK = 0,
   ERROR_CANNOT_OPEN_FILE,           ///< missing or unreadable file
@@ -34,6 +37,7 @@ enum class Error_code
   ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, ///< a factorization or solve failed
   ERROR_NOT_CONVERGED               ///< an iterative method did not reach its tolerance
 };
+// clang-format on
 
 /*!
  * \ingroup PkgReSyRef

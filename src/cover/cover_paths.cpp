@@ -4,6 +4,8 @@
 // annulus trick for loops whose jump has order > 2 (cookbook §5.5).
 #include "cover/cut_builder.h"
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <set>
 #include <string>
@@ -197,7 +199,9 @@ bool Cut_builder::flip_strip(const Cover_cut_path& loop, bool side_b)
     cut.gauge = gauge;
     edge_kind = kinds;
     update_jumps();
-    split_paths(nullptr);
+    // the paths of the restored gauge, which split_paths() followed before the trial flip
+    [[maybe_unused]] const Error_code code = split_paths(nullptr);
+    CGAL_assertion(code == Error_code::OK);
   }
   return improved;
 }

@@ -3,6 +3,8 @@
 // The cancellation of a pair of singularities, and what every edit shares.
 #include "topology/edit_singularities_internal.h"
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +19,9 @@ Edit_context::Edit_context(const Reflection_field& f)
   , surface(f.surface())
   , charts(f.surface())
 {
-  compute_singularities(f, singularities);
+  // Edit_context is built on non-empty fields only (checked by every caller): the one failure.
+  [[maybe_unused]] const Error_code code = compute_singularities(f, singularities);
+  CGAL_assertion(code == Error_code::OK);
   centroids.resize(surface.number_of_faces());
   for(std::uint32_t g = 0; g < surface.number_of_faces(); ++g)
     centroids[g] = centroid(surface, g);
@@ -26,7 +30,8 @@ Edit_context::Edit_context(const Reflection_field& f)
 void Edit_context::rebind(const Reflection_field& f)
 {
   field = &f;
-  compute_singularities(f, singularities);
+  [[maybe_unused]] const Error_code code = compute_singularities(f, singularities);
+  CGAL_assertion(code == Error_code::OK);
 }
 
 Error_code grow_and_try(const Edit_context& context, const std::vector<std::uint32_t>& path,
@@ -104,7 +109,8 @@ Error_code cancel_in_context(const Edit_context& context, std::uint32_t a, std::
           if(x.is_empty())
             return false;
           Singularity_report after;
-          compute_singularities(x, after);
+          if(compute_singularities(x, after) != Error_code::OK)
+            return false;
           for(std::uint32_t f : report.region_faces)
             if(after.face_numerators[f] != 0)
               return false;
@@ -136,7 +142,8 @@ Error_code cancel_in_context(const Edit_context& context, std::uint32_t a, std::
 void finish(const Reflection_field& result, Edit_report& report, Clock::time_point start)
 {
   Singularity_report after;
-  compute_singularities(result, after);
+  [[maybe_unused]] const Error_code code = compute_singularities(result, after); // result is not empty
+  CGAL_assertion(code == Error_code::OK);
   report.singularities_after = after.singularities.size();
   report.numerator_sum_after = after.numerator_sum;
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();

@@ -5,6 +5,8 @@
 
 #include "internal/geometry.h"
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -112,7 +114,8 @@ Error_code try_move(const Edit_context& context, const Singularity& s, std::uint
     return Error_code::OK;
   }
   Singularity_report after;
-  compute_singularities(candidate, after);
+  [[maybe_unused]] const Error_code code = compute_singularities(candidate, after); // not empty (above)
+  CGAL_assertion(code == Error_code::OK);
   for(std::uint32_t f : report.region_faces)
     if(after.face_numerators[f] != (f == target_face ? s.index_numerator : 0))
       return Error_code::OK;

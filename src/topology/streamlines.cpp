@@ -6,6 +6,8 @@
 #include "internal/geometry.h"
 #include "topology/polyline_obj.h"
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -242,7 +244,8 @@ Streamline_tracer::Streamline_tracer(const Reflection_field& field, const Stream
     return;
   const Field_surface& surface = field.surface();
   m_walk = std::make_unique<const Walk>(surface);
-  compute_singularities(field, m_singularities);
+  [[maybe_unused]] const Error_code code = compute_singularities(field, m_singularities); // not empty (above)
+  CGAL_assertion(code == Error_code::OK);
   m_step = options.step > 0. ? options.step : 0.25 * surface.mean_edge_length();
   double area = 0.;
   for(std::uint32_t f = 0; f < surface.number_of_faces(); ++f)

@@ -71,7 +71,7 @@ TEST_CASE("Reflection_field_solver: a changed direction reuses the factorization
           ReSy::Error_code::OK);
   CHECK(largest_difference(second, fresh) < 1e-12);
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(second, singularities);
+  REQUIRE(ReSy::compute_singularities(second, singularities) == ReSy::Error_code::OK);
   CHECK(singularities.numerator_sum == 4 * surface->euler_characteristic()); // Poincaré–Hopf, χ = 0
 }
 

@@ -76,9 +76,10 @@ void write_seeds(const std::string& dir)
   if(ReSy::compute_smoothest_field(surface(), options, field, report) != ReSy::Error_code::OK)
     std::abort();
   ReSy::Singularity_report singularities;
-  ReSy::compute_singularities(field, singularities);
   std::ostringstream text;
-  ReSy::write_reflection_field(text, field, &singularities);
+  if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK ||
+     ReSy::write_reflection_field(text, field, &singularities) != ReSy::Error_code::OK)
+    std::abort();
   std::ofstream(dir + "/field_seed", std::ios::binary) << '\0' << text.str();
   std::ofstream(dir + "/field_seed_bom", std::ios::binary) << '\0' << "\xEF\xBB\xBF" << text.str();
   std::ofstream(dir + "/constraints_seed", std::ios::binary)
@@ -119,8 +120,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if(field.number_of_vertices() != surface()->number_of_vertices())
       __builtin_trap();
+    // a field read whole has the surface's vertices, so its singularities are defined
     ReSy::Singularity_report singularities;
-    ReSy::compute_singularities(field, singularities);
+    if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
+      __builtin_trap();
     return 0;
   }
   std::vector<ReSy::Design_element> elements;
@@ -142,7 +145,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ReSy::Field_report report;
     if(ReSy::compute_designed_field(surface(), elements, options, field, report, &detail) == ReSy::Error_code::OK) {
       ReSy::Singularity_report singularities;
-      ReSy::compute_singularities(field, singularities);
+      if(ReSy::compute_singularities(field, singularities) != ReSy::Error_code::OK)
+        __builtin_trap();
     }
   }
   return 0;
