@@ -9,6 +9,7 @@ option(RESY_BUILD_DOCS "Add the `doc` target (Doxygen manual)" OFF)
 option(RESY_STRICT "Treat warnings as errors" OFF)
 option(RESY_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RESY_BUILD_PYTHON "Build the resy Python module when pybind11 is found" ON)
+option(RESY_PRECOMPILE_HEADERS "Precompile the heavy third-party headers of the resy tool (Boost.Program_options, nlohmann::json)" ON)
 option(RESY_BUILD_FUZZERS "Build the libFuzzer targets in test/fuzz (clang; see test/fuzz/run_fuzzers.sh)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)

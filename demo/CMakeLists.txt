@@ -9,6 +9,12 @@ if(RESY_CLI_SOURCES)
   set_target_properties(resy_cli PROPERTIES OUTPUT_NAME resy)
   target_link_libraries(resy_cli PRIVATE ReSy::resy Boost::program_options nlohmann_json::nlohmann_json)
   resy_set_warnings(resy_cli)
+  if(RESY_PRECOMPILE_HEADERS)
+    # Every command includes cli_support.h: parsed once instead of in each of ~35 sources (a
+    # simple command compiles in 3.3 s instead of 5.2 s, Release, g++ 12).
+    target_precompile_headers(resy_cli PRIVATE <boost/program_options.hpp> <nlohmann/json.hpp> <functional> <iostream>
+                              <string> <vector>)
+  endif()
   # The viewer page (resy view, doc/viewer.md): its sources and three.js from Debian's libjs-three
   # are copied into the build tree at configure time; resy view copies them into every page folder.
   set(RESY_WEB_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR}/web)
