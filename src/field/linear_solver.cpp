@@ -6,9 +6,12 @@
 
 #include <Eigen/SparseCholesky>
 #if defined(RESY_HAS_CHOLMOD)
+#include "field/seam_cholesky.h"
+
 #include <cholmod.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdlib>
@@ -22,6 +25,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// the largest seam (vertices touching a flipped block) solved through its dense Schur complement:
+/// Σ is 2m×2m (32 MB and ~1 s of dense work at m = 1000); a longer seam uses the real 2V×2V factor
+constexpr std::size_t max_seam_vertices = 2000;
 
 #if defined(RESY_HAS_CHOLMOD)
 /// Pattern of the vertex graph (one node per 2×2 block) of the lower triangle `A`, as CSC arrays.
@@ -85,57 +92,6 @@ std::vector<int> expanded_order(const std::vector<int>& vertex_order)
   return order;
 }
 
-/*
- * The complex Hermitian V×V form of a real 2V×2V matrix whose 2×2 blocks are all rotation-scalings
- * [[a, −b], [b, a]] (complex multiplications by a + ib): the connection Laplacian of a component
- * without handedness flips. It has the same solutions (z = x_{2v} + i x_{2v+1}) for half the factor
- * memory and about half the flops. Returns false (and leaves the arrays) when some block is not of
- * that form. Column c of the lower triangle holds (row r ≥ c) a + ib interleaved in `values`.
- */
-bool complex_form(const Sparse_matrix& lower, std::vector<int>& column_begin, std::vector<int>& rows,
-                  std::vector<double>& values)
-{
-  const Eigen::Index n = lower.rows() / 2;
-  column_begin.assign(static_cast<std::size_t>(n) + 1, 0);
-  rows.clear();
-  values.clear();
-  rows.reserve(static_cast<std::size_t>(lower.nonZeros() / 4 + n));
-  values.reserve(2 * rows.capacity());
-  for(Eigen::Index c = 0; c < n; ++c) {
-    // Column 2c holds a (even rows) and b (odd rows) of each block; column 2c+1 must hold −b and a.
-    Sparse_matrix::InnerIterator even(lower, 2 * c), odd(lower, 2 * c + 1);
-    std::vector<std::pair<Eigen::Index, double>> first, second;
-    for(; even; ++even)
-      first.emplace_back(even.row(), even.value());
-    for(; odd; ++odd)
-      second.emplace_back(odd.row(), odd.value());
-    std::size_t k = 0, m = 0;
-    while(k < first.size()) {
-      const Eigen::Index r = first[k].first / 2;
-      double a = 0., b = 0., minus_b = 0., a_again = 0.;
-      for(; k < first.size() && first[k].first / 2 == r; ++k)
-        (first[k].first % 2 == 0 ? a : b) = first[k].second;
-      for(; m < second.size() && second[m].first / 2 < r; ++m)
-        if(second[m].second != 0.)
-          return false;
-      for(; m < second.size() && second[m].first / 2 == r; ++m)
-        (second[m].first % 2 == 0 ? minus_b : a_again) = second[m].second;
-      if(r == c) {
-        if(b != 0. || minus_b != 0. || a != a_again)
-          return false; // the diagonal block must be d·I
-      } else if(a != a_again || b != -minus_b)
-        return false;
-      rows.push_back(static_cast<int>(r));
-      values.push_back(a);
-      values.push_back(b);
-    }
-    for(; m < second.size(); ++m)
-      if(second[m].second != 0.)
-        return false;
-    column_begin[static_cast<std::size_t>(c) + 1] = static_cast<int>(rows.size());
-  }
-  return true;
-}
 #endif
 
 } // namespace
@@ -154,12 +110,14 @@ struct Sparse_cholesky::Impl
   bool complex = false; // the factor is of the complex Hermitian V×V form
   std::vector<int> complex_column_begin, complex_rows;
   std::vector<double> complex_values;
+  std::unique_ptr<Seam_cholesky> seam; // the complex form with a seam of flips (instead of `factor`)
 
   bool use_cholmod() const { return backend == Cholesky_backend::BEST; }
   void free_factor()
   {
     if(factor)
       cholmod_free_factor(&factor, &common);
+    seam.reset();
   }
   bool factorize_cholmod(const Sparse_matrix& lower)
   {
@@ -176,10 +134,26 @@ struct Sparse_cholesky::Impl
     if(ordering == Cholesky_ordering::VERTEX_BLOCKS) {
       if(rows % 2 != 0)
         return false;
+      // The complex form when every 2×2 block is a rotation-scaling; with a short seam of flips the
+      // complex form and a Schur complement on the seam; else the real 2V×2V factor.
+      Seam_split split;
+      const std::size_t vertices = rows / 2;
+      if(split_seam(lower, std::min<std::size_t>(max_seam_vertices, vertices / 4), split)) {
+        if(!split.seam.empty()) {
+          seam = std::make_unique<Seam_cholesky>(common);
+          if(seam->factorize(split, seconds_ordering))
+            return true;
+          seam.reset();
+        } else {
+          complex_column_begin = std::move(split.column_begin);
+          complex_rows = std::move(split.rows);
+          complex_values = std::move(split.values);
+        }
+      }
       order = vertex_order(lower, common);
       common.nmethods = 1;
       common.method[0].ordering = CHOLMOD_GIVEN;
-      if(complex_form(lower, complex_column_begin, complex_rows, complex_values))
+      if(split.seam.empty() && !complex_rows.empty())
         return factorize_complex(order, start);
       order = expanded_order(order);
     }
@@ -192,7 +166,7 @@ struct Sparse_cholesky::Impl
     return cholmod_factorize(&matrix, factor, &common) != 0 && common.status == CHOLMOD_OK &&
            factor->minor == factor->n;
   }
-  /// the factorization of the complex form (arrays filled by complex_form()) in the vertex order
+  /// the factorization of the complex form (arrays filled by split_seam()) in the vertex order
   bool factorize_complex(std::vector<int>& order, Clock::time_point start)
   {
     const std::size_t n = complex_column_begin.size() - 1;
@@ -215,6 +189,8 @@ struct Sparse_cholesky::Impl
   }
   bool solve_cholmod(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
   {
+    if(seam)
+      return seam->solve(B, X);
     // With the complex form, the real unknowns (2v, 2v+1) are the interleaved real and imaginary
     // parts of z_v: the same memory layout, half the rows.
     cholmod_dense b{};
@@ -268,6 +244,9 @@ bool Sparse_cholesky::has_cholmod()
 std::string Sparse_cholesky::name() const
 {
 #if defined(RESY_HAS_CHOLMOD)
+  if(m_impl->use_cholmod() && m_impl->factored && m_impl->seam)
+    return "CHOLMOD complex Hermitian + seam Schur complement (" + std::to_string(m_impl->seam->seam_size()) +
+           " vertices)";
   if(m_impl->use_cholmod() && m_impl->factored && m_impl->complex)
     return "CHOLMOD complex Hermitian";
 #endif
@@ -334,7 +313,7 @@ double Sparse_cholesky::factor_entries() const
     return 0.;
 #if defined(RESY_HAS_CHOLMOD)
   if(d.use_cholmod())
-    return d.complex ? 2. * d.common.lnz : d.common.lnz;
+    return d.seam ? d.seam->factor_entries() : d.complex ? 2. * d.common.lnz : d.common.lnz;
 #endif
   return d.ordering == Cholesky_ordering::VERTEX_BLOCKS
              ? static_cast<double>(d.block_ldlt.matrixL().nestedExpression().nonZeros())

@@ -74,9 +74,11 @@ TEST_CASE("resy field: the built-in Klein bottle, smoothest 4-field, as JSON", "
   CHECK(sum == 0);
   for(const char* key : {"seconds", "iterations", "max_rounding_residual", "seconds_ordering"})
     CHECK(j.contains(key));
-  // The built-in Klein bottle has handedness flips: the real form is factorized, on some BLAS.
+  // The built-in Klein bottle has handedness flips on one seam: with CHOLMOD the complex form and the
+  // seam's Schur complement are factorized, on some BLAS.
   CHECK(j["solver"] == "direct");
-  CHECK(j["factorization"].get<std::string>().find("complex") == std::string::npos);
+  if(j["factorization"].get<std::string>().rfind("CHOLMOD", 0) == 0)
+    CHECK(j["factorization"].get<std::string>().find("seam Schur complement") != std::string::npos);
   CHECK_FALSE(j["blas"].get<std::string>().empty());
   CHECK(std::ifstream(field).good());
   CHECK(std::ifstream(glyphs).good());

@@ -141,8 +141,56 @@ TEST_CASE("Sparse_cholesky: without handedness flips the connection Laplacian is
   REQUIRE(on_klein.factorize(connection_matrix(*klein, 4, 0.1)));
   if(ReSy::internal::Sparse_cholesky::has_cholmod()) {
     CHECK(on_torus.name() == "CHOLMOD complex Hermitian");
-    CHECK(on_klein.name() == "CHOLMOD");
+    // the Klein bottle's flips are on one seam: the complex form with the seam's Schur complement
+    CHECK(on_klein.name().rfind("CHOLMOD complex Hermitian + seam Schur complement (", 0) == 0);
   }
   // Either way the solution is the dense one (checked above on every closed test surface).
   check_against_dense(connection_matrix(*torus, 4, 0.1), 1e-9);
+  check_against_dense(connection_matrix(*klein, 4, 0.1), 1e-9);
+}
+
+TEST_CASE("Sparse_cholesky: the seam's Schur complement solves exactly, for any seam and any N",
+          "[field][numerics][nonorientable]")
+{
+  // A Klein bottle for N = 1, 2, 4, 6, and several components at once (torus +
+  // Klein bottle): the flip-free component has no seam vertex, the other one has its seam.
+  const auto klein = field_test::surface_of(ReSy_test::grid_surface("klein", 16, 10));
+  for(int n : {1, 2, 4, 6}) {
+    INFO("N = " << n);
+    check_against_dense(connection_matrix(*klein, n, 0.1), 1e-9);
+  }
+  const auto torus = field_test::surface_of(ReSy_test::grid_surface("torus", 12, 8));
+  const Sparse_matrix a = connection_matrix(*torus, 4, 0.1), b = connection_matrix(*klein, 4, 0.1);
+  std::vector<Eigen::Triplet<double>> t;
+  for(int k = 0; k < a.outerSize(); ++k)
+    for(Sparse_matrix::InnerIterator it(a, k); it; ++it)
+      t.emplace_back(static_cast<int>(it.row()), static_cast<int>(it.col()), it.value());
+  for(int k = 0; k < b.outerSize(); ++k)
+    for(Sparse_matrix::InnerIterator it(b, k); it; ++it)
+      t.emplace_back(static_cast<int>(it.row() + a.rows()), static_cast<int>(it.col() + a.rows()), it.value());
+  Sparse_matrix both(a.rows() + b.rows(), a.rows() + b.rows());
+  both.setFromTriplets(t.begin(), t.end());
+  both.makeCompressed();
+  check_against_dense(both, 1e-9);
+
+  // A general seam: random positive semidefinite terms v vᵀ on the four unknowns of a few vertex
+  // pairs (blocks that are neither rotations nor reflections), added to a flip-free matrix.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal(0., 1.);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(a.rows() / 2) - 1);
+  Eigen::MatrixXd dense = Eigen::MatrixXd(a);
+  for(int k = 0; k < 5; ++k) {
+    const int i = pick(rng), j = pick(rng);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(a.rows());
+    for(int u : {2 * i, 2 * i + 1, 2 * j, 2 * j + 1})
+      v[u] += normal(rng);
+    dense += (v * v.transpose()).triangularView<Eigen::Lower>().toDenseMatrix();
+  }
+  Sparse_matrix general = dense.sparseView();
+  general.makeCompressed();
+  ReSy::internal::Sparse_cholesky cholesky;
+  REQUIRE(cholesky.factorize(general));
+  if(ReSy::internal::Sparse_cholesky::has_cholmod())
+    CHECK(cholesky.name().rfind("CHOLMOD complex Hermitian + seam Schur complement (", 0) == 0);
+  check_against_dense(general, 1e-9);
 }

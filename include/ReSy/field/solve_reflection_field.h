@@ -111,7 +111,9 @@ struct Field_report
   double shift = 0.;                            ///< ε
   bool direct_solver = true;                    ///< whether the systems were factorized (else conjugate gradients)
   std::string factorization;  ///< the direct solver: "CHOLMOD", "CHOLMOD complex Hermitian" (components without
-                              ///< handedness flips) or "Eigen SimplicialLDLT"; empty when iterative
+                              ///< handedness flips), "CHOLMOD complex Hermitian + seam Schur complement (m
+                              ///< vertices)" (flips on a seam of m vertices) or "Eigen SimplicialLDLT"; empty when
+                              ///< iterative
   long linear_iterations = 0; ///< conjugate-gradient iterations in total (ITERATIVE)
   /// the fraction of used vertices where |u| < `near_zero_threshold` × the largest |u| of their
   /// component: near 0 for a field that lives everywhere; a large value means a localized
