@@ -47,8 +47,7 @@ cholmod_dense complex_dense_view(const Eigen::MatrixXd& B)
 }
 
 /// a fill-reducing order of the vertices off the seam (METIS, else AMD, else as numbered), then the seam
-std::vector<int> seam_last_order(const Seam_split& split, const std::vector<int>& seam_position,
-                                 cholmod_common& common)
+std::vector<int> seam_last_order(const Seam_split& split, const std::vector<int>& seam_position, cholmod_common& common)
 {
   const int n = static_cast<int>(split.column_begin.size()) - 1;
   std::vector<int> interior_id(static_cast<std::size_t>(n), -1), interior_vertex;
@@ -64,8 +63,8 @@ std::vector<int> seam_last_order(const Seam_split& split, const std::vector<int>
     const int id = interior_id[static_cast<std::size_t>(c)];
     if(id < 0)
       continue;
-    for(int p = split.column_begin[static_cast<std::size_t>(c)]; p < split.column_begin[static_cast<std::size_t>(c) + 1];
-        ++p)
+    for(int p = split.column_begin[static_cast<std::size_t>(c)];
+        p < split.column_begin[static_cast<std::size_t>(c) + 1]; ++p)
       if(interior_id[static_cast<std::size_t>(split.rows[static_cast<std::size_t>(p)])] >= 0)
         rows.push_back(interior_id[static_cast<std::size_t>(split.rows[static_cast<std::size_t>(p)])]);
     begin[static_cast<std::size_t>(id) + 1] = static_cast<int>(rows.size());
@@ -218,7 +217,8 @@ bool Seam_cholesky::form_schur_complement(const Seam_split& split)
     const int nsrow = pi[k + 1] - pi[k];
     for(int j = std::max(k1, m_interior); j < k2; ++j)
       for(int i = j - k1; i < nsrow; ++i) {
-        const double* entry = x + 2 * (static_cast<std::ptrdiff_t>(px[k]) + (j - k1) * static_cast<std::ptrdiff_t>(nsrow) + i);
+        const double* entry =
+            x + 2 * (static_cast<std::ptrdiff_t>(px[k]) + (j - k1) * static_cast<std::ptrdiff_t>(nsrow) + i);
         m_trailing(s[pi[k] + i] - m_interior, j - m_interior) = {entry[0], entry[1]};
       }
   }
@@ -257,11 +257,11 @@ bool Seam_cholesky::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
     return false;
   Eigen::Map<Eigen::MatrixXcd> W(static_cast<std::complex<double>*>(w->x), n, B.cols());
   Eigen::MatrixXcd reduced = m_trailing.triangularView<Eigen::Lower>() * W.bottomRows(m);
-  const Eigen::MatrixXd seam_x =
-      m_schur.solve(Eigen::Map<const Eigen::MatrixXd>(reinterpret_cast<const double*>(reduced.data()), 2 * m, B.cols()));
-  W.bottomRows(m) = m_trailing.triangularView<Eigen::Lower>().adjoint() *
-                    Eigen::Map<const Eigen::MatrixXcd>(reinterpret_cast<const std::complex<double>*>(seam_x.data()), m,
-                                                       B.cols());
+  const Eigen::MatrixXd seam_x = m_schur.solve(
+      Eigen::Map<const Eigen::MatrixXd>(reinterpret_cast<const double*>(reduced.data()), 2 * m, B.cols()));
+  W.bottomRows(m) =
+      m_trailing.triangularView<Eigen::Lower>().adjoint() *
+      Eigen::Map<const Eigen::MatrixXcd>(reinterpret_cast<const std::complex<double>*>(seam_x.data()), m, B.cols());
   cholmod_dense* z = cholmod_solve(CHOLMOD_Lt, m_factor, w, &m_common);
   cholmod_free_dense(&w, &m_common);
   cholmod_dense* result = z ? cholmod_solve(CHOLMOD_Pt, m_factor, z, &m_common) : nullptr;

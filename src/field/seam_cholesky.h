@@ -75,9 +75,9 @@ private:
 
   cholmod_common& m_common;
   cholmod_factor* m_factor = nullptr;
-  int m_interior = 0;                 ///< V − m: the factor's first rows
-  std::vector<int> m_seam_position;   ///< per vertex its row in Σ / 2 (−1 off the seam)
-  Eigen::MatrixXcd m_trailing;        ///< L_SS
+  int m_interior = 0;                  ///< V − m: the factor's first rows
+  std::vector<int> m_seam_position;    ///< per vertex its row in Σ / 2 (−1 off the seam)
+  Eigen::MatrixXcd m_trailing;         ///< L_SS
   Eigen::LLT<Eigen::MatrixXd> m_schur; ///< Σ
 };
 
