@@ -6,6 +6,7 @@
 
 #include <Eigen/SparseCholesky>
 #if defined(RESY_HAS_CHOLMOD)
+#include "field/cholmod_support.h"
 #include "field/seam_cholesky.h"
 
 #include <cholmod.h>
@@ -45,40 +46,12 @@ void vertex_pattern(const Sparse_matrix& A, std::vector<int>& column_begin, std:
   }
 }
 
-/// a symmetric CHOLMOD matrix (lower triangle stored) on the caller's arrays
-cholmod_sparse cholmod_view(std::size_t n, int* column_begin, int* rows, double* values, std::size_t nonzeros)
-{
-  cholmod_sparse A{};
-  A.nrow = A.ncol = n;
-  A.nzmax = nonzeros;
-  A.p = column_begin;
-  A.i = rows;
-  A.x = values;
-  A.stype = -1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_REAL;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  return A;
-}
-
 /// METIS (else AMD, else the identity) on the vertex graph of `lower`
 std::vector<int> vertex_order(const Sparse_matrix& lower, cholmod_common& common)
 {
   std::vector<int> column_begin, vertex_rows;
   vertex_pattern(lower, column_begin, vertex_rows);
-  const std::size_t n = static_cast<std::size_t>(lower.rows()) / 2;
-  std::vector<double> ones(vertex_rows.size(), 1.);
-  cholmod_sparse graph = cholmod_view(n, column_begin.data(), vertex_rows.data(), ones.data(), vertex_rows.size());
-  std::vector<int> order(n);
-  bool ordered = n > 1 && cholmod_metis(&graph, nullptr, 0, 0, order.data(), &common) != 0;
-  if(!ordered)
-    ordered = cholmod_amd(&graph, nullptr, 0, order.data(), &common) != 0;
-  if(!ordered)
-    for(std::size_t v = 0; v < n; ++v)
-      order[v] = static_cast<int>(v);
-  return order;
+  return graph_order(static_cast<std::size_t>(lower.rows()) / 2, column_begin, vertex_rows, false, common);
 }
 
 /// the vertex order expanded to both unknowns of a vertex
@@ -170,9 +143,8 @@ struct Sparse_cholesky::Impl
   bool factorize_complex(std::vector<int>& order, Clock::time_point start)
   {
     const std::size_t n = complex_column_begin.size() - 1;
-    cholmod_sparse matrix =
-        cholmod_view(n, complex_column_begin.data(), complex_rows.data(), complex_values.data(), complex_rows.size());
-    matrix.xtype = CHOLMOD_COMPLEX;
+    cholmod_sparse matrix = cholmod_view(n, complex_column_begin.data(), complex_rows.data(), complex_values.data(),
+                                         complex_rows.size(), CHOLMOD_COMPLEX);
     common.postorder = 1;
     common.supernodal = CHOLMOD_SUPERNODAL;
     factor = cholmod_analyze_p(&matrix, order.data(), nullptr, 0, &common);

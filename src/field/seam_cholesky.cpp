@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: MIT
 #include "field/seam_cholesky.h"
 
+#include "field/cholmod_support.h"
+
 #include <chrono>
 #include <complex>
 #include <cstdint>
@@ -13,24 +15,6 @@ namespace internal {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// a symmetric complex CHOLMOD matrix (lower triangle stored) on the caller's arrays
-cholmod_sparse complex_view(std::vector<int>& column_begin, std::vector<int>& rows, std::vector<double>& values)
-{
-  cholmod_sparse A{};
-  A.nrow = A.ncol = column_begin.size() - 1;
-  A.nzmax = rows.size();
-  A.p = column_begin.data();
-  A.i = rows.data();
-  A.x = values.data();
-  A.stype = -1;
-  A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_COMPLEX;
-  A.dtype = CHOLMOD_DOUBLE;
-  A.sorted = 1;
-  A.packed = 1;
-  return A;
-}
 
 /// B (real, 2n×k) seen as the complex n×k matrix of its interleaved rows
 cholmod_dense complex_dense_view(const Eigen::MatrixXd& B)
@@ -69,26 +53,7 @@ std::vector<int> seam_last_order(const Seam_split& split, const std::vector<int>
         rows.push_back(interior_id[static_cast<std::size_t>(split.rows[static_cast<std::size_t>(p)])]);
     begin[static_cast<std::size_t>(id) + 1] = static_cast<int>(rows.size());
   }
-  std::vector<double> ones(rows.size(), 1.);
-  cholmod_sparse graph{};
-  graph.nrow = graph.ncol = interior;
-  graph.nzmax = rows.size();
-  graph.p = begin.data();
-  graph.i = rows.data();
-  graph.x = ones.data();
-  graph.stype = -1;
-  graph.itype = CHOLMOD_INT;
-  graph.xtype = CHOLMOD_REAL;
-  graph.dtype = CHOLMOD_DOUBLE;
-  graph.sorted = 1;
-  graph.packed = 1;
-  std::vector<int> interior_order(interior);
-  bool ordered = interior > 1 && cholmod_metis(&graph, nullptr, 0, 1, interior_order.data(), &common) != 0;
-  if(!ordered)
-    ordered = interior > 0 && cholmod_amd(&graph, nullptr, 0, interior_order.data(), &common) != 0;
-  if(!ordered)
-    for(std::size_t k = 0; k < interior; ++k)
-      interior_order[k] = static_cast<int>(k);
+  const std::vector<int> interior_order = graph_order(interior, begin, rows, true, common);
   std::vector<int> order;
   order.reserve(static_cast<std::size_t>(n));
   for(int k : interior_order)
@@ -176,7 +141,8 @@ bool Seam_cholesky::factorize(Seam_split& split, double& seconds_ordering)
   for(int k = 0; k < m; ++k)
     m_seam_position[static_cast<std::size_t>(split.seam[static_cast<std::size_t>(k)])] = k;
   std::vector<int> order = seam_last_order(split, m_seam_position, m_common);
-  cholmod_sparse H = complex_view(split.column_begin, split.rows, split.values);
+  cholmod_sparse H = cholmod_view(static_cast<std::size_t>(n), split.column_begin.data(), split.rows.data(),
+                                  split.values.data(), split.rows.size(), CHOLMOD_COMPLEX);
   m_common.nmethods = 1;
   m_common.method[0].ordering = CHOLMOD_GIVEN;
   m_common.postorder = 0; // keep the seam last (the order off the seam is postordered by METIS already)
