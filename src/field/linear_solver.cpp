@@ -28,8 +28,14 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 /// the largest seam (vertices touching a flipped block) solved through its dense Schur complement:
-/// Σ is 2m×2m (32 MB and ~1 s of dense work at m = 1000); a longer seam uses the real 2V×2V factor
+/// Σ is 2m×2m (32 MB and ~1 s of dense work at m = 1000); a longer seam uses the real 2V×2V factor.
+/// The seam of `orient_with_few_seams` has O(√V) vertices (448 at V = 100k, 1,000 at 500k), and
+/// the O(m³) dense work stays below the sparse factorization's O(V^1.5) while m ≤ 4√V.
 constexpr std::size_t max_seam_vertices = 2000;
+std::size_t seam_limit(std::size_t vertices)
+{
+  return std::min(max_seam_vertices, static_cast<std::size_t>(4. * std::sqrt(static_cast<double>(vertices))));
+}
 
 #if defined(RESY_HAS_CHOLMOD)
 /// Pattern of the vertex graph (one node per 2×2 block) of the lower triangle `A`, as CSC arrays.
@@ -111,7 +117,7 @@ struct Sparse_cholesky::Impl
       // complex form and a Schur complement on the seam; else the real 2V×2V factor.
       Seam_split split;
       const std::size_t vertices = rows / 2;
-      if(split_seam(lower, std::min<std::size_t>(max_seam_vertices, vertices / 4), split)) {
+      if(split_seam(lower, seam_limit(vertices), split)) {
         if(!split.seam.empty()) {
           seam = std::make_unique<Seam_cholesky>(common);
           if(seam->factorize(split, seconds_ordering))

@@ -76,7 +76,7 @@ enum class Cholesky_ordering
  * quarter of the ordering work. When every 2×2 block is a rotation-scaling (the connection
  * Laplacian of a component without handedness flips), CHOLMOD factors the equivalent complex
  * Hermitian V×V matrix instead: the same solutions, half the factor memory, about a third of the time.
- * When a few vertices (a seam, at most 2000 and a quarter of all) touch blocks that are not, the
+ * When a few vertices (a seam, at most 2000 and 4√V) touch blocks that are not, the
  * complex-linear part is factored with the seam last and the seam's dense real Schur complement
  * makes the solves exact (seam_cholesky.h).
  */
