@@ -12,32 +12,62 @@
 namespace ReSy {
 namespace internal {
 
-int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m)
+namespace {
+
+/// m_orthonormalize on column blocks, with `mv` as workspace
+int orthonormalize_columns(Eigen::Ref<Eigen::MatrixXd> S, const Eigen::Ref<const Eigen::VectorXd>& m,
+                           Eigen::MatrixXd* companion_matrix, Eigen::Index companion_begin, double drop,
+                           Eigen::VectorXd& mv)
 {
+  // Classical Gram–Schmidt applied twice (as stable as the modified one, in matrix-vector products).
+  const auto companion = [&](Eigen::Index j) { return companion_matrix->col(companion_begin + j); };
+  const auto companion_left = [&](Eigen::Index k) { return companion_matrix->middleCols(companion_begin, k); };
+  Eigen::VectorXd coefficients;
   int kept = 0;
   for(Eigen::Index j = 0; j < S.cols(); ++j) {
-    const double original = std::sqrt(S.col(j).cwiseAbs2().dot(m));
+    auto v = S.col(j);
+    const double original = std::sqrt(v.cwiseAbs2().dot(m));
     if(!(original > 0.) || !std::isfinite(original))
       continue;
-    for(int pass = 0; pass < 2; ++pass)
-      for(int i = 0; i < kept; ++i)
-        S.col(j) -= S.col(i).dot(m.cwiseProduct(S.col(j))) * S.col(i);
-    const double length = std::sqrt(S.col(j).cwiseAbs2().dot(m));
-    if(!(length > 1e-8 * original))
+    for(int pass = 0; pass < 2 && kept > 0; ++pass) {
+      mv = m.cwiseProduct(v);
+      coefficients.noalias() = S.leftCols(kept).transpose() * mv;
+      v.noalias() -= S.leftCols(kept) * coefficients;
+      if(companion_matrix)
+        companion(j).noalias() -= companion_left(kept) * coefficients;
+    }
+    const double length = std::sqrt(v.cwiseAbs2().dot(m));
+    if(!(length > drop * original))
       continue;
-    S.col(kept) = S.col(j) / length;
+    S.col(kept) = v / length;
+    if(companion_matrix)
+      companion(kept) = companion(j) / length;
     ++kept;
   }
   return kept;
+}
+
+} // namespace
+
+int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m, Eigen::MatrixXd* companion, double drop)
+{
+  Eigen::VectorXd mv;
+  return orthonormalize_columns(S, m, companion, 0, drop, mv);
 }
 
 namespace {
 
 /*
  * The state of the block LOBPCG: per block q the Ritz vectors X (p[q] columns), L·X, the previous
- * update P and L·P, the Ritz values θ. L·S is recomputed after every orthonormalization (tracking
- * it through Gram–Schmidt loses accuracy when W is nearly in span X, the classic LOBPCG breakdown).
+ * update P and L·P, the Ritz values θ. Each step multiplies only the new directions W by L: L·X
+ * and L·P follow X and P through the Gram–Schmidt and Ritz combinations. Tracking loses accuracy
+ * when a direction is nearly in the span of the others (the classic LOBPCG breakdown), so such
+ * directions are dropped (`tracked_drop`), L·X is recomputed every `refresh_period` steps, and a
+ * block stops only on the residual of a freshly multiplied L·X.
  */
+constexpr double tracked_drop = 1e-6;
+constexpr int refresh_period = 16;
+
 class Block_lobpcg
 {
 public:
@@ -54,19 +84,26 @@ public:
   Error_code run(Eigensolver_result& result, Error_detail* detail);
 
 private:
-  Eigen::MatrixXd apply_l(const Eigen::MatrixXd& Y) const
+  /// LY = L·Y = A·Y − εM·Y
+  void apply_l(const Eigen::MatrixXd& Y, Eigen::MatrixXd& LY) const
   {
-    Eigen::MatrixXd AY = m_solver.apply(Y);
-    return AY - m_shift * (m_mass.asDiagonal() * Y);
+    LY = m_solver.apply(Y);
+    LY -= m_shift * (m_mass.asDiagonal() * Y);
   }
   Error_code start(Error_detail* detail);
-  /// the orthonormal basis of [X, W, P] of block q; `x_columns` receives how many columns span X
-  Eigen::MatrixXd search_basis(std::size_t q, const Eigen::MatrixXd* W, int& x_columns) const;
-  /// one Rayleigh–Ritz step for the active blocks over S_q = [X, W, P] (W, P optional)
-  Error_code rayleigh_ritz(const Eigen::MatrixXd* W, Error_detail* detail);
-  void ritz_update(std::size_t q, const Eigen::MatrixXd& S, const Eigen::MatrixXd& LS, int x_columns, bool with_w);
-  /// residuals of the first Ritz pair of every active block (blocks that converge are retired); true when all are done
-  bool residuals(Eigen::MatrixXd& R);
+  /// the orthonormal basis S of [X, W, P] of block q in m_S[q] and L·S in m_LS[q] (from L·X, L·W
+  /// and L·P); returns its columns, `x_columns` receives how many of them span X
+  Eigen::Index search_basis(std::size_t q, bool with_w, int& x_columns);
+  /// L·X afresh for the active blocks
+  void refresh_lx();
+  /// one Rayleigh–Ritz step for the active blocks over S_q = [X, W, P] (W = m_W and P with `with_w`)
+  Error_code rayleigh_ritz(bool with_w, Error_detail* detail);
+  void ritz_update(std::size_t q, Eigen::Index k, int x_columns, bool with_w);
+  /// residuals m_R of the Ritz pairs of every active block, checked on the first; true when all are done. `exact`: L·X
+  /// was just multiplied, and blocks below the tolerance are retired; otherwise they are only
+  /// counted in `m_candidates` (the caller multiplies L·X and asks again)
+  bool residuals(bool exact);
+  int m_candidates = 0;
 
   Linear_solver& m_solver;
   const Eigen::VectorXd& m_mass;
@@ -76,7 +113,10 @@ private:
   std::size_t m_blocks;
   std::vector<int> m_p; // Ritz vectors per block
   int m_pmax = 1;
-  Eigen::MatrixXd m_X, m_LX, m_P, m_LP;
+  Eigen::MatrixXd m_X, m_LX, m_P, m_LP, m_R, m_W, m_LW;
+  std::vector<Eigen::MatrixXd> m_S, m_LS; // per block the search basis and L times it (3p columns)
+  Eigen::VectorXd m_work;
+  Eigen::VectorXd m_first;      // the results of the retired blocks
   std::vector<int> m_p_columns; // columns of P in use per block
   std::vector<Eigen::VectorXd> m_theta;
   std::vector<double> m_lambdas, m_residuals;
@@ -101,6 +141,12 @@ Error_code Block_lobpcg::start(Error_detail* detail)
     for(Eigen::Index r = 0; r < m_ranges[q].size; ++r)
       for(int k = 0; k < m_p[q]; ++k)
         m_X(m_ranges[q].begin + r, k) = normal(rng);
+  if(m_options.start && m_options.start->size() == rows)
+    for(std::size_t q = 0; q < m_blocks; ++q) {
+      const auto given = m_options.start->segment(m_ranges[q].begin, m_ranges[q].size);
+      if(given.allFinite() && given.squaredNorm() > 0.)
+        m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, 1) = given;
+    }
   if(m_solver.is_direct()) {
     Eigen::MatrixXd Y;
     if(!m_solver.solve(m_mass.asDiagonal() * m_X, Y, 0., 0, 0.))
@@ -116,97 +162,124 @@ Error_code Block_lobpcg::start(Error_detail* detail)
   m_lambdas.assign(m_blocks, 0.);
   m_residuals.assign(m_blocks, std::numeric_limits<double>::infinity());
   m_active.assign(m_blocks, 1);
+  m_R = Eigen::MatrixXd::Zero(rows, m_pmax);
+  m_first = Eigen::VectorXd::Zero(rows);
+  m_S.resize(m_blocks);
+  m_LS.resize(m_blocks);
+  for(std::size_t q = 0; q < m_blocks; ++q) {
+    m_S[q].resize(m_ranges[q].size, 3 * m_p[q]);
+    m_LS[q].resize(m_ranges[q].size, 3 * m_p[q]);
+  }
   return Error_code::OK;
 }
 
-Eigen::MatrixXd Block_lobpcg::search_basis(std::size_t q, const Eigen::MatrixXd* W, int& x_columns) const
+Eigen::Index Block_lobpcg::search_basis(std::size_t q, bool with_w, int& x_columns)
 {
   const Block_range& r = m_ranges[q];
   const int p = m_p[q];
-  const int pw = W ? p : 0, pp = W ? m_p_columns[q] : 0;
-  Eigen::MatrixXd S(r.size, p + pw + pp);
+  const int pw = with_w ? p : 0, pp = with_w ? m_p_columns[q] : 0;
+  Eigen::MatrixXd& S = m_S[q];
+  Eigen::MatrixXd& LS = m_LS[q];
   S.leftCols(p) = m_X.block(r.begin, 0, r.size, p);
-  if(W) {
-    S.middleCols(p, pw) = W->block(r.begin, 0, r.size, pw);
-    S.rightCols(pp) = m_P.block(r.begin, 0, r.size, pp);
+  LS.leftCols(p) = m_LX.block(r.begin, 0, r.size, p);
+  if(with_w) {
+    S.middleCols(p, pw) = m_W.block(r.begin, 0, r.size, pw);
+    S.middleCols(p + pw, pp) = m_P.block(r.begin, 0, r.size, pp);
+    LS.middleCols(p, pw) = m_LW.block(r.begin, 0, r.size, pw);
+    LS.middleCols(p + pw, pp) = m_LP.block(r.begin, 0, r.size, pp);
   }
-  const Eigen::VectorXd m = m_mass.segment(r.begin, r.size);
+  const auto m = m_mass.segment(r.begin, r.size);
   // X first, so that the columns after x_columns span what is new.
-  Eigen::MatrixXd Xpart = S.leftCols(p);
-  x_columns = m_orthonormalize(Xpart, m);
-  S.leftCols(p) = Xpart;
-  const int k = m_orthonormalize(S, m);
-  S.conservativeResize(Eigen::NoChange, k);
-  return S;
+  x_columns = orthonormalize_columns(S.leftCols(p), m, &LS, 0, tracked_drop, m_work);
+  if(x_columns < p) { // keep the kept X columns in front of W and P
+    S.middleCols(x_columns, pw + pp) = S.middleCols(p, pw + pp).eval();
+    LS.middleCols(x_columns, pw + pp) = LS.middleCols(p, pw + pp).eval();
+  }
+  return orthonormalize_columns(S.leftCols(x_columns + pw + pp), m, &LS, 0, tracked_drop, m_work);
 }
 
-void Block_lobpcg::ritz_update(std::size_t q, const Eigen::MatrixXd& S, const Eigen::MatrixXd& LS, int x_columns,
-                               bool with_w)
+void Block_lobpcg::refresh_lx()
+{
+  for(std::size_t q = 0; q < m_blocks; ++q)
+    if(!m_active[q])
+      m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax).setZero(); // their result is in m_first
+  apply_l(m_X, m_LX);
+}
+
+void Block_lobpcg::ritz_update(std::size_t q, Eigen::Index k, int x_columns, bool with_w)
 {
   const Block_range& r = m_ranges[q];
-  const auto k = S.cols();
+  const auto S = m_S[q].leftCols(k);
+  const auto LS = m_LS[q].leftCols(k);
   Eigen::MatrixXd H = S.transpose() * LS;
   H = (0.5 * (H + H.transpose())).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz_solver(H);
   const int keep = static_cast<int>(std::min<Eigen::Index>(k, m_p[q]));
-  const Eigen::MatrixXd C = ritz_solver.eigenvectors().leftCols(keep);
+  Eigen::MatrixXd C = ritz_solver.eigenvectors().leftCols(keep);
+  // The sign of a Ritz vector is the dense solver's choice: keep it on the side of the previous
+  // vector, so that rounding cannot flip the result.
+  for(int j = 0; j < keep && j < x_columns; ++j)
+    if(C(j, j) < 0.)
+      C.col(j) = -C.col(j);
   m_theta[q] = ritz_solver.eigenvalues().head(keep);
   if(with_w && k > x_columns) {
     const auto extra = k - x_columns;
-    m_P.block(r.begin, 0, r.size, keep) = S.middleCols(x_columns, extra) * C.bottomRows(extra);
-    m_LP.block(r.begin, 0, r.size, keep) = LS.middleCols(x_columns, extra) * C.bottomRows(extra);
+    m_P.block(r.begin, 0, r.size, keep).noalias() = S.middleCols(x_columns, extra) * C.bottomRows(extra);
+    m_LP.block(r.begin, 0, r.size, keep).noalias() = LS.middleCols(x_columns, extra) * C.bottomRows(extra);
     m_p_columns[q] = keep;
   } else
     m_p_columns[q] = 0;
-  m_X.block(r.begin, 0, r.size, m_pmax).setZero();
-  m_LX.block(r.begin, 0, r.size, m_pmax).setZero();
-  m_X.block(r.begin, 0, r.size, keep) = S * C;
-  m_LX.block(r.begin, 0, r.size, keep) = LS * C;
+  if(keep < m_pmax) {
+    m_X.block(r.begin, keep, r.size, m_pmax - keep).setZero();
+    m_LX.block(r.begin, keep, r.size, m_pmax - keep).setZero();
+  }
+  m_X.block(r.begin, 0, r.size, keep).noalias() = S * C;
+  m_LX.block(r.begin, 0, r.size, keep).noalias() = LS * C;
   m_p[q] = keep;
 }
 
-Error_code Block_lobpcg::rayleigh_ritz(const Eigen::MatrixXd* W, Error_detail* detail)
+Error_code Block_lobpcg::rayleigh_ritz(bool with_w, Error_detail* detail)
 {
-  std::vector<Eigen::MatrixXd> S(m_blocks);
-  std::vector<int> x_columns(m_blocks, 0);
-  Eigen::Index kmax = 1;
-  for(std::size_t q = 0; q < m_blocks; ++q)
-    if(m_active[q]) {
-      S[q] = search_basis(q, W, x_columns[q]);
-      kmax = std::max<Eigen::Index>(kmax, S[q].cols());
-    }
-  Eigen::MatrixXd Sg = Eigen::MatrixXd::Zero(m_mass.size(), kmax);
-  for(std::size_t q = 0; q < m_blocks; ++q)
-    if(m_active[q])
-      Sg.block(m_ranges[q].begin, 0, m_ranges[q].size, S[q].cols()) = S[q];
-  const Eigen::MatrixXd LSg = apply_l(Sg);
-  if(!LSg.allFinite())
+  if(with_w)
+    apply_l(m_W, m_LW);
+  else
+    refresh_lx();
+  if(!(with_w ? m_LW.allFinite() : m_LX.allFinite()))
     return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
                           "the eigensolver produced non-finite values");
   for(std::size_t q = 0; q < m_blocks; ++q)
-    if(m_active[q])
-      ritz_update(q, S[q], LSg.block(m_ranges[q].begin, 0, m_ranges[q].size, S[q].cols()), x_columns[q], W != nullptr);
+    if(m_active[q]) {
+      int x_columns = 0;
+      const Eigen::Index k = search_basis(q, with_w, x_columns);
+      ritz_update(q, k, x_columns, with_w);
+    }
   return Error_code::OK;
 }
 
-bool Block_lobpcg::residuals(Eigen::MatrixXd& R)
+bool Block_lobpcg::residuals(bool exact)
 {
-  R = Eigen::MatrixXd::Zero(m_mass.size(), m_pmax);
+  Eigen::MatrixXd& R = m_R;
   bool all_done = true;
+  m_candidates = 0;
   for(std::size_t q = 0; q < m_blocks; ++q) {
     if(!m_active[q])
       continue;
     const Block_range& r = m_ranges[q];
-    const Eigen::VectorXd m = m_mass.segment(r.begin, r.size);
+    const auto m = m_mass.segment(r.begin, r.size);
+    R.block(r.begin, 0, r.size, m_pmax).setZero();
     R.block(r.begin, 0, r.size, m_p[q]) =
         m_LX.block(r.begin, 0, r.size, m_p[q]) -
         m.asDiagonal() * m_X.block(r.begin, 0, r.size, m_p[q]) * m_theta[q].asDiagonal();
     const double lambda = m_theta[q][0];
-    const Eigen::VectorXd r0 = R.block(r.begin, 0, r.size, 1);
     m_lambdas[q] = lambda;
-    m_residuals[q] = std::sqrt(r0.cwiseAbs2().cwiseQuotient(m).sum()) / (std::abs(lambda) + m_shift);
-    if(m_residuals[q] < m_options.tolerance) {
+    m_residuals[q] =
+        std::sqrt(R.block(r.begin, 0, r.size, 1).cwiseAbs2().cwiseQuotient(m).sum()) / (std::abs(lambda) + m_shift);
+    if(m_residuals[q] < m_options.tolerance && !exact) {
+      ++m_candidates;
+      all_done = false;
+    } else if(m_residuals[q] < m_options.tolerance) {
       m_active[q] = 0;
+      m_first.segment(r.begin, r.size) = m_X.block(r.begin, 0, r.size, 1);
       R.block(r.begin, 0, r.size, m_pmax).setZero();
     } else
       all_done = false;
@@ -220,12 +293,15 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
     return code;
   // The iterative preconditioner's shift σ follows the smallest Ritz value (kept at least ε).
   double sigma = 0.;
-  if(const Error_code code = rayleigh_ritz(nullptr, detail); code != Error_code::OK)
+  if(const Error_code code = rayleigh_ritz(false, detail); code != Error_code::OK)
     return code;
   result.iterations = 0;
   for(int iteration = 0;; ++iteration) {
-    Eigen::MatrixXd R;
-    const bool all_done = residuals(R);
+    bool all_done = residuals(false);
+    if(m_candidates > 0 || (iteration > 0 && iteration % refresh_period == 0)) {
+      refresh_lx();
+      all_done = residuals(true);
+    }
     if(m_options.on_iteration) {
       double worst = 0.;
       for(std::size_t q = 0; q < m_blocks; ++q)
@@ -242,16 +318,16 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
           smallest = std::min(smallest, m_theta[q][0]);
       sigma = std::max(0., smallest);
     }
-    Eigen::MatrixXd W;
-    if(!m_solver.solve(R, W, preconditioner_tolerance, m_options.preconditioner_iterations, sigma))
+    if(!m_solver.solve(m_R, m_W, preconditioner_tolerance, m_options.preconditioner_iterations, sigma))
       return internal::fail(Error_code::ERROR_CANNOT_SOLVE_LINEAR_SYSTEM, detail,
                             "the preconditioned solve produced non-finite values");
-    if(const Error_code code = rayleigh_ritz(&W, detail); code != Error_code::OK)
+    if(const Error_code code = rayleigh_ritz(true, detail); code != Error_code::OK)
       return code;
   }
-  result.first = Eigen::VectorXd::Zero(m_mass.size());
   for(std::size_t q = 0; q < m_blocks; ++q)
-    result.first.segment(m_ranges[q].begin, m_ranges[q].size) = m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, 1);
+    if(m_active[q])
+      m_first.segment(m_ranges[q].begin, m_ranges[q].size) = m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, 1);
+  result.first = std::move(m_first);
   result.lambdas = m_lambdas;
   result.residuals = m_residuals;
   return Error_code::OK;

@@ -33,6 +33,9 @@ struct Eigensolver_options
   int block_size = 1;                 ///< vectors iterated together per block
   std::uint32_t seed = 1;             ///< seed of the Gaussian start vectors
   int preconditioner_iterations = 20; ///< CG steps per preconditioning (iterative solver only)
+  /// the first start vector of every block (all rows; a block where it is zero starts at random);
+  /// null: every start vector is random
+  const Eigen::VectorXd* start = nullptr;
   /// called after every iteration with (iteration, largest residual of the active blocks)
   std::function<void(int, double)> on_iteration;
 };
@@ -48,9 +51,11 @@ struct Eigensolver_result
 /// inner tolerance of the iterative preconditioner of the eigensolver
 constexpr double preconditioner_tolerance = 1e-2;
 
-/// M-orthonormalizes the columns of S in place (modified Gram–Schmidt, twice) and drops columns
-/// that become negligible; returns the number of columns kept (moved to the front).
-int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m);
+/// M-orthonormalizes the columns of S in place (Gram–Schmidt, twice) and drops columns whose
+/// length falls below `drop` times their length before; returns the number of columns kept (moved
+/// to the front). `companion` (same columns), if given, undergoes the same column operations.
+int m_orthonormalize(Eigen::MatrixXd& S, const Eigen::VectorXd& m, Eigen::MatrixXd* companion = nullptr,
+                     double drop = 1e-8);
 
 /*
  * The smallest eigenpair of L x = λ M x on each block of rows, where `solver` holds

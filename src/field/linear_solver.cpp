@@ -320,6 +320,19 @@ bool Linear_solver::prepare()
   return m_diagonal.allFinite() && (m_diagonal.array() > 0.).all();
 }
 
+Eigen::MatrixXd Linear_solver::apply(const Eigen::MatrixXd& Y) const
+{
+  // The compressed columns of the symmetric A are also its compressed rows: a product by rows
+  // gathers (one dot product per row) instead of scattering, about 1.3 times faster.
+  using Row_major = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+  const Eigen::Map<const Row_major> rows(m_full.rows(), m_full.cols(), m_full.nonZeros(), m_full.outerIndexPtr(),
+                                         m_full.innerIndexPtr(), m_full.valuePtr());
+  Eigen::MatrixXd Z(Y.rows(), Y.cols());
+  for(Eigen::Index c = 0; c < Y.cols(); ++c)
+    Z.col(c).noalias() = rows * Y.col(c);
+  return Z;
+}
+
 bool Linear_solver::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance, int max_iterations,
                           double sigma)
 {

@@ -142,7 +142,7 @@ public:
   /// conjugate-gradient iterations so far
   long iterations() const { return m_iterations; }
   /// A·Y with the full symmetric matrix (much faster than a product with the self-adjoint view)
-  Eigen::MatrixXd apply(const Eigen::MatrixXd& Y) const { return m_full * Y; }
+  Eigen::MatrixXd apply(const Eigen::MatrixXd& Y) const;
   /// the full symmetric matrix (after `prepare()`)
   const Sparse_matrix& full() const { return m_full; }
 
