@@ -44,8 +44,10 @@ po::options_description field_command_options()
       "max-iterations", po::value<int>()->default_value(ReSy::Field_options().max_iterations),
       "eigensolver iteration cap")("block-size", po::value<int>()->default_value(ReSy::Field_options().block_size),
                                    "eigensolver block size (1..32)")(
-      "solver", po::value<std::string>()->default_value("auto"),
-      "auto, direct (LDLT) or iterative (conjugate gradients)")(
+      "multilevel", po::value<std::size_t>()->default_value(ReSy::Field_options().multilevel_vertices),
+      "start the eigensolver from aggregated coarser levels on meshes of at least this many free vertices (0: "
+      "never)")("solver", po::value<std::string>()->default_value("auto"),
+                "auto, direct (LDLT) or iterative (conjugate gradients)")(
       "output,o", po::value<std::string>(), "write the field (text format, doc/field_file_format.md)")(
       "glyphs", po::value<std::string>(), "write N segments per vertex (.obj or .ply)")(
       "glyph-length", po::value<double>()->default_value(0.4), "glyph length as a fraction of the mean edge length")(
@@ -112,6 +114,7 @@ ReSy::Field_options field_options_from(const po::variables_map& vm, const std::s
   field_options.tolerance = vm["tolerance"].as<double>();
   field_options.max_iterations = vm["max-iterations"].as<int>();
   field_options.block_size = vm["block-size"].as<int>();
+  field_options.multilevel_vertices = vm["multilevel"].as<std::size_t>();
   field_options.solver = solver == "direct"      ? ReSy::Linear_solver_kind::DIRECT
                          : solver == "iterative" ? ReSy::Linear_solver_kind::ITERATIVE
                                                  : ReSy::Linear_solver_kind::AUTOMATIC;
@@ -173,6 +176,7 @@ Json field_json(const Field_run& r, const po::variables_map& vm)
     eigenvalues.push_back(number_or_null(lambda));
   j["component_eigenvalues"] = eigenvalues;
   j["iterations"] = report.iterations;
+  j["coarse_levels"] = report.coarse_levels;
   j["residual"] = report.residual;
   j["converged"] = report.converged;
   j["solver"] = report.direct_solver ? "direct" : "iterative";
@@ -221,6 +225,7 @@ Json field_json(const Field_run& r, const po::variables_map& vm)
   j["seconds_ordering"] = report.seconds_ordering;
   j["seconds_solve"] = report.seconds_solve;
   j["seconds_normalization"] = report.seconds_normalization;
+  j["seconds_coarse_start"] = report.seconds_coarse_start;
   j["seconds"] = r.seconds;
   return j;
 }

@@ -210,7 +210,8 @@ void smooth(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::v
       const double theta_shifted = xr.dot(Ax.segment(r.begin, r.size)) / mx; // θ + ε
       x.segment(r.begin, r.size) -=
           omega * inverse_diagonal.segment(r.begin, r.size)
-                      .cwiseProduct(Ax.segment(r.begin, r.size) - theta_shifted * mass.segment(r.begin, r.size).cwiseProduct(xr));
+                      .cwiseProduct(Ax.segment(r.begin, r.size) -
+                                    theta_shifted * mass.segment(r.begin, r.size).cwiseProduct(xr));
     }
   }
 }
@@ -245,7 +246,8 @@ Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& ma
   eigen.max_iterations = options.max_iterations;
   eigen.seed = options.seed;
   Eigensolver_result result;
-  if(const Error_code code = smallest_eigenvectors(solver, coarsest.mass, shift, coarsest.ranges, eigen, result, detail);
+  if(const Error_code code =
+         smallest_eigenvectors(solver, coarsest.mass, shift, coarsest.ranges, eigen, result, detail);
      code != Error_code::OK)
     return code;
   report.coarsest_iterations = result.iterations;

@@ -31,10 +31,10 @@ namespace internal {
 struct Vertex_aggregation
 {
   static constexpr std::uint32_t invalid = 0xffffffffu;
-  std::vector<std::uint32_t> aggregate;       ///< per vertex (row pair); `invalid` outside the blocks
+  std::vector<std::uint32_t> aggregate;         ///< per vertex (row pair); `invalid` outside the blocks
   std::vector<std::array<double, 4>> transport; ///< per vertex T_v, row-major
-  std::uint32_t count = 0;                    ///< aggregates
-  std::vector<Block_range> ranges;            ///< the blocks of the coarse rows (aggregates of a block are consecutive)
+  std::uint32_t count = 0;                      ///< aggregates
+  std::vector<Block_range> ranges; ///< the blocks of the coarse rows (aggregates of a block are consecutive)
 };
 
 /// greedy aggregation of the vertex graph of `full` (the full symmetric 2n×2n matrix) on the rows of `ranges`:
@@ -56,9 +56,9 @@ struct Multilevel_options
 
 struct Multilevel_report
 {
-  int levels = 0;                       ///< coarse levels built (0: no start)
-  std::vector<Eigen::Index> vertices;   ///< per coarse level, finest first
-  int coarsest_iterations = 0;          ///< eigensolver iterations on the coarsest level
+  int levels = 0;                     ///< coarse levels built (0: no start)
+  std::vector<Eigen::Index> vertices; ///< per coarse level, finest first
+  int coarsest_iterations = 0;        ///< eigensolver iterations on the coarsest level
 };
 
 /*

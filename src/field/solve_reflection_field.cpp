@@ -10,6 +10,7 @@
 #include "field/field_gauge.h"
 #include "field/field_solve_cache.h"
 #include "field/linear_solver.h"
+#include "field/multilevel_start.h"
 
 #include <algorithm>
 #include <chrono>
@@ -168,6 +169,14 @@ void apply_gauge(const Field_surface& surface, int n, const Field_unknowns& u,
   }
 }
 
+std::size_t eigen_vertices(const std::vector<Block_range>& ranges)
+{
+  std::size_t vertices = 0;
+  for(const Block_range& r : ranges)
+    vertices += static_cast<std::size_t>(r.size / 2);
+  return vertices;
+}
+
 Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& solver, const Eigen::VectorXd& mass,
                                   const Field_unknowns& u, const Field_options& options, Eigen::VectorXd& x,
                                   Field_report& report, Error_detail* detail)
@@ -175,6 +184,8 @@ Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& s
   report.component_eigenvalues.assign(u.constrained.size(), std::numeric_limits<double>::quiet_NaN());
   report.eigenvalue = std::numeric_limits<double>::quiet_NaN();
   report.iterations = 0;
+  report.coarse_levels = 0;
+  report.seconds_coarse_start = 0.;
   report.residual = 0.;
   report.converged = true;
   std::vector<std::uint32_t> components;
@@ -192,6 +203,25 @@ Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& s
     eigen_options.on_iteration = [&options, start](int iteration, double residual) {
       options.progress(Field_progress{"iterations", iteration, residual, seconds_since(start)});
     };
+  }
+  Eigen::VectorXd start;
+  if(options.multilevel_vertices > 0 && eigen_vertices(ranges) >= options.multilevel_vertices) {
+    const auto coarse_start = Clock::now();
+    Multilevel_options multilevel;
+    multilevel.seed = options.seed;
+    // the coarsest level: at most 2000 vertices, and a sixteenth of the mesh (small meshes get levels too)
+    multilevel.coarsest_vertices =
+        std::clamp<Eigen::Index>(static_cast<Eigen::Index>(eigen_vertices(ranges) / 16), 16, 2000);
+    Multilevel_report levels;
+    if(const Error_code code =
+           multilevel_start(solver.full(), mass, report.shift, ranges, multilevel, start, levels, detail);
+       code != Error_code::OK)
+      return code;
+    report.coarse_levels = levels.levels;
+    report.seconds_coarse_start = seconds_since(coarse_start);
+    eigen_options.start = start.size() > 0 ? &start : nullptr;
+    if(options.progress)
+      options.progress(Field_progress{"coarse start", 0, 0., report.seconds_coarse_start});
   }
   Eigensolver_result result;
   if(const Error_code code = smallest_eigenvectors(solver, mass, report.shift, ranges, eigen_options, result, detail);
@@ -430,6 +460,8 @@ Error_code solve_field(const std::shared_ptr<const Field_surface>& surface_point
     c.eigen_x = y;
     c.eigen_done = cache != nullptr;
     report.iterations = c.eigen_report.iterations;
+    report.coarse_levels = c.eigen_report.coarse_levels;
+    report.seconds_coarse_start = c.eigen_report.seconds_coarse_start;
   } else
     report.iterations = 0; // the eigen-solved components are those of the last solve
   Eigen::VectorXd eigen_x = c.eigen_rows.cwiseProduct(c.eigen_x);

@@ -82,6 +82,19 @@ TEST_CASE("resy field: the built-in Klein bottle, smoothest 4-field, as JSON", "
   CHECK_FALSE(j["blas"].get<std::string>().empty());
   CHECK(std::ifstream(field).good());
   CHECK(std::ifstream(glyphs).good());
+  CHECK(j["coarse_levels"] == 0); // the default: a random start
+
+  // --multilevel 1: the multilevel start; the same λ₁ and Poincaré–Hopf
+  const Run m = run(resy, "field -N 4 --json --tolerance 1e-10 --multilevel 1");
+  INFO(m.err);
+  REQUIRE(m.exit_code == 0);
+  const auto k = nlohmann::json::parse(m.out);
+  CHECK(k["coarse_levels"].get<int>() >= 1);
+  CHECK(k["seconds_coarse_start"].get<double>() >= 0.);
+  CHECK(k["seconds_coarse_start"].get<double>() <= k["seconds_solve"].get<double>());
+  CHECK(k["converged"] == true);
+  CHECK(k["eigenvalue"].get<double>() == Approx(j["eigenvalue"].get<double>()).epsilon(1e-7));
+  CHECK(k["index_sum"]["numerator"] == 0);
 }
 
 TEST_CASE("resy field: a designed field on a sphere and an aligned Moebius band", "[field][tool]")

@@ -96,7 +96,8 @@ TEST_CASE("aggregate_vertices: every vertex in one aggregate, orthogonal transpo
   }
 }
 
-TEST_CASE("aggregate_vertices: the Galerkin operator of a flat disk keeps its nearly parallel field", "[field][numerics]")
+TEST_CASE("aggregate_vertices: the Galerkin operator of a flat disk keeps its nearly parallel field",
+          "[field][numerics]")
 {
   // On a flat disk the smoothest field is nearly parallel (λ₁ small, not 0: the boundary's angle
   // normalization). The transports along the aggregates' trees are the connection's, so the

@@ -91,6 +91,12 @@ struct Field_options
   /// u is exactly 0 stays 0 in a normalization (the next solve fills it in from its neighbours).
   /// 0 (the default): the eigenvector itself. Components with constraints are left alone.
   int normalization_iterations = 0;
+  /// when the eigen-solved components have at least this many free vertices, the eigensolver starts
+  /// from a hierarchy of aggregated coarser levels (the coarsest level's smallest eigenvector,
+  /// prolonged and smoothed level by level) instead of random vectors. 0 (the default): never. It
+  /// saves iterations where λ₁ is simple or exactly degenerate (1M-face torus: 29 → 18), and costs
+  /// many where two eigenvalues nearly coincide (figure-8 Klein bottle: 58 → 103; doc/performance.md)
+  std::size_t multilevel_vertices = 0;
   /// called at the end of each stage and after every eigensolver iteration (empty: not called);
   /// the CLI prints it on stderr for solves over ~2 s
   std::function<void(const Field_progress&)> progress;
@@ -106,6 +112,8 @@ struct Field_report
       std::numeric_limits<double>::quiet_NaN(); ///< λ₁ (largest over eigen-solved components); NaN if none
   std::vector<double> component_eigenvalues;    ///< per component; NaN for a component solved with constraints
   int iterations = 0;                           ///< block inverse iterations
+  int coarse_levels = 0;                        ///< levels of the multilevel start (0: random start)
+  double seconds_coarse_start = 0.;             ///< the part of `seconds_solve` spent on the multilevel start
   double residual = 0.;                         ///< largest relative residual of an eigen-solved component
   bool converged = true;                        ///< false if the iteration cap was reached first
   double shift = 0.;                            ///< ε
