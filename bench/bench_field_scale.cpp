@@ -8,7 +8,7 @@
 // solve of the same matrix L + εM. Times are CPU seconds of the process (all threads: run with
 // OPENBLAS_NUM_THREADS=1 for one thread), fairer than wall time on a shared machine. Usage:
 //   bench_field_scale [--resolutions 112,224,500] [--shapes torus,klein-figure8] [--no-ldlt-above F]
-//                     [--tolerance T] [--designed]
+//                     [--tolerance T] [--block-size B] [--multilevel V] [--designed]
 #include <ReSy/IO/read_triangle_soup.h>
 #include <ReSy/IO/write_triangle_soup.h>
 #include <ReSy/field/Field_surface.h>
@@ -59,6 +59,8 @@ struct Options
   std::vector<std::string> shapes{"torus", "klein-figure8"};
   std::size_t ldlt_limit = 300000; // faces above which the plain SimplicialLDLT is skipped (minutes, GBs)
   double tolerance = 0.;           // 0: the library default
+  int block_size = 1;
+  long multilevel = -1; // Field_options::multilevel_vertices (negative: the library default)
   bool designed = false;
 };
 
@@ -99,6 +101,9 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   if(o.tolerance > 0.)
     options.tolerance = o.tolerance;
   options.max_iterations = 5000;
+  options.block_size = o.block_size;
+  if(o.multilevel >= 0)
+    options.multilevel_vertices = static_cast<std::size_t>(o.multilevel);
   ReSy::Reflection_field field;
   ReSy::Field_report report;
   // CPU seconds at the end of each stage, from the progress callback
@@ -126,9 +131,12 @@ int run_one(const Options& o, const std::string& shape, int resolution, double* 
   ReSy_bench::require_ok(ReSy::compute_singularities(field, singularities), "the singularities");
   seconds[6] = cpu_now() - c;
   seconds[7] = seconds[0] + seconds[1] + (cpu_end - (cpu_assembly - seconds[2])) + seconds[6];
-  std::fprintf(log, "  %s R=%d: %zu faces, lambda %.10g, %d iterations, residual %.2g%s, %zu singular triangles\n",
-               shape.c_str(), resolution, faces, report.eigenvalue, report.iterations, report.residual,
-               report.converged ? "" : " NOT converged", singularities.singularities.size());
+  std::fprintf(log,
+               "  %s R=%d: %zu faces, lambda %.10g, %d iterations (%d coarse levels, %.3f s), residual %.2g%s, %zu "
+               "singular triangles\n",
+               shape.c_str(), resolution, faces, report.eigenvalue, report.iterations, report.coarse_levels,
+               report.seconds_coarse_start, report.residual, report.converged ? "" : " NOT converged",
+               singularities.singularities.size());
   if(o.designed) {
     const auto F = static_cast<std::uint32_t>(faces);
     const std::vector<ReSy::Design_element> elements = {
@@ -215,12 +223,17 @@ int main(int argc, char** argv)
       o.ldlt_limit = static_cast<std::size_t>(std::atof(argv[++a]));
     else if(arg == "--tolerance" && has_value)
       o.tolerance = std::atof(argv[++a]);
+    else if(arg == "--block-size" && has_value)
+      o.block_size = std::atoi(argv[++a]);
+    else if(arg == "--multilevel" && has_value)
+      o.multilevel = std::atol(argv[++a]);
     else if(arg == "--designed")
       o.designed = true;
     else {
-      std::fprintf(
-          stderr, "usage: %s [--resolutions R,...] [--shapes S,...] [--no-ldlt-above F] [--tolerance T] [--designed]\n",
-          argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--resolutions R,...] [--shapes S,...] [--no-ldlt-above F] [--tolerance T] [--block-size "
+                   "B] [--multilevel V] [--designed]\n",
+                   argv[0]);
       return 2;
     }
   }
