@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: MIT
 // White-box tests of the aggregation hierarchy and the multilevel start of the eigensolver
 // (src/field/multilevel_start.h).
-#include "field/connection_system.h"
 #include "field/multilevel_start.h"
 
+#include "eigenproblem_test_support.h"
 #include "field_test_support.h"
 
 #include <ReSy/field/singularities.h>
@@ -31,17 +31,9 @@ struct Problem
 Problem connection_problem(const ReSy::Field_surface& surface, int n)
 {
   Problem p;
-  std::vector<std::uint8_t> all(surface.number_of_vertices(), 1);
-  const auto free = ReSy::internal::number_free_vertices(all);
-  std::vector<double> diagonal(surface.number_of_vertices());
-  p.mass.resize(2 * surface.number_of_vertices());
-  for(std::uint32_t v = 0; v < surface.number_of_vertices(); ++v) {
-    diagonal[v] = p.shift * surface.vertex_mass(v);
-    p.mass[2 * v] = p.mass[2 * v + 1] = surface.vertex_mass(v);
-  }
-  ReSy::internal::Split_system system;
-  ReSy::internal::assemble_connection_system(surface, n, ReSy::Laplacian_weights::COTAN, free, {}, diagonal, system);
-  p.full = system.lower.selfadjointView<Eigen::Lower>();
+  Sparse_matrix lower;
+  field_test::connection_eigenproblem(surface, n, p.shift, lower, p.mass);
+  p.full = lower.selfadjointView<Eigen::Lower>();
   p.ranges = {{0, p.mass.size()}};
   return p;
 }
