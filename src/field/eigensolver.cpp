@@ -67,6 +67,9 @@ namespace {
  */
 constexpr double tracked_drop = 1e-6;
 constexpr int refresh_period = 16;
+/// a block whose exact residual has not halved for this many steps has reached the accuracy that
+/// rounding allows: it stops with the best vector seen (and its residual, above the tolerance)
+constexpr int stagnation_steps = 3 * refresh_period;
 
 class Block_lobpcg
 {
@@ -91,6 +94,8 @@ private:
     LY -= m_shift * (m_mass.asDiagonal() * Y);
   }
   Error_code start(Error_detail* detail);
+  /// after the first Rayleigh–Ritz step: the work matrices for `m_target` columns per block
+  void allocate_iteration();
   /// the orthonormal basis S of [X, W, P] of block q in m_S[q] and L·S in m_LS[q] (from L·X, L·W
   /// and L·P); returns its columns, `x_columns` receives how many of them span X
   Eigen::Index search_basis(std::size_t q, bool with_w, int& x_columns);
@@ -103,6 +108,16 @@ private:
   /// was just multiplied, and blocks below the tolerance are retired; otherwise they are only
   /// counted in `m_candidates` (the caller multiplies L·X and asks again)
   bool residuals(bool exact);
+  /// after residuals(true): per active block, P restarts where the tracked L·X drifted from the
+  /// fresh one by a tenth of the residual, the best vector is kept, and a block that stagnated
+  /// stops with it; true when no block is left
+  bool watch_exact(int iteration);
+  /// the relative residual below which block q counts as limited by rounding (10² times the estimate, which is
+  /// pessimistic)
+  double rounding_floor(std::size_t q) const
+  {
+    return 1e2 * std::numeric_limits<double>::epsilon() * m_spread[q] / (std::abs(m_lambdas[q]) + m_shift);
+  }
   int m_candidates = 0;
 
   Linear_solver& m_solver;
@@ -111,13 +126,19 @@ private:
   const std::vector<Block_range>& m_ranges;
   const Eigensolver_options& m_options;
   std::size_t m_blocks;
-  std::vector<int> m_p; // Ritz vectors per block
+  std::vector<int> m_p;      // Ritz vectors per block
+  std::vector<int> m_target; // Ritz vectors kept per block (the block size)
   int m_pmax = 1;
   Eigen::MatrixXd m_X, m_LX, m_P, m_LP, m_R, m_W, m_LW;
   std::vector<Eigen::MatrixXd> m_S, m_LS; // per block the search basis and L times it (3p columns)
   Eigen::VectorXd m_work;
-  Eigen::VectorXd m_first;      // the results of the retired blocks
-  std::vector<int> m_p_columns; // columns of P in use per block
+  Eigen::MatrixXd m_vectors;    // the results of the retired blocks
+  Eigen::MatrixXd m_LX_tracked; // L·X as tracked, before a refresh
+  Eigen::VectorXd m_best;       // per block the first Ritz vector of the smallest exact residual
+  std::vector<double> m_best_residual, m_best_lambda;
+  std::vector<int> m_progress_iteration; // per block the last step that halved the best residual
+  std::vector<double> m_spread;          // per block max_i Σ_j |A_ij| / m_i, a bound of the spectrum of M⁻¹A
+  std::vector<int> m_p_columns;          // columns of P in use per block
   std::vector<Eigen::VectorXd> m_theta;
   std::vector<double> m_lambdas, m_residuals;
   std::vector<std::uint8_t> m_active;
@@ -126,14 +147,19 @@ private:
 Error_code Block_lobpcg::start(Error_detail* detail)
 {
   const Eigen::Index rows = m_mass.size();
+  const Eigen::MatrixXd* given = m_options.start && m_options.start->rows() == rows ? m_options.start : nullptr;
+  const int given_columns = given ? static_cast<int>(given->cols()) : 0;
+  m_target.assign(m_blocks, 1);
   m_p.assign(m_blocks, 1);
   m_pmax = 1;
   for(std::size_t q = 0; q < m_blocks; ++q) {
-    m_p[q] =
-        static_cast<int>(std::max<Eigen::Index>(1, std::min<Eigen::Index>(m_options.block_size, m_ranges[q].size / 3)));
+    const Eigen::Index most = std::max<Eigen::Index>(1, m_ranges[q].size / 3);
+    m_target[q] = static_cast<int>(std::min<Eigen::Index>(std::max(1, m_options.block_size), most));
+    // the first Rayleigh–Ritz step runs over every start column (then keeps m_target[q])
+    m_p[q] = static_cast<int>(std::min<Eigen::Index>(std::max(m_target[q], given_columns), most));
     m_pmax = std::max(m_pmax, m_p[q]);
   }
-  // Start: deterministic Gaussian vectors after one inverse iteration.
+  // Start: deterministic Gaussian vectors (or the given ones) after one inverse iteration.
   std::mt19937 rng(m_options.seed);
   std::normal_distribution<double> normal(0., 1.);
   m_X = Eigen::MatrixXd::Zero(rows, m_pmax);
@@ -141,11 +167,11 @@ Error_code Block_lobpcg::start(Error_detail* detail)
     for(Eigen::Index r = 0; r < m_ranges[q].size; ++r)
       for(int k = 0; k < m_p[q]; ++k)
         m_X(m_ranges[q].begin + r, k) = normal(rng);
-  if(m_options.start && m_options.start->size() == rows)
-    for(std::size_t q = 0; q < m_blocks; ++q) {
-      const auto given = m_options.start->segment(m_ranges[q].begin, m_ranges[q].size);
-      if(given.allFinite() && given.squaredNorm() > 0.)
-        m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, 1) = given;
+  for(std::size_t q = 0; q < m_blocks; ++q)
+    for(int k = 0; k < std::min(given_columns, m_p[q]); ++k) {
+      const auto column = given->block(m_ranges[q].begin, k, m_ranges[q].size, 1);
+      if(column.allFinite() && column.squaredNorm() > 0.)
+        m_X.block(m_ranges[q].begin, k, m_ranges[q].size, 1) = column;
     }
   if(m_solver.is_direct()) {
     Eigen::MatrixXd Y;
@@ -155,22 +181,46 @@ Error_code Block_lobpcg::start(Error_detail* detail)
     m_X = Y;
   }
   m_LX = Eigen::MatrixXd::Zero(rows, m_pmax);
-  m_P = Eigen::MatrixXd::Zero(rows, m_pmax);
-  m_LP = Eigen::MatrixXd::Zero(rows, m_pmax);
   m_p_columns.assign(m_blocks, 0);
   m_theta.assign(m_blocks, Eigen::VectorXd());
   m_lambdas.assign(m_blocks, 0.);
   m_residuals.assign(m_blocks, std::numeric_limits<double>::infinity());
   m_active.assign(m_blocks, 1);
-  m_R = Eigen::MatrixXd::Zero(rows, m_pmax);
-  m_first = Eigen::VectorXd::Zero(rows);
   m_S.resize(m_blocks);
   m_LS.resize(m_blocks);
   for(std::size_t q = 0; q < m_blocks; ++q) {
-    m_S[q].resize(m_ranges[q].size, 3 * m_p[q]);
-    m_LS[q].resize(m_ranges[q].size, 3 * m_p[q]);
+    m_S[q].resize(m_ranges[q].size, std::max(3 * m_target[q], m_p[q]));
+    m_LS[q].resize(m_ranges[q].size, std::max(3 * m_target[q], m_p[q]));
   }
   return Error_code::OK;
+}
+
+void Block_lobpcg::allocate_iteration()
+{
+  const Eigen::Index rows = m_mass.size();
+  m_pmax = *std::max_element(m_target.begin(), m_target.end());
+  m_X.conservativeResize(Eigen::NoChange, m_pmax);
+  m_LX.conservativeResize(Eigen::NoChange, m_pmax);
+  m_P = Eigen::MatrixXd::Zero(rows, m_pmax);
+  m_LP = Eigen::MatrixXd::Zero(rows, m_pmax);
+  m_R = Eigen::MatrixXd::Zero(rows, m_pmax);
+  m_vectors = Eigen::MatrixXd::Zero(rows, m_pmax);
+  m_best = Eigen::VectorXd::Zero(rows);
+  m_best_residual.assign(m_blocks, std::numeric_limits<double>::infinity());
+  m_best_lambda.assign(m_blocks, 0.);
+  m_progress_iteration.assign(m_blocks, 0);
+  // Gershgorin's bound of M⁻¹A per block: rounding limits the relative residual to about
+  // ε_mach · bound / λ (the sizes of the terms that cancel in L x − λ M x).
+  const Sparse_matrix& A = m_solver.full(); // symmetric: its column sums are its row sums
+  m_spread.assign(m_blocks, 0.);
+  for(std::size_t q = 0; q < m_blocks; ++q)
+    for(Eigen::Index i = m_ranges[q].begin; i < m_ranges[q].begin + m_ranges[q].size; ++i) {
+      double sum = 0.;
+      for(Sparse_matrix::InnerIterator it(A, i); it; ++it)
+        sum += std::abs(it.value());
+      if(m_mass[i] > 0.)
+        m_spread[q] = std::max(m_spread[q], sum / m_mass[i]);
+    }
 }
 
 Eigen::Index Block_lobpcg::search_basis(std::size_t q, bool with_w, int& x_columns)
@@ -202,7 +252,7 @@ void Block_lobpcg::refresh_lx()
 {
   for(std::size_t q = 0; q < m_blocks; ++q)
     if(!m_active[q])
-      m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax).setZero(); // their result is in m_first
+      m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax).setZero(); // their result is in m_vectors
   apply_l(m_X, m_LX);
 }
 
@@ -214,7 +264,7 @@ void Block_lobpcg::ritz_update(std::size_t q, Eigen::Index k, int x_columns, boo
   Eigen::MatrixXd H = S.transpose() * LS;
   H = (0.5 * (H + H.transpose())).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz_solver(H);
-  const int keep = static_cast<int>(std::min<Eigen::Index>(k, m_p[q]));
+  const int keep = static_cast<int>(std::min<Eigen::Index>(k, std::min(m_p[q], m_target[q])));
   Eigen::MatrixXd C = ritz_solver.eigenvectors().leftCols(keep);
   // The sign of a Ritz vector is the dense solver's choice: keep it on the side of the previous
   // vector, so that rounding cannot flip the result.
@@ -279,10 +329,42 @@ bool Block_lobpcg::residuals(bool exact)
       all_done = false;
     } else if(m_residuals[q] < m_options.tolerance) {
       m_active[q] = 0;
-      m_first.segment(r.begin, r.size) = m_X.block(r.begin, 0, r.size, 1);
+      m_vectors.block(r.begin, 0, r.size, m_pmax) = m_X.block(r.begin, 0, r.size, m_pmax);
       R.block(r.begin, 0, r.size, m_pmax).setZero();
     } else
       all_done = false;
+  }
+  return all_done;
+}
+
+bool Block_lobpcg::watch_exact(int iteration)
+{
+  bool all_done = true;
+  for(std::size_t q = 0; q < m_blocks; ++q) {
+    if(!m_active[q])
+      continue;
+    const Block_range& r = m_ranges[q];
+    const auto fresh = m_LX.block(r.begin, 0, r.size, m_p[q]);
+    const double drift = (fresh - m_LX_tracked.block(r.begin, 0, r.size, m_p[q])).norm() / fresh.norm();
+    if(!(drift <= 0.1 * m_residuals[q]))
+      m_p_columns[q] = 0;
+    if(m_residuals[q] < m_best_residual[q]) {
+      if(m_residuals[q] < 0.5 * m_best_residual[q])
+        m_progress_iteration[q] = iteration;
+      m_best_residual[q] = m_residuals[q];
+      m_best_lambda[q] = m_lambdas[q];
+      m_best.segment(r.begin, r.size) = m_X.block(r.begin, 0, r.size, 1);
+    } else if(iteration - m_progress_iteration[q] >= stagnation_steps && m_best_residual[q] < rounding_floor(q)) {
+      m_active[q] = 0;
+      m_vectors.block(r.begin, 0, r.size, m_pmax) = m_X.block(r.begin, 0, r.size, m_pmax);
+      if(m_best_residual[q] < m_residuals[q]) {
+        m_vectors.block(r.begin, 0, r.size, 1) = m_best.segment(r.begin, r.size);
+        m_residuals[q] = m_best_residual[q];
+        m_lambdas[q] = m_best_lambda[q];
+      }
+      continue;
+    }
+    all_done = false;
   }
   return all_done;
 }
@@ -295,12 +377,14 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
   double sigma = 0.;
   if(const Error_code code = rayleigh_ritz(false, detail); code != Error_code::OK)
     return code;
+  allocate_iteration();
   result.iterations = 0;
   for(int iteration = 0;; ++iteration) {
     bool all_done = residuals(false);
     if(m_candidates > 0 || (iteration > 0 && iteration % refresh_period == 0)) {
+      m_LX_tracked = m_LX;
       refresh_lx();
-      all_done = residuals(true);
+      all_done = residuals(true) || watch_exact(iteration);
     }
     if(m_options.on_iteration) {
       double worst = 0.;
@@ -326,8 +410,10 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
   }
   for(std::size_t q = 0; q < m_blocks; ++q)
     if(m_active[q])
-      m_first.segment(m_ranges[q].begin, m_ranges[q].size) = m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, 1);
-  result.first = std::move(m_first);
+      m_vectors.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax) =
+          m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax);
+  result.first = m_vectors.col(0);
+  result.vectors = std::move(m_vectors);
   result.lambdas = m_lambdas;
   result.residuals = m_residuals;
   return Error_code::OK;

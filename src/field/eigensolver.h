@@ -33,9 +33,11 @@ struct Eigensolver_options
   int block_size = 1;                 ///< vectors iterated together per block
   std::uint32_t seed = 1;             ///< seed of the Gaussian start vectors
   int preconditioner_iterations = 20; ///< CG steps per preconditioning (iterative solver only)
-  /// the first start vector of every block (all rows; a block where it is zero starts at random);
-  /// null: every start vector is random
-  const Eigen::VectorXd* start = nullptr;
+  /// start vectors (all rows, one per column; a block where a column is zero takes a random vector
+  /// instead): the first Rayleigh–Ritz step runs over all of them and keeps the `block_size`
+  /// smallest, so more columns than the block size let a start resolve close eigenvalues that a
+  /// coarse approximation may have put in the wrong order; null: every start vector is random
+  const Eigen::MatrixXd* start = nullptr;
   /// called after every iteration with (iteration, largest residual of the active blocks)
   std::function<void(int, double)> on_iteration;
 };
@@ -43,6 +45,9 @@ struct Eigensolver_options
 struct Eigensolver_result
 {
   Eigen::VectorXd first; ///< per block the M-normalized eigenvector of the smallest eigenvalue (rows outside blocks 0)
+  /// per block its Ritz vectors by increasing Ritz value (`first` is column 0; a block with fewer
+  /// Ritz vectors than the columns has zeros in the rest)
+  Eigen::MatrixXd vectors;
   std::vector<double> lambdas;   ///< per block
   std::vector<double> residuals; ///< per block
   int iterations = 0;

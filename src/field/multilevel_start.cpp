@@ -193,26 +193,27 @@ bool coarsen(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::
   return true;
 }
 
-/// `steps` damped Jacobi sweeps x ← x − ω D⁻¹ (A x − ρ M x) on the eigen-equation, ρ = xᵀAx / xᵀMx per
-/// block (θ + ε): smooths the jumps that a piecewise prolongation leaves
+/// `steps` damped Jacobi sweeps x ← x − ω D⁻¹ (A x − ρ M x) on the eigen-equation of every column x
+/// of X, ρ = xᵀAx / xᵀMx per block (θ + ε): smooths the jumps that a piecewise prolongation leaves
 void smooth(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::vector<Block_range>& ranges, int steps,
-            Eigen::VectorXd& x)
+            Eigen::MatrixXd& X)
 {
   constexpr double omega = 2. / 3.;
   const Eigen::VectorXd inverse_diagonal = full.diagonal().cwiseInverse();
   for(int step = 0; step < steps; ++step) {
-    const Eigen::VectorXd Ax = full * x;
-    for(const Block_range& r : ranges) {
-      const auto xr = x.segment(r.begin, r.size);
-      const double mx = xr.cwiseAbs2().dot(mass.segment(r.begin, r.size));
-      if(!(mx > 0.))
-        continue;
-      const double theta_shifted = xr.dot(Ax.segment(r.begin, r.size)) / mx; // θ + ε
-      x.segment(r.begin, r.size) -=
-          omega * inverse_diagonal.segment(r.begin, r.size)
-                      .cwiseProduct(Ax.segment(r.begin, r.size) -
-                                    theta_shifted * mass.segment(r.begin, r.size).cwiseProduct(xr));
-    }
+    const Eigen::MatrixXd AX = full * X;
+    for(Eigen::Index c = 0; c < X.cols(); ++c)
+      for(const Block_range& r : ranges) {
+        const auto x = X.col(c).segment(r.begin, r.size);
+        const auto ax = AX.col(c).segment(r.begin, r.size);
+        const auto m = mass.segment(r.begin, r.size);
+        const double mx = x.cwiseAbs2().dot(m);
+        if(!(mx > 0.))
+          continue;
+        const double theta_shifted = x.dot(ax) / mx; // θ + ε
+        X.col(c).segment(r.begin, r.size) -=
+            omega * inverse_diagonal.segment(r.begin, r.size).cwiseProduct(ax - theta_shifted * m.cwiseProduct(x));
+      }
   }
 }
 
@@ -220,9 +221,9 @@ void smooth(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::v
 
 Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& mass, double shift,
                             const std::vector<Block_range>& ranges, const Multilevel_options& options,
-                            Eigen::VectorXd& start, Multilevel_report& report, Error_detail* detail)
+                            Eigen::MatrixXd& start, Multilevel_report& report, Error_detail* detail)
 {
-  start.resize(0);
+  start.resize(0, 0);
   report = Multilevel_report();
   std::vector<Coarse_level> levels;
   while(block_vertices(levels.empty() ? ranges : levels.back().ranges) > options.coarsest_vertices) {
@@ -235,7 +236,7 @@ Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& ma
   }
   if(levels.empty())
     return Error_code::OK;
-  // The smallest eigenvectors of the coarsest level, then up level by level.
+  // The smallest eigenvectors of the coarsest level (a block of them), then up level by level.
   Coarse_level& coarsest = levels.back();
   coarsest.lower = coarsest.full.triangularView<Eigen::Lower>();
   Linear_solver solver(coarsest.lower, true);
@@ -245,13 +246,14 @@ Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& ma
   eigen.tolerance = options.tolerance;
   eigen.max_iterations = options.max_iterations;
   eigen.seed = options.seed;
+  eigen.block_size = std::max(1, options.start_vectors);
   Eigensolver_result result;
   if(const Error_code code =
          smallest_eigenvectors(solver, coarsest.mass, shift, coarsest.ranges, eigen, result, detail);
      code != Error_code::OK)
     return code;
   report.coarsest_iterations = result.iterations;
-  Eigen::VectorXd x = std::move(result.first);
+  Eigen::MatrixXd x = std::move(result.vectors);
   for(std::size_t k = levels.size(); k-- > 0;) {
     x = levels[k].P * x;
     if(k > 0)

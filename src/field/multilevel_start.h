@@ -3,8 +3,8 @@
 #ifndef RESY_FIELD_MULTILEVEL_START_H
 #define RESY_FIELD_MULTILEVEL_START_H
 
-// A start vector for the eigensolver from a hierarchy of aggregated (coarser) connection
-// Laplacians: the smallest eigenvector of the coarsest level, prolonged and refined level by
+// Start vectors for the eigensolver from a hierarchy of aggregated (coarser) connection
+// Laplacians: the smallest eigenvectors of the coarsest level, prolonged and refined level by
 // level. Private to src/.
 
 #include <ReSy/Error_code.h>
@@ -51,6 +51,9 @@ struct Multilevel_options
   double tolerance = 1e-4;               ///< eigensolver tolerance on the coarsest level
   int max_iterations = 200;
   int smoothing_steps = 2; ///< Jacobi sweeps after each prolongation to a finer coarse level
+  /// coarse eigenvectors prolonged (the smallest first): the fine level's first Rayleigh–Ritz step
+  /// over all of them puts close eigenvalues back in order where the coarse levels swapped them
+  int start_vectors = 4;
   std::uint32_t seed = 1;
 };
 
@@ -62,16 +65,17 @@ struct Multilevel_report
 };
 
 /*
- * A start vector for the smallest eigenpairs of L x = λ M x on `ranges` (the solver's matrix is
+ * Start vectors for the smallest eigenpairs of L x = λ M x on `ranges` (the solver's matrix is
  * A = L + εM, `shift` = ε, `mass` = diag M): the Galerkin operators PᵀAP and PᵀMP of repeated
- * aggregations down to `coarsest_vertices`, the smallest eigenvector of the coarsest (LOBPCG from a
- * random start), prolonged level by level with a few Jacobi sweeps of the eigen-equation on each
- * coarse level, and `start` = its prolongation to the fine rows (the eigensolver's first inverse
- * iteration smooths it there). `start` is left empty when the fine level is already small.
+ * aggregations down to `coarsest_vertices`, the `start_vectors` smallest eigenvectors of the
+ * coarsest (block LOBPCG from a random start), prolonged level by level with a few Jacobi sweeps of
+ * the eigen-equation on each coarse level, and `start` = their prolongation to the fine rows, a
+ * column each (the eigensolver's first inverse iteration smooths them there). `start` is left empty
+ * when the fine level is already small.
  */
 Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& mass, double shift,
                             const std::vector<Block_range>& ranges, const Multilevel_options& options,
-                            Eigen::VectorXd& start, Multilevel_report& report, Error_detail* detail);
+                            Eigen::MatrixXd& start, Multilevel_report& report, Error_detail* detail);
 
 } // namespace internal
 } // namespace ReSy

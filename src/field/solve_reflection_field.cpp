@@ -204,7 +204,7 @@ Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& s
       options.progress(Field_progress{"iterations", iteration, residual, seconds_since(start)});
     };
   }
-  Eigen::VectorXd start;
+  Eigen::MatrixXd start;
   if(options.multilevel_vertices > 0 && eigen_vertices(ranges) >= options.multilevel_vertices) {
     const auto coarse_start = Clock::now();
     Multilevel_options multilevel;

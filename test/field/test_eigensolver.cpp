@@ -166,6 +166,84 @@ TEST_CASE("smallest_eigenvectors: the smallest dense eigenpair of connection Lap
   }
 }
 
+TEST_CASE("smallest_eigenvectors: start columns beyond the block size reach λ₁ from a start on λ₂", "[field][numerics]")
+{
+  const Problem p = random_problem(60, 3);
+  const std::vector<Block_range> ranges{Block_range{0, 60}};
+  const Eigen::MatrixXd A = Eigen::MatrixXd(p.lower).selfadjointView<Eigen::Lower>();
+  const Eigen::MatrixXd M = p.mass.asDiagonal();
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense(A - p.shift * M, M);
+  REQUIRE(dense.eigenvalues()[1] - dense.eigenvalues()[0] > 1e-3 * dense.eigenvalues()[0]);
+  ReSy::internal::Linear_solver solver(p.lower, true, ReSy::internal::Cholesky_backend::BEST,
+                                       ReSy::internal::Cholesky_ordering::SCALAR);
+  REQUIRE(solver.prepare());
+  ReSy::internal::Eigensolver_options options;
+  options.tolerance = 1e-10;
+  ReSy::internal::Eigensolver_result result;
+
+  // One column, the second eigenvector: an eigenpair at once, but not the smallest.
+  Eigen::MatrixXd start = dense.eigenvectors().col(1);
+  options.start = &start;
+  REQUIRE(ReSy::internal::smallest_eigenvectors(solver, p.mass, p.shift, ranges, options, result, nullptr) ==
+          ReSy::Error_code::OK);
+  CHECK(result.lambdas[0] == Approx(dense.eigenvalues()[1]).epsilon(1e-8));
+
+  // A second column with a part along the first eigenvector: the first Rayleigh–Ritz step over both
+  // finds λ₁, and one column is kept (the block size).
+  start.conservativeResize(Eigen::NoChange, 2);
+  start.col(1) = dense.eigenvectors().col(0) + 0.3 * dense.eigenvectors().col(2);
+  REQUIRE(ReSy::internal::smallest_eigenvectors(solver, p.mass, p.shift, ranges, options, result, nullptr) ==
+          ReSy::Error_code::OK);
+  CHECK(result.residuals[0] < options.tolerance);
+  CHECK(result.lambdas[0] == Approx(dense.eigenvalues()[0]).epsilon(1e-8));
+  CHECK(m_alignment(result.first, dense.eigenvectors().col(0), p.mass) == Approx(1.).epsilon(1e-6));
+  CHECK(result.vectors.cols() == 1);
+  CHECK(result.iterations <= 2);
+
+  // Block size 2 from three columns: both kept columns are M-orthonormal, the first is `first`.
+  start.conservativeResize(Eigen::NoChange, 3);
+  start.col(2) = dense.eigenvectors().col(3);
+  options.block_size = 2;
+  REQUIRE(ReSy::internal::smallest_eigenvectors(solver, p.mass, p.shift, ranges, options, result, nullptr) ==
+          ReSy::Error_code::OK);
+  CHECK(result.lambdas[0] == Approx(dense.eigenvalues()[0]).epsilon(1e-8));
+  REQUIRE(result.vectors.cols() == 2);
+  CHECK((result.vectors.col(0) - result.first).norm() == 0.);
+  const Eigen::MatrixXd gram = result.vectors.transpose() * M * result.vectors;
+  CHECK((gram - Eigen::Matrix2d::Identity()).norm() < 1e-8);
+}
+
+TEST_CASE("smallest_eigenvectors: below the rounding floor it stops with the dense eigenpair, not converged",
+          "[field][numerics][nonorientable]")
+{
+  // No residual reaches 1e-18 in double precision: the blocks stagnate at the accuracy rounding
+  // allows, long before the cap, and keep the eigenpair instead of drifting away from it.
+  const auto klein =
+      field_test::surface_of(ReSy_test::randomly_reversed(ReSy_test::grid_surface("klein", 24, 16), 0.3, 5));
+  const auto sphere = field_test::surface_of(field_test::octahedral_sphere(3));
+  const std::vector<Problem> blocks{connection_problem(*klein, 4), connection_problem(*sphere, 2)};
+  std::vector<Block_range> ranges;
+  const Problem all = stack(blocks, ranges);
+  ReSy::internal::Linear_solver solver(all.lower, true);
+  REQUIRE(solver.prepare());
+  ReSy::internal::Eigensolver_options options;
+  options.tolerance = 1e-18;
+  options.max_iterations = 3000;
+  ReSy::internal::Eigensolver_result result;
+  REQUIRE(ReSy::internal::smallest_eigenvectors(solver, all.mass, all.shift, ranges, options, result, nullptr) ==
+          ReSy::Error_code::OK);
+  CHECK(result.iterations < options.max_iterations / 4);
+  for(std::size_t q = 0; q < blocks.size(); ++q) {
+    INFO("block " << q);
+    Eigen::VectorXd expected;
+    double gap = 0.;
+    const double lambda = dense_smallest(blocks[q], expected, gap);
+    CHECK(result.residuals[q] > options.tolerance);
+    CHECK(result.residuals[q] < 1e-9);
+    CHECK(result.lambdas[q] == Approx(lambda).epsilon(1e-10));
+  }
+}
+
 TEST_CASE("m_orthonormalize: M-orthonormal columns spanning the same space, dependent ones dropped",
           "[field][numerics]")
 {

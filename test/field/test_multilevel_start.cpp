@@ -127,7 +127,7 @@ TEST_CASE("multilevel_start: a start vector whose eigensolve reaches the dense Î
   const Problem p = connection_problem(*klein, 4);
   ReSy::internal::Multilevel_options options;
   options.coarsest_vertices = 20;
-  Eigen::VectorXd start;
+  Eigen::MatrixXd start;
   ReSy::internal::Multilevel_report report;
   REQUIRE(ReSy::internal::multilevel_start(p.full, p.mass, p.shift, p.ranges, options, start, report, nullptr) ==
           ReSy::Error_code::OK);
@@ -136,10 +136,12 @@ TEST_CASE("multilevel_start: a start vector whose eigensolve reaches the dense Î
   for(std::size_t k = 0; k + 1 < report.vertices.size(); ++k)
     CHECK(report.vertices[k] > report.vertices[k + 1]);
   CHECK(report.vertices.back() <= 3 * options.coarsest_vertices);
-  REQUIRE(start.size() == p.mass.size());
+  REQUIRE(start.rows() == p.mass.size());
+  REQUIRE(start.cols() == options.start_vectors);
   const double lambda = smallest_dense(p);
   // A Rayleigh quotient is an upper bound of Î»â‚.
-  CHECK(rayleigh_quotient(p, start) >= lambda * (1. - 1e-12));
+  for(Eigen::Index c = 0; c < start.cols(); ++c)
+    CHECK(rayleigh_quotient(p, start.col(c)) >= lambda * (1. - 1e-12));
 
   const Sparse_matrix lower = p.full.triangularView<Eigen::Lower>();
   ReSy::internal::Linear_solver solver(lower, true);
