@@ -92,11 +92,12 @@ struct Field_options
   /// 0 (the default): the eigenvector itself. Components with constraints are left alone.
   int normalization_iterations = 0;
   /// when the eigen-solved components have at least this many free vertices, the eigensolver starts
-  /// from a hierarchy of aggregated coarser levels (the coarsest level's smallest eigenvector,
-  /// prolonged and smoothed level by level) instead of random vectors. 0 (the default): never. It
-  /// saves iterations where λ₁ is simple or exactly degenerate (1M-face torus: 29 → 18), and costs
-  /// many where two eigenvalues nearly coincide (figure-8 Klein bottle: 58 → 103; doc/performance.md)
-  std::size_t multilevel_vertices = 0;
+  /// from a hierarchy of aggregated coarser levels (the coarsest level's four smallest eigenvectors,
+  /// prolonged and smoothed level by level; the first Rayleigh–Ritz step over all four puts close
+  /// eigenvalues back in order) instead of random vectors. 0: never. It saves iterations on every
+  /// test shape but the round sphere, whose λ₁ belongs to a cluster (1M-face torus 29 → 18,
+  /// figure-8 Klein bottle 58 → 22; 200k-face Boy's surface 76 → 33; doc/performance.md)
+  std::size_t multilevel_vertices = 20000;
   /// called at the end of each stage and after every eigensolver iteration (empty: not called);
   /// the CLI prints it on stderr for solves over ~2 s
   std::function<void(const Field_progress&)> progress;
