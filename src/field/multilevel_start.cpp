@@ -152,6 +152,65 @@ Sparse_matrix prolongation(const Vertex_aggregation& aggregation, Eigen::Index r
   return P;
 }
 
+Sparse_matrix galerkin_operator(const Sparse_matrix& full, const Vertex_aggregation& aggregation)
+{
+  constexpr std::uint32_t invalid = Vertex_aggregation::invalid;
+  const std::uint32_t count = aggregation.count;
+  // The vertices of every aggregate (a counting sort).
+  std::vector<std::uint32_t> first(count + 1, 0), members(aggregation.aggregate.size());
+  for(const std::uint32_t a : aggregation.aggregate)
+    if(a != invalid)
+      ++first[a + 1];
+  for(std::uint32_t a = 0; a < count; ++a)
+    first[a + 1] += first[a];
+  std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+  for(std::size_t v = 0; v < aggregation.aggregate.size(); ++v)
+    if(aggregation.aggregate[v] != invalid)
+      members[next[aggregation.aggregate[v]]++] = static_cast<std::uint32_t>(v);
+  // Block column b of PᵀAP: Σ over w in b and every entry A(2v+r, 2w+s) of T_v(r,·)ᵀ A T_w(s,·),
+  // summed per row aggregate a in a sparse accumulator (no product matrix in between).
+  std::vector<Block> sum(count);
+  std::vector<std::uint32_t> seen(count, invalid), rows;
+  std::vector<int> outer(2 * static_cast<std::size_t>(count) + 1, 0), inner;
+  std::vector<double> values;
+  for(std::uint32_t b = 0; b < count; ++b) {
+    rows.clear();
+    for(std::uint32_t k = first[b]; k < first[b + 1]; ++k) {
+      const std::uint32_t w = members[k];
+      const Block& tw = aggregation.transport[w];
+      for(int s = 0; s < 2; ++s)
+        for(Sparse_matrix::InnerIterator it(full, 2 * static_cast<Eigen::Index>(w) + s); it; ++it) {
+          const auto v = static_cast<std::uint32_t>(it.row() / 2);
+          const std::uint32_t a = aggregation.aggregate[v];
+          if(a == invalid)
+            continue;
+          if(seen[a] != b) {
+            seen[a] = b;
+            sum[a] = Block{0., 0., 0., 0.};
+            rows.push_back(a);
+          }
+          const Block& tv = aggregation.transport[v];
+          const int r = static_cast<int>(it.row() % 2);
+          for(int alpha = 0; alpha < 2; ++alpha)
+            for(int beta = 0; beta < 2; ++beta)
+              sum[a][2 * alpha + beta] += tv[2 * r + alpha] * it.value() * tw[2 * s + beta];
+        }
+    }
+    std::sort(rows.begin(), rows.end());
+    for(int beta = 0; beta < 2; ++beta) {
+      for(const std::uint32_t a : rows)
+        for(int alpha = 0; alpha < 2; ++alpha) {
+          inner.push_back(static_cast<int>(2 * a + alpha));
+          values.push_back(sum[a][2 * alpha + beta]);
+        }
+      outer[2 * b + beta + 1] = static_cast<int>(inner.size());
+    }
+  }
+  const auto n = 2 * static_cast<Eigen::Index>(count);
+  return Eigen::Map<const Sparse_matrix>(n, n, static_cast<Eigen::Index>(values.size()), outer.data(), inner.data(),
+                                         values.data());
+}
+
 namespace {
 
 /// one coarse level: its operators and the prolongation from it to the next finer level
@@ -178,9 +237,7 @@ bool coarsen(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::
   if(g.count == 0 || 3 * static_cast<Eigen::Index>(g.count) > 2 * block_vertices(ranges))
     return false;
   level.P = prolongation(g, full.rows());
-  const Sparse_matrix AP = full * level.P;
-  const Sparse_matrix Pt = level.P.transpose();
-  level.full = Pt * AP;
+  level.full = galerkin_operator(full, g);
   level.lower = level.full.triangularView<Eigen::Lower>();
   level.mass = Eigen::VectorXd::Zero(level.full.rows());
   for(std::size_t v = 0; v < g.aggregate.size(); ++v)

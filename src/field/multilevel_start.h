@@ -45,6 +45,10 @@ Vertex_aggregation aggregate_vertices(const Sparse_matrix& full, const std::vect
 /// the prolongation P (2n × 2·count) of an aggregation
 Sparse_matrix prolongation(const Vertex_aggregation& aggregation, Eigen::Index rows);
 
+/// the Galerkin operator PᵀAP of an aggregation (P its prolongation, A = `full`), summed block by
+/// block in one pass over `full`
+Sparse_matrix galerkin_operator(const Sparse_matrix& full, const Vertex_aggregation& aggregation);
+
 struct Multilevel_options
 {
   Eigen::Index coarsest_vertices = 2000; ///< no coarser level below this many vertices

@@ -85,6 +85,14 @@ TEST_CASE("aggregate_vertices: every vertex in one aggregate, orthogonal transpo
     const Eigen::VectorXd diagonal = PMP.diagonal();
     CHECK((PMP - Eigen::MatrixXd(diagonal.asDiagonal())).norm() < 1e-12 * diagonal.norm());
     CHECK(diagonal.sum() == Approx(p.mass.sum()).epsilon(1e-12));
+    // the one-pass Galerkin operator is the product PᵀAP, with sorted compressed columns
+    const Eigen::MatrixXd PAP = Eigen::MatrixXd(Sparse_matrix(P.transpose()) * p.full * P);
+    const Sparse_matrix coarse = ReSy::internal::galerkin_operator(p.full, g);
+    CHECK((Eigen::MatrixXd(coarse) - PAP).norm() < 1e-12 * PAP.norm());
+    CHECK(coarse.isCompressed());
+    for(Eigen::Index j = 0; j < coarse.outerSize(); ++j)
+      for(Eigen::Index k = coarse.outerIndexPtr()[j] + 1; k < coarse.outerIndexPtr()[j + 1]; ++k)
+        CHECK(coarse.innerIndexPtr()[k - 1] < coarse.innerIndexPtr()[k]);
   }
 }
 
