@@ -3,6 +3,7 @@
 #include "field/eigensolver.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -70,6 +71,36 @@ constexpr int refresh_period = 16;
 /// a block whose exact residual has not halved for this many steps has reached the accuracy that
 /// rounding allows: it stops with the best vector seen (and its residual, above the tolerance)
 constexpr int stagnation_steps = 3 * refresh_period;
+
+/// Ritz values closer than this (relative) form one eigenspace (e.g. the exact pairs u, i·u of an
+/// orientable component's real form)
+constexpr double cluster_gap = 1e-10;
+
+/*
+ * The Ritz vectors (columns of V, coefficients on the search basis whose first `x_columns` columns
+ * span the previous X) of a dense symmetric solve are determined up to sign, and inside an
+ * eigenspace of repeated Ritz values up to any rotation: both are the dense solver's choice, which
+ * rounding (of a scaled or renumbered copy, say) can change. Each cluster of m repeated values
+ * within the X rows is rotated so that its top m×m block B (its coefficients on the previous
+ * vectors) becomes symmetric positive definite (B ← B·Q, Q the transposed polar factor of B): the
+ * basis nearest the previous vectors, continuous in the data. For m = 1 this is the sign of B.
+ */
+void canonical_ritz_basis(const Eigen::VectorXd& values, int x_columns, double shift, Eigen::MatrixXd& V)
+{
+  const auto k = static_cast<int>(values.size());
+  for(int c0 = 0; c0 < k && c0 < x_columns;) {
+    int c1 = c0 + 1;
+    while(c1 < k && values[c1] - values[c1 - 1] <= cluster_gap * (std::abs(values[c0]) + shift))
+      ++c1;
+    const int m = c1 - c0;
+    if(c1 <= x_columns) {
+      const Eigen::MatrixXd B = V.block(c0, c0, m, m);
+      Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      V.middleCols(c0, m) = (V.middleCols(c0, m) * (svd.matrixV() * svd.matrixU().transpose())).eval();
+    }
+    c0 = c1;
+  }
+}
 
 class Block_lobpcg
 {
@@ -265,12 +296,9 @@ void Block_lobpcg::ritz_update(std::size_t q, Eigen::Index k, int x_columns, boo
   H = (0.5 * (H + H.transpose())).eval();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ritz_solver(H);
   const int keep = static_cast<int>(std::min<Eigen::Index>(k, std::min(m_p[q], m_target[q])));
-  Eigen::MatrixXd C = ritz_solver.eigenvectors().leftCols(keep);
-  // The sign of a Ritz vector is the dense solver's choice: keep it on the side of the previous
-  // vector, so that rounding cannot flip the result.
-  for(int j = 0; j < keep && j < x_columns; ++j)
-    if(C(j, j) < 0.)
-      C.col(j) = -C.col(j);
+  Eigen::MatrixXd V = ritz_solver.eigenvectors();
+  canonical_ritz_basis(ritz_solver.eigenvalues(), x_columns, m_shift, V);
+  const Eigen::MatrixXd C = V.leftCols(keep);
   m_theta[q] = ritz_solver.eigenvalues().head(keep);
   if(with_w && k > x_columns) {
     const auto extra = k - x_columns;

@@ -62,6 +62,12 @@ Block multiply(const Block& x, const Block& y)
 Block transposed(const Block& x) { return Block{x[0], x[2], x[1], x[3]}; }
 
 constexpr double strong_fraction = 0.25;
+/// strengths within this relative margin count as equal, and the smaller vertex index wins: on
+/// regular meshes many edges tie, and rounding (of a scaled copy, say) must not decide the aggregates
+constexpr double tie_margin = 1e-9;
+
+/// a strong connection: at least the threshold, up to the tie margin
+bool is_strong(double strength, double threshold) { return strength > 0. && strength >= threshold * (1. - tie_margin); }
 
 } // namespace
 
@@ -100,14 +106,14 @@ Vertex_aggregation aggregate_vertices(const Sparse_matrix& full, const std::vect
       const double threshold = neighbours(i);
       bool free = true;
       for(std::size_t k = 0; k < blocks.size() && free; ++k)
-        free = !(strength[k] >= threshold && strength[k] > 0.) || g.aggregate[blocks[k].j] == invalid;
+        free = !is_strong(strength[k], threshold) || g.aggregate[blocks[k].j] == invalid;
       if(!free)
         continue;
       const std::uint32_t a = g.count++;
       g.aggregate[i] = a;
       root_pass[i] = 1;
       for(std::size_t k = 0; k < blocks.size(); ++k)
-        if(strength[k] >= threshold && strength[k] > 0.) {
+        if(is_strong(strength[k], threshold)) {
           g.aggregate[blocks[k].j] = a;
           g.transport[blocks[k].j] = transport[k];
           root_pass[blocks[k].j] = 1;
@@ -123,8 +129,9 @@ Vertex_aggregation aggregate_vertices(const Sparse_matrix& full, const std::vect
       neighbours(i);
       std::size_t best = blocks.size();
       for(std::size_t k = 0; k < blocks.size(); ++k)
-        if(root_pass[blocks[k].j] && strength[k] > 0. && (best == blocks.size() || strength[k] > strength[best]))
-          best = k;
+        if(root_pass[blocks[k].j] && strength[k] > 0. &&
+           (best == blocks.size() || strength[k] > strength[best] * (1. + tie_margin)))
+          best = k;             // by increasing index j: a tie keeps the smaller
       if(best == blocks.size()) // cannot happen: pass 1 left i because a strong neighbour was taken
         return Vertex_aggregation();
       const std::uint32_t j = blocks[best].j;

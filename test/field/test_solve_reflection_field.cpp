@@ -453,38 +453,43 @@ TEST_CASE("compute_smoothest_field: the same field at every scale from 1e-150 to
 {
   // Before the solver worked in the normalized frame, coordinates near 1e60 crashed the eigensolver
   // and near 1e-85 gave a different field. Now the singular triangles, their numerators and every
-  // direction are those of the unscaled mesh, and lambda scales as 1/length^2.
+  // direction are those of the unscaled mesh, and lambda scales as 1/length^2; from a random start
+  // and from the multilevel start (on from one vertex here).
   const std::vector<std::pair<std::string, ReSy::Triangle_soup>> shapes = {
       {"sphere", field_test::octahedral_sphere(2)},
       {"torus", field_test::shape("torus", 12)},
       {"klein", ReSy_test::randomly_reversed(field_test::shape("klein-figure8", 10), 0.4, 2)}};
-  for(const auto& [name, soup] : shapes) {
-    ReSy::Field_options options;
-    options.n = 4;
-    ReSy::Reflection_field reference;
-    ReSy::Field_report reference_report;
-    REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, reference, reference_report) ==
-            ReSy::Error_code::OK);
-    ReSy::Singularity_report reference_singularities;
-    REQUIRE(ReSy::compute_singularities(reference, reference_singularities) == ReSy::Error_code::OK);
-    for(double factor : {1e-150, 1e-85, 1e-60, 3e-7, 1e39, 1e60, 1e150}) {
-      INFO(name << " scaled by " << factor);
-      ReSy::Reflection_field field;
-      ReSy::Field_report report;
-      REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(field_test::scaled(soup, factor)), options, field,
-                                            report) == ReSy::Error_code::OK);
-      CHECK(report.converged == reference_report.converged);
-      CHECK(std::abs(report.eigenvalue * factor * factor - reference_report.eigenvalue) <=
-            1e-9 * std::abs(reference_report.eigenvalue) + 1e-12);
-      ReSy::Singularity_report singularities;
-      REQUIRE(ReSy::compute_singularities(field, singularities) == ReSy::Error_code::OK);
-      REQUIRE(singularities.singularities.size() == reference_singularities.singularities.size());
-      for(std::size_t i = 0; i < singularities.singularities.size(); ++i) {
-        CHECK(singularities.singularities[i].face == reference_singularities.singularities[i].face);
-        CHECK(singularities.singularities[i].index_numerator ==
-              reference_singularities.singularities[i].index_numerator);
+  for(const std::size_t multilevel : {std::size_t(0), std::size_t(1)})
+    for(const auto& [name, soup] : shapes) {
+      ReSy::Field_options options;
+      options.n = 4;
+      options.multilevel_vertices = multilevel;
+      ReSy::Reflection_field reference;
+      ReSy::Field_report reference_report;
+      REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(soup), options, reference, reference_report) ==
+              ReSy::Error_code::OK);
+      ReSy::Singularity_report reference_singularities;
+      REQUIRE(ReSy::compute_singularities(reference, reference_singularities) == ReSy::Error_code::OK);
+      for(double factor : {1e-150, 1e-85, 1e-60, 3e-7, 1e39, 1e60, 1e150}) {
+        INFO(name << " scaled by " << factor << (multilevel > 0 ? ", multilevel start" : ""));
+        ReSy::Reflection_field field;
+        ReSy::Field_report report;
+        REQUIRE(ReSy::compute_smoothest_field(field_test::surface_of(field_test::scaled(soup, factor)), options, field,
+                                              report) == ReSy::Error_code::OK);
+        CHECK(report.converged == reference_report.converged);
+        CHECK(report.coarse_levels == reference_report.coarse_levels);
+        CHECK((multilevel == 0) == (report.coarse_levels == 0));
+        CHECK(std::abs(report.eigenvalue * factor * factor - reference_report.eigenvalue) <=
+              1e-9 * std::abs(reference_report.eigenvalue) + 1e-12);
+        ReSy::Singularity_report singularities;
+        REQUIRE(ReSy::compute_singularities(field, singularities) == ReSy::Error_code::OK);
+        REQUIRE(singularities.singularities.size() == reference_singularities.singularities.size());
+        for(std::size_t i = 0; i < singularities.singularities.size(); ++i) {
+          CHECK(singularities.singularities[i].face == reference_singularities.singularities[i].face);
+          CHECK(singularities.singularities[i].index_numerator ==
+                reference_singularities.singularities[i].index_numerator);
+        }
+        CHECK(max_direction_gap(field, reference) < 1e-9);
       }
-      CHECK(max_direction_gap(field, reference) < 1e-9);
     }
-  }
 }
