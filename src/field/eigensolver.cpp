@@ -143,6 +143,12 @@ private:
   /// fresh one by a tenth of the residual, the best vector is kept, and a block that stagnated
   /// stops with it; true when no block is left
   bool watch_exact(int iteration);
+  /// block q stops: its Ritz vectors are its result
+  void retire(std::size_t q)
+  {
+    m_active[q] = 0;
+    m_vectors.middleRows(m_ranges[q].begin, m_ranges[q].size) = m_X.middleRows(m_ranges[q].begin, m_ranges[q].size);
+  }
   /// the relative residual below which block q counts as limited by rounding (10² times the estimate, which is
   /// pessimistic)
   double rounding_floor(std::size_t q) const
@@ -356,8 +362,7 @@ bool Block_lobpcg::residuals(bool exact)
       ++m_candidates;
       all_done = false;
     } else if(m_residuals[q] < m_options.tolerance) {
-      m_active[q] = 0;
-      m_vectors.block(r.begin, 0, r.size, m_pmax) = m_X.block(r.begin, 0, r.size, m_pmax);
+      retire(q);
       R.block(r.begin, 0, r.size, m_pmax).setZero();
     } else
       all_done = false;
@@ -383,13 +388,10 @@ bool Block_lobpcg::watch_exact(int iteration)
       m_best_lambda[q] = m_lambdas[q];
       m_best.segment(r.begin, r.size) = m_X.block(r.begin, 0, r.size, 1);
     } else if(iteration - m_progress_iteration[q] >= stagnation_steps && m_best_residual[q] < rounding_floor(q)) {
-      m_active[q] = 0;
-      m_vectors.block(r.begin, 0, r.size, m_pmax) = m_X.block(r.begin, 0, r.size, m_pmax);
-      if(m_best_residual[q] < m_residuals[q]) {
-        m_vectors.block(r.begin, 0, r.size, 1) = m_best.segment(r.begin, r.size);
-        m_residuals[q] = m_best_residual[q];
-        m_lambdas[q] = m_best_lambda[q];
-      }
+      retire(q); // with the best first vector (here m_residuals[q] ≥ m_best_residual[q])
+      m_vectors.block(r.begin, 0, r.size, 1) = m_best.segment(r.begin, r.size);
+      m_residuals[q] = m_best_residual[q];
+      m_lambdas[q] = m_best_lambda[q];
       continue;
     }
     all_done = false;
@@ -438,8 +440,7 @@ Error_code Block_lobpcg::run(Eigensolver_result& result, Error_detail* detail)
   }
   for(std::size_t q = 0; q < m_blocks; ++q)
     if(m_active[q])
-      m_vectors.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax) =
-          m_X.block(m_ranges[q].begin, 0, m_ranges[q].size, m_pmax);
+      retire(q);
   result.first = m_vectors.col(0);
   result.vectors = std::move(m_vectors);
   result.lambdas = m_lambdas;

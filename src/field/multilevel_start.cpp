@@ -129,10 +129,12 @@ Vertex_aggregation aggregate_vertices(const Sparse_matrix& full, const std::vect
       neighbours(i);
       std::size_t best = blocks.size();
       for(std::size_t k = 0; k < blocks.size(); ++k)
+        // by increasing index j: a tie keeps the smaller
         if(root_pass[blocks[k].j] && strength[k] > 0. &&
            (best == blocks.size() || strength[k] > strength[best] * (1. + tie_margin)))
-          best = k;             // by increasing index j: a tie keeps the smaller
-      if(best == blocks.size()) // cannot happen: pass 1 left i because a strong neighbour was taken
+          best = k;
+      // none cannot happen: pass 1 left i because a strong neighbour was taken
+      if(best == blocks.size())
         return Vertex_aggregation();
       const std::uint32_t j = blocks[best].j;
       g.aggregate[i] = g.aggregate[j];
@@ -157,6 +159,14 @@ Sparse_matrix prolongation(const Vertex_aggregation& aggregation, Eigen::Index r
   Sparse_matrix P(rows, 2 * static_cast<Eigen::Index>(aggregation.count));
   P.setFromTriplets(triplets.begin(), triplets.end());
   return P;
+}
+
+Eigen::Index block_vertices(const std::vector<Block_range>& ranges)
+{
+  Eigen::Index vertices = 0;
+  for(const Block_range& r : ranges)
+    vertices += r.size / 2;
+  return vertices;
 }
 
 Sparse_matrix galerkin_operator(const Sparse_matrix& full, const Vertex_aggregation& aggregation)
@@ -223,18 +233,10 @@ namespace {
 /// one coarse level: its operators and the prolongation from it to the next finer level
 struct Coarse_level
 {
-  Sparse_matrix full, lower, P;
+  Sparse_matrix full, P;
   Eigen::VectorXd mass;
   std::vector<Block_range> ranges;
 };
-
-Eigen::Index block_vertices(const std::vector<Block_range>& ranges)
-{
-  Eigen::Index vertices = 0;
-  for(const Block_range& r : ranges)
-    vertices += r.size / 2;
-  return vertices;
-}
 
 /// the Galerkin level below (`full`, `mass`, `ranges`); false when the aggregation does not coarsen
 bool coarsen(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::vector<Block_range>& ranges,
@@ -245,7 +247,6 @@ bool coarsen(const Sparse_matrix& full, const Eigen::VectorXd& mass, const std::
     return false;
   level.P = prolongation(g, full.rows());
   level.full = galerkin_operator(full, g);
-  level.lower = level.full.triangularView<Eigen::Lower>();
   level.mass = Eigen::VectorXd::Zero(level.full.rows());
   for(std::size_t v = 0; v < g.aggregate.size(); ++v)
     if(g.aggregate[v] != Vertex_aggregation::invalid) {
@@ -301,9 +302,9 @@ Error_code multilevel_start(const Sparse_matrix& full, const Eigen::VectorXd& ma
   if(levels.empty())
     return Error_code::OK;
   // The smallest eigenvectors of the coarsest level (a block of them), then up level by level.
-  Coarse_level& coarsest = levels.back();
-  coarsest.lower = coarsest.full.triangularView<Eigen::Lower>();
-  Linear_solver solver(coarsest.lower, true);
+  const Coarse_level& coarsest = levels.back();
+  const Sparse_matrix lower = coarsest.full.triangularView<Eigen::Lower>();
+  Linear_solver solver(lower, true);
   if(!solver.prepare())
     return Error_code::OK; // no start: the fine level starts from random vectors
   Eigensolver_options eigen;

@@ -45,6 +45,9 @@ Vertex_aggregation aggregate_vertices(const Sparse_matrix& full, const std::vect
 /// the prolongation P (2n × 2·count) of an aggregation
 Sparse_matrix prolongation(const Vertex_aggregation& aggregation, Eigen::Index rows);
 
+/// the vertices (row pairs) of `ranges`
+Eigen::Index block_vertices(const std::vector<Block_range>& ranges);
+
 /// the Galerkin operator PᵀAP of an aggregation (P its prolongation, A = `full`), summed block by
 /// block in one pass over `full`
 Sparse_matrix galerkin_operator(const Sparse_matrix& full, const Vertex_aggregation& aggregation);

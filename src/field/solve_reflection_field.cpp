@@ -169,14 +169,6 @@ void apply_gauge(const Field_surface& surface, int n, const Field_unknowns& u,
   }
 }
 
-std::size_t eigen_vertices(const std::vector<Block_range>& ranges)
-{
-  std::size_t vertices = 0;
-  for(const Block_range& r : ranges)
-    vertices += static_cast<std::size_t>(r.size / 2);
-  return vertices;
-}
-
 Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& solver, const Eigen::VectorXd& mass,
                                   const Field_unknowns& u, const Field_options& options, Eigen::VectorXd& x,
                                   Field_report& report, Error_detail* detail)
@@ -205,13 +197,13 @@ Error_code solve_eigen_components(const Field_surface& surface, Linear_solver& s
     };
   }
   Eigen::MatrixXd start;
-  if(options.multilevel_vertices > 0 && eigen_vertices(ranges) >= options.multilevel_vertices) {
+  const auto vertices = static_cast<std::size_t>(block_vertices(ranges));
+  if(options.multilevel_vertices > 0 && vertices >= options.multilevel_vertices) {
     const auto coarse_start = Clock::now();
     Multilevel_options multilevel;
     multilevel.seed = options.seed;
     // the coarsest level: at most 2000 vertices, and a sixteenth of the mesh (small meshes get levels too)
-    multilevel.coarsest_vertices =
-        std::clamp<Eigen::Index>(static_cast<Eigen::Index>(eigen_vertices(ranges) / 16), 16, 2000);
+    multilevel.coarsest_vertices = std::clamp<Eigen::Index>(static_cast<Eigen::Index>(vertices / 16), 16, 2000);
     Multilevel_report levels;
     if(const Error_code code =
            multilevel_start(solver.full(), mass, report.shift, ranges, multilevel, start, levels, detail);

@@ -82,7 +82,7 @@ TEST_CASE("resy field: the built-in Klein bottle, smoothest 4-field, as JSON", "
   CHECK_FALSE(j["blas"].get<std::string>().empty());
   CHECK(std::ifstream(field).good());
   CHECK(std::ifstream(glyphs).good());
-  CHECK(j["coarse_levels"] == 0); // the default: a random start
+  CHECK(j["coarse_levels"] == 0); // a random start: the built-in Klein bottle is below the default's 20000 vertices
 
   // --multilevel 1: the multilevel start; the same λ₁ and Poincaré–Hopf
   const Run m = run(resy, "field -N 4 --json --tolerance 1e-10 --multilevel 1");
